@@ -1,0 +1,64 @@
+// o4a maps list | show | export
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <iostream>
+
+#include "app_context.h"
+#include "commands.h"
+#include "o4a/sim/map_loader.h"
+#include "o4a/viz/image_io.h"
+
+namespace o4a::app {
+
+namespace {
+
+struct MapsArgs {
+  std::string map;
+  std::string out;
+};
+
+void ListMaps() {
+  const std::string def = sim::DefaultMapName(MapsDir());
+  std::printf("%-14s %9s %6s %9s  %s\n", "# name", "area_m2", "holes", "size_m", "notes");
+  for (const auto& m : sim::ListBuiltinMaps(MapsDir())) {
+    const sim::World world(sim::LoadMapServerYaml(m.yaml_path), sim::SimulatorOptions{}, m.yaml_path);
+    const auto& g = world.map().geometry();
+    char size[32];
+    std::snprintf(size, sizeof size, "%.0fx%.0f", g.width * g.resolution, g.height * g.resolution);
+    std::printf("%-14s %9.1f %6d %9s  %s\n", m.name.c_str(), world.report().navigable_area_m2,
+                world.report().holes, size, m.name == def ? "default" : "");
+  }
+}
+
+}  // namespace
+
+void AddMapsCommands(CLI::App& app) {
+  auto* maps = app.add_subcommand("maps", "Built-in floor plans: list, show, export");
+  maps->require_subcommand(1);
+  auto args = std::make_shared<MapsArgs>();
+
+  maps->add_subcommand("list", "One map a line: name, navigable area (m²), holes; the default first")
+      ->callback(ListMaps);
+
+  auto* show = maps->add_subcommand(
+      "show", "Draw what the importer kept: navigable space, dropped regions, walls, unknown, holes");
+  show->add_option("map", args->map, "Built-in name, random:seed=S,area=A, or a map_server YAML")->required();
+  show->add_option("--out", args->out, "Output PNG")->required();
+  show->callback([args] {
+    auto world = MakeWorld(args->map, sim::SimulatorOptions{});
+    EnsureParentDir(args->out);
+    viz::WritePng(viz::RenderMapFigure(MapFigureFor(*world, "map: " + args->map)), args->out);
+    std::cout << "wrote " << args->out << "\n";
+  });
+
+  auto* exp = maps->add_subcommand("export", "Write a map (e.g. a random one) as map_server YAML + PGM");
+  exp->add_option("map", args->map, "Built-in name, random:seed=S,area=A, or a map_server YAML")->required();
+  exp->add_option("--out", args->out, "Output YAML path (the PGM goes beside it)")->required();
+  exp->callback([args] {
+    EnsureParentDir(args->out);
+    sim::SaveMapServerYaml(sim::ResolveMap(args->map, MapsDir()), args->out);
+    std::cout << "wrote " << args->out << "\n";
+  });
+}
+
+}  // namespace o4a::app

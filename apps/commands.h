@@ -1,0 +1,16 @@
+#pragma once
+// Each subcommand registers itself on the CLI11 app; the bodies live in cmd_*.cc.
+namespace CLI {
+class App;
+}
+
+namespace o4a::app {
+
+void AddMapsCommands(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
+void AddCollectCommand(CLI::App& app);
+void AddImportCommand(CLI::App& app);
+void AddDemoCommand(CLI::App& app);
+void AddVersionCommand(CLI::App& app);
+
+}  // namespace o4a::app

@@ -1,0 +1,15 @@
+add_library(o4a_core
+  src/collision_checker.cc
+  src/config.cc
+  src/dataset.cc
+  src/errors.cc
+  src/grid_topology.cc
+  src/hdf5_file.cc
+  src/one4all_import.cc
+  src/pose.cc
+  src/progress.cc
+  src/rng.cc
+)
+target_include_directories(o4a_core PUBLIC include)
+target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+o4a_set_warnings(o4a_core)

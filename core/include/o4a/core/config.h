@@ -1,0 +1,44 @@
+#pragma once
+// YAML configuration with dotted keys ("sim.image_width") and command-line overrides
+// (`--set key=value`, DESIGN.md convention 7). Every tunable constant of the project
+// is read through here, with the paper's value as the default.
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace o4a {
+
+class Config {
+ public:
+  Config();  // empty
+  ~Config();
+  Config(const Config& other);
+  Config& operator=(const Config& other);
+
+  static Config Load(const std::string& path);  // InputError on a missing/malformed file
+  static Config FromString(const std::string& yaml_text, const std::string& source);
+
+  // Applies "key=value"; the value is parsed as YAML (number, bool, string, list).
+  // Unknown keys are rejected so that a typo does not silently do nothing.
+  void Set(const std::string& assignment);
+  // Like Set, but creates the key when it does not exist (for flags such as --image-size).
+  void Override(const std::string& key, const std::string& value);
+
+  bool Has(const std::string& key) const;
+  double GetDouble(const std::string& key, double fallback) const;
+  long long GetInt(const std::string& key, long long fallback) const;
+  bool GetBool(const std::string& key, bool fallback) const;
+  std::string GetString(const std::string& key, const std::string& fallback) const;
+  std::vector<double> GetDoubleList(const std::string& key,
+                                    const std::vector<double>& fallback) const;
+
+  std::string ToYaml() const;
+  const std::string& source() const { return source_; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  std::string source_;
+};
+
+}  // namespace o4a

@@ -1,0 +1,28 @@
+#pragma once
+// The interface evaluation runs against (DESIGN.md): observations and actions, plus
+// ground-truth queries that only metrics may use. The simulator implements it; a real
+// robot's bridge could too (without the ground truth).
+#include "o4a/core/observation.h"
+#include "o4a/core/pose.h"
+
+namespace o4a {
+
+struct StepResult {
+  bool collided = false;  // a FORWARD that did not move because of a wall
+};
+
+class Environment {
+ public:
+  virtual ~Environment() = default;
+
+  virtual Observation Observe() const = 0;
+  virtual StepResult Step(Action action) = 0;
+
+  // Ground truth, for metrics and oracles only.
+  virtual Pose2 TruePose() const = 0;
+  virtual void Teleport(const Pose2& pose) = 0;
+  // Shortest collision-free path length between two positions; +inf if unreachable.
+  virtual double GeodesicDistance(const Point2& from, const Point2& to) const = 0;
+};
+
+}  // namespace o4a

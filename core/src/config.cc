@@ -1,0 +1,147 @@
+#include "o4a/core/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <sstream>
+
+#include "o4a/core/errors.h"
+
+namespace o4a {
+
+struct Config::Impl {
+  YAML::Node root = YAML::Node(YAML::NodeType::Map);
+};
+
+namespace {
+
+std::vector<std::string> SplitKey(const std::string& key) {
+  std::vector<std::string> parts;
+  std::stringstream ss(key);
+  std::string part;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  return parts;
+}
+
+// Returns an invalid node when any part of the path is missing. yaml-cpp's operator[]
+// on a non-const node inserts, so lookups walk with clones of const nodes.
+YAML::Node Find(const YAML::Node& root, const std::string& key) {
+  YAML::Node node = YAML::Clone(root);
+  for (const auto& part : SplitKey(key)) {
+    if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
+    const YAML::Node& const_node = node;
+    YAML::Node child = const_node[part];
+    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    node = child;
+  }
+  return node;
+}
+
+template <typename T>
+T As(const YAML::Node& root, const std::string& key, const T& fallback, const std::string& source,
+     const char* type_name) {
+  YAML::Node node = Find(root, key);
+  if (!node.IsDefined() || node.IsNull()) return fallback;
+  try {
+    return node.as<T>();
+  } catch (const YAML::Exception&) {
+    throw InputError(source, key, std::string("expected ") + type_name + ", got '" +
+                                      YAML::Dump(node) + "'");
+  }
+}
+
+}  // namespace
+
+Config::Config() : impl_(std::make_unique<Impl>()), source_("<defaults>") {}
+Config::~Config() = default;
+Config::Config(const Config& other)
+    : impl_(std::make_unique<Impl>()), source_(other.source_) {
+  impl_->root = YAML::Clone(other.impl_->root);
+}
+Config& Config::operator=(const Config& other) {
+  if (this != &other) {
+    impl_->root = YAML::Clone(other.impl_->root);
+    source_ = other.source_;
+  }
+  return *this;
+}
+
+Config Config::Load(const std::string& path) {
+  Config c;
+  c.source_ = path;
+  try {
+    c.impl_->root = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw InputError(path, "", "cannot open config file");
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (c.impl_->root.IsNull()) c.impl_->root = YAML::Node(YAML::NodeType::Map);
+  if (!c.impl_->root.IsMap()) throw InputError(path, "", "a config must be a YAML mapping");
+  return c;
+}
+
+Config Config::FromString(const std::string& yaml_text, const std::string& source) {
+  Config c;
+  c.source_ = source;
+  try {
+    c.impl_->root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source, "", std::string("malformed YAML: ") + e.what());
+  }
+  if (c.impl_->root.IsNull()) c.impl_->root = YAML::Node(YAML::NodeType::Map);
+  if (!c.impl_->root.IsMap()) throw InputError(source, "", "a config must be a YAML mapping");
+  return c;
+}
+
+void Config::Set(const std::string& assignment) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw InputError("--set", assignment, "expected key=value");
+  const std::string key = assignment.substr(0, eq);
+  if (!Has(key))
+    throw InputError("--set", key, "no such key in config " + source_ + " (check the spelling)");
+  Override(key, assignment.substr(eq + 1));
+}
+
+void Config::Override(const std::string& key, const std::string& value) {
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw InputError("--set", key, std::string("cannot parse value: ") + e.what());
+  }
+  const auto parts = SplitKey(key);
+  YAML::Node node = impl_->root;
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    if (!node[parts[i]].IsMap()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    node = node[parts[i]];
+  }
+  node[parts.back()] = parsed;
+}
+
+bool Config::Has(const std::string& key) const { return Find(impl_->root, key).IsDefined(); }
+
+double Config::GetDouble(const std::string& key, double fallback) const {
+  return As<double>(impl_->root, key, fallback, source_, "a number");
+}
+long long Config::GetInt(const std::string& key, long long fallback) const {
+  return As<long long>(impl_->root, key, fallback, source_, "an integer");
+}
+bool Config::GetBool(const std::string& key, bool fallback) const {
+  return As<bool>(impl_->root, key, fallback, source_, "true or false");
+}
+std::string Config::GetString(const std::string& key, const std::string& fallback) const {
+  return As<std::string>(impl_->root, key, fallback, source_, "a string");
+}
+std::vector<double> Config::GetDoubleList(const std::string& key,
+                                          const std::vector<double>& fallback) const {
+  return As<std::vector<double>>(impl_->root, key, fallback, source_, "a list of numbers");
+}
+
+std::string Config::ToYaml() const {
+  YAML::Emitter out;
+  out << impl_->root;
+  return out.c_str();
+}
+
+}  // namespace o4a

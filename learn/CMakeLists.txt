@@ -1,0 +1,8 @@
+# Torch stays inside learn/src: public headers are torch-free (pimpl), so only these
+# translation units pay torch's compile time.
+add_library(o4a_learn
+  src/torch_runtime.cc
+)
+target_include_directories(o4a_learn PUBLIC include)
+target_link_libraries(o4a_learn PUBLIC o4a_core PRIVATE o4a_torch)
+o4a_set_warnings(o4a_learn)

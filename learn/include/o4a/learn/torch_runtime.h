@@ -1,0 +1,13 @@
+#pragma once
+// libtorch runtime settings, behind a torch-free header.
+#include <string>
+
+namespace o4a::learn {
+
+std::string TorchVersion();
+// libtorch starts with one intra-op thread on this Debian build; the CLI's --threads
+// (default: all cores) sets it here. n <= 0 means all cores.
+void SetTorchThreads(int n);
+int TorchThreads();
+
+}  // namespace o4a::learn

@@ -1,0 +1,6 @@
+add_library(o4a_navigator
+  src/dependencies.cc
+)
+target_include_directories(o4a_navigator PUBLIC include)
+target_link_libraries(o4a_navigator PUBLIC o4a_core o4a_learn PRIVATE NLopt::nlopt_cxx)
+o4a_set_warnings(o4a_navigator)

@@ -1,0 +1,57 @@
+#pragma once
+// Data collection: trajectories that wander between random nearby waypoints along
+// shortest paths, with random actions mixed in (globally sub-optimal, as in the paper).
+#include <cstdint>
+#include <string>
+
+#include "o4a/core/dataset.h"
+#include "o4a/core/progress.h"
+#include "o4a/core/rng.h"
+#include "o4a/sim/simulator.h"
+
+namespace o4a {
+class Config;
+}
+
+namespace o4a::sim {
+
+struct ExplorerOptions {
+  int steps = 500;                  // frames per trajectory
+  double random_action_prob = 0.15;
+  double waypoint_min_m = 1.0;
+  double waypoint_max_m = 5.0;
+  double planning_margin_m = 0.08;  // keep this far beyond the agent radius from walls
+  double heading_tolerance_deg = 8.0;
+  bool IsValid(std::string* why) const;
+};
+
+// A planning space with the explorer's safety margin, shared by its trajectories.
+NavigableSpace PlanningSpace(const World& world, const ExplorerOptions& options);
+
+// One trajectory from a random start, reproducible from `rng`.
+TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& planning,
+                                   const ExplorerOptions& options, Rng& rng);
+
+struct CollectOptions {
+  int trajectories = 10;
+  ExplorerOptions explorer;
+  int threads = 0;  // 0: all cores
+  bool IsValid(std::string* why) const;
+  static CollectOptions FromConfig(const Config& config);
+};
+
+struct CollectSummary {
+  std::int64_t frames = 0;
+  std::int64_t trajectories = 0;
+  double seconds = 0.0;
+  std::string BriefReport() const;
+};
+
+// Collects `options.trajectories` trajectories into the writer's current environment.
+// Trajectory k draws from Rng(seed).Derive(kCollection).Derive(k), so the bytes do not
+// depend on the thread count.
+CollectSummary CollectEnvironment(const World& world, const CollectOptions& options,
+                                  std::uint64_t seed, DatasetWriter* writer,
+                                  const ProgressCallback& progress);
+
+}  // namespace o4a::sim

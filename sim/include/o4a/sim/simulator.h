@@ -1,0 +1,74 @@
+#pragma once
+// The built-in simulator: a disc-shaped agent on an occupancy map with two cameras and
+// a laser scanner, the paper's discrete actions, and ground-truth geodesics.
+#include <memory>
+#include <string>
+
+#include "o4a/core/environment.h"
+#include "o4a/sim/geodesic.h"
+#include "o4a/sim/laser_scanner.h"
+#include "o4a/sim/occupancy_map.h"
+#include "o4a/sim/renderer.h"
+
+namespace o4a {
+class Config;
+}
+
+namespace o4a::sim {
+
+struct SimulatorOptions {
+  Renderer::Options camera;
+  LaserScanner::Options scan;
+  double forward_step_m = 0.25;   // paper §IV-A
+  double rotate_step_deg = 15.0;  // paper §IV-A
+  double agent_radius_m = 0.18;
+  bool IsValid(std::string* why) const;
+  // Reads the sim.* keys of a config (defaults are the paper's values).
+  static SimulatorOptions FromConfig(const Config& config);
+};
+
+// Everything derived from one map that simulators on it share (read-only, thread-safe).
+class World {
+ public:
+  World(OccupancyMap map, const SimulatorOptions& options, const std::string& source);
+  const OccupancyMap& map() const { return *map_; }
+  std::shared_ptr<const OccupancyMap> map_ptr() const { return map_; }
+  const NavigableSpace& space() const { return space_; }
+  const NavigableReport& report() const { return report_; }
+  const Renderer& renderer() const { return renderer_; }
+  const LaserScanner& scanner() const { return scanner_; }
+  const GeodesicOracle& oracle() const { return oracle_; }
+  const SimulatorOptions& options() const { return options_; }
+
+ private:
+  std::shared_ptr<const OccupancyMap> map_;
+  SimulatorOptions options_;
+  NavigableReport report_;
+  NavigableSpace space_;
+  Renderer renderer_;
+  LaserScanner scanner_;
+  GeodesicOracle oracle_;
+};
+
+class Simulator : public Environment {
+ public:
+  explicit Simulator(const World& world) : world_(world) {}
+
+  Observation Observe() const override;
+  void Observe(Observation* out) const;  // reuses the buffers
+  StepResult Step(Action action) override;
+  Pose2 TruePose() const override { return pose_; }
+  void Teleport(const Pose2& pose) override { pose_ = pose; }
+  double GeodesicDistance(const Point2& from, const Point2& to) const override {
+    return world_.oracle().Distance(from, to);
+  }
+  // Would a FORWARD from `pose` hit a wall (the agent's disc, not the scan box)?
+  bool ForwardCollides(const Pose2& pose) const;
+  const World& world() const { return world_; }
+
+ private:
+  const World& world_;
+  Pose2 pose_;
+};
+
+}  // namespace o4a::sim

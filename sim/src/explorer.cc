@@ -1,0 +1,187 @@
+#include "o4a/sim/explorer.h"
+
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <future>
+#include <sstream>
+#include <thread>
+
+#include "o4a/core/config.h"
+#include "o4a/core/errors.h"
+
+namespace o4a::sim {
+
+bool ExplorerOptions::IsValid(std::string* why) const {
+  if (steps < 2 || !(random_action_prob >= 0 && random_action_prob <= 1) ||
+      !(waypoint_min_m >= 0 && waypoint_max_m > waypoint_min_m) || !(planning_margin_m >= 0) ||
+      !(heading_tolerance_deg > 0)) {
+    if (why) *why = "explorer: steps >= 2, random_action_prob in [0,1], 0 <= waypoint_min_m < waypoint_max_m";
+    return false;
+  }
+  return true;
+}
+
+bool CollectOptions::IsValid(std::string* why) const {
+  if (trajectories < 1) {
+    if (why) *why = "collect: at least one trajectory";
+    return false;
+  }
+  return explorer.IsValid(why);
+}
+
+CollectOptions CollectOptions::FromConfig(const Config& c) {
+  CollectOptions o;
+  o.trajectories = static_cast<int>(c.GetInt("collect.trajectories", o.trajectories));
+  o.explorer.steps = static_cast<int>(c.GetInt("collect.steps", o.explorer.steps));
+  o.explorer.random_action_prob = c.GetDouble("collect.random_action_prob", o.explorer.random_action_prob);
+  o.explorer.waypoint_min_m = c.GetDouble("collect.waypoint_min_m", o.explorer.waypoint_min_m);
+  o.explorer.waypoint_max_m = c.GetDouble("collect.waypoint_max_m", o.explorer.waypoint_max_m);
+  o.explorer.planning_margin_m = c.GetDouble("collect.planning_margin_m", o.explorer.planning_margin_m);
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(c.source(), "collect", why);
+  return o;
+}
+
+std::string CollectSummary::BriefReport() const {
+  std::ostringstream s;
+  s << trajectories << " trajectories, " << frames << " frames, " << seconds << " s (" << (seconds > 0 ? frames / seconds : 0) << " frames/s)";
+  return s.str();
+}
+
+NavigableSpace PlanningSpace(const World& world, const ExplorerOptions& options) {
+  NavigableReport ignored;
+  return ComputeNavigableSpace(world.map(), world.options().agent_radius_m + options.planning_margin_m,
+                               world.map().name(), &ignored);
+}
+
+namespace {
+
+Point2 RandomNavigablePoint(const NavigableSpace& space, Rng& rng, const Point2* near, double radius) {
+  const GridGeometry& g = space.geometry;
+  for (int attempt = 0; attempt < 2000; ++attempt) {
+    Point2 p;
+    if (near) {
+      p = {near->x + rng.Uniform(-radius, radius), near->y + rng.Uniform(-radius, radius)};
+    } else {
+      p = {g.origin.x + rng.Uniform() * g.width * g.resolution,
+           g.origin.y + rng.Uniform() * g.height * g.resolution};
+    }
+    if (space.IsNavigable(p)) return p;
+  }
+  // Tiny spaces: scan for any navigable cell.
+  for (int cy = 0; cy < g.height; ++cy)
+    for (int cx = 0; cx < g.width; ++cx)
+      if (space.IsNavigable(cx, cy)) return g.CellCenter(cx, cy);
+  O4A_CHECK(false, "navigable space is empty");
+  return {};
+}
+
+}  // namespace
+
+TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& planning,
+                                   const ExplorerOptions& options, Rng& rng) {
+  const NavigableSpace& start_space = planning.NavigableArea() > 0 ? planning : world.space();
+  GeodesicOracle planner(start_space);
+  Simulator sim(world);
+  const Point2 start = RandomNavigablePoint(start_space, rng, nullptr, 0);
+  sim.Teleport({start.x, start.y, rng.Uniform(-kPi, kPi)});
+
+  TrajectoryRecord out;
+  out.front.reserve(options.steps);
+  out.back.reserve(options.steps);
+  DistanceField field;
+  bool have_goal = false;
+  Point2 goal;
+  int steps_on_goal = 0, budget = 0;
+  const double tolerance = DegToRad(options.heading_tolerance_deg);
+
+  auto pick_goal = [&]() {
+    const Point2 here = sim.TruePose().position();
+    for (int attempt = 0; attempt < 20; ++attempt) {
+      goal = RandomNavigablePoint(start_space, rng, &here, options.waypoint_max_m);
+      field = planner.FieldFrom(goal, options.waypoint_max_m * 1.5);
+      const double d = field.At(here);
+      if (d >= options.waypoint_min_m && d <= options.waypoint_max_m) break;
+    }
+    const double d = field.At(here);
+    have_goal = std::isfinite(d);
+    steps_on_goal = 0;
+    budget = have_goal ? static_cast<int>(4 * d / world.options().forward_step_m) + 40 : 0;
+  };
+
+  Observation obs;
+  for (int t = 0; t < options.steps; ++t) {
+    const Pose2 pose = sim.TruePose();
+    sim.Observe(&obs);
+    out.front.push_back(obs.front);
+    out.back.push_back(obs.back);
+    out.poses.push_back(pose);
+    if (t == options.steps - 1) {
+      out.actions.push_back(kNoAction);
+      break;
+    }
+    if (!have_goal || Distance(pose.position(), goal) < 0.3 || steps_on_goal > budget) pick_goal();
+    ++steps_on_goal;
+    Action action = Action::kRotateLeft;
+    const bool forward_free = !sim.ForwardCollides(pose);
+    if (rng.Bernoulli(options.random_action_prob)) {
+      const int pick = static_cast<int>(rng.UniformInt(3));
+      action = pick == 0 && forward_free ? Action::kForward
+               : pick == 1               ? Action::kRotateLeft
+                                         : Action::kRotateRight;
+    } else if (have_goal) {
+      const Point2 next = field.NextWaypoint(pose.position());
+      const double want = std::atan2(next.y - pose.y, next.x - pose.x);
+      const double err = WrapAngle(want - pose.theta);
+      if (std::abs(err) <= tolerance && forward_free)
+        action = Action::kForward;
+      else
+        action = err > 0 ? Action::kRotateLeft : Action::kRotateRight;
+      if (std::abs(err) <= tolerance && !forward_free) have_goal = false;  // plan again
+    }
+    out.actions.push_back(static_cast<std::int8_t>(action));
+    sim.Step(action);
+  }
+  return out;
+}
+
+CollectSummary CollectEnvironment(const World& world, const CollectOptions& options,
+                                  std::uint64_t seed, DatasetWriter* writer,
+                                  const ProgressCallback& progress) {
+  std::string why;
+  O4A_CHECK(options.IsValid(&why), why);
+  const auto started = std::chrono::steady_clock::now();
+  const NavigableSpace planning = PlanningSpace(world, options.explorer);
+  const Rng base = Rng(seed).Derive(streams::kCollection);
+  const int threads = options.threads > 0 ? options.threads
+                                          : std::max(1u, std::thread::hardware_concurrency());
+  CollectSummary summary;
+  std::deque<std::future<TrajectoryRecord>> pending;
+  int next = 0;
+  auto launch = [&]() {
+    const int k = next++;
+    pending.push_back(std::async(std::launch::async, [&, k]() {
+      Rng rng = base.Derive(static_cast<std::uint64_t>(k));
+      return ExploreTrajectory(world, planning, options.explorer, rng);
+    }));
+  };
+  const std::int64_t total = static_cast<std::int64_t>(options.trajectories) * options.explorer.steps;
+  while (next < options.trajectories && static_cast<int>(pending.size()) < threads) launch();
+  while (!pending.empty()) {
+    TrajectoryRecord t = pending.front().get();
+    pending.pop_front();
+    if (next < options.trajectories) launch();
+    writer->Append(t);
+    summary.frames += static_cast<std::int64_t>(t.front.size());
+    ++summary.trajectories;
+    if (progress && !progress(summary.frames, total, "")) {
+      for (auto& f : pending) f.wait();
+      throw InputError("collect", "", "cancelled");
+    }
+  }
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace o4a::sim

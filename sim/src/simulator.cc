@@ -1,0 +1,95 @@
+#include "o4a/sim/simulator.h"
+
+#include <cmath>
+
+#include "o4a/core/config.h"
+#include "o4a/core/errors.h"
+
+namespace o4a::sim {
+
+bool SimulatorOptions::IsValid(std::string* why) const {
+  if (!camera.IsValid(why) || !scan.IsValid(why)) return false;
+  if (!(forward_step_m > 0 && forward_step_m < 2) || !(rotate_step_deg > 0 && rotate_step_deg < 180) ||
+      !(agent_radius_m > 0 && agent_radius_m < 1)) {
+    if (why) *why = "forward_step_m in (0,2), rotate_step_deg in (0,180), agent_radius_m in (0,1)";
+    return false;
+  }
+  return true;
+}
+
+SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
+  SimulatorOptions o;
+  o.camera.width = static_cast<int>(c.GetInt("sim.image_width", o.camera.width));
+  o.camera.height = static_cast<int>(c.GetInt("sim.image_height", o.camera.height));
+  o.camera.hfov_deg = c.GetDouble("sim.hfov_deg", o.camera.hfov_deg);
+  o.camera.camera_height_m = c.GetDouble("sim.camera_height_m", o.camera.camera_height_m);
+  o.camera.wall_height_m = c.GetDouble("sim.wall_height_m", o.camera.wall_height_m);
+  o.camera.texture_seed = static_cast<std::uint64_t>(c.GetInt("sim.texture_seed", 0));
+  o.scan.beams = static_cast<int>(c.GetInt("sim.scan_beams", o.scan.beams));
+  o.scan.fov_deg = c.GetDouble("sim.scan_fov_deg", o.scan.fov_deg);
+  o.scan.range_max_m = c.GetDouble("sim.scan_range_m", o.scan.range_max_m);
+  o.forward_step_m = c.GetDouble("sim.forward_step_m", o.forward_step_m);
+  o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
+  o.agent_radius_m = c.GetDouble("sim.agent_radius_m", o.agent_radius_m);
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(c.source(), "sim", why);
+  return o;
+}
+
+World::World(OccupancyMap map, const SimulatorOptions& options, const std::string& source)
+    : map_(std::make_shared<const OccupancyMap>(std::move(map))),
+      options_(options),
+      space_(ComputeNavigableSpace(*map_, options.agent_radius_m, source, &report_)),
+      renderer_(map_, options.camera),
+      scanner_(*map_, options.scan),
+      oracle_(space_) {}
+
+Observation Simulator::Observe() const {
+  Observation obs;
+  Observe(&obs);
+  return obs;
+}
+
+void Simulator::Observe(Observation* out) const {
+  world_.renderer().Render(pose_, &out->front);
+  world_.renderer().Render({pose_.x, pose_.y, WrapAngle(pose_.theta + kPi)}, &out->back);
+  out->scan = world_.scanner().Scan(pose_);
+}
+
+bool Simulator::ForwardCollides(const Pose2& pose) const {
+  const double step = world_.options().forward_step_m;
+  const double res = world_.space().geometry.resolution;
+  const int samples = static_cast<int>(std::ceil(step / (0.5 * res)));
+  for (int i = 1; i <= samples; ++i) {
+    const double t = step * i / samples;
+    if (!world_.space().Fits({pose.x + t * std::cos(pose.theta), pose.y + t * std::sin(pose.theta)}))
+      return true;
+  }
+  return false;
+}
+
+StepResult Simulator::Step(Action action) {
+  StepResult result;
+  const double rot = DegToRad(world_.options().rotate_step_deg);
+  switch (action) {
+    case Action::kStop:
+      break;
+    case Action::kForward:
+      if (ForwardCollides(pose_)) {
+        result.collided = true;
+      } else {
+        pose_.x += world_.options().forward_step_m * std::cos(pose_.theta);
+        pose_.y += world_.options().forward_step_m * std::sin(pose_.theta);
+      }
+      break;
+    case Action::kRotateLeft:
+      pose_.theta = WrapAngle(pose_.theta + rot);
+      break;
+    case Action::kRotateRight:
+      pose_.theta = WrapAngle(pose_.theta - rot);
+      break;
+  }
+  return result;
+}
+
+}  // namespace o4a::sim
