@@ -205,7 +205,10 @@ void Renderer::ComputeRooms() {
   }
   styles_.resize(static_cast<size_t>(rooms));
   for (int r = 0; r < rooms; ++r) {
-    const std::uint64_t k = Hash(options_.texture_seed, 0x524f4f4dULL, static_cast<std::uint64_t>(r));
+    // Salted by the map's name, so that buildings differ as well as rooms.
+    std::uint64_t salt = 1469598103934665603ULL;
+    for (char ch : map_->name()) salt = (salt ^ static_cast<unsigned char>(ch)) * 1099511628211ULL;
+    const std::uint64_t k = Hash(options_.texture_seed, salt, static_cast<std::uint64_t>(r));
     Style& s = styles_[r];
     const double hue = 360.0 * Unit(Hash(k, 1));
     Hsv(hue, 0.18 + 0.4 * Unit(Hash(k, 2)), 0.6 + 0.3 * Unit(Hash(k, 3)), s.wall);
@@ -323,7 +326,7 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
         switch (st.floor_pattern) {
           case 0: alt = (static_cast<long>(std::floor(wx / 0.5)) + static_cast<long>(std::floor(wy / 0.5))) & 1; break;
           case 1: alt = Fract(wy / 0.18) < 0.08 || Fract(wx / 1.1 + 0.37 * std::floor(wy / 0.18)) < 0.03; break;
-          default: alt = Fract(wx / 0.9) < 0.05 || Fract(wy / 0.9) < 0.05; break;
+          default: alt = (static_cast<long>(std::floor(wx / 2.0)) + static_cast<long>(std::floor(wy / 2.0))) & 1; break;
         }
         Put(px, alt ? st.floor_b : st.floor_a, static_cast<float>(1.0 / (1.0 + 0.12 * depth)));
       } else {
