@@ -1,1 +1,38 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+# o4a_add_test(<name> SOURCES … LIBS …): one GoogleTest binary per module folder.
+function(o4a_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${name} PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES ENVIRONMENT "O4A_TEST_TMP=${CMAKE_BINARY_DIR}/test_tmp")
+endfunction()
+
+o4a_add_test(o4a_core_tests
+  SOURCES core/config_test.cc core/rng_test.cc core/grid_topology_test.cc
+          core/collision_checker_test.cc core/dataset_test.cc core/one4all_import_test.cc
+          test_util.cc
+  LIBS o4a_core o4a_opencv nlohmann_json::nlohmann_json)
+
+o4a_add_test(o4a_sim_tests
+  SOURCES sim/map_loader_test.cc sim/renderer_test.cc sim/simulator_test.cc sim/geodesic_test.cc
+          sim/explorer_test.cc sim/episode_sampler_test.cc sim/random_floor_plan_test.cc
+          sim/sim_test_util.cc test_util.cc
+  LIBS o4a_sim o4a_core o4a_opencv)
+
+# One smoke test per heavy library, so a broken install shows up by name.
+o4a_add_test(o4a_smoke_tests
+  SOURCES smoke/ceres_smoke_test.cc smoke/cgal_smoke_test.cc smoke/nlopt_smoke_test.cc
+          smoke/opencv_smoke_test.cc smoke/eigen_smoke_test.cc
+  LIBS Ceres::ceres CGAL::CGAL NLopt::nlopt_cxx o4a_opencv Eigen3::Eigen)
+o4a_add_test(o4a_torch_smoke_test
+  SOURCES smoke/torch_smoke_test.cc
+  LIBS o4a_torch o4a_learn)
+
+# End-to-end: the CLI on tiny inputs, and h5py reading what we write.
+add_test(NAME cli_end_to_end
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/cli)
+set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)

@@ -31,7 +31,7 @@ YAML::Node Find(const YAML::Node& root, const std::string& key) {
     const YAML::Node& const_node = node;
     YAML::Node child = const_node[part];
     if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
-    node = child;
+    node.reset(child);  // yaml-cpp: operator= would assign the value, not rebind
   }
   return node;
 }
@@ -114,7 +114,8 @@ void Config::Override(const std::string& key, const std::string& value) {
   YAML::Node node = impl_->root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     if (!node[parts[i]].IsMap()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
-    node = node[parts[i]];
+    YAML::Node child = node[parts[i]];
+    node.reset(child);
   }
   node[parts.back()] = parsed;
 }

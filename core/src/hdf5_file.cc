@@ -306,17 +306,17 @@ void H5File::Appender::Append(const T* rows, std::int64_t count) {
 
 void H5File::WriteAttribute(const std::string& object, const std::string& name,
                             const std::string& value) {
+  // Variable-length UTF-8, which h5py reads back as str.
   Handle obj = OpenObject(id_, path_, object);
   Handle type(H5Tcopy(H5T_C_S1));
-  H5Tset_size(type.get(), value.empty() ? 1 : value.size());
+  H5Tset_size(type.get(), H5T_VARIABLE);
   H5Tset_cset(type.get(), H5T_CSET_UTF8);
   Handle space(H5Screate(H5S_SCALAR));
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
   Handle attr(H5Acreate2(obj.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.ok()) throw InputError(path_, object + "@" + name, "cannot create attribute");
-  const std::string padded = value.empty() ? std::string(1, '\0') : value;
-  Check(H5Awrite(attr.get(), type.get(), padded.data()), path_, object + "@" + name,
-        "write attribute");
+  const char* text = value.c_str();
+  Check(H5Awrite(attr.get(), type.get(), &text), path_, object + "@" + name, "write attribute");
 }
 
 namespace {
@@ -381,6 +381,7 @@ std::string H5File::ReadStringAttribute(const std::string& object, const std::st
     // Variable-length strings, as h5py writes them.
     Handle mem(H5Tcopy(H5T_C_S1));
     H5Tset_size(mem.get(), H5T_VARIABLE);
+    H5Tset_cset(mem.get(), H5Tget_cset(type.get()));  // HDF5 will not convert ASCII <-> UTF-8
     char* buffer = nullptr;
     Check(H5Aread(attr.get(), mem.get(), &buffer), path_, object + "@" + name, "read attribute");
     std::string value = buffer ? buffer : "";

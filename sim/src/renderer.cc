@@ -223,6 +223,16 @@ void Renderer::ComputeRooms() {
   }
 }
 
+Renderer::ColumnSpan Renderer::WallSpan(const Pose2& pose, int u) const {
+  const double offset = std::atan((options_.width / 2.0 - (u + 0.5)) / focal_);
+  const RayHit hit = CastRay(*map_, pose.position(), pose.theta + offset, options_.max_depth_m);
+  ColumnSpan span;
+  span.depth_m = std::max(hit.distance * std::cos(offset), 1e-3);
+  span.top = options_.height / 2.0 - focal_ * (options_.wall_height_m - options_.camera_height_m) / span.depth_m;
+  span.bottom = options_.height / 2.0 + focal_ * options_.camera_height_m / span.depth_m;
+  return span;
+}
+
 Image Renderer::Render(const Pose2& pose) const {
   Image img(options_.width, options_.height);
   Render(pose, &img);

@@ -50,6 +50,16 @@ class Renderer {
 
   double focal_px() const { return focal_; }
 
+  // The rows a wall covers in column u: pixel row v is wall when top <= v + 0.5 < bottom
+  // (perspective: top = H/2 - f (wall_h - cam_h) / z, bottom = H/2 + f cam_h / z, z the
+  // depth along the optical axis).
+  struct ColumnSpan {
+    double depth_m = 0.0;
+    double top = 0.0;
+    double bottom = 0.0;
+  };
+  ColumnSpan WallSpan(const Pose2& pose, int u) const;
+
  private:
   struct Style;
   void ComputeRooms();

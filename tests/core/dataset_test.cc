@@ -1,0 +1,153 @@
+#include "o4a/core/dataset.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+#include "o4a/core/errors.h"
+#include "test_util.h"
+
+namespace o4a {
+namespace {
+
+EnvironmentInfo Info(const std::string& name, int w, int h) {
+  EnvironmentInfo info;
+  info.name = name;
+  info.map_spec = "test:" + name;
+  info.image_width = w;
+  info.image_height = h;
+  info.seed = 5;
+  return info;
+}
+
+TrajectoryRecord MakeTrajectory(int n, int w, int h, int salt) {
+  TrajectoryRecord t;
+  for (int i = 0; i < n; ++i) {
+    Image f(w, h), b(w, h);
+    for (size_t k = 0; k < f.rgb.size(); ++k) {
+      f.rgb[k] = static_cast<std::uint8_t>((k * 7 + i + salt) % 251);
+      b.rgb[k] = static_cast<std::uint8_t>((k * 3 + 2 * i + salt) % 241);
+    }
+    t.front.push_back(f);
+    t.back.push_back(b);
+    t.actions.push_back(i + 1 < n ? static_cast<std::int8_t>(1 + i % 3) : kNoAction);
+    t.poses.push_back({0.25 * i, -0.5 * salt, 0.1 * i});
+  }
+  return t;
+}
+
+std::string WriteSample(const std::string& dir) {
+  const std::string path = dir + "/data.h5";
+  DatasetWriter w(path, "sim:\n  image_width: 8\n");
+  w.BeginEnvironment(Info("alpha", 8, 6));
+  w.Append(MakeTrajectory(5, 8, 6, 1));
+  w.Append(MakeTrajectory(3, 8, 6, 2));
+  w.EndEnvironment();
+  w.BeginEnvironment(Info("beta", 8, 6));
+  w.Append(MakeTrajectory(4, 8, 6, 3));
+  w.EndEnvironment();
+  w.Finish();
+  return path;
+}
+
+TEST(Dataset, RoundTripKeepsEveryArrayAndAttribute) {
+  const std::string path = WriteSample(test::TempDir());
+  const DatasetReader r = DatasetReader::Open(path);
+  ASSERT_EQ(r.environments().size(), 2u);
+  EXPECT_EQ(r.environments()[0].name, "alpha");
+  EXPECT_EQ(r.environments()[1].name, "beta");
+  EXPECT_EQ(r.NumFrames(0), 8);
+  EXPECT_EQ(r.TotalFrames(), 12);
+  EXPECT_EQ(r.GlobalOffset(1), 8);
+  EXPECT_EQ(r.environments()[0].seed, 5);
+  EXPECT_DOUBLE_EQ(r.environments()[0].forward_step_m, 0.25);
+  EXPECT_NE(r.config_yaml().find("image_width"), std::string::npos);
+  const auto spans = r.Trajectories(0);
+  ASSERT_EQ(spans.size(), 2u);
+  EXPECT_EQ(spans[1].begin, 5);
+  EXPECT_EQ(spans[1].length, 3);
+  const auto actions = r.Actions(0);
+  EXPECT_EQ(actions[4], kNoAction);
+  EXPECT_EQ(actions[0], 1);
+  const auto expect = MakeTrajectory(3, 8, 6, 2);
+  EXPECT_EQ(r.ReadImage(0, 6, false).rgb, expect.front[1].rgb);
+  EXPECT_EQ(r.ReadImage(0, 6, true).rgb, expect.back[1].rgb);
+  const auto poses = r.GroundTruthPoses(1);
+  EXPECT_DOUBLE_EQ(poses[3].x, 0.75);
+  EXPECT_DOUBLE_EQ(poses[3].y, -1.5);
+}
+
+TEST(Dataset, UnfinishedWriterLeavesNoFile) {
+  const std::string dir = test::TempDir();
+  {
+    DatasetWriter w(dir + "/data.h5", "");
+    w.BeginEnvironment(Info("alpha", 8, 6));
+    w.Append(MakeTrajectory(5, 8, 6, 1));
+    // Destroyed without Finish(), as after a crash or an exception.
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir + "/data.h5"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/data.h5.partial"));
+}
+
+TEST(Dataset, TruncatedFileIsAnInputError) {
+  const std::string dir = test::TempDir();
+  const std::string path = WriteSample(dir);
+  const auto size = std::filesystem::file_size(path);
+  std::filesystem::resize_file(path, size / 2);
+  EXPECT_THROW(DatasetReader::Open(path), InputError);
+  std::ofstream(dir + "/text.h5") << "not hdf5 at all";
+  EXPECT_THROW(DatasetReader::Open(dir + "/text.h5"), InputError);
+  EXPECT_THROW(DatasetReader::Open(dir + "/absent.h5"), InputError);
+}
+
+TEST(Dataset, WrongVersionAndShapesAreRejected) {
+  const std::string dir = test::TempDir();
+  {
+    const std::string path = WriteSample(dir);
+    H5File f = H5File::Create(dir + "/v2.h5");
+    f.WriteAttribute("/", "format", std::string(kDatasetFormat));
+    f.WriteAttribute("/", "format_version", std::int64_t{2});
+    f.Close();
+    try {
+      DatasetReader::Open(dir + "/v2.h5");
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find("version"), std::string::npos);
+    }
+  }
+  {
+    // An environment whose action array is one short.
+    H5File f = H5File::Create(dir + "/shape.h5");
+    f.WriteAttribute("/", "format", std::string(kDatasetFormat));
+    f.WriteAttribute("/", "format_version", kDatasetFormatVersion);
+    f.CreateGroup("/envs/e");
+    for (auto [k, v] : {std::pair{"image_width", 4}, {"image_height", 4}, {"seed", 0}})
+      f.WriteAttribute("/envs/e", k, std::int64_t{v});
+    for (auto k : {"hfov_deg", "forward_step_m", "rotate_step_deg", "agent_radius_m"})
+      f.WriteAttribute("/envs/e", k, 1.0);
+    f.WriteAttribute("/envs/e", "map", std::string("m"));
+    std::vector<std::uint8_t> img(2 * 4 * 4 * 3);
+    f.Write<std::uint8_t>("/envs/e/front", {2, 4, 4, 3}, img);
+    f.Write<std::uint8_t>("/envs/e/back", {2, 4, 4, 3}, img);
+    f.Write<std::int8_t>("/envs/e/action", {1}, std::vector<std::int8_t>{1});
+    f.Close();
+    try {
+      DatasetReader::Open(dir + "/shape.h5");
+      FAIL();
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.field(), "/envs/e/action");
+    }
+  }
+}
+
+TEST(Dataset, ReadableWithH5py) {
+  const std::string path = WriteSample(test::TempDir());
+  const std::string script = std::string(O4A_SOURCE_DIR) + "/tests/core/read_dataset_h5py.py";
+  const std::string cmd = "/usr/bin/python3 " + script + " " + path;
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+}
+
+}  // namespace
+}  // namespace o4a

@@ -1,0 +1,99 @@
+#include "o4a/sim/explorer.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <set>
+
+#include "o4a/sim/map_loader.h"
+#include "sim/sim_test_util.h"
+#include "test_util.h"
+
+namespace o4a::sim {
+namespace {
+
+SimulatorOptions Tiny() {
+  SimulatorOptions o;
+  o.camera.width = 16;
+  o.camera.height = 16;
+  return o;
+}
+
+CollectOptions SmallCollect(int threads) {
+  CollectOptions c;
+  c.trajectories = 3;
+  c.explorer.steps = 40;
+  c.threads = threads;
+  return c;
+}
+
+std::string Collect(const World& world, const std::string& path, std::uint64_t seed, int threads) {
+  DatasetWriter w(path, "");
+  EnvironmentInfo info;
+  info.name = "env";
+  info.map_spec = "test";
+  info.image_width = 16;
+  info.image_height = 16;
+  w.BeginEnvironment(info);
+  CollectEnvironment(world, SmallCollect(threads), seed, &w, nullptr);
+  w.EndEnvironment();
+  w.Finish();
+  return path;
+}
+
+TEST(Explorer, DefaultOptionsAreValid) {
+  std::string why;
+  EXPECT_TRUE(ExplorerOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(CollectOptions{}.IsValid(&why)) << why;
+}
+
+TEST(Explorer, SameSeedSameBytesWhateverTheThreadCount) {
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
+  const std::string dir = test::TempDir();
+  const DatasetReader a = DatasetReader::Open(Collect(world, dir + "/a.h5", 11, 1));
+  const DatasetReader b = DatasetReader::Open(Collect(world, dir + "/b.h5", 11, 2));
+  const DatasetReader c = DatasetReader::Open(Collect(world, dir + "/c.h5", 12, 2));
+  ASSERT_EQ(a.NumFrames(0), 120);
+  EXPECT_EQ(a.Actions(0), b.Actions(0));
+  std::vector<std::uint8_t> fa(120 * 16 * 16 * 3), fb(fa.size()), fc(fa.size());
+  a.ReadFrames(0, 0, 120, fa.data(), nullptr);
+  b.ReadFrames(0, 0, 120, fb.data(), nullptr);
+  c.ReadFrames(0, 0, 120, fc.data(), nullptr);
+  EXPECT_EQ(fa, fb);
+  EXPECT_NE(fa, fc);
+}
+
+TEST(Explorer, PosesFollowTheRecordedActionsWithoutCollisions) {
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
+  const NavigableSpace planning = PlanningSpace(world, ExplorerOptions{});
+  ExplorerOptions o;
+  o.steps = 300;
+  Rng rng(3);
+  const TrajectoryRecord t = ExploreTrajectory(world, planning, o, rng);
+  ASSERT_EQ(t.poses.size(), 300u);
+  std::set<int> used;
+  double travelled = 0;
+  for (size_t i = 0; i + 1 < t.poses.size(); ++i) {
+    const Pose2 &p = t.poses[i], &q = t.poses[i + 1];
+    used.insert(t.actions[i]);
+    const double moved = Distance(p.position(), q.position());
+    const double turned = WrapAngle(q.theta - p.theta);
+    switch (static_cast<Action>(t.actions[i])) {
+      case Action::kForward:
+        EXPECT_NEAR(moved, 0.25, 1e-9) << i;  // never a blocked FORWARD
+        EXPECT_NEAR(turned, 0.0, 1e-12);
+        break;
+      case Action::kRotateLeft: EXPECT_NEAR(turned, DegToRad(15), 1e-9); break;
+      case Action::kRotateRight: EXPECT_NEAR(turned, -DegToRad(15), 1e-9); break;
+      default: ADD_FAILURE() << "unexpected action " << int(t.actions[i]);
+    }
+    travelled += moved;
+    EXPECT_TRUE(world.space().Fits(q.position())) << i;
+  }
+  EXPECT_EQ(t.actions.back(), kNoAction);
+  EXPECT_EQ(used.size(), 3u);
+  EXPECT_GT(travelled, 15.0);  // it explores rather than spinning in place
+}
+
+}  // namespace
+}  // namespace o4a::sim
