@@ -19,14 +19,14 @@ struct MapsArgs {
 
 void ListMaps() {
   const std::string def = sim::DefaultMapName(MapsDir());
-  std::printf("%-14s %9s %6s %9s  %s\n", "# name", "area_m2", "holes", "size_m", "notes");
+  std::printf("%-14s %9s %9s %6s %9s  %s\n", "# name", "area_m2", "free_m2", "holes", "size_m", "notes");
   for (const auto& m : sim::ListBuiltinMaps(MapsDir())) {
     const sim::World world(sim::LoadMapServerYaml(m.yaml_path), sim::SimulatorOptions{}, m.yaml_path);
     const auto& g = world.map().geometry();
     char size[32];
     std::snprintf(size, sizeof size, "%.0fx%.0f", g.width * g.resolution, g.height * g.resolution);
-    std::printf("%-14s %9.1f %6d %9s  %s\n", m.name.c_str(), world.report().navigable_area_m2,
-                world.report().holes, size, m.name == def ? "default" : "");
+    std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", m.name.c_str(), world.report().navigable_area_m2,
+                world.report().free_area_m2, world.report().holes, size, m.name == def ? "default" : "");
   }
 }
 
@@ -37,7 +37,7 @@ void AddMapsCommands(CLI::App& app) {
   maps->require_subcommand(1);
   auto args = std::make_shared<MapsArgs>();
 
-  maps->add_subcommand("list", "One map a line: name, navigable area (m²), holes; the default first")
+  maps->add_subcommand("list", "One map a line: name, navigable area (m², where the agent's centre may be), free area, holes; the default first")
       ->callback(ListMaps);
 
   auto* show = maps->add_subcommand(

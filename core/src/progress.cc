@@ -41,7 +41,7 @@ void ProgressBar::Update(std::int64_t done, std::int64_t total, const std::strin
   extra_ = extra;
   const auto now = std::chrono::steady_clock::now();
   const double since = std::chrono::duration<double>(now - last_print_).count();
-  if (since < (is_terminal_ ? 0.1 : 5.0) && done < total) return;
+  if (since < (is_terminal_ ? 0.1 : 5.0) || done >= total) return;  // Finish() prints the last line
   last_print_ = now;
   Print(false);
 }

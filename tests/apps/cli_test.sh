@@ -9,7 +9,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # maps list: one map a line, the default first.
 "$O4A" maps list > "$OUT/maps.txt"
-[ "$(sed -n 2p "$OUT/maps.txt" | awk '{print $1}')" = "apartment" ] || fail "default map is not listed first"
+[ "$(sed -n 2p "$OUT/maps.txt" | awk "{print \$1}")" = "apartment" ] || fail "default map is not listed first"
 [ "$(grep -vc '^#' "$OUT/maps.txt")" -ge 5 ] || fail "fewer than five built-in maps"
 
 "$O4A" maps show office_loop --out "$OUT/office.png" >/dev/null

@@ -1,0 +1,20 @@
+#!/usr/bin/env bash
+# Runs the benchmarks behind BENCHMARKS.md. Usage: bench/run_benchmarks.sh BUILD_DIR
+set -euo pipefail
+BUILD=${1:-build}
+ROOT=$(cd "$(dirname "$0")/.." && pwd)
+OUT=${O4A_BENCH_OUT:-$BUILD/bench_out}
+mkdir -p "$OUT"
+
+echo "== simulator micro-benchmarks (one thread, medians of 5 repetitions)"
+"$BUILD/bench/o4a_sim_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.5
+
+echo "== collection: 100,000 frames (200 trajectories x 500 steps, 64x64) to HDF5, all cores"
+start=$(date +%s%N)
+"$BUILD/o4a" collect --map apartment --trajectories 200 --steps 500 --image-size 64 --seed 1 \
+  --out "$OUT/collect_100k.h5" 2>/dev/null
+end=$(date +%s%N)
+echo "collect_100k_ms $(( (end - start) / 1000000 ))"
+ls -la "$OUT/collect_100k.h5"
+rm -f "$OUT/collect_100k.h5"
