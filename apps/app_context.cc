@@ -31,6 +31,12 @@ Config LoadConfig(const std::string& path, const std::vector<std::string>& overr
   return c;
 }
 
+void SetImageSize(Config* config, int size) {
+  if (size <= 0) return;
+  config->Override("sim.image_width", std::to_string(size));
+  config->Override("sim.image_height", std::to_string(size));
+}
+
 std::unique_ptr<sim::World> MakeWorld(const std::string& map_spec, const sim::SimulatorOptions& options) {
   return std::make_unique<sim::World>(sim::ResolveMap(map_spec, MapsDir()), options, map_spec);
 }

@@ -17,6 +17,9 @@ std::string ConfigsDir();
 // Loads `path` (default configs/demo.yaml) and applies every "key=value" of --set.
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides);
 
+// --image-size N: square views of N pixels (0 keeps the config's size).
+void SetImageSize(Config* config, int size);
+
 // A World for a map argument (built-in name, random:..., or YAML path).
 std::unique_ptr<sim::World> MakeWorld(const std::string& map_spec, const sim::SimulatorOptions& options);
 

@@ -47,10 +47,7 @@ void AddCollectCommand(CLI::App& app) {
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
   cmd->callback([args] {
     Config config = LoadConfig(args->config, args->set);
-    if (args->image_size > 0) {
-      config.Override("sim.image_width", std::to_string(args->image_size));
-      config.Override("sim.image_height", std::to_string(args->image_size));
-    }
+    SetImageSize(&config, args->image_size);
     if (args->trajectories > 0) config.Override("collect.trajectories", std::to_string(args->trajectories));
     if (args->steps > 0) config.Override("collect.steps", std::to_string(args->steps));
     config.Override("collect.seed", std::to_string(args->seed));
@@ -63,17 +60,8 @@ void AddCollectCommand(CLI::App& app) {
     for (size_t m = 0; m < args->maps.size(); ++m) {
       const std::string& spec = args->maps[m];
       sim::OccupancyMap map = sim::ResolveMap(spec, MapsDir());
-      EnvironmentInfo info;
-      info.name = EnvName(map, names);
+      const EnvironmentInfo info = sim::MakeEnvironmentInfo(EnvName(map, names), spec, sim_options, args->seed + m);
       names.push_back(info.name);
-      info.map_spec = spec;
-      info.image_width = sim_options.camera.width;
-      info.image_height = sim_options.camera.height;
-      info.hfov_deg = sim_options.camera.hfov_deg;
-      info.forward_step_m = sim_options.forward_step_m;
-      info.rotate_step_deg = sim_options.rotate_step_deg;
-      info.agent_radius_m = sim_options.agent_radius_m;
-      info.seed = static_cast<std::int64_t>(args->seed + m);
       const sim::World world(std::move(map), sim_options, spec);
       writer.BeginEnvironment(info);
       ProgressBar bar("collect " + info.name, std::cerr, IsTerminal(std::cerr));

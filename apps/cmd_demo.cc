@@ -80,16 +80,7 @@ void RunDemo(const DemoArgs& a) {
     std::cout << "      " << collect_note << "\n";
   } else {
     DatasetWriter writer(data, config.ToYaml());
-    EnvironmentInfo info;
-    info.name = world->map().name();
-    info.map_spec = map;
-    info.image_width = sim_options.camera.width;
-    info.image_height = sim_options.camera.height;
-    info.hfov_deg = sim_options.camera.hfov_deg;
-    info.forward_step_m = sim_options.forward_step_m;
-    info.rotate_step_deg = sim_options.rotate_step_deg;
-    info.agent_radius_m = sim_options.agent_radius_m;
-    info.seed = static_cast<std::int64_t>(a.seed);
+    const EnvironmentInfo info = sim::MakeEnvironmentInfo(world->map().name(), map, sim_options, a.seed);
     writer.BeginEnvironment(info);
     ProgressBar bar("collect", std::cerr, IsTerminal(std::cerr));
     const auto summary = sim::CollectEnvironment(*world, collect, a.seed, &writer, bar.AsCallback());

@@ -50,10 +50,7 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
   cmd->callback([args] {
     Config config = LoadConfig(args->config, args->set);
-    if (args->image_size > 0) {
-      config.Override("sim.image_width", std::to_string(args->image_size));
-      config.Override("sim.image_height", std::to_string(args->image_size));
-    }
+    SetImageSize(&config, args->image_size);
     auto world = MakeWorld(args->map, sim::SimulatorOptions::FromConfig(config));
     const Pose2 pose = ParsePose(args->pose);
     if (!world->space().Fits(pose.position()))

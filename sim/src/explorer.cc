@@ -146,6 +146,21 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
   return out;
 }
 
+EnvironmentInfo MakeEnvironmentInfo(const std::string& name, const std::string& map_spec,
+                                    const SimulatorOptions& options, std::uint64_t seed) {
+  EnvironmentInfo info;
+  info.name = name;
+  info.map_spec = map_spec;
+  info.image_width = options.camera.width;
+  info.image_height = options.camera.height;
+  info.hfov_deg = options.camera.hfov_deg;
+  info.forward_step_m = options.forward_step_m;
+  info.rotate_step_deg = options.rotate_step_deg;
+  info.agent_radius_m = options.agent_radius_m;
+  info.seed = static_cast<std::int64_t>(seed);
+  return info;
+}
+
 CollectSummary CollectEnvironment(const World& world, const CollectOptions& options,
                                   std::uint64_t seed, DatasetWriter* writer,
                                   const ProgressCallback& progress) {

@@ -47,6 +47,10 @@ struct CollectSummary {
   std::string BriefReport() const;
 };
 
+// The dataset attributes of an environment collected with these simulator options.
+EnvironmentInfo MakeEnvironmentInfo(const std::string& name, const std::string& map_spec,
+                                    const SimulatorOptions& options, std::uint64_t seed);
+
 // Collects `options.trajectories` trajectories into the writer's current environment.
 // Trajectory k draws from Rng(seed).Derive(kCollection).Derive(k), so the bytes do not
 // depend on the thread count.
