@@ -6,6 +6,7 @@ add_executable(o4a
   cmd_import.cc
   cmd_maps.cc
   cmd_render.cc
+  cmd_train.cc
   cmd_version.cc
 )
 target_link_libraries(o4a PRIVATE o4a_core o4a_sim o4a_learn o4a_navigator o4a_analysis o4a_viz CLI11::CLI11)

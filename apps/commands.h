@@ -10,6 +10,7 @@ void AddMapsCommands(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddCollectCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
+void AddTrainCommands(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddVersionCommand(CLI::App& app);
 

@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   o4a::app::AddRenderCommand(app);
   o4a::app::AddCollectCommand(app);
   o4a::app::AddImportCommand(app);
+  o4a::app::AddTrainCommands(app);
   o4a::app::AddDemoCommand(app);
   o4a::app::AddVersionCommand(app);
   try {

@@ -21,3 +21,46 @@ collect:
   waypoint_max_m: 5.0
   planning_margin_m: 0.08
   seed: 0
+model:
+  encoder: resnet18        # paper §IV-A
+  embedding_dim: 256       # authors' Habitat runs
+  feature_dim: 128
+  ik_hidden: 512           # f†: 512-512-512-5 (authors' code)
+  fk_hidden: 512           # f: 4 linear layers (paper §IV-A)
+  geo_hidden: 512          # p+: 6 linear layers (paper §IV-A)
+  geo_code_dim: 64
+train:
+  seed: 0
+train_local:
+  steps: 30000
+  batch_size: 512          # paper §IV-A
+  learning_rate: 5.0e-4    # paper §IV-A (Adam)
+  margin_pos: 1.0          # m+ (paper §IV-A)
+  margin_neg: 10.0         # m- (paper §IV-A)
+  ce_weight: 1.0
+  stop_fraction: 0.125
+  hard_negative_fraction: 0.25
+  hard_negative_min_offset: 3
+  hard_negative_max_offset: 8
+  augment: true
+  validation_fraction: 0.05
+  checkpoint_every: 100
+  log_every: 10
+graph:
+  candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
+  radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
+  batch_pairs: 65536
+train_fk:
+  steps: 2000
+  batch_size: 512          # paper §IV-A
+  learning_rate: 5.0e-4
+  checkpoint_every: 500
+  log_every: 20
+train_geodesic:
+  steps: 3000
+  batch_size: 512
+  learning_rate: 5.0e-4
+  sources: 64
+  resample_every: 250
+  checkpoint_every: 500
+  log_every: 20

@@ -1,7 +1,9 @@
 add_library(o4a_core
   src/collision_checker.cc
   src/config.cc
+  src/connectivity_graph.cc
   src/dataset.cc
+  src/embeddings_file.cc
   src/errors.cc
   src/grid_topology.cc
   src/hdf5_file.cc

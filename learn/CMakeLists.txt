@@ -1,8 +1,14 @@
 # Torch stays inside learn/src: public headers are torch-free (pimpl), so only these
 # translation units pay torch's compile time.
 add_library(o4a_learn
+  src/bundle.cc
+  src/frame_store.cc
+  src/networks.cc
+  src/options.cc
   src/torch_runtime.cc
+  src/train_local.cc
+  src/training_log.cc
 )
 target_include_directories(o4a_learn PUBLIC include)
-target_link_libraries(o4a_learn PUBLIC o4a_core PRIVATE o4a_torch)
+target_link_libraries(o4a_learn PUBLIC o4a_core PRIVATE o4a_torch yaml-cpp nanoflann::nanoflann Eigen3::Eigen)
 o4a_set_warnings(o4a_learn)

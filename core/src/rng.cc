@@ -39,6 +39,16 @@ std::uint64_t Rng::NextU64() {
   return result;
 }
 
+void Rng::GetState(std::uint64_t out[5]) const {
+  out[0] = seed_;
+  for (int i = 0; i < 4; ++i) out[i + 1] = s_[i];
+}
+
+void Rng::SetState(const std::uint64_t in[5]) {
+  seed_ = in[0];
+  for (int i = 0; i < 4; ++i) s_[i] = in[i + 1];
+}
+
 double Rng::Uniform() { return static_cast<double>(NextU64() >> 11) * 0x1.0p-53; }
 
 double Rng::Uniform(double lo, double hi) { return lo + (hi - lo) * Uniform(); }

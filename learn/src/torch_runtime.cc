@@ -3,11 +3,22 @@
 #include <ATen/Parallel.h>
 #include <torch/version.h>
 
+#include <malloc.h>
+
 #include <thread>
 
 namespace o4a::learn {
 
 std::string TorchVersion() { return TORCH_VERSION; }
+
+void TuneAllocatorForTraining() {
+  // glibc returns large blocks to the OS on every free, so each training step pays
+  // for zeroing fresh pages (measured: 2/3 of the step time was system time). Keep
+  // freed memory in the heap instead.
+  mallopt(M_MMAP_MAX, 0);  // no mmap-backed blocks: they are unmapped again on free
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 256 << 20);
+}
 
 void SetTorchThreads(int n) {
   if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));

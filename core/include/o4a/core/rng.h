@@ -22,6 +22,9 @@ class Rng {
   double Normal();                           // standard normal
   bool Bernoulli(double p) { return Uniform() < p; }
   std::uint64_t seed() const { return seed_; }
+  // The full generator state, for checkpoints that must resume bit-exactly.
+  void GetState(std::uint64_t out[5]) const;
+  void SetState(const std::uint64_t in[5]);
 
  private:
   std::uint64_t seed_;

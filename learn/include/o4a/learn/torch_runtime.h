@@ -9,5 +9,7 @@ std::string TorchVersion();
 // (default: all cores) sets it here. n <= 0 means all cores.
 void SetTorchThreads(int n);
 int TorchThreads();
+// Keeps large freed blocks in the heap (training allocates the same sizes every step).
+void TuneAllocatorForTraining();
 
 }  // namespace o4a::learn

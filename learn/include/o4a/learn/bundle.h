@@ -1,0 +1,34 @@
+#pragma once
+// The model bundle: a folder with bundle.yaml (format, version, model options, the
+// environments, which modules are present, the config that produced it) and one file
+// per module: backbone.pt, ik.pt, fk.pt, geodesic/<env>.pt.
+#include <string>
+#include <vector>
+
+#include "o4a/learn/options.h"
+
+namespace o4a::learn {
+
+constexpr const char* kBundleFormat = "o4a.bundle";
+constexpr int kBundleFormatVersion = 1;
+
+struct BundleInfo {
+  ModelOptions model;
+  std::vector<std::string> environments;  // in dataset order
+  bool has_local = false;                  // backbone + ik
+  bool has_fk = false;
+  std::vector<std::string> geodesic_envs;
+  std::string config_yaml;
+};
+
+// Writes bundle.yaml atomically.
+void WriteBundleInfo(const std::string& dir, const BundleInfo& info);
+// Reads and validates bundle.yaml and that every listed module file exists.
+BundleInfo ReadBundleInfo(const std::string& dir);
+
+std::string BackbonePath(const std::string& dir);
+std::string InverseKinematicsPath(const std::string& dir);
+std::string ForwardKinematicsPath(const std::string& dir);
+std::string GeodesicPath(const std::string& dir, const std::string& env);
+
+}  // namespace o4a::learn

@@ -1,0 +1,84 @@
+#pragma once
+// Options of the learned modules and their trainers, read from the config with the
+// paper's values as defaults (DESIGN.md conventions 2 and 7).
+#include <cstdint>
+#include <string>
+
+namespace o4a {
+class Config;
+}
+
+namespace o4a::learn {
+
+struct ModelOptions {
+  std::string encoder = "small";  // "small" (CPU, 64×64) or "resnet18" (the paper's, 96×96)
+  int image_width = 64;
+  int image_height = 64;
+  int embedding_dim = 64;  // n; the authors used 256
+  int feature_dim = 128;   // per-camera features before the Conv1d fusion
+  int ik_hidden = 512;     // authors: 512-512-512-5
+  int fk_hidden = 512;     // 4 linear layers (paper §IV-A)
+  int geo_hidden = 512;    // 6 linear layers in all (paper §IV-A)
+  int geo_code_dim = 64;   // g(x), what the PCA figure shows
+  bool IsValid(std::string* why) const;
+  static ModelOptions FromConfig(const Config& config);
+};
+
+struct LocalTrainOptions {
+  int steps = 3000;
+  int batch_size = 128;
+  double learning_rate = 5e-4;  // paper §IV-A (Adam)
+  double margin_pos = 1.0;      // m+ (paper §IV-A)
+  double margin_neg = 10.0;     // m- (paper §IV-A)
+  double ce_weight = 1.0;
+  double stop_fraction = 0.125;          // (x, x') STOP pairs per anchor
+  double hard_negative_fraction = 0.25;  // same-trajectory negatives a few steps away
+  int hard_negative_min_offset = 3;
+  int hard_negative_max_offset = 8;
+  bool augment = true;                   // brightness/contrast, noise, small shifts
+  double validation_fraction = 0.05;     // every k-th trajectory is held out
+  int checkpoint_every = 200;
+  int log_every = 10;
+  std::uint64_t seed = 0;
+  int threads = 0;  // 0: all cores
+  bool IsValid(std::string* why) const;
+  static LocalTrainOptions FromConfig(const Config& config);
+};
+
+struct FkTrainOptions {
+  int steps = 2000;
+  int batch_size = 512;           // paper §IV-A
+  double learning_rate = 5e-4;
+  int checkpoint_every = 500;
+  int log_every = 20;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  bool IsValid(std::string* why) const;
+  static FkTrainOptions FromConfig(const Config& config);
+};
+
+struct GeodesicTrainOptions {
+  int steps = 3000;
+  int batch_size = 512;
+  double learning_rate = 5e-4;
+  int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
+  int resample_every = 250;  // steps between fresh sources
+  int checkpoint_every = 500;
+  int log_every = 20;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  bool IsValid(std::string* why) const;
+  static GeodesicTrainOptions FromConfig(const Config& config);
+};
+
+struct GraphBuildOptions {
+  std::string candidates = "radius";  // "radius" (k-d tree) or "exhaustive" (all ordered pairs)
+  // Latent radius for candidate pairs; <= 0 means m+ + (m- − m+) / 4 (see docs/LEARNING.md).
+  double radius = 0.0;
+  int batch_pairs = 65536;
+  int threads = 0;
+  bool IsValid(std::string* why) const;
+  static GraphBuildOptions FromConfig(const Config& config);
+};
+
+}  // namespace o4a::learn

@@ -1,0 +1,34 @@
+#pragma once
+// Joint training of the local backbone h and the inverse kinematics head f† (paper
+// §III-C): the contrastive loss of Eq. 2 on consecutive frames plus cross-entropy on
+// actions, STOP for (x, x') and NOT_CONNECTED for negatives. Reads images and actions
+// only. Checkpoints atomically; --resume continues bit-exactly.
+#include <string>
+
+#include "o4a/core/dataset.h"
+#include "o4a/core/progress.h"
+#include "o4a/learn/options.h"
+
+namespace o4a::learn {
+
+struct LocalTrainSummary {
+  int steps = 0;
+  int resumed_at = 0;            // 0 when the run started fresh
+  double first_loss = 0.0;       // mean over the first logged window
+  double final_loss = 0.0;       // mean over the last logged window
+  // On held-out trajectories (never trained on):
+  double val_action_accuracy = 0.0;    // f† picks the recorded action for consecutive frames
+  double val_connected_recall = 0.0;   // consecutive frames not called NOT_CONNECTED
+  double val_negative_accuracy = 0.0;  // random pairs called NOT_CONNECTED
+  std::int64_t val_pairs = 0;
+  double seconds = 0.0;
+  std::string BriefReport() const;
+};
+
+// Writes backbone.pt, ik.pt and bundle.yaml into `bundle_dir`, the loss log to
+// logs/local.csv and checkpoints to checkpoints/local.pt.
+LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& model, const LocalTrainOptions& options,
+                             const std::string& bundle_dir, const std::string& config_yaml, bool resume,
+                             const ProgressCallback& progress);
+
+}  // namespace o4a::learn

@@ -1,0 +1,108 @@
+#include "o4a/learn/bundle.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "o4a/core/errors.h"
+
+namespace o4a::learn {
+
+namespace fs = std::filesystem;
+
+std::string BackbonePath(const std::string& dir) { return (fs::path(dir) / "backbone.pt").string(); }
+std::string InverseKinematicsPath(const std::string& dir) { return (fs::path(dir) / "ik.pt").string(); }
+std::string ForwardKinematicsPath(const std::string& dir) { return (fs::path(dir) / "fk.pt").string(); }
+std::string GeodesicPath(const std::string& dir, const std::string& env) {
+  return (fs::path(dir) / "geodesic" / (env + ".pt")).string();
+}
+
+void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
+  fs::create_directories(dir);
+  YAML::Emitter y;
+  y << YAML::BeginMap;
+  y << YAML::Key << "format" << YAML::Value << kBundleFormat;
+  y << YAML::Key << "format_version" << YAML::Value << kBundleFormatVersion;
+  y << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "encoder" << YAML::Value << info.model.encoder;
+  y << YAML::Key << "image_width" << YAML::Value << info.model.image_width;
+  y << YAML::Key << "image_height" << YAML::Value << info.model.image_height;
+  y << YAML::Key << "embedding_dim" << YAML::Value << info.model.embedding_dim;
+  y << YAML::Key << "feature_dim" << YAML::Value << info.model.feature_dim;
+  y << YAML::Key << "ik_hidden" << YAML::Value << info.model.ik_hidden;
+  y << YAML::Key << "fk_hidden" << YAML::Value << info.model.fk_hidden;
+  y << YAML::Key << "geo_hidden" << YAML::Value << info.model.geo_hidden;
+  y << YAML::Key << "geo_code_dim" << YAML::Value << info.model.geo_code_dim;
+  y << YAML::EndMap;
+  y << YAML::Key << "environments" << YAML::Value << YAML::Flow << info.environments;
+  y << YAML::Key << "modules" << YAML::Value << YAML::BeginMap;
+  y << YAML::Key << "local" << YAML::Value << info.has_local;
+  y << YAML::Key << "fk" << YAML::Value << info.has_fk;
+  y << YAML::Key << "geodesic" << YAML::Value << YAML::Flow << info.geodesic_envs;
+  y << YAML::EndMap;
+  y << YAML::Key << "config" << YAML::Value << YAML::Literal << info.config_yaml;
+  y << YAML::EndMap;
+  const fs::path path = fs::path(dir) / "bundle.yaml";
+  const fs::path tmp = fs::path(dir) / "bundle.yaml.partial";
+  {
+    std::ofstream out(tmp);
+    out << y.c_str() << "\n";
+    if (!out) throw InputError(tmp.string(), "", "cannot write bundle.yaml");
+  }
+  fs::rename(tmp, path);
+}
+
+BundleInfo ReadBundleInfo(const std::string& dir) {
+  const std::string path = (fs::path(dir) / "bundle.yaml").string();
+  if (!fs::exists(path)) throw InputError(path, "", "not a model bundle (bundle.yaml missing)");
+  YAML::Node y;
+  try {
+    y = YAML::LoadFile(path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("malformed YAML: ") + e.what());
+  }
+  auto need = [&](const YAML::Node& n, const std::string& key) {
+    if (!n[key]) throw InputError(path, key, "missing");
+    return n[key];
+  };
+  BundleInfo info;
+  try {
+    if (need(y, "format").as<std::string>() != kBundleFormat) throw InputError(path, "format", "not an o4a bundle");
+    const int version = need(y, "format_version").as<int>();
+    if (version != kBundleFormatVersion)
+      throw InputError(path, "format_version", "unsupported version " + std::to_string(version));
+    const YAML::Node m = need(y, "model");
+    info.model.encoder = need(m, "encoder").as<std::string>();
+    info.model.image_width = need(m, "image_width").as<int>();
+    info.model.image_height = need(m, "image_height").as<int>();
+    info.model.embedding_dim = need(m, "embedding_dim").as<int>();
+    info.model.feature_dim = need(m, "feature_dim").as<int>();
+    info.model.ik_hidden = need(m, "ik_hidden").as<int>();
+    info.model.fk_hidden = need(m, "fk_hidden").as<int>();
+    info.model.geo_hidden = need(m, "geo_hidden").as<int>();
+    info.model.geo_code_dim = need(m, "geo_code_dim").as<int>();
+    info.environments = need(y, "environments").as<std::vector<std::string>>();
+    const YAML::Node mod = need(y, "modules");
+    info.has_local = need(mod, "local").as<bool>();
+    info.has_fk = need(mod, "fk").as<bool>();
+    info.geodesic_envs = need(mod, "geodesic").as<std::vector<std::string>>();
+    info.config_yaml = y["config"] ? y["config"].as<std::string>() : "";
+  } catch (const YAML::Exception& e) {
+    throw InputError(path, "", std::string("wrong type in bundle.yaml: ") + e.what());
+  }
+  std::string why;
+  if (!info.model.IsValid(&why)) throw InputError(path, "model", why);
+  auto must_exist = [&](const std::string& file) {
+    if (!fs::exists(file)) throw InputError(path, "modules", "listed module file is missing: " + file);
+  };
+  if (info.has_local) {
+    must_exist(BackbonePath(dir));
+    must_exist(InverseKinematicsPath(dir));
+  }
+  if (info.has_fk) must_exist(ForwardKinematicsPath(dir));
+  for (const auto& env : info.geodesic_envs) must_exist(GeodesicPath(dir, env));
+  return info;
+}
+
+}  // namespace o4a::learn

@@ -1,0 +1,55 @@
+#include "frame_store.h"
+
+#include "o4a/core/errors.h"
+
+namespace o4a::learn {
+
+FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
+  FrameStore s;
+  s.width = width;
+  s.height = height;
+  const std::int64_t n = data.TotalFrames();
+  s.images = torch::empty({n, 2, height, width, 3}, torch::kUInt8);
+  const std::int64_t frame = static_cast<std::int64_t>(height) * width * 3;
+  std::vector<std::uint8_t> front, back;
+  std::int64_t offset = 0;
+  std::int32_t traj_id = 0;
+  for (int e = 0; e < static_cast<int>(data.environments().size()); ++e) {
+    const auto& info = data.environments()[e];
+    if (info.image_width != width || info.image_height != height)
+      throw InputError(data.path(), "/envs/" + info.name,
+                       "images are " + std::to_string(info.image_width) + "x" + std::to_string(info.image_height) +
+                           " but the model expects " + std::to_string(width) + "x" + std::to_string(height) +
+                           " (set sim.image_width/height or collect at that size)");
+    s.env_offsets.push_back(offset);
+    const std::int64_t count = data.NumFrames(e);
+    const auto actions = data.Actions(e);
+    s.actions.insert(s.actions.end(), actions.begin(), actions.end());
+    for (const auto& span : data.Trajectories(e)) {
+      s.traj_begin.push_back(static_cast<std::int32_t>(offset + span.begin));
+      s.traj_end.push_back(static_cast<std::int32_t>(offset + span.begin + span.length));
+      for (std::int64_t t = 0; t < span.length; ++t) s.trajectory.push_back(traj_id);
+      ++traj_id;
+    }
+    for (std::int64_t t = 0; t < count; ++t) s.env.push_back(e);
+    // Read in blocks to bound the temporary buffers.
+    const std::int64_t block = 1024;
+    auto* dst = s.images.data_ptr<std::uint8_t>();
+    for (std::int64_t b = 0; b < count; b += block) {
+      const std::int64_t m = std::min(block, count - b);
+      front.resize(static_cast<size_t>(m * frame));
+      back.resize(static_cast<size_t>(m * frame));
+      data.ReadFrames(e, b, m, front.data(), back.data());
+      for (std::int64_t k = 0; k < m; ++k) {
+        std::uint8_t* out = dst + (offset + b + k) * 2 * frame;
+        std::memcpy(out, front.data() + k * frame, static_cast<size_t>(frame));
+        std::memcpy(out + frame, back.data() + k * frame, static_cast<size_t>(frame));
+      }
+    }
+    offset += count;
+  }
+  s.env_offsets.push_back(offset);
+  return s;
+}
+
+}  // namespace o4a::learn

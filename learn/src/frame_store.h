@@ -1,0 +1,27 @@
+#pragma once
+// Every frame of a dataset in memory as one uint8 tensor [N, 2, H, W, 3] (front, back),
+// with the actions and trajectory boundaries: images and actions only — no pose.
+#include <torch/torch.h>
+
+#include <cstdint>
+#include <vector>
+
+#include "o4a/core/dataset.h"
+
+namespace o4a::learn {
+
+struct FrameStore {
+  torch::Tensor images;                 // uint8 [N, 2, H, W, 3]
+  std::vector<std::int8_t> actions;     // per frame, kNoAction at trajectory ends
+  std::vector<std::int32_t> trajectory; // trajectory id per frame (global)
+  std::vector<std::int32_t> traj_begin, traj_end;  // per trajectory id, [begin, end)
+  std::vector<std::int32_t> env;        // environment index per frame
+  std::vector<std::int64_t> env_offsets;  // first frame per environment, plus N
+  int height = 0, width = 0;
+  std::int64_t size() const { return static_cast<std::int64_t>(actions.size()); }
+};
+
+// Reads a dataset whose image size matches (width, height); InputError otherwise.
+FrameStore LoadFrames(const DatasetReader& data, int width, int height);
+
+}  // namespace o4a::learn

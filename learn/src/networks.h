@@ -1,0 +1,63 @@
+#pragma once
+// The four learned modules of O4A (paper Fig. 2) as libtorch modules. Private to
+// learn/src: public headers stay torch-free.
+#include <torch/torch.h>
+
+#include "o4a/learn/options.h"
+
+namespace o4a::learn {
+
+// Uint8 images [B, H, W, 3] → float [B, 3, H, W] centred on zero.
+torch::Tensor ImagesToTensor(const torch::Tensor& uint8_bhwc);
+
+// A plain MLP: Linear-ReLU-…-Linear.
+struct MlpImpl : torch::nn::Module {
+  MlpImpl(const std::vector<int>& sizes);
+  torch::Tensor forward(torch::Tensor x);
+  std::vector<torch::nn::Linear> layers;
+};
+TORCH_MODULE(Mlp);
+
+// h: one CNN encoder shared by both cameras, features fused by five Conv1d layers,
+// then linear to the n-dim embedding.
+struct BackboneImpl : torch::nn::Module {
+  explicit BackboneImpl(const ModelOptions& o);
+  torch::Tensor forward(torch::Tensor front, torch::Tensor back);  // float [B,3,H,W] each
+  torch::Tensor Encode(torch::Tensor images);
+  torch::nn::Sequential encoder{nullptr};
+  torch::nn::Linear encoder_out{nullptr};
+  torch::nn::Sequential fusion{nullptr};
+  torch::nn::Linear out{nullptr};
+  int feature_dim;
+};
+TORCH_MODULE(Backbone);
+
+// f†: logits over NOT_CONNECTED, STOP, FORWARD, LEFT, RIGHT for the pair [x_i, x_j].
+struct InverseKinematicsImpl : torch::nn::Module {
+  explicit InverseKinematicsImpl(const ModelOptions& o);
+  torch::Tensor forward(torch::Tensor xi, torch::Tensor xj);
+  Mlp mlp{nullptr};
+};
+TORCH_MODULE(InverseKinematics);
+
+// f: x' = x + MLP([x, one_hot(a)]) (residual, as the authors' code).
+struct ForwardKinematicsImpl : torch::nn::Module {
+  explicit ForwardKinematicsImpl(const ModelOptions& o);
+  torch::Tensor forward(torch::Tensor x, torch::Tensor actions);  // actions: int64 [B] in 0..3
+  Mlp mlp{nullptr};
+};
+TORCH_MODULE(ForwardKinematics);
+
+// p+: code g(x) per image and a head on g(x_t) − g(x_s) ending in ELU + 1 (non-negative).
+struct GeodesicRegressorImpl : torch::nn::Module {
+  explicit GeodesicRegressorImpl(const ModelOptions& o);
+  torch::Tensor forward(torch::Tensor xs, torch::Tensor xt);
+  torch::Tensor Code(torch::Tensor x);
+  Mlp code{nullptr};
+  Mlp head{nullptr};
+};
+TORCH_MODULE(GeodesicRegressor);
+
+constexpr int kNumIkClasses = 5;  // 0 NOT_CONNECTED, 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT
+
+}  // namespace o4a::learn

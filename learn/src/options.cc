@@ -1,0 +1,127 @@
+#include "o4a/learn/options.h"
+
+#include "o4a/core/config.h"
+#include "o4a/core/errors.h"
+
+namespace o4a::learn {
+
+namespace {
+bool Fail(std::string* why, const std::string& text) {
+  if (why) *why = text;
+  return false;
+}
+template <typename T>
+T Checked(T options, const Config& c, const char* section) {
+  std::string why;
+  if (!options.IsValid(&why)) throw InputError(c.source(), section, why);
+  return options;
+}
+}  // namespace
+
+bool ModelOptions::IsValid(std::string* why) const {
+  if (encoder != "small" && encoder != "resnet18") return Fail(why, "model.encoder must be small or resnet18");
+  if (image_width < 16 || image_height < 16) return Fail(why, "model images must be at least 16 px");
+  if (embedding_dim < 2 || feature_dim < 4 || ik_hidden < 4 || fk_hidden < 4 || geo_hidden < 4 || geo_code_dim < 2)
+    return Fail(why, "model sizes must be positive");
+  return true;
+}
+
+ModelOptions ModelOptions::FromConfig(const Config& c) {
+  ModelOptions o;
+  o.encoder = c.GetString("model.encoder", o.encoder);
+  o.image_width = static_cast<int>(c.GetInt("sim.image_width", o.image_width));
+  o.image_height = static_cast<int>(c.GetInt("sim.image_height", o.image_height));
+  o.embedding_dim = static_cast<int>(c.GetInt("model.embedding_dim", o.embedding_dim));
+  o.feature_dim = static_cast<int>(c.GetInt("model.feature_dim", o.feature_dim));
+  o.ik_hidden = static_cast<int>(c.GetInt("model.ik_hidden", o.ik_hidden));
+  o.fk_hidden = static_cast<int>(c.GetInt("model.fk_hidden", o.fk_hidden));
+  o.geo_hidden = static_cast<int>(c.GetInt("model.geo_hidden", o.geo_hidden));
+  o.geo_code_dim = static_cast<int>(c.GetInt("model.geo_code_dim", o.geo_code_dim));
+  return Checked(o, c, "model");
+}
+
+bool LocalTrainOptions::IsValid(std::string* why) const {
+  if (steps < 1 || batch_size < 4) return Fail(why, "train_local: steps >= 1, batch_size >= 4");
+  if (!(learning_rate > 0)) return Fail(why, "train_local.learning_rate must be positive");
+  if (!(margin_pos > 0 && margin_neg > margin_pos)) return Fail(why, "train_local: 0 < margin_pos < margin_neg");
+  if (!(stop_fraction >= 0 && stop_fraction <= 1 && hard_negative_fraction >= 0 && hard_negative_fraction <= 1))
+    return Fail(why, "train_local: fractions in [0, 1]");
+  if (hard_negative_min_offset < 2 || hard_negative_max_offset < hard_negative_min_offset)
+    return Fail(why, "train_local: 2 <= hard_negative_min_offset <= hard_negative_max_offset");
+  if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_local.validation_fraction in [0, 0.5)");
+  if (checkpoint_every < 1 || log_every < 1) return Fail(why, "train_local: checkpoint_every, log_every >= 1");
+  return true;
+}
+
+LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
+  LocalTrainOptions o;
+  o.steps = static_cast<int>(c.GetInt("train_local.steps", o.steps));
+  o.batch_size = static_cast<int>(c.GetInt("train_local.batch_size", o.batch_size));
+  o.learning_rate = c.GetDouble("train_local.learning_rate", o.learning_rate);
+  o.margin_pos = c.GetDouble("train_local.margin_pos", o.margin_pos);
+  o.margin_neg = c.GetDouble("train_local.margin_neg", o.margin_neg);
+  o.ce_weight = c.GetDouble("train_local.ce_weight", o.ce_weight);
+  o.stop_fraction = c.GetDouble("train_local.stop_fraction", o.stop_fraction);
+  o.hard_negative_fraction = c.GetDouble("train_local.hard_negative_fraction", o.hard_negative_fraction);
+  o.hard_negative_min_offset = static_cast<int>(c.GetInt("train_local.hard_negative_min_offset", o.hard_negative_min_offset));
+  o.hard_negative_max_offset = static_cast<int>(c.GetInt("train_local.hard_negative_max_offset", o.hard_negative_max_offset));
+  o.augment = c.GetBool("train_local.augment", o.augment);
+  o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
+  o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
+  o.log_every = static_cast<int>(c.GetInt("train_local.log_every", o.log_every));
+  o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
+  return Checked(o, c, "train_local");
+}
+
+bool FkTrainOptions::IsValid(std::string* why) const {
+  if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
+    return Fail(why, "train_fk: steps, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
+  return true;
+}
+
+FkTrainOptions FkTrainOptions::FromConfig(const Config& c) {
+  FkTrainOptions o;
+  o.steps = static_cast<int>(c.GetInt("train_fk.steps", o.steps));
+  o.batch_size = static_cast<int>(c.GetInt("train_fk.batch_size", o.batch_size));
+  o.learning_rate = c.GetDouble("train_fk.learning_rate", o.learning_rate);
+  o.checkpoint_every = static_cast<int>(c.GetInt("train_fk.checkpoint_every", o.checkpoint_every));
+  o.log_every = static_cast<int>(c.GetInt("train_fk.log_every", o.log_every));
+  o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
+  return Checked(o, c, "train_fk");
+}
+
+bool GeodesicTrainOptions::IsValid(std::string* why) const {
+  if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || sources < 1 || resample_every < 1 ||
+      checkpoint_every < 1 || log_every < 1)
+    return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
+  return true;
+}
+
+GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
+  GeodesicTrainOptions o;
+  o.steps = static_cast<int>(c.GetInt("train_geodesic.steps", o.steps));
+  o.batch_size = static_cast<int>(c.GetInt("train_geodesic.batch_size", o.batch_size));
+  o.learning_rate = c.GetDouble("train_geodesic.learning_rate", o.learning_rate);
+  o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
+  o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
+  o.checkpoint_every = static_cast<int>(c.GetInt("train_geodesic.checkpoint_every", o.checkpoint_every));
+  o.log_every = static_cast<int>(c.GetInt("train_geodesic.log_every", o.log_every));
+  o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
+  return Checked(o, c, "train_geodesic");
+}
+
+bool GraphBuildOptions::IsValid(std::string* why) const {
+  if (candidates != "radius" && candidates != "exhaustive") return Fail(why, "graph.candidates must be radius or exhaustive");
+  if (batch_pairs < 1) return Fail(why, "graph.batch_pairs >= 1");
+  return true;
+}
+
+GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
+  GraphBuildOptions o;
+  o.candidates = c.GetString("graph.candidates", o.candidates);
+  o.radius = c.GetDouble("graph.radius", o.radius);
+  o.batch_pairs = static_cast<int>(c.GetInt("graph.batch_pairs", o.batch_pairs));
+  return Checked(o, c, "graph");
+}
+
+}  // namespace o4a::learn

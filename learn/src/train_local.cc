@@ -1,0 +1,261 @@
+#include "o4a/learn/train_local.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "frame_store.h"
+#include "module_io.h"
+#include "networks.h"
+#include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
+#include "o4a/learn/bundle.h"
+#include "o4a/learn/torch_runtime.h"
+#include "training_log.h"
+
+namespace o4a::learn {
+
+namespace fs = std::filesystem;
+
+std::string LocalTrainSummary::BriefReport() const {
+  std::ostringstream s;
+  s.precision(3);
+  s << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "") << ", loss "
+    << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << val_action_accuracy
+    << ", connected recall " << val_connected_recall << ", negatives rejected " << val_negative_accuracy << " ("
+    << val_pairs << " pairs), " << seconds << " s";
+  return s.str();
+}
+
+namespace {
+
+// Per-image brightness/contrast, additive noise from a fixed bank and small shifts,
+// all drawn from our Rng so a resumed run augments exactly as an uninterrupted one.
+class Augmenter {
+ public:
+  Augmenter(int height, int width, std::uint64_t seed) {
+    torch::manual_seed(static_cast<std::int64_t>(seed));
+    bank_ = torch::randn({16, 3, height, width}) * 0.03;
+  }
+  torch::Tensor Apply(torch::Tensor x, Rng& rng) const {
+    const auto b = x.size(0);
+    std::vector<float> contrast(b), bright(b);
+    std::vector<std::int64_t> noise(b);
+    for (std::int64_t i = 0; i < b; ++i) {
+      contrast[i] = static_cast<float>(rng.Uniform(0.8, 1.2));
+      bright[i] = static_cast<float>(rng.Uniform(-0.1, 0.1));
+      noise[i] = static_cast<std::int64_t>(rng.UniformInt(16));
+    }
+    const auto c = torch::from_blob(contrast.data(), {b, 1, 1, 1}).clone();
+    const auto br = torch::from_blob(bright.data(), {b, 1, 1, 1}).clone();
+    const auto idx = torch::from_blob(noise.data(), {b}, torch::kInt64).clone();
+    x = x * c + br + bank_.index_select(0, idx);
+    // One random shift of up to 2 px for the whole batch keeps this cheap.
+    const auto dx = static_cast<std::int64_t>(rng.UniformInt(5)) - 2;
+    const auto dy = static_cast<std::int64_t>(rng.UniformInt(5)) - 2;
+    return torch::roll(x, {dy, dx}, {2, 3});
+  }
+
+ private:
+  torch::Tensor bank_;
+};
+
+struct Batch {
+  std::vector<std::int64_t> anchors, positives, hard, stop;
+  std::vector<std::int64_t> labels;  // IK class of (anchor, positive)
+};
+
+torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
+  const auto index = torch::from_blob(const_cast<std::int64_t*>(idx.data()), {static_cast<std::int64_t>(idx.size())},
+                                      torch::kInt64);
+  return ImagesToTensor(s.images.index_select(0, index).select(1, camera));
+}
+
+}  // namespace
+
+LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& model, const LocalTrainOptions& o,
+                             const std::string& bundle_dir, const std::string& config_yaml, bool resume,
+                             const ProgressCallback& progress) {
+  std::string why;
+  O4A_CHECK(model.IsValid(&why) && o.IsValid(&why), why);
+  const auto started = std::chrono::steady_clock::now();
+  SetTorchThreads(o.threads);
+  TuneAllocatorForTraining();
+  const FrameStore store = LoadFrames(data, model.image_width, model.image_height);
+
+  // Held-out trajectories: every k-th; anchors are frames with a recorded next action.
+  const int n_traj = static_cast<int>(store.traj_begin.size());
+  const int every = o.validation_fraction > 0 ? std::max(2, static_cast<int>(std::lround(1.0 / o.validation_fraction))) : 0;
+  std::vector<std::int64_t> train_anchors, val_anchors;
+  for (int t = 0; t < n_traj; ++t) {
+    const bool held_out = every > 0 && n_traj >= 2 && t % every == every - 1;
+    for (std::int32_t f = store.traj_begin[t]; f + 1 < store.traj_end[t]; ++f)
+      if (store.actions[f] >= 0) (held_out ? val_anchors : train_anchors).push_back(f);
+  }
+  if (train_anchors.size() < 8)
+    throw InputError(data.path(), "action", "too few consecutive frame pairs to train on (" +
+                                                std::to_string(train_anchors.size()) + ")");
+
+  torch::manual_seed(static_cast<std::int64_t>(o.seed));
+  Backbone backbone(model);
+  InverseKinematics ik(model);
+  std::vector<torch::Tensor> params = backbone->parameters();
+  for (auto& p : ik->parameters()) params.push_back(p);
+  torch::optim::Adam optimizer(params, torch::optim::AdamOptions(o.learning_rate));
+  const Augmenter augment(model.image_height, model.image_width, o.seed);
+  Rng rng = Rng(o.seed).Derive(streams::kTraining);
+
+  const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / "local.pt").string();
+  const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"backbone", backbone.get()}, {"ik", ik.get()}};
+  Checkpoint state;
+  LocalTrainSummary summary;
+  if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
+    rng.SetState(state.rng_state);
+    summary.resumed_at = state.step;
+  }
+  CsvLog log((fs::path(bundle_dir) / "logs" / "local.csv").string(), "step,loss,contrastive,cross_entropy,action_accuracy",
+             resume ? state.step : -1);
+
+  const int B = o.batch_size;
+  const int n_hard = static_cast<int>(std::lround(o.hard_negative_fraction * B));
+  const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
+  const float m_pos = static_cast<float>(o.margin_pos), m_neg = static_cast<float>(o.margin_neg);
+  std::vector<double> losses;
+  backbone->train();
+  ik->train();
+  for (int step = state.step + 1; step <= o.steps; ++step) {
+    Batch batch;
+    for (int i = 0; i < B; ++i) {
+      const std::int64_t a = train_anchors[rng.UniformInt(train_anchors.size())];
+      batch.anchors.push_back(a);
+      batch.positives.push_back(a + 1);
+      batch.labels.push_back(store.actions[a] + 1);
+    }
+    for (int i = 0; i < n_hard; ++i) {
+      // A frame a few steps along the same trajectory: close in space, but not one action away.
+      const std::int64_t a = batch.anchors[i];
+      const int t = store.trajectory[a];
+      const int k = o.hard_negative_min_offset +
+                    static_cast<int>(rng.UniformInt(o.hard_negative_max_offset - o.hard_negative_min_offset + 1));
+      std::int64_t j = a + k < store.traj_end[t] ? a + k : a - k;
+      if (j < store.traj_begin[t]) j = train_anchors[rng.UniformInt(train_anchors.size())];
+      batch.hard.push_back(j);
+    }
+    for (int i = 0; i < n_stop; ++i) batch.stop.push_back(batch.anchors[i]);
+
+    std::vector<std::int64_t> all = batch.anchors;
+    all.insert(all.end(), batch.positives.begin(), batch.positives.end());
+    all.insert(all.end(), batch.hard.begin(), batch.hard.end());
+    all.insert(all.end(), batch.stop.begin(), batch.stop.end());
+    auto front = Gather(store, all, 0), back = Gather(store, all, 1);
+    if (o.augment) {
+      front = augment.Apply(front, rng);
+      back = augment.Apply(back, rng);
+    }
+    const auto x = backbone->forward(front, back);
+    const auto xa = x.slice(0, 0, B), xp = x.slice(0, B, 2 * B);
+    const auto xh = x.slice(0, 2 * B, 2 * B + n_hard), xs = x.slice(0, 2 * B + n_hard, 2 * B + n_hard + n_stop);
+
+    // Eq. 2: positives at distance m+, negatives (other pairs of the batch, and the
+    // hard ones) pushed beyond m-. Pairs of the same trajectory within 2 steps are not
+    // treated as negatives.
+    const auto pos_term = (m_pos - (xa - xp).norm(2, 1)).pow(2).mean();
+    auto dist = torch::cdist(xa, xp);
+    std::vector<float> mask_values(static_cast<size_t>(B) * B, 1.0f);
+    for (int i = 0; i < B; ++i)
+      for (int j = 0; j < B; ++j) {
+        const auto fi = batch.anchors[i], fj = batch.positives[j];
+        if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) mask_values[i * B + j] = 0.0f;
+      }
+    const auto mask = torch::from_blob(mask_values.data(), {B, B}).clone();
+    auto neg_term = (torch::relu(m_neg - dist).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
+    if (n_hard > 0) neg_term = neg_term + torch::relu(m_neg - (xa.slice(0, 0, n_hard) - xh).norm(2, 1)).pow(2).mean();
+    const auto contrastive = pos_term + neg_term;
+
+    // f†: actions for consecutive pairs, NOT_CONNECTED for negatives, STOP for (x, x').
+    const auto labels = torch::from_blob(batch.labels.data(), {B}, torch::kInt64).clone();
+    const auto shifted = torch::roll(xp, {1}, {0});
+    auto logits = torch::cat({ik->forward(xa, xp), ik->forward(xa, shifted), ik->forward(xa.slice(0, 0, n_hard), xh),
+                              ik->forward(xa.slice(0, 0, n_stop), xs)},
+                             0);
+    auto targets = torch::cat({labels, torch::zeros({B + n_hard}, torch::kInt64), torch::ones({n_stop}, torch::kInt64)});
+    // The shifted pair may be a true neighbour: leave those out of the loss.
+    std::vector<float> weights(static_cast<size_t>(2 * B + n_hard + n_stop), 1.0f);
+    for (int i = 0; i < B; ++i) {
+      const auto fi = batch.anchors[i], fj = batch.positives[(i + B - 1) % B];
+      if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) weights[B + i] = 0.0f;
+    }
+    const auto w = torch::from_blob(weights.data(), {static_cast<std::int64_t>(weights.size())}).clone();
+    const auto ce = (torch::nn::functional::cross_entropy(
+                         logits, targets, torch::nn::functional::CrossEntropyFuncOptions().reduction(torch::kNone)) *
+                     w)
+                        .sum() /
+                    w.sum();
+    const auto loss = contrastive + static_cast<float>(o.ce_weight) * ce;
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+
+    const double loss_value = loss.item<double>();
+    if (!std::isfinite(loss_value)) throw InputError(data.path(), "", "training diverged (loss is not finite) at step " + std::to_string(step));
+    losses.push_back(loss_value);
+    if (step % o.log_every == 0 || step == o.steps) {
+      const double acc = logits.slice(0, 0, B).argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>();
+      log.Row(step, {loss_value, contrastive.item<double>(), ce.item<double>(), acc});
+    }
+    if (step % o.checkpoint_every == 0 || step == o.steps) {
+      state.step = step;
+      rng.GetState(state.rng_state);
+      SaveCheckpoint(ckpt, modules, optimizer, state);
+    }
+    if (progress) {
+      char extra[64];
+      std::snprintf(extra, sizeof extra, "loss %.3f", TailMean(losses, 20));
+      if (!progress(step, o.steps, extra)) throw InputError(bundle_dir, "", "training cancelled at step " + std::to_string(step));
+    }
+  }
+
+  // Held-out evaluation of f† (never trained on these trajectories).
+  backbone->eval();
+  ik->eval();
+  {
+    torch::NoGradGuard no_grad;
+    std::vector<std::int64_t> va = val_anchors;
+    if (va.size() > 2000) va.resize(2000);
+    if (!va.empty()) {
+      std::vector<std::int64_t> vp(va.size()), labels(va.size());
+      for (size_t i = 0; i < va.size(); ++i) {
+        vp[i] = va[i] + 1;
+        labels[i] = store.actions[va[i]] + 1;
+      }
+      const auto xa = backbone->forward(Gather(store, va, 0), Gather(store, va, 1));
+      const auto xp = backbone->forward(Gather(store, vp, 0), Gather(store, vp, 1));
+      const auto pred = ik->forward(xa, xp).argmax(1);
+      const auto lab = torch::from_blob(labels.data(), {static_cast<std::int64_t>(labels.size())}, torch::kInt64);
+      summary.val_action_accuracy = pred.eq(lab).to(torch::kFloat32).mean().item<double>();
+      summary.val_connected_recall = pred.ne(0).to(torch::kFloat32).mean().item<double>();
+      // Random pairs: shift by a third of the set (different places, almost surely).
+      const auto far = ik->forward(xa, torch::roll(xp, {static_cast<std::int64_t>(va.size() / 3 + 1)}, {0})).argmax(1);
+      summary.val_negative_accuracy = far.eq(0).to(torch::kFloat32).mean().item<double>();
+      summary.val_pairs = static_cast<std::int64_t>(va.size());
+    }
+  }
+
+  SaveModule(backbone, BackbonePath(bundle_dir));
+  SaveModule(ik, InverseKinematicsPath(bundle_dir));
+  BundleInfo info;
+  info.model = model;
+  for (const auto& e : data.environments()) info.environments.push_back(e.name);
+  info.has_local = true;
+  info.config_yaml = config_yaml;
+  WriteBundleInfo(bundle_dir, info);
+
+  summary.steps = o.steps;
+  summary.first_loss = HeadMean(losses, 20);
+  summary.final_loss = TailMean(losses, 20);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace o4a::learn
