@@ -3,6 +3,7 @@ add_executable(o4a
   app_context.cc
   cmd_collect.cc
   cmd_demo.cc
+  cmd_graph.cc
   cmd_import.cc
   cmd_maps.cc
   cmd_render.cc

@@ -1,18 +1,25 @@
 // o4a train local | fk | geodesic | all
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <iostream>
 
 #include "app_context.h"
 #include "commands.h"
+#include "o4a/core/connectivity_graph.h"
 #include "o4a/core/dataset.h"
+#include "o4a/core/embeddings_file.h"
 #include "o4a/core/errors.h"
+#include "o4a/learn/graph_builder.h"
+#include "o4a/learn/models.h"
+#include "o4a/learn/torch_runtime.h"
+#include "o4a/learn/train_heads.h"
 #include "o4a/learn/train_local.h"
 
 namespace o4a::app {
 
 namespace {
 struct TrainArgs {
-  std::string data, out, config;
+  std::string data, out, bundle, embeddings, graph, config;
   std::vector<std::string> set;
   int threads = 0;
   std::string device = "cpu";
@@ -29,7 +36,48 @@ void AddCommon(CLI::App* cmd, TrainArgs& a) {
 
 void CheckDevice(const std::string& device) {
   if (device == "cuda")
-    throw InputError("--device", "cuda", "this build links Debian's CPU-only libtorch; configure with Torch_DIR pointing at a CUDA libtorch");
+    throw InputError("--device", "cuda",
+                     "this build links Debian's CPU-only libtorch; configure with Torch_DIR pointing at a CUDA libtorch");
+}
+
+learn::LocalTrainSummary RunLocal(const TrainArgs& a, const Config& config, const DatasetReader& data,
+                                  const std::string& bundle) {
+  auto options = learn::LocalTrainOptions::FromConfig(config);
+  options.threads = a.threads;
+  ProgressBar bar("train local", std::cerr, IsTerminal(std::cerr));
+  const auto summary = learn::TrainLocal(data, learn::ModelOptions::FromConfig(config), options, bundle, config.ToYaml(),
+                                         a.resume, bar.AsCallback());
+  bar.Finish();
+  std::cout << "train local: " << summary.BriefReport() << "\n";
+  return summary;
+}
+
+void RunFk(const TrainArgs& a, const Config& config, const std::string& bundle, const Embeddings& e,
+           const ConnectivityGraph& g) {
+  auto options = learn::FkTrainOptions::FromConfig(config);
+  options.threads = a.threads;
+  ProgressBar bar("train fk", std::cerr, IsTerminal(std::cerr));
+  const auto s = learn::TrainForwardKinematics(bundle, e, g, options, a.resume, bar.AsCallback());
+  bar.Finish();
+  std::cout << "train " << s.BriefReport() << "\n";
+}
+
+void RunGeodesic(const TrainArgs& a, const Config& config, const std::string& bundle, const Embeddings& e,
+                 const ConnectivityGraph& g) {
+  auto options = learn::GeodesicTrainOptions::FromConfig(config);
+  options.threads = a.threads;
+  ProgressBar bar("train geodesic", std::cerr, IsTerminal(std::cerr));
+  const auto all = learn::TrainGeodesic(bundle, e, g, options, a.resume, bar.AsCallback());
+  bar.Finish();
+  for (const auto& s : all) std::cout << "train " << s.BriefReport() << "\n";
+}
+
+// The config a bundle was trained with, unless --config names another.
+Config BundleConfig(const TrainArgs& a) {
+  Config config = a.config.empty() ? Config::FromString(learn::ReadBundleInfo(a.bundle).config_yaml, a.bundle + "/bundle.yaml")
+                                   : LoadConfig(a.config, {});
+  for (const auto& s : a.set) config.Set(s);
+  return config;
 }
 }  // namespace
 
@@ -44,15 +92,57 @@ void AddTrainCommands(CLI::App& app) {
   AddCommon(local, *args);
   local->callback([args] {
     CheckDevice(args->device);
+    RunLocal(*args, LoadConfig(args->config, args->set), DatasetReader::Open(args->data), args->out);
+  });
+
+  for (const char* name : {"fk", "geodesic"}) {
+    const std::string which = name;
+    auto* cmd = train->add_subcommand(name, which == "fk" ? "Train the forward kinematics head f on the graph's edges"
+                                                          : "Train one geodesic regressor p+ per environment on the graph");
+    cmd->add_option("--bundle", args->bundle, "Model bundle folder (from train local)")->required();
+    cmd->add_option("--embeddings", args->embeddings, "embeddings.h5 from `o4a embed`")->required();
+    cmd->add_option("--graph", args->graph, "graph.h5 from `o4a graph build`")->required();
+    AddCommon(cmd, *args);
+    cmd->callback([args, which] {
+      CheckDevice(args->device);
+      const Config config = BundleConfig(*args);
+      const Embeddings e = ReadEmbeddings(args->embeddings);
+      const ConnectivityGraph g = ReadGraphH5(args->graph);
+      if (which == "fk")
+        RunFk(*args, config, args->bundle, e, g);
+      else
+        RunGeodesic(*args, config, args->bundle, e, g);
+    });
+  }
+
+  auto* all = train->add_subcommand("all", "Every stage: local, embed, graph, fk, geodesic (into --out)");
+  all->add_option("--data", args->data, "Dataset (HDF5)")->required();
+  all->add_option("--out", args->out, "Bundle folder; embeddings.h5 and graph.h5 are written inside it")->required();
+  AddCommon(all, *args);
+  all->callback([args] {
+    CheckDevice(args->device);
     const Config config = LoadConfig(args->config, args->set);
     const auto data = DatasetReader::Open(args->data);
-    auto options = learn::LocalTrainOptions::FromConfig(config);
-    options.threads = args->threads;
-    ProgressBar bar("train local", std::cerr, IsTerminal(std::cerr));
-    const auto summary = learn::TrainLocal(data, learn::ModelOptions::FromConfig(config), options, args->out,
-                                           config.ToYaml(), args->resume, bar.AsCallback());
-    bar.Finish();
-    std::cout << "train local: " << summary.BriefReport() << "\n";
+    RunLocal(*args, config, data, args->out);
+    learn::SetTorchThreads(args->threads);
+    const auto models = learn::Models::Load(args->out);
+    ProgressBar embed_bar("embed", std::cerr, IsTerminal(std::cerr));
+    const Embeddings e = learn::EmbedDataset(*models, data, embed_bar.AsCallback());
+    embed_bar.Finish();
+    WriteEmbeddings(e, args->out + "/embeddings.h5", config.ToYaml());
+    const auto local = learn::LocalTrainOptions::FromConfig(config);
+    auto graph_options = learn::GraphBuildOptions::FromConfig(config);
+    graph_options.threads = args->threads;
+    ProgressBar graph_bar("graph", std::cerr, IsTerminal(std::cerr));
+    learn::GraphBuildSummary gs;
+    const auto g = learn::BuildGraph(*models, e, data, graph_options, local.margin_pos, local.margin_neg,
+                                     graph_bar.AsCallback(), &gs);
+    graph_bar.Finish();
+    WriteGraphH5(g, args->out + "/graph.h5", config.ToYaml());
+    std::cout << "graph: " << gs.BriefReport() << "\n";
+    RunFk(*args, config, args->out, e, g);
+    RunGeodesic(*args, config, args->out, e, g);
+    std::cout << "bundle ready: " << args->out << "\n";
   });
 }
 

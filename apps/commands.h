@@ -11,6 +11,7 @@ void AddRenderCommand(CLI::App& app);
 void AddCollectCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
 void AddTrainCommands(CLI::App& app);
+void AddGraphCommands(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddVersionCommand(CLI::App& app);
 

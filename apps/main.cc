@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   o4a::app::AddCollectCommand(app);
   o4a::app::AddImportCommand(app);
   o4a::app::AddTrainCommands(app);
+  o4a::app::AddGraphCommands(app);
   o4a::app::AddDemoCommand(app);
   o4a::app::AddVersionCommand(app);
   try {

@@ -39,8 +39,8 @@ train_local:
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0
   stop_fraction: 0.125
-  hard_negative_fraction: 0.25
-  hard_negative_min_offset: 3
+  hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
+  hard_negative_min_offset: 2
   hard_negative_max_offset: 8
   augment: true
   validation_fraction: 0.05

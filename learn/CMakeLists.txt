@@ -3,9 +3,12 @@
 add_library(o4a_learn
   src/bundle.cc
   src/frame_store.cc
+  src/graph_builder.cc
+  src/models.cc
   src/networks.cc
   src/options.cc
   src/torch_runtime.cc
+  src/train_heads.cc
   src/train_local.cc
   src/training_log.cc
 )

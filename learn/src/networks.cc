@@ -69,7 +69,7 @@ nn::Sequential ResNet18Encoder() {
 
 }  // namespace
 
-BackboneImpl::BackboneImpl(const ModelOptions& o) : feature_dim(o.feature_dim) {
+BackboneNetImpl::BackboneNetImpl(const ModelOptions& o) : feature_dim(o.feature_dim) {
   const bool small = o.encoder == "small";
   encoder = register_module("encoder", small ? SmallEncoder() : ResNet18Encoder());
   encoder_out = register_module("encoder_out", nn::Linear(small ? 64 * 16 : 512, o.feature_dim));
@@ -83,9 +83,9 @@ BackboneImpl::BackboneImpl(const ModelOptions& o) : feature_dim(o.feature_dim) {
   out = register_module("out", nn::Linear(4 * o.feature_dim, o.embedding_dim));
 }
 
-torch::Tensor BackboneImpl::Encode(torch::Tensor images) { return torch::relu(encoder_out(encoder->forward(images))); }
+torch::Tensor BackboneNetImpl::Encode(torch::Tensor images) { return torch::relu(encoder_out(encoder->forward(images))); }
 
-torch::Tensor BackboneImpl::forward(torch::Tensor front, torch::Tensor back) {
+torch::Tensor BackboneNetImpl::forward(torch::Tensor front, torch::Tensor back) {
   const auto b = front.size(0);
   // Both cameras go through the shared encoder in one batch.
   const auto feats = Encode(torch::cat({front, back}, 0));
@@ -93,31 +93,31 @@ torch::Tensor BackboneImpl::forward(torch::Tensor front, torch::Tensor back) {
   return out(fusion->forward(pair));
 }
 
-InverseKinematicsImpl::InverseKinematicsImpl(const ModelOptions& o) {
+IkNetImpl::IkNetImpl(const ModelOptions& o) {
   mlp = register_module("mlp", Mlp(std::vector<int>{2 * o.embedding_dim, o.ik_hidden, o.ik_hidden, o.ik_hidden, kNumIkClasses}));
 }
 
-torch::Tensor InverseKinematicsImpl::forward(torch::Tensor xi, torch::Tensor xj) {
+torch::Tensor IkNetImpl::forward(torch::Tensor xi, torch::Tensor xj) {
   return mlp->forward(torch::cat({xi, xj}, 1));
 }
 
-ForwardKinematicsImpl::ForwardKinematicsImpl(const ModelOptions& o) {
+FkNetImpl::FkNetImpl(const ModelOptions& o) {
   mlp = register_module("mlp", Mlp(std::vector<int>{o.embedding_dim + 4, o.fk_hidden, o.fk_hidden, o.fk_hidden, o.embedding_dim}));
 }
 
-torch::Tensor ForwardKinematicsImpl::forward(torch::Tensor x, torch::Tensor actions) {
+torch::Tensor FkNetImpl::forward(torch::Tensor x, torch::Tensor actions) {
   const auto one_hot = torch::one_hot(actions, 4).to(torch::kFloat32);
   return x + mlp->forward(torch::cat({x, one_hot}, 1));
 }
 
-GeodesicRegressorImpl::GeodesicRegressorImpl(const ModelOptions& o) {
+GeodesicNetImpl::GeodesicNetImpl(const ModelOptions& o) {
   code = register_module("code", Mlp(std::vector<int>{o.embedding_dim, o.geo_hidden, o.geo_hidden, o.geo_code_dim}));
   head = register_module("head", Mlp(std::vector<int>{o.geo_code_dim, o.geo_hidden, o.geo_hidden, 1}));
 }
 
-torch::Tensor GeodesicRegressorImpl::Code(torch::Tensor x) { return code->forward(x); }
+torch::Tensor GeodesicNetImpl::Code(torch::Tensor x) { return code->forward(x); }
 
-torch::Tensor GeodesicRegressorImpl::forward(torch::Tensor xs, torch::Tensor xt) {
+torch::Tensor GeodesicNetImpl::forward(torch::Tensor xs, torch::Tensor xt) {
   return torch::elu(head->forward(Code(xt) - Code(xs))).squeeze(1) + 1.0;
 }
 

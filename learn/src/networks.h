@@ -20,8 +20,8 @@ TORCH_MODULE(Mlp);
 
 // h: one CNN encoder shared by both cameras, features fused by five Conv1d layers,
 // then linear to the n-dim embedding.
-struct BackboneImpl : torch::nn::Module {
-  explicit BackboneImpl(const ModelOptions& o);
+struct BackboneNetImpl : torch::nn::Module {
+  explicit BackboneNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor front, torch::Tensor back);  // float [B,3,H,W] each
   torch::Tensor Encode(torch::Tensor images);
   torch::nn::Sequential encoder{nullptr};
@@ -30,33 +30,33 @@ struct BackboneImpl : torch::nn::Module {
   torch::nn::Linear out{nullptr};
   int feature_dim;
 };
-TORCH_MODULE(Backbone);
+TORCH_MODULE(BackboneNet);
 
 // f†: logits over NOT_CONNECTED, STOP, FORWARD, LEFT, RIGHT for the pair [x_i, x_j].
-struct InverseKinematicsImpl : torch::nn::Module {
-  explicit InverseKinematicsImpl(const ModelOptions& o);
+struct IkNetImpl : torch::nn::Module {
+  explicit IkNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor xi, torch::Tensor xj);
   Mlp mlp{nullptr};
 };
-TORCH_MODULE(InverseKinematics);
+TORCH_MODULE(IkNet);
 
 // f: x' = x + MLP([x, one_hot(a)]) (residual, as the authors' code).
-struct ForwardKinematicsImpl : torch::nn::Module {
-  explicit ForwardKinematicsImpl(const ModelOptions& o);
+struct FkNetImpl : torch::nn::Module {
+  explicit FkNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor x, torch::Tensor actions);  // actions: int64 [B] in 0..3
   Mlp mlp{nullptr};
 };
-TORCH_MODULE(ForwardKinematics);
+TORCH_MODULE(FkNet);
 
 // p+: code g(x) per image and a head on g(x_t) − g(x_s) ending in ELU + 1 (non-negative).
-struct GeodesicRegressorImpl : torch::nn::Module {
-  explicit GeodesicRegressorImpl(const ModelOptions& o);
+struct GeodesicNetImpl : torch::nn::Module {
+  explicit GeodesicNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor xs, torch::Tensor xt);
   torch::Tensor Code(torch::Tensor x);
   Mlp code{nullptr};
   Mlp head{nullptr};
 };
-TORCH_MODULE(GeodesicRegressor);
+TORCH_MODULE(GeodesicNet);
 
 constexpr int kNumIkClasses = 5;  // 0 NOT_CONNECTED, 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT
 

@@ -64,7 +64,34 @@ class Augmenter {
 struct Batch {
   std::vector<std::int64_t> anchors, positives, hard, stop;
   std::vector<std::int64_t> labels;  // IK class of (anchor, positive)
+  std::vector<std::int64_t> hard_labels;
 };
+
+struct StepSizes {
+  double forward_m = 0.25;
+  double rotate_rad = 0.2617993877991494;
+};
+
+// The IK class of (a, j) on one trajectory from the actions between them alone.
+int OdometryLabel(const FrameStore& s, std::int64_t a, std::int64_t j, const StepSizes& steps) {
+  double x = 0, y = 0, th = 0;
+  for (std::int64_t t = a; t < j; ++t) {
+    switch (s.actions[t]) {
+      case 1: x += steps.forward_m * std::cos(th); y += steps.forward_m * std::sin(th); break;
+      case 2: th += steps.rotate_rad; break;
+      case 3: th -= steps.rotate_rad; break;
+      default: break;
+    }
+  }
+  th = std::remainder(th, 2 * 3.14159265358979323846);
+  const double eps = 1e-3;
+  const bool still = std::hypot(x, y) < eps;
+  if (still && std::abs(th) < eps) return 1;
+  if (std::abs(th) < eps && std::abs(x - steps.forward_m) < eps && std::abs(y) < eps) return 2;
+  if (still && std::abs(th - steps.rotate_rad) < eps) return 3;
+  if (still && std::abs(th + steps.rotate_rad) < eps) return 4;
+  return 0;
+}
 
 torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
   const auto index = torch::from_blob(const_cast<std::int64_t*>(idx.data()), {static_cast<std::int64_t>(idx.size())},
@@ -98,8 +125,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                                                 std::to_string(train_anchors.size()) + ")");
 
   torch::manual_seed(static_cast<std::int64_t>(o.seed));
-  Backbone backbone(model);
-  InverseKinematics ik(model);
+  BackboneNet backbone(model);
+  IkNet ik(model);
   std::vector<torch::Tensor> params = backbone->parameters();
   for (auto& p : ik->parameters()) params.push_back(p);
   torch::optim::Adam optimizer(params, torch::optim::AdamOptions(o.learning_rate));
@@ -117,6 +144,12 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   CsvLog log((fs::path(bundle_dir) / "logs" / "local.csv").string(), "step,loss,contrastive,cross_entropy,action_accuracy",
              resume ? state.step : -1);
 
+  StepSizes steps;
+  steps.forward_m = data.environments()[0].forward_step_m;
+  steps.rotate_rad = data.environments()[0].rotate_step_deg * 3.14159265358979323846 / 180.0;
+  for (const auto& env : data.environments())
+    if (env.forward_step_m != steps.forward_m || env.rotate_step_deg != data.environments()[0].rotate_step_deg)
+      throw InputError(data.path(), "/envs/" + env.name, "all environments must share the action step sizes");
   const int B = o.batch_size;
   const int n_hard = static_cast<int>(std::lround(o.hard_negative_fraction * B));
   const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
@@ -133,14 +166,22 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       batch.labels.push_back(store.actions[a] + 1);
     }
     for (int i = 0; i < n_hard; ++i) {
-      // A frame a few steps along the same trajectory: close in space, but not one action away.
+      // A frame a few steps along the same trajectory: close in space, and labelled by
+      // dead reckoning of the recorded actions (no pose): usually NOT_CONNECTED, but
+      // STOP or an action when the steps cancel out (LEFT then RIGHT, …).
       const std::int64_t a = batch.anchors[i];
       const int t = store.trajectory[a];
       const int k = o.hard_negative_min_offset +
                     static_cast<int>(rng.UniformInt(o.hard_negative_max_offset - o.hard_negative_min_offset + 1));
-      std::int64_t j = a + k < store.traj_end[t] ? a + k : a - k;
-      if (j < store.traj_begin[t]) j = train_anchors[rng.UniformInt(train_anchors.size())];
+      std::int64_t j = a + k;
+      int label = 0;
+      if (j < store.traj_end[t]) {
+        label = OdometryLabel(store, a, j, steps);
+      } else {
+        j = train_anchors[rng.UniformInt(train_anchors.size())];
+      }
       batch.hard.push_back(j);
+      batch.hard_labels.push_back(label);
     }
     for (int i = 0; i < n_stop; ++i) batch.stop.push_back(batch.anchors[i]);
 
@@ -169,8 +210,9 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
         if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) mask_values[i * B + j] = 0.0f;
       }
     const auto mask = torch::from_blob(mask_values.data(), {B, B}).clone();
-    auto neg_term = (torch::relu(m_neg - dist).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
-    if (n_hard > 0) neg_term = neg_term + torch::relu(m_neg - (xa.slice(0, 0, n_hard) - xh).norm(2, 1)).pow(2).mean();
+    // The hard pairs stay out of this term: frames k steps apart are within k·m+ by the
+    // triangle inequality, so pushing them to m- would fight the positives.
+    const auto neg_term = (torch::relu(m_neg - dist).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
     const auto contrastive = pos_term + neg_term;
 
     // f†: actions for consecutive pairs, NOT_CONNECTED for negatives, STOP for (x, x').
@@ -179,7 +221,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     auto logits = torch::cat({ik->forward(xa, xp), ik->forward(xa, shifted), ik->forward(xa.slice(0, 0, n_hard), xh),
                               ik->forward(xa.slice(0, 0, n_stop), xs)},
                              0);
-    auto targets = torch::cat({labels, torch::zeros({B + n_hard}, torch::kInt64), torch::ones({n_stop}, torch::kInt64)});
+    const auto hard_labels = torch::from_blob(batch.hard_labels.data(), {n_hard}, torch::kInt64).clone();
+    auto targets = torch::cat({labels, torch::zeros({B}, torch::kInt64), hard_labels, torch::ones({n_stop}, torch::kInt64)});
     // The shifted pair may be a true neighbour: leave those out of the loss.
     std::vector<float> weights(static_cast<size_t>(2 * B + n_hard + n_stop), 1.0f);
     for (int i = 0; i < B; ++i) {

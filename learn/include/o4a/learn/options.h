@@ -32,8 +32,8 @@ struct LocalTrainOptions {
   double margin_neg = 10.0;     // m- (paper §IV-A)
   double ce_weight = 1.0;
   double stop_fraction = 0.125;          // (x, x') STOP pairs per anchor
-  double hard_negative_fraction = 0.25;  // same-trajectory negatives a few steps away
-  int hard_negative_min_offset = 3;
+  double hard_negative_fraction = 0.5;   // same-trajectory pairs a few steps apart, for f†
+  int hard_negative_min_offset = 2;
   int hard_negative_max_offset = 8;
   bool augment = true;                   // brightness/contrast, noise, small shifts
   double validation_fraction = 0.05;     // every k-th trajectory is held out

@@ -1,0 +1,42 @@
+#pragma once
+// Embedding a dataset with h, and building the connectivity graph (paper §III-C):
+// chain edges E_o between consecutive frames plus loop closures E_p wherever f† does
+// not say NOT_CONNECTED, directed, weighted by d_h = ‖x_i − x_j‖, no pruning.
+#include <cstdint>
+#include <string>
+
+#include "o4a/core/connectivity_graph.h"
+#include "o4a/core/dataset.h"
+#include "o4a/core/embeddings_file.h"
+#include "o4a/core/progress.h"
+#include "o4a/learn/options.h"
+
+namespace o4a::learn {
+
+class Models;
+
+// Every frame of the dataset through h, in file order across environments.
+Embeddings EmbedDataset(const Models& models, const DatasetReader& data, const ProgressCallback& progress);
+
+struct GraphBuildSummary {
+  std::string candidates;
+  double radius = 0.0;             // latent radius used by the radius mode
+  std::int64_t pairs_scored = 0;   // pairs f† was evaluated on
+  std::int64_t chain_edges = 0;
+  std::int64_t closure_edges = 0;  // E_p minus the chain
+  int components = 0;              // weakly connected
+  double seconds = 0.0;
+  std::string BriefReport() const;
+};
+
+// The radius mode's default: m+ + (m- − m+) / 4. Consecutive frames are trained to sit
+// at m+ and negatives beyond m-, so pairs f† connects lie near m+; see docs/LEARNING.md.
+double DefaultCandidateRadius(double margin_pos, double margin_neg);
+
+// Chain edges come from the dataset's trajectories (with their recorded actions);
+// loop closures are searched within each environment only.
+ConnectivityGraph BuildGraph(const Models& models, const Embeddings& embeddings, const DatasetReader& data,
+                             const GraphBuildOptions& options, double margin_pos, double margin_neg,
+                             const ProgressCallback& progress, GraphBuildSummary* summary);
+
+}  // namespace o4a::learn

@@ -1,0 +1,38 @@
+#pragma once
+// Training of the forward kinematics head f and the geodesic regressors p+ on cached
+// embeddings (never re-running the CNN) and the connectivity graph (paper §III-C).
+#include <string>
+#include <vector>
+
+#include "o4a/core/connectivity_graph.h"
+#include "o4a/core/embeddings_file.h"
+#include "o4a/core/progress.h"
+#include "o4a/learn/options.h"
+
+namespace o4a::learn {
+
+struct HeadTrainSummary {
+  std::string module;          // "fk" or "geodesic/<env>"
+  int steps = 0;
+  int resumed_at = 0;
+  double first_loss = 0.0;
+  double final_loss = 0.0;
+  std::int64_t samples = 0;    // fk: labelled edges; geodesic: nodes of the environment
+  int components = 0;          // geodesic: weak components of the environment's graph
+  double seconds = 0.0;
+  std::string BriefReport() const;
+};
+
+// f on every edge of the graph with the action f† assigns to it (co-training): an edge
+// f† calls NOT_CONNECTED keeps its recorded action if it is a chain edge, else is skipped.
+HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Embeddings& embeddings,
+                                        const ConnectivityGraph& graph, const FkTrainOptions& options, bool resume,
+                                        const ProgressCallback& progress);
+
+// One p+ per environment, regressing Dijkstra distances d_G from `sources` sampled
+// nodes, re-sampled every `resample_every` steps: memory O(N · sources).
+std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const Embeddings& embeddings,
+                                            const ConnectivityGraph& graph, const GeodesicTrainOptions& options,
+                                            bool resume, const ProgressCallback& progress);
+
+}  // namespace o4a::learn

@@ -1,0 +1,171 @@
+#include "o4a/learn/graph_builder.h"
+
+#include <torch/torch.h>
+
+#include <chrono>
+#include <cmath>
+#include <nanoflann.hpp>
+#include <sstream>
+
+#include "o4a/core/errors.h"
+#include "o4a/learn/models.h"
+#include "o4a/learn/torch_runtime.h"
+
+namespace o4a::learn {
+
+std::string GraphBuildSummary::BriefReport() const {
+  std::ostringstream s;
+  s << candidates << " candidates";
+  if (candidates == "radius") s << " (radius " << radius << ")";
+  s << ": " << pairs_scored << " pairs scored, " << chain_edges << " chain + " << closure_edges
+    << " loop-closure edges, " << components << " weak component(s), " << seconds << " s";
+  return s.str();
+}
+
+double DefaultCandidateRadius(double margin_pos, double margin_neg) {
+  return margin_pos + (margin_neg - margin_pos) / 4.0;
+}
+
+Embeddings EmbedDataset(const Models& models, const DatasetReader& data, const ProgressCallback& progress) {
+  Embeddings e;
+  e.dim = models.dim();
+  e.num = data.TotalFrames();
+  e.values.resize(static_cast<size_t>(e.num * e.dim));
+  const auto& m = models.info().model;
+  std::vector<std::uint8_t> front, back;
+  const std::int64_t frame = static_cast<std::int64_t>(m.image_height) * m.image_width * 3;
+  std::int64_t done = 0;
+  for (int env = 0; env < static_cast<int>(data.environments().size()); ++env) {
+    const auto& info = data.environments()[env];
+    if (info.image_width != m.image_width || info.image_height != m.image_height)
+      throw InputError(data.path(), "/envs/" + info.name, "image size differs from the bundle's model");
+    e.env_names.push_back(info.name);
+    e.env_offsets.push_back(done);
+    const std::int64_t n = data.NumFrames(env);
+    for (std::int64_t b = 0; b < n; b += 256) {
+      const std::int64_t count = std::min<std::int64_t>(256, n - b);
+      front.resize(static_cast<size_t>(count * frame));
+      back.resize(static_cast<size_t>(count * frame));
+      data.ReadFrames(env, b, count, front.data(), back.data());
+      models.Embed(front.data(), back.data(), static_cast<int>(count), e.values.data() + (done + b) * e.dim);
+      if (progress) progress(done + b + count, e.num, "");
+    }
+    done += n;
+  }
+  e.env_offsets.push_back(done);
+  return e;
+}
+
+namespace {
+
+// nanoflann adaptor over the rows of one environment's embeddings.
+struct EmbeddingCloud {
+  const Embeddings& e;
+  std::int64_t begin, count;
+  size_t kdtree_get_point_count() const { return static_cast<size_t>(count); }
+  float kdtree_get_pt(size_t i, size_t d) const { return e.row(begin + static_cast<std::int64_t>(i))[d]; }
+  template <class Box>
+  bool kdtree_get_bbox(Box&) const { return false; }
+};
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, EmbeddingCloud>, EmbeddingCloud, -1,
+                                                   std::uint32_t>;
+
+}  // namespace
+
+ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const DatasetReader& data,
+                             const GraphBuildOptions& o, double margin_pos, double margin_neg,
+                             const ProgressCallback& progress, GraphBuildSummary* summary) {
+  std::string why;
+  O4A_CHECK(o.IsValid(&why), why);
+  if (e.num != data.TotalFrames() || e.dim != models.dim())
+    throw InputError("embeddings", "", "the embeddings (" + std::to_string(e.num) + " x " + std::to_string(e.dim) +
+                                          ") do not match the dataset's " + std::to_string(data.TotalFrames()) +
+                                          " frames and the bundle's dimension " + std::to_string(models.dim()));
+  const auto started = std::chrono::steady_clock::now();
+  SetTorchThreads(o.threads);
+  GraphBuildSummary s;
+  s.candidates = o.candidates;
+  s.radius = o.radius > 0 ? o.radius : DefaultCandidateRadius(margin_pos, margin_neg);
+  std::vector<GraphEdge> edges;
+  auto dist = [&](std::int64_t i, std::int64_t j) {
+    double d = 0;
+    for (std::int64_t k = 0; k < e.dim; ++k) {
+      const double t = e.row(i)[k] - e.row(j)[k];
+      d += t * t;
+    }
+    return static_cast<float>(std::sqrt(d));
+  };
+  // Chain edges E_o, forced in with their recorded actions.
+  for (int env = 0; env < static_cast<int>(data.environments().size()); ++env) {
+    const std::int64_t off = data.GlobalOffset(env);
+    const auto actions = data.Actions(env);
+    for (const auto& span : data.Trajectories(env))
+      for (std::int64_t t = span.begin; t + 1 < span.begin + span.length; ++t)
+        edges.push_back({static_cast<std::int32_t>(off + t), static_cast<std::int32_t>(off + t + 1),
+                         dist(off + t, off + t + 1), actions[t], true});
+  }
+  s.chain_edges = static_cast<std::int64_t>(edges.size());
+
+  // Candidate pairs (i, j), scored in batches with f†.
+  // f†'s first layer splits as W·[xi, xj] + b = (Wa xi + b) + Wb xj: computed once per node.
+  std::vector<float> half_a(static_cast<size_t>(e.num) * models.ik_hidden()), half_b(half_a.size());
+  models.InverseKinematicsHalves(e.values.data(), static_cast<int>(e.num), half_a.data(), half_b.data());
+  std::vector<std::int32_t> cand_i, cand_j;
+  std::vector<float> logits;
+  std::int64_t work_done = 0;
+  const std::int64_t work_total = e.num;
+  auto flush = [&]() {
+    const int count = static_cast<int>(cand_i.size());
+    if (count == 0) return;
+    logits.resize(static_cast<size_t>(count) * 5);
+    models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), cand_i.data(), cand_j.data(), count,
+                                             logits.data());
+    for (int k = 0; k < count; ++k) {
+      const float* l = &logits[k * 5];
+      const int best = static_cast<int>(std::max_element(l, l + 5) - l);
+      if (best != 0) edges.push_back({cand_i[k], cand_j[k], dist(cand_i[k], cand_j[k]), static_cast<std::int8_t>(best - 1), false});
+    }
+    s.pairs_scored += count;
+    cand_i.clear();
+    cand_j.clear();
+  };
+  auto add = [&](std::int64_t i, std::int64_t j) {
+    cand_i.push_back(static_cast<std::int32_t>(i));
+    cand_j.push_back(static_cast<std::int32_t>(j));
+    if (static_cast<int>(cand_i.size()) >= o.batch_pairs) flush();
+  };
+  for (size_t env = 0; env + 1 < e.env_offsets.size(); ++env) {
+    const std::int64_t begin = e.env_offsets[env], end = e.env_offsets[env + 1];
+    if (o.candidates == "exhaustive") {
+      for (std::int64_t i = begin; i < end; ++i) {
+        for (std::int64_t j = begin; j < end; ++j)
+          if (j != i) add(i, j);
+        if (progress) progress(++work_done, work_total, "");
+      }
+    } else {
+      EmbeddingCloud cloud{e, begin, end - begin};
+      KdTree tree(static_cast<int>(e.dim), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(20));
+      tree.buildIndex();
+      std::vector<std::pair<std::uint32_t, float>> found;
+      const float r2 = static_cast<float>(s.radius * s.radius);
+      for (std::int64_t i = begin; i < end; ++i) {
+        found.clear();
+        tree.radiusSearch(e.row(i), r2, found, nanoflann::SearchParams(32, 0.0f, false));
+        for (const auto& f : found) {
+          const std::int64_t j = begin + f.first;
+          if (j != i) add(i, j);
+        }
+        if (progress) progress(++work_done, work_total, "");
+      }
+    }
+  }
+  flush();
+  ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));
+  s.closure_edges = graph.num_edges() - graph.num_chain_edges();
+  graph.WeakComponents(&s.components);
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (summary) *summary = s;
+  return graph;
+}
+
+}  // namespace o4a::learn

@@ -1,0 +1,252 @@
+#include "o4a/learn/train_heads.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "module_io.h"
+#include "networks.h"
+#include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
+#include "o4a/learn/bundle.h"
+#include "o4a/learn/models.h"
+#include "o4a/learn/torch_runtime.h"
+#include "training_log.h"
+
+namespace o4a::learn {
+
+namespace fs = std::filesystem;
+
+std::string HeadTrainSummary::BriefReport() const {
+  std::ostringstream s;
+  s.precision(4);
+  s << module << ": " << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "")
+    << ", loss " << first_loss << " -> " << final_loss << ", " << samples << (module == "fk" ? " edges" : " nodes");
+  if (module != "fk") s << ", " << components << " component(s)";
+  s << ", " << seconds << " s";
+  return s.str();
+}
+
+namespace {
+
+void CheckInputs(const std::string& bundle_dir, const Embeddings& e, const ConnectivityGraph& g, const BundleInfo& info) {
+  if (e.dim != info.model.embedding_dim)
+    throw InputError("embeddings", "", "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
+                                           std::to_string(info.model.embedding_dim));
+  if (g.num_nodes() != e.num)
+    throw InputError("graph", "", "has " + std::to_string(g.num_nodes()) + " nodes but there are " +
+                                      std::to_string(e.num) + " embeddings");
+  (void)bundle_dir;
+}
+
+torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {
+  const auto all = torch::from_blob(const_cast<float*>(e.values.data()), {e.num, e.dim}, torch::kFloat32);
+  return all.index_select(0, torch::from_blob(const_cast<std::int64_t*>(idx.data()),
+                                              {static_cast<std::int64_t>(idx.size())}, torch::kInt64));
+}
+
+}  // namespace
+
+HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Embeddings& e, const ConnectivityGraph& g,
+                                        const FkTrainOptions& o, bool resume, const ProgressCallback& progress) {
+  const auto started = std::chrono::steady_clock::now();
+  SetTorchThreads(o.threads);
+  TuneAllocatorForTraining();
+  auto models = Models::Load(bundle_dir);
+  BundleInfo info = models->info();
+  CheckInputs(bundle_dir, e, g, info);
+
+  // Co-training labels: f† names the action of every edge.
+  const auto edges = g.Edges();
+  std::vector<float> half_a(static_cast<size_t>(e.num) * models->ik_hidden()), half_b(half_a.size());
+  models->InverseKinematicsHalves(e.values.data(), static_cast<int>(e.num), half_a.data(), half_b.data());
+  std::vector<std::int64_t> src, dst, act;
+  const size_t block = 65536;
+  std::vector<std::int32_t> bi, bj;
+  std::vector<float> logits;
+  for (size_t start = 0; start < edges.size(); start += block) {
+    const size_t end = std::min(edges.size(), start + block);
+    bi.clear();
+    bj.clear();
+    for (size_t k = start; k < end; ++k) {
+      bi.push_back(edges[k].source);
+      bj.push_back(edges[k].target);
+    }
+    logits.resize(bi.size() * 5);
+    models->InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), bi.data(), bj.data(),
+                                              static_cast<int>(bi.size()), logits.data());
+    for (size_t k = start; k < end; ++k) {
+      const float* l = &logits[(k - start) * 5];
+      const int best = static_cast<int>(std::max_element(l, l + 5) - l);
+      int action = best - 1;
+      if (best == 0) {
+        if (!edges[k].chain || edges[k].action < 0) continue;
+        action = edges[k].action;
+      }
+      src.push_back(edges[k].source);
+      dst.push_back(edges[k].target);
+      act.push_back(action);
+    }
+  }
+  if (src.empty()) throw InputError("graph", "", "no edge to train the forward kinematics on");
+
+  torch::manual_seed(static_cast<std::int64_t>(o.seed));
+  FkNet fk(info.model);
+  torch::optim::Adam optimizer(fk->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  Rng rng = Rng(o.seed).Derive(streams::kTraining ^ 0xF0F0);
+  const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / "fk.pt").string();
+  const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"fk", fk.get()}};
+  Checkpoint state;
+  HeadTrainSummary summary;
+  summary.module = "fk";
+  summary.samples = static_cast<std::int64_t>(src.size());
+  if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
+    rng.SetState(state.rng_state);
+    summary.resumed_at = state.step;
+  }
+  CsvLog log((fs::path(bundle_dir) / "logs" / "fk.csv").string(), "step,loss", resume ? state.step : -1);
+  std::vector<double> losses;
+  std::vector<std::int64_t> bs(o.batch_size), bd(o.batch_size), ba(o.batch_size);
+  for (int step = state.step + 1; step <= o.steps; ++step) {
+    for (int k = 0; k < o.batch_size; ++k) {
+      const size_t pick = rng.UniformInt(src.size());
+      bs[k] = src[pick];
+      bd[k] = dst[pick];
+      ba[k] = act[pick];
+    }
+    const auto pred = fk->forward(Rows(e, bs), torch::from_blob(ba.data(), {o.batch_size}, torch::kInt64));
+    const auto loss = torch::mse_loss(pred, Rows(e, bd));
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    losses.push_back(loss.item<double>());
+    if (!std::isfinite(losses.back())) throw InputError(bundle_dir, "fk", "training diverged (loss is not finite)");
+    if (step % o.log_every == 0 || step == o.steps) log.Row(step, {losses.back()});
+    if (step % o.checkpoint_every == 0 || step == o.steps) {
+      state.step = step;
+      rng.GetState(state.rng_state);
+      SaveCheckpoint(ckpt, modules, optimizer, state);
+    }
+    if (progress) {
+      char extra[48];
+      std::snprintf(extra, sizeof extra, "loss %.4f", TailMean(losses, 20));
+      if (!progress(step, o.steps, extra)) throw InputError(bundle_dir, "fk", "training cancelled");
+    }
+  }
+  SaveModule(fk, ForwardKinematicsPath(bundle_dir));
+  info.has_fk = true;
+  WriteBundleInfo(bundle_dir, info);
+  summary.steps = o.steps;
+  summary.first_loss = HeadMean(losses, 20);
+  summary.final_loss = TailMean(losses, 20);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const Embeddings& e,
+                                            const ConnectivityGraph& g, const GeodesicTrainOptions& o, bool resume,
+                                            const ProgressCallback& progress) {
+  SetTorchThreads(o.threads);
+  TuneAllocatorForTraining();
+  BundleInfo info = ReadBundleInfo(bundle_dir);
+  CheckInputs(bundle_dir, e, g, info);
+  std::int32_t n_components = 0;
+  const auto component = g.WeakComponents(&n_components);
+  std::vector<HeadTrainSummary> out;
+  const int n_env = static_cast<int>(e.env_names.size());
+  for (int env = 0; env < n_env; ++env) {
+    const auto started = std::chrono::steady_clock::now();
+    const std::string& name = e.env_names[env];
+    const std::int64_t begin = e.env_offsets[env], end = e.env_offsets[env + 1];
+    HeadTrainSummary summary;
+    summary.module = "geodesic/" + name;
+    summary.samples = end - begin;
+    {
+      std::vector<std::int32_t> seen;
+      for (std::int64_t i = begin; i < end; ++i)
+        if (std::find(seen.begin(), seen.end(), component[i]) == seen.end()) seen.push_back(component[i]);
+      summary.components = static_cast<int>(seen.size());
+    }
+    torch::manual_seed(static_cast<std::int64_t>(o.seed + env));
+    GeodesicNet net(info.model);
+    torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(o.learning_rate));
+    Rng rng = Rng(o.seed).Derive(streams::kTraining ^ (0x6E0 + env));
+    const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / ("geodesic_" + name + ".pt")).string();
+    const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"geodesic", net.get()}};
+    Checkpoint state;
+    if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
+      rng.SetState(state.rng_state);
+      summary.resumed_at = state.step;
+    }
+    CsvLog log((fs::path(bundle_dir) / "logs" / ("geodesic_" + name + ".csv")).string(), "step,loss",
+               resume ? state.step : -1);
+    // Sources are re-drawn every resample_every steps from a stream of their own keyed
+    // by the round, so a resumed run rebuilds exactly the sources it had.
+    std::vector<std::int64_t> sources;
+    std::vector<std::vector<float>> dist;
+    int round = -1;
+    auto resample = [&](int r) {
+      Rng pick = Rng(o.seed + static_cast<std::uint64_t>(env)).Derive(0x5042ULL + static_cast<std::uint64_t>(r));
+      sources.clear();
+      dist.clear();
+      for (int s = 0; s < o.sources; ++s) {
+        const std::int64_t src = begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
+        const auto d = g.Dijkstra(static_cast<std::int32_t>(src));
+        sources.push_back(src);
+        dist.emplace_back(d.begin() + begin, d.begin() + end);
+      }
+      round = r;
+    };
+    std::vector<double> losses;
+    std::vector<std::int64_t> bs(o.batch_size), bt(o.batch_size);
+    std::vector<float> target(o.batch_size);
+    for (int step = state.step + 1; step <= o.steps; ++step) {
+      if ((step - 1) / o.resample_every != round) resample((step - 1) / o.resample_every);
+      for (int k = 0; k < o.batch_size; ++k) {
+        // Only connected pairs: rejection over targets.
+        for (int attempt = 0; attempt < 32; ++attempt) {
+          const size_t s = rng.UniformInt(sources.size());
+          const std::int64_t t = static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(end - begin)));
+          if (std::isfinite(dist[s][t]) || attempt == 31) {
+            bs[k] = sources[s];
+            bt[k] = begin + t;
+            target[k] = std::isfinite(dist[s][t]) ? dist[s][t] : 0.0f;
+            if (!std::isfinite(dist[s][t])) bt[k] = sources[s];  // fall back to the trivial pair
+            break;
+          }
+        }
+      }
+      const auto pred = net->forward(Rows(e, bs), Rows(e, bt));
+      const auto loss = torch::mse_loss(pred, torch::from_blob(target.data(), {o.batch_size}).clone());
+      optimizer.zero_grad();
+      loss.backward();
+      optimizer.step();
+      losses.push_back(loss.item<double>());
+      if (!std::isfinite(losses.back())) throw InputError(bundle_dir, summary.module, "training diverged");
+      if (step % o.log_every == 0 || step == o.steps) log.Row(step, {losses.back()});
+      if (step % o.checkpoint_every == 0 || step == o.steps) {
+        state.step = step;
+        rng.GetState(state.rng_state);
+        SaveCheckpoint(ckpt, modules, optimizer, state);
+      }
+      if (progress) {
+        char extra[64];
+        std::snprintf(extra, sizeof extra, "%s loss %.3f", name.c_str(), TailMean(losses, 20));
+        if (!progress(step, o.steps, extra)) throw InputError(bundle_dir, summary.module, "training cancelled");
+      }
+    }
+    SaveModule(net, GeodesicPath(bundle_dir, name));
+    if (std::find(info.geodesic_envs.begin(), info.geodesic_envs.end(), name) == info.geodesic_envs.end())
+      info.geodesic_envs.push_back(name);
+    WriteBundleInfo(bundle_dir, info);
+    summary.steps = o.steps;
+    summary.first_loss = HeadMean(losses, 20);
+    summary.final_loss = TailMean(losses, 20);
+    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    out.push_back(summary);
+  }
+  return out;
+}
+
+}  // namespace o4a::learn
