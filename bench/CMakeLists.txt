@@ -3,3 +3,7 @@ find_package(benchmark REQUIRED)
 add_executable(o4a_sim_bench sim_bench.cc)
 target_link_libraries(o4a_sim_bench PRIVATE o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_sim_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
+
+add_executable(o4a_learning_quality learning_quality.cc)
+target_link_libraries(o4a_learning_quality PRIVATE o4a_learn o4a_sim o4a_core)
+target_compile_definitions(o4a_learning_quality PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")

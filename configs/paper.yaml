@@ -25,6 +25,7 @@ model:
   encoder: resnet18        # paper §IV-A
   embedding_dim: 256       # authors' Habitat runs
   feature_dim: 128
+  encoder_width: 32        # small encoder channels: 32, 64, 64, 64
   ik_hidden: 512           # f†: 512-512-512-5 (authors' code)
   fk_hidden: 512           # f: 4 linear layers (paper §IV-A)
   geo_hidden: 512          # p+: 6 linear layers (paper §IV-A)

@@ -14,6 +14,7 @@ endfunction()
 o4a_add_test(o4a_core_tests
   SOURCES core/config_test.cc core/rng_test.cc core/grid_topology_test.cc
           core/collision_checker_test.cc core/dataset_test.cc core/one4all_import_test.cc
+          core/connectivity_graph_test.cc
           test_util.cc
   LIBS o4a_core o4a_opencv nlohmann_json::nlohmann_json)
 
@@ -36,3 +37,7 @@ o4a_add_test(o4a_torch_smoke_test
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/cli)
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)
+
+o4a_add_test(o4a_learn_tests
+  SOURCES learn/learn_test.cc test_util.cc
+  LIBS o4a_learn o4a_sim o4a_core)

@@ -30,6 +30,7 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   y << YAML::Key << "image_height" << YAML::Value << info.model.image_height;
   y << YAML::Key << "embedding_dim" << YAML::Value << info.model.embedding_dim;
   y << YAML::Key << "feature_dim" << YAML::Value << info.model.feature_dim;
+  y << YAML::Key << "encoder_width" << YAML::Value << info.model.encoder_width;
   y << YAML::Key << "ik_hidden" << YAML::Value << info.model.ik_hidden;
   y << YAML::Key << "fk_hidden" << YAML::Value << info.model.fk_hidden;
   y << YAML::Key << "geo_hidden" << YAML::Value << info.model.geo_hidden;
@@ -78,6 +79,7 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
     info.model.image_height = need(m, "image_height").as<int>();
     info.model.embedding_dim = need(m, "embedding_dim").as<int>();
     info.model.feature_dim = need(m, "feature_dim").as<int>();
+    info.model.encoder_width = need(m, "encoder_width").as<int>();
     info.model.ik_hidden = need(m, "ik_hidden").as<int>();
     info.model.fk_hidden = need(m, "fk_hidden").as<int>();
     info.model.geo_hidden = need(m, "geo_hidden").as<int>();

@@ -51,6 +51,7 @@ struct Models::Impl {
   std::vector<GeodesicNet> geodesic;
   std::unique_ptr<EigenMlp> ik_eigen, fk_eigen;
   std::vector<EigenMlp> geo_code_eigen, geo_head_eigen;
+  std::vector<float> geo_scale;
 };
 
 Models::Models() : impl_(std::make_unique<Impl>()) {}
@@ -78,6 +79,7 @@ std::unique_ptr<Models> Models::Load(const std::string& dir) {
     LoadModule(g, GeodesicPath(dir, env));
     p.geo_code_eigen.emplace_back(g->code);
     p.geo_head_eigen.emplace_back(g->head);
+    p.geo_scale.push_back(g->scale.item<float>());
     p.geodesic.push_back(g);
   }
   return m;
@@ -179,7 +181,7 @@ void Models::Geodesic(int env, const float* xs, const float* xt, int count, floa
   const RowMatrix y = impl_->geo_head_eigen[env].Forward(diff);
   for (int k = 0; k < count; ++k) {
     const float v = y(k, 0);
-    out[k] = (v > 0 ? v : std::expm1(v)) + 1.0f;  // ELU + 1
+    out[k] = ((v > 0 ? v : std::expm1(v)) + 1.0f) * impl_->geo_scale[env];  // (ELU + 1) · scale
   }
 }
 

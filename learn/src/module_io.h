@@ -22,11 +22,22 @@ void SaveModule(const ModuleHolder& module, const std::string& path) {
 template <typename ModuleHolder>
 void LoadModule(ModuleHolder& module, const std::string& path) {
   if (!std::filesystem::exists(path)) throw InputError(path, "", "module file missing");
+  // torch::load replaces tensors whatever their shape: check against the module built
+  // from bundle.yaml.
+  std::vector<std::pair<std::string, std::vector<std::int64_t>>> expected;
+  for (const auto& p : module->named_parameters()) expected.push_back({p.key(), p.value().sizes().vec()});
   try {
     torch::load(module, path);
   } catch (const c10::Error& e) {
     std::string what = e.what_without_backtrace();
-    throw InputError(path, "", "cannot load module (wrong shapes or not a module file): " + what.substr(0, 300));
+    throw InputError(path, "", "cannot load module (not a module file, or truncated): " + what.substr(0, 200));
+  }
+  const auto loaded = module->named_parameters();
+  for (const auto& [name, sizes] : expected) {
+    const auto* p = loaded.find(name);
+    if (p == nullptr || p->sizes().vec() != sizes)
+      throw InputError(path, name, "weights do not match the shapes bundle.yaml describes (was it edited, or "
+                                   "mixed with another bundle?)");
   }
 }
 

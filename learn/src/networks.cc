@@ -23,12 +23,12 @@ torch::Tensor MlpImpl::forward(torch::Tensor x) {
 
 namespace {
 
-nn::Sequential SmallEncoder() {
+nn::Sequential SmallEncoder(int w) {
   // Four stride-2 convolutions: 64×64 → 4×4, then pooled to a fixed 4×4 for any size.
-  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, 32, 5).stride(2).padding(2)), nn::ReLU(),
-                        nn::Conv2d(nn::Conv2dOptions(32, 64, 3).stride(2).padding(1)), nn::ReLU(),
-                        nn::Conv2d(nn::Conv2dOptions(64, 64, 3).stride(2).padding(1)), nn::ReLU(),
-                        nn::Conv2d(nn::Conv2dOptions(64, 64, 3).stride(2).padding(1)), nn::ReLU(),
+  return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, w, 5).stride(2).padding(2)), nn::ReLU(),
+                        nn::Conv2d(nn::Conv2dOptions(w, 2 * w, 3).stride(2).padding(1)), nn::ReLU(),
+                        nn::Conv2d(nn::Conv2dOptions(2 * w, 2 * w, 3).stride(2).padding(1)), nn::ReLU(),
+                        nn::Conv2d(nn::Conv2dOptions(2 * w, 2 * w, 3).stride(2).padding(1)), nn::ReLU(),
                         nn::AdaptiveAvgPool2d(nn::AdaptiveAvgPool2dOptions({4, 4})), nn::Flatten());
 }
 
@@ -71,8 +71,8 @@ nn::Sequential ResNet18Encoder() {
 
 BackboneNetImpl::BackboneNetImpl(const ModelOptions& o) : feature_dim(o.feature_dim) {
   const bool small = o.encoder == "small";
-  encoder = register_module("encoder", small ? SmallEncoder() : ResNet18Encoder());
-  encoder_out = register_module("encoder_out", nn::Linear(small ? 64 * 16 : 512, o.feature_dim));
+  encoder = register_module("encoder", small ? SmallEncoder(o.encoder_width) : ResNet18Encoder());
+  encoder_out = register_module("encoder_out", nn::Linear(small ? 2 * o.encoder_width * 16 : 512, o.feature_dim));
   // Five Conv1d layers fuse the two cameras' feature vectors (paper §IV-A).
   fusion = register_module(
       "fusion", nn::Sequential(nn::Conv1d(nn::Conv1dOptions(2, 16, 3).padding(1)), nn::ReLU(),
@@ -111,6 +111,7 @@ torch::Tensor FkNetImpl::forward(torch::Tensor x, torch::Tensor actions) {
 }
 
 GeodesicNetImpl::GeodesicNetImpl(const ModelOptions& o) {
+  scale = register_buffer("scale", torch::ones({1}));
   code = register_module("code", Mlp(std::vector<int>{o.embedding_dim, o.geo_hidden, o.geo_hidden, o.geo_code_dim}));
   head = register_module("head", Mlp(std::vector<int>{o.geo_code_dim, o.geo_hidden, o.geo_hidden, 1}));
 }
@@ -118,7 +119,7 @@ GeodesicNetImpl::GeodesicNetImpl(const ModelOptions& o) {
 torch::Tensor GeodesicNetImpl::Code(torch::Tensor x) { return code->forward(x); }
 
 torch::Tensor GeodesicNetImpl::forward(torch::Tensor xs, torch::Tensor xt) {
-  return torch::elu(head->forward(Code(xt) - Code(xs))).squeeze(1) + 1.0;
+  return (torch::elu(head->forward(Code(xt) - Code(xs))).squeeze(1) + 1.0) * scale;
 }
 
 }  // namespace o4a::learn

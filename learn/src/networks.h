@@ -48,13 +48,17 @@ struct FkNetImpl : torch::nn::Module {
 };
 TORCH_MODULE(FkNet);
 
-// p+: code g(x) per image and a head on g(x_t) − g(x_s) ending in ELU + 1 (non-negative).
+// p+: code g(x) per image and a head on g(x_t) − g(x_s) ending in ELU + 1 (non-negative),
+// times a fixed scale.
 struct GeodesicNetImpl : torch::nn::Module {
   explicit GeodesicNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor xs, torch::Tensor xt);
   torch::Tensor Code(torch::Tensor x);
   Mlp code{nullptr};
   Mlp head{nullptr};
+  // Distances are regressed in units of `scale` (the mean training target), so the
+  // head works near 1 whatever the graph's units; saved with the weights.
+  torch::Tensor scale;
 };
 TORCH_MODULE(GeodesicNet);
 

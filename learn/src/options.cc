@@ -21,7 +21,7 @@ T Checked(T options, const Config& c, const char* section) {
 bool ModelOptions::IsValid(std::string* why) const {
   if (encoder != "small" && encoder != "resnet18") return Fail(why, "model.encoder must be small or resnet18");
   if (image_width < 16 || image_height < 16) return Fail(why, "model images must be at least 16 px");
-  if (embedding_dim < 2 || feature_dim < 4 || ik_hidden < 4 || fk_hidden < 4 || geo_hidden < 4 || geo_code_dim < 2)
+  if (embedding_dim < 2 || feature_dim < 4 || encoder_width < 2 || ik_hidden < 4 || fk_hidden < 4 || geo_hidden < 4 || geo_code_dim < 2)
     return Fail(why, "model sizes must be positive");
   return true;
 }
@@ -33,6 +33,7 @@ ModelOptions ModelOptions::FromConfig(const Config& c) {
   o.image_height = static_cast<int>(c.GetInt("sim.image_height", o.image_height));
   o.embedding_dim = static_cast<int>(c.GetInt("model.embedding_dim", o.embedding_dim));
   o.feature_dim = static_cast<int>(c.GetInt("model.feature_dim", o.feature_dim));
+  o.encoder_width = static_cast<int>(c.GetInt("model.encoder_width", o.encoder_width));
   o.ik_hidden = static_cast<int>(c.GetInt("model.ik_hidden", o.ik_hidden));
   o.fk_hidden = static_cast<int>(c.GetInt("model.fk_hidden", o.fk_hidden));
   o.geo_hidden = static_cast<int>(c.GetInt("model.geo_hidden", o.geo_hidden));

@@ -175,12 +175,6 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
     const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / ("geodesic_" + name + ".pt")).string();
     const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"geodesic", net.get()}};
     Checkpoint state;
-    if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
-      rng.SetState(state.rng_state);
-      summary.resumed_at = state.step;
-    }
-    CsvLog log((fs::path(bundle_dir) / "logs" / ("geodesic_" + name + ".csv")).string(), "step,loss",
-               resume ? state.step : -1);
     // Sources are re-drawn every resample_every steps from a stream of their own keyed
     // by the round, so a resumed run rebuilds exactly the sources it had.
     std::vector<std::int64_t> sources;
@@ -198,9 +192,31 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       }
       round = r;
     };
+    // The regression scale: the mean finite distance from the first round's sources
+    // (deterministic, so a resumed run sets the same value before loading its weights).
+    resample(0);
+    {
+      double sum = 0;
+      std::int64_t count = 0;
+      for (const auto& d : dist)
+        for (float v : d)
+          if (std::isfinite(v)) {
+            sum += v;
+            ++count;
+          }
+      torch::NoGradGuard no_grad;
+      net->scale.fill_(count > 0 && sum > 0 ? static_cast<float>(sum / count) : 1.0f);
+    }
+    if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
+      rng.SetState(state.rng_state);
+      summary.resumed_at = state.step;
+    }
+    CsvLog log((fs::path(bundle_dir) / "logs" / ("geodesic_" + name + ".csv")).string(), "step,loss",
+               resume ? state.step : -1);
     std::vector<double> losses;
     std::vector<std::int64_t> bs(o.batch_size), bt(o.batch_size);
     std::vector<float> target(o.batch_size);
+    const float scale = net->scale.item<float>();
     for (int step = state.step + 1; step <= o.steps; ++step) {
       if ((step - 1) / o.resample_every != round) resample((step - 1) / o.resample_every);
       for (int k = 0; k < o.batch_size; ++k) {
@@ -218,7 +234,8 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
         }
       }
       const auto pred = net->forward(Rows(e, bs), Rows(e, bt));
-      const auto loss = torch::mse_loss(pred, torch::from_blob(target.data(), {o.batch_size}).clone());
+      // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
+      const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();

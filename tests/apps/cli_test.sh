@@ -51,3 +51,47 @@ set +e
 set -e
 [ $rc -eq 2 ] && grep -q "collect.stepz" "$OUT/err2.txt" || fail "typo in --set not reported"
 echo "cli end-to-end ok"
+
+# Training from the CLI on a tiny config, killed mid-run and resumed: the resumed run's
+# loss log equals an uninterrupted run's.
+TINY=(--set sim.image_width=32 --set sim.image_height=32 --set model.embedding_dim=16 --set model.feature_dim=32
+      --set model.encoder_width=8 --set model.ik_hidden=64 --set model.fk_hidden=64 --set model.geo_hidden=64
+      --set model.geo_code_dim=8 --set train_local.batch_size=32 --set train_local.checkpoint_every=10
+      --set train_local.log_every=5 --set train_local.validation_fraction=0.2 --set train_fk.steps=20
+      --set train_fk.batch_size=64 --set train_geodesic.steps=20 --set train_geodesic.batch_size=64
+      --set train_geodesic.sources=4 --set graph.radius=10)
+"$O4A" collect --map apartment --trajectories 5 --steps 60 --image-size 32 --seed 5 --out "$OUT/tiny.h5" >/dev/null 2>&1
+"$O4A" train local --data "$OUT/tiny.h5" --out "$OUT/full" --threads 2 "${TINY[@]}" --set train_local.steps=300 >/dev/null 2>&1
+"$O4A" train local --data "$OUT/tiny.h5" --out "$OUT/killed" --threads 2 "${TINY[@]}" --set train_local.steps=300 >/dev/null 2>&1 &
+pid=$!
+for _ in $(seq 1 600); do
+  [ -f "$OUT/killed/logs/local.csv" ] && [ "$(wc -l < "$OUT/killed/logs/local.csv")" -ge 30 ] && break
+  sleep 0.1
+done
+kill -9 $pid 2>/dev/null || fail "the training run finished before it could be killed"
+wait $pid 2>/dev/null || true
+[ -f "$OUT/killed/checkpoints/local.pt" ] || fail "no checkpoint after the kill"
+"$O4A" train local --data "$OUT/tiny.h5" --out "$OUT/killed" --threads 2 "${TINY[@]}" --set train_local.steps=300 --resume \
+  > "$OUT/resume.txt" 2>/dev/null
+grep -q "resumed at" "$OUT/resume.txt" || fail "resume did not start from the checkpoint"
+cmp -s "$OUT/full/logs/local.csv" "$OUT/killed/logs/local.csv" || fail "resumed run differs from the uninterrupted one"
+
+# The rest of the pipeline from the CLI: embed, graph (+ GraphML), fk, geodesic.
+"$O4A" embed --bundle "$OUT/full" --data "$OUT/tiny.h5" --out "$OUT/emb.h5" >/dev/null 2>&1
+"$O4A" graph build --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --data "$OUT/tiny.h5" --out "$OUT/graph.h5" \
+  --graphml "$OUT/graph.graphml" > "$OUT/graph.txt" 2>/dev/null
+grep -q "chain" "$OUT/graph.txt" || fail "graph build printed no summary"
+/usr/bin/python3 - "$OUT/graph.graphml" <<'PY'
+import sys, xml.etree.ElementTree as ET
+ns = {"g": "http://graphml.graphdrawing.org/xmlns"}
+root = ET.parse(sys.argv[1]).getroot()
+graph = root.find("g:graph", ns)
+assert graph.get("edgedefault") == "directed"
+assert len(graph.findall("g:node", ns)) == 300
+assert len(graph.findall("g:edge", ns)) >= 295  # at least the chain
+PY
+"$O4A" train fk --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" >/dev/null 2>&1
+"$O4A" train geodesic --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" >/dev/null 2>&1
+grep -q "geodesic: \[apartment\]" "$OUT/full/bundle.yaml" || fail "bundle lacks the geodesic regressor"
+grep -q "fk: true" "$OUT/full/bundle.yaml" || fail "bundle lacks the forward kinematics"
+echo "cli training end-to-end ok"

@@ -16,6 +16,7 @@ struct ModelOptions {
   int image_height = 64;
   int embedding_dim = 64;  // n; the authors used 256
   int feature_dim = 128;   // per-camera features before the Conv1d fusion
+  int encoder_width = 32;  // channels of the small encoder's first layer (then 2×, 2×, 2×)
   int ik_hidden = 512;     // authors: 512-512-512-5
   int fk_hidden = 512;     // 4 linear layers (paper §IV-A)
   int geo_hidden = 512;    // 6 linear layers in all (paper §IV-A)

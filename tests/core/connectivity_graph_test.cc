@@ -1,0 +1,104 @@
+#include "o4a/core/connectivity_graph.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "o4a/core/embeddings_file.h"
+#include "o4a/core/errors.h"
+#include "o4a/core/hdf5_file.h"
+#include "test_util.h"
+
+namespace o4a {
+namespace {
+
+ConnectivityGraph Sample() {
+  // 0 → 1 → 2 → 3 chain, a shortcut 0 → 3, and a second component {4, 5}.
+  return ConnectivityGraph(6, {{0, 1, 1.0f, 1, true},
+                               {1, 2, 1.0f, 1, true},
+                               {2, 3, 1.0f, 2, true},
+                               {0, 3, 2.5f, 1, false},
+                               {0, 1, 9.0f, 3, false},  // duplicate of a chain edge: dropped
+                               {4, 5, 1.0f, 1, true}});
+}
+
+TEST(ConnectivityGraph, CsrDeduplicatesKeepingTheChainEdge) {
+  const auto g = Sample();
+  EXPECT_EQ(g.num_nodes(), 6);
+  EXPECT_EQ(g.num_edges(), 5);
+  EXPECT_EQ(g.num_chain_edges(), 4);
+  const auto edges = g.Edges();
+  EXPECT_EQ(edges[0].target, 1);
+  EXPECT_TRUE(edges[0].chain);
+  EXPECT_FLOAT_EQ(edges[0].weight, 1.0f);
+}
+
+TEST(ConnectivityGraph, DijkstraFollowsDirectedEdges) {
+  const auto g = Sample();
+  const auto d = g.Dijkstra(0);
+  EXPECT_FLOAT_EQ(d[3], 2.5f);  // the shortcut beats the chain's 3
+  EXPECT_FLOAT_EQ(d[2], 2.0f);
+  EXPECT_TRUE(std::isinf(d[4]));
+  EXPECT_TRUE(std::isinf(g.Dijkstra(3)[0]));  // no edge back
+  std::int32_t n = 0;
+  const auto labels = g.WeakComponents(&n);
+  EXPECT_EQ(n, 2);
+  EXPECT_EQ(labels[0], labels[3]);
+  EXPECT_NE(labels[0], labels[4]);
+}
+
+TEST(ConnectivityGraph, H5RoundTripAndGraphML) {
+  const std::string dir = test::TempDir();
+  const auto g = Sample();
+  WriteGraphH5(g, dir + "/g.h5", "x: 1\n");
+  const auto back = ReadGraphH5(dir + "/g.h5");
+  EXPECT_EQ(back.num_edges(), g.num_edges());
+  EXPECT_EQ(back.targets(), g.targets());
+  EXPECT_EQ(back.actions(), g.actions());
+  WriteGraphML(g, dir + "/g.graphml");
+  std::ifstream in(dir + "/g.graphml");
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("edgedefault=\"directed\""), std::string::npos);
+  EXPECT_NE(text.find("<data key=\"frame\">5</data>"), std::string::npos);
+  EXPECT_NE(text.find("<data key=\"weight\">2.5</data>"), std::string::npos);
+}
+
+TEST(ConnectivityGraph, BadGraphFilesAreRejected) {
+  const std::string dir = test::TempDir();
+  H5File f = H5File::Create(dir + "/bad.h5");
+  f.WriteAttribute("/", "format", std::string("o4a.graph"));
+  f.WriteAttribute("/", "format_version", std::int64_t{1});
+  f.WriteAttribute("/", "num_nodes", std::int64_t{3});
+  f.Write<std::int32_t>("/edges", {1, 2}, std::vector<std::int32_t>{0, 7});
+  f.Write<float>("/weight", {1}, std::vector<float>{1.0f});
+  f.Write<std::int8_t>("/action", {1}, std::vector<std::int8_t>{1});
+  f.Write<std::int8_t>("/chain", {1}, std::vector<std::int8_t>{1});
+  f.Close();
+  try {
+    ReadGraphH5(dir + "/bad.h5");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("unknown node id"), std::string::npos);
+  }
+}
+
+TEST(Embeddings, RoundTripAndNaNRejection) {
+  const std::string dir = test::TempDir();
+  Embeddings e;
+  e.num = 3;
+  e.dim = 2;
+  e.values = {0, 1, 2, 3, 4, 5};
+  e.env_names = {"a", "b"};
+  e.env_offsets = {0, 2, 3};
+  WriteEmbeddings(e, dir + "/e.h5", "");
+  const auto back = ReadEmbeddings(dir + "/e.h5");
+  EXPECT_EQ(back.values, e.values);
+  EXPECT_EQ(back.env_names, e.env_names);
+  e.values[3] = std::nanf("");
+  WriteEmbeddings(e, dir + "/nan.h5", "");
+  EXPECT_THROW(ReadEmbeddings(dir + "/nan.h5"), InputError);
+}
+
+}  // namespace
+}  // namespace o4a

@@ -1,0 +1,239 @@
+// The learning pipeline on a tiny dataset (32×32 views, a few hundred frames): losses
+// fall, f† beats chance, the graph finds true loop closures, resume is exact, bundles
+// round-trip, and bad bundles are rejected.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "o4a/core/config.h"
+#include "o4a/core/errors.h"
+#include "o4a/learn/bundle.h"
+#include "o4a/learn/graph_builder.h"
+#include "o4a/learn/models.h"
+#include "o4a/learn/train_heads.h"
+#include "o4a/learn/train_local.h"
+#include "o4a/sim/explorer.h"
+#include "o4a/sim/map_loader.h"
+
+namespace o4a::learn {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string& Root() {
+  static const std::string root = [] {
+    const char* base = std::getenv("O4A_TEST_TMP");
+    // One folder per process: ctest runs each test in its own process, in parallel.
+    const std::string dir = std::string(base ? base : "/tmp/o4a_test") + "/learn_fixture_" + std::to_string(getpid());
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+  }();
+  return root;
+}
+
+ModelOptions TinyModel() {
+  ModelOptions m;
+  m.image_width = m.image_height = 32;
+  m.embedding_dim = 16;
+  m.feature_dim = 32;
+  m.encoder_width = 8;
+  m.ik_hidden = m.fk_hidden = m.geo_hidden = 64;
+  m.geo_code_dim = 8;
+  return m;
+}
+
+LocalTrainOptions TinyLocal(int steps) {
+  LocalTrainOptions o;
+  o.steps = steps;
+  o.batch_size = 32;
+  o.checkpoint_every = 10;
+  o.log_every = 5;
+  o.validation_fraction = 0.2;
+  o.learning_rate = 2e-3;  // a tiny model learns faster than the paper's rate allows in seconds
+  o.threads = 2;
+  return o;
+}
+
+// A tiny dataset on the default map (which has loops), collected once.
+const std::string& DataPath() {
+  static const std::string path = [] {
+    sim::SimulatorOptions so;
+    so.camera.width = so.camera.height = 32;
+    const sim::World world(sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so, "apartment");
+    const std::string p = Root() + "/data.h5";
+    DatasetWriter w(p, "");
+    w.BeginEnvironment(sim::MakeEnvironmentInfo("apartment", "apartment", so, 1));
+    sim::CollectOptions c;
+    c.trajectories = 10;
+    c.explorer.steps = 120;
+    sim::CollectEnvironment(world, c, 1, &w, nullptr);
+    w.EndEnvironment();
+    w.Finish();
+    return p;
+  }();
+  return path;
+}
+
+// One trained bundle shared by the tests that only read it.
+const std::string& TrainedBundle() {
+  static const std::string dir = [] {
+    const std::string d = Root() + "/bundle";
+    const auto data = DatasetReader::Open(DataPath());
+    TrainLocal(data, TinyModel(), TinyLocal(800), d, "", false, nullptr);
+    return d;
+  }();
+  return dir;
+}
+
+TEST(LearnOptions, DefaultsAreValid) {
+  std::string why;
+  EXPECT_TRUE(ModelOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(LocalTrainOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(FkTrainOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(GeodesicTrainOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(GraphBuildOptions{}.IsValid(&why)) << why;
+  const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
+  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).learning_rate, 5e-4);
+  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
+}
+
+TEST(TrainLocal, LossFallsAndInverseKinematicsBeatsChance) {
+  const auto data = DatasetReader::Open(DataPath());
+  const std::string dir = Root() + "/local_quality";
+  const auto s = TrainLocal(data, TinyModel(), TinyLocal(800), dir, "", false, nullptr);
+  EXPECT_LT(s.final_loss, 0.7 * s.first_loss);
+  EXPECT_GT(s.val_pairs, 100);
+  // Five classes (chance 0.2); the most frequent action alone would score about 0.45.
+  EXPECT_GT(s.val_action_accuracy, 0.5) << s.BriefReport();
+  EXPECT_GT(s.val_connected_recall, 0.6) << s.BriefReport();
+  EXPECT_GT(s.val_negative_accuracy, 0.9) << s.BriefReport();
+  EXPECT_TRUE(fs::exists(dir + "/logs/local.csv"));
+}
+
+TEST(TrainLocal, ResumeAfterAnInterruptionGivesTheSameModel) {
+  const auto data = DatasetReader::Open(DataPath());
+  const std::string a = Root() + "/resume_a", b = Root() + "/resume_b";
+  TrainLocal(data, TinyModel(), TinyLocal(40), a, "", false, nullptr);
+  // Interrupt run b at step 23 (the progress callback cancels it); the last checkpoint is at 20.
+  EXPECT_THROW(TrainLocal(data, TinyModel(), TinyLocal(40), b, "", false,
+                          [](std::int64_t done, std::int64_t, const std::string&) { return done < 23; }),
+               InputError);
+  const auto resumed = TrainLocal(data, TinyModel(), TinyLocal(40), b, "", true, nullptr);
+  EXPECT_EQ(resumed.resumed_at, 20);
+  auto read = [](const std::string& p) {
+    std::ifstream in(p, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  };
+  EXPECT_EQ(read(a + "/logs/local.csv"), read(b + "/logs/local.csv"));
+  const auto ma = Models::Load(a), mb = Models::Load(b);
+  const auto img = DatasetReader::Open(DataPath());
+  const Image f = img.ReadImage(0, 5, false), k = img.ReadImage(0, 5, true);
+  EXPECT_EQ(ma->Embed(f, k), mb->Embed(f, k));
+}
+
+TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
+  const std::string dir = TrainedBundle();
+  const auto data = DatasetReader::Open(DataPath());
+  const auto models = Models::Load(dir);
+  const Embeddings e = EmbedDataset(*models, data, nullptr);
+  ASSERT_EQ(e.num, data.TotalFrames());
+  GraphBuildSummary radius_summary, exhaustive_summary;
+  // A radius of m- (rather than the default m+ + (m- - m+)/4, which suits a fully trained
+  // model): the k-d tree path must then agree with the exhaustive one.
+  GraphBuildOptions go;
+  go.radius = 10.0;
+  const auto g = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &radius_summary);
+  go.candidates = "exhaustive";
+  const auto gx = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &exhaustive_summary);
+  EXPECT_EQ(radius_summary.chain_edges, data.TotalFrames() - 10);
+  EXPECT_GT(exhaustive_summary.pairs_scored, radius_summary.pairs_scored);
+  // Radius candidates find (almost) every edge the exhaustive search finds.
+  std::int64_t common = 0;
+  const auto ex_edges = gx.Edges();
+  for (const auto& ed : g.Edges())
+    for (std::int64_t k = gx.offsets()[ed.source]; k < gx.offsets()[ed.source + 1]; ++k) common += gx.targets()[k] == ed.target;
+  EXPECT_GE(common, static_cast<std::int64_t>(0.95 * ex_edges.size()));
+  // Some loop closures join frames that are truly one action apart (test-side ground truth).
+  const auto poses = data.GroundTruthPoses(0);
+  int true_closures = 0;
+  for (const auto& ed : g.Edges()) {
+    if (ed.chain) continue;
+    const auto &p = poses[ed.source], &q = poses[ed.target];
+    if (std::abs(ed.source - ed.target) > 3 && Distance(p.position(), q.position()) < 0.3 &&
+        std::abs(WrapAngle(p.theta - q.theta)) < DegToRad(17))
+      ++true_closures;
+  }
+  EXPECT_GT(true_closures, 0);
+
+  FkTrainOptions fo;
+  fo.steps = 60;
+  fo.batch_size = 64;
+  fo.log_every = 10;
+  const auto fs_ = TrainForwardKinematics(dir, e, g, fo, false, nullptr);
+  EXPECT_LT(fs_.final_loss, fs_.first_loss);
+  GeodesicTrainOptions gopt;
+  gopt.steps = 150;
+  gopt.batch_size = 64;
+  gopt.sources = 8;
+  gopt.resample_every = 50;
+  const auto gs = TrainGeodesic(dir, e, g, gopt, false, nullptr);
+  ASSERT_EQ(gs.size(), 1u);
+  EXPECT_LT(gs[0].final_loss, 0.5 * gs[0].first_loss);
+
+  // The bundle now holds every module; Eigen and libtorch heads agree.
+  const auto full = Models::Load(dir);
+  ASSERT_TRUE(full->has_fk());
+  ASSERT_EQ(full->GeodesicIndex("apartment"), 0);
+  const int n = 64;
+  std::vector<std::int8_t> actions(n);
+  for (int k = 0; k < n; ++k) actions[k] = static_cast<std::int8_t>(k % 4);
+  std::vector<float> a(n * e.dim), b(a.size()), pe(n), pt(n);
+  full->ForwardKinematics(e.row(0), actions.data(), n, a.data());
+  full->ForwardKinematicsTorch(e.row(0), actions.data(), n, b.data());
+  for (size_t k = 0; k < a.size(); ++k) ASSERT_NEAR(a[k], b[k], 1e-4);
+  full->Geodesic(0, e.row(0), e.row(n), n, pe.data());
+  full->GeodesicTorch(0, e.row(0), e.row(n), n, pt.data());
+  for (int k = 0; k < n; ++k) {
+    ASSERT_NEAR(pe[k], pt[k], 1e-4);
+    EXPECT_GE(pe[k], 0.0f);  // p+ is non-negative by construction
+  }
+}
+
+TEST(Bundle, BadBundlesAreRejectedClearly) {
+  const std::string good = TrainedBundle();
+  const std::string dir = Root() + "/bad_bundle";
+  EXPECT_THROW(Models::Load(dir), InputError);  // no bundle.yaml
+  fs::create_directories(dir);
+  fs::copy(good, dir, fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  // A truncated module file.
+  fs::resize_file(BackbonePath(dir), 100);
+  EXPECT_THROW(Models::Load(dir), InputError);
+  fs::copy_file(BackbonePath(good), BackbonePath(dir), fs::copy_options::overwrite_existing);
+  // Shapes that do not match the weights.
+  BundleInfo info = ReadBundleInfo(dir);
+  info.model.embedding_dim = 24;
+  WriteBundleInfo(dir, info);
+  try {
+    Models::Load(dir);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("backbone.pt"), std::string::npos) << e.what();
+  }
+  // Another version.
+  std::ofstream(dir + "/bundle.yaml") << "format: o4a.bundle\nformat_version: 9\n";
+  EXPECT_THROW(ReadBundleInfo(dir), InputError);
+}
+
+TEST(TrainLocal, DatasetOfTheWrongImageSizeIsRejected) {
+  auto model = TinyModel();
+  model.image_width = model.image_height = 48;
+  const auto data = DatasetReader::Open(DataPath());
+  EXPECT_THROW(TrainLocal(data, model, TinyLocal(5), Root() + "/wrong_size", "", false, nullptr), InputError);
+}
+
+}  // namespace
+}  // namespace o4a::learn
