@@ -83,6 +83,7 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
                                           " frames and the bundle's dimension " + std::to_string(models.dim()));
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
+  TuneAllocatorForTraining();  // the scoring batches are large, fixed-size allocations
   GraphBuildSummary s;
   s.candidates = o.candidates;
   s.radius = o.radius > 0 ? o.radius : DefaultCandidateRadius(margin_pos, margin_neg);

@@ -94,4 +94,9 @@ PY
 "$O4A" train geodesic --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" >/dev/null 2>&1
 grep -q "geodesic: \[apartment\]" "$OUT/full/bundle.yaml" || fail "bundle lacks the geodesic regressor"
 grep -q "fk: true" "$OUT/full/bundle.yaml" || fail "bundle lacks the forward kinematics"
+"$O4A" train all --data "$OUT/tiny.h5" --out "$OUT/all" --threads 2 "${TINY[@]}" --set train_local.steps=50 \
+  > "$OUT/all.txt" 2>/dev/null
+for f in backbone.pt ik.pt fk.pt geodesic/apartment.pt embeddings.h5 graph.h5 logs/local.csv logs/fk.csv; do
+  [ -s "$OUT/all/$f" ] || fail "train all did not write $f"
+done
 echo "cli training end-to-end ok"
