@@ -1,5 +1,5 @@
-// f and p+ heads: Eigen forward pass vs libtorch, same weights, by batch size (one
-// thread). Navigation evaluates a handful of candidates per step, graph building and
+// f and p+ heads: o4a's Models path (Eigen matrix-vector for ≤ 8 rows, libtorch above)
+// vs libtorch alone, same weights, by batch size (one thread). Navigation evaluates a handful of candidates per step, graph building and
 // training evaluate thousands. Builds a bundle with the demo model sizes on the fly.
 #include <benchmark/benchmark.h>
 
@@ -85,9 +85,9 @@ void BM_Geodesic(benchmark::State& state) {
   }
 }
 
-BENCHMARK(BM_ForwardKinematics<false>)->Name("fk/eigen")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForwardKinematics<false>)->Name("fk/models(eigen<=8,torch>8)")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_ForwardKinematics<true>)->Name("fk/torch")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Geodesic<false>)->Name("geodesic/eigen")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Geodesic<false>)->Name("geodesic/models(eigen<=8,torch>8)")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_Geodesic<true>)->Name("geodesic/torch")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

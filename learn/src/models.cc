@@ -25,15 +25,22 @@ struct EigenMlp {
       b.emplace_back(Eigen::Map<const Eigen::VectorXf>(bias.data_ptr<float>(), bias.size(0)));
     }
   }
-  // Rows of `x` are inputs; returns rows of outputs.
-  RowMatrix Forward(RowMatrix x) const {
-    for (size_t i = 0; i < w.size(); ++i) {
-      RowMatrix y = x * w[i].transpose();
-      y.rowwise() += b[i].transpose();
-      if (i + 1 < w.size()) y = y.cwiseMax(0.0f);
-      x = std::move(y);
+  // Rows of `x` are inputs; returns rows of outputs. Row by row (matrix-vector
+  // products): for the few rows of navigation this beats Eigen's GEMM (BENCHMARKS.md).
+  RowMatrix Forward(const RowMatrix& x) const {
+    RowMatrix out(x.rows(), w.back().rows());
+    Eigen::VectorXf v, y;
+    for (Eigen::Index r = 0; r < x.rows(); ++r) {
+      v = x.row(r).transpose();
+      for (size_t i = 0; i < w.size(); ++i) {
+        y.noalias() = w[i] * v;
+        y += b[i];
+        if (i + 1 < w.size()) y = y.cwiseMax(0.0f);
+        v.swap(y);
+      }
+      out.row(r) = v.transpose();
     }
-    return x;
+    return out;
   }
 };
 
@@ -160,8 +167,12 @@ void Models::InverseKinematicsLogitsFromHalves(const float* a, const float* b, c
   std::memcpy(logits, x.data_ptr<float>(), sizeof(float) * count * kNumIkClasses);
 }
 
+// Batches above this size go through libtorch (OpenBLAS GEMM), below through Eigen.
+constexpr int kEigenMaxRows = 8;
+
 void Models::ForwardKinematics(const float* x, const std::int8_t* actions, int count, float* out) const {
   O4A_CHECK(impl_->fk_eigen != nullptr, "the bundle has no forward kinematics head");
+  if (count > kEigenMaxRows) return ForwardKinematicsTorch(x, actions, count, out);
   const int n = dim();
   RowMatrix in = RowMatrix::Zero(count, n + 4);
   in.leftCols(n) = Eigen::Map<const RowMatrix>(x, count, n);
@@ -174,6 +185,7 @@ void Models::ForwardKinematics(const float* x, const std::int8_t* actions, int c
 
 void Models::Geodesic(int env, const float* xs, const float* xt, int count, float* out) const {
   O4A_CHECK(env >= 0 && env < static_cast<int>(impl_->geodesic.size()), "unknown geodesic regressor");
+  if (count > kEigenMaxRows) return GeodesicTorch(env, xs, xt, count, out);
   const int n = dim();
   const auto& code = impl_->geo_code_eigen[env];
   const RowMatrix diff = code.Forward(Eigen::Map<const RowMatrix>(xt, count, n)) -
