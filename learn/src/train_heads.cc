@@ -107,6 +107,7 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
   }
   CsvLog log((fs::path(bundle_dir) / "logs" / "fk.csv").string(), "step,loss", resume ? state.step : -1);
   std::vector<double> losses;
+  StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir + "/fk");
   std::vector<std::int64_t> bs(o.batch_size), bd(o.batch_size), ba(o.batch_size);
   for (int step = state.step + 1; step <= o.steps; ++step) {
     for (int k = 0; k < o.batch_size; ++k) {
@@ -123,16 +124,7 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
     losses.push_back(loss.item<double>());
     if (!std::isfinite(losses.back())) throw InputError(bundle_dir, "fk", "training diverged (loss is not finite)");
     if (step % o.log_every == 0 || step == o.steps) log.Row(step, {losses.back()});
-    if (step % o.checkpoint_every == 0 || step == o.steps) {
-      state.step = step;
-      rng.GetState(state.rng_state);
-      SaveCheckpoint(ckpt, modules, optimizer, state);
-    }
-    if (progress) {
-      char extra[48];
-      std::snprintf(extra, sizeof extra, "loss %.4f", TailMean(losses, 20));
-      if (!progress(step, o.steps, extra)) throw InputError(bundle_dir, "fk", "training cancelled");
-    }
+    keeper.After(step, rng, losses, progress);
   }
   SaveModule(fk, ForwardKinematicsPath(bundle_dir));
   info.has_fk = true;
@@ -217,6 +209,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
     std::vector<std::int64_t> bs(o.batch_size), bt(o.batch_size);
     std::vector<float> target(o.batch_size);
     const float scale = net->scale.item<float>();
+    StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, name, bundle_dir + "/" + summary.module);
     for (int step = state.step + 1; step <= o.steps; ++step) {
       if ((step - 1) / o.resample_every != round) resample((step - 1) / o.resample_every);
       for (int k = 0; k < o.batch_size; ++k) {
@@ -242,16 +235,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       losses.push_back(loss.item<double>());
       if (!std::isfinite(losses.back())) throw InputError(bundle_dir, summary.module, "training diverged");
       if (step % o.log_every == 0 || step == o.steps) log.Row(step, {losses.back()});
-      if (step % o.checkpoint_every == 0 || step == o.steps) {
-        state.step = step;
-        rng.GetState(state.rng_state);
-        SaveCheckpoint(ckpt, modules, optimizer, state);
-      }
-      if (progress) {
-        char extra[64];
-        std::snprintf(extra, sizeof extra, "%s loss %.3f", name.c_str(), TailMean(losses, 20));
-        if (!progress(step, o.steps, extra)) throw InputError(bundle_dir, summary.module, "training cancelled");
-      }
+      keeper.After(step, rng, losses, progress);
     }
     SaveModule(net, GeodesicPath(bundle_dir, name));
     if (std::find(info.geodesic_envs.begin(), info.geodesic_envs.end(), name) == info.geodesic_envs.end())

@@ -155,6 +155,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
   const float m_pos = static_cast<float>(o.margin_pos), m_neg = static_cast<float>(o.margin_neg);
   std::vector<double> losses;
+  StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir);
   backbone->train();
   ik->train();
   for (int step = state.step + 1; step <= o.steps; ++step) {
@@ -247,16 +248,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       const double acc = logits.slice(0, 0, B).argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>();
       log.Row(step, {loss_value, contrastive.item<double>(), ce.item<double>(), acc});
     }
-    if (step % o.checkpoint_every == 0 || step == o.steps) {
-      state.step = step;
-      rng.GetState(state.rng_state);
-      SaveCheckpoint(ckpt, modules, optimizer, state);
-    }
-    if (progress) {
-      char extra[64];
-      std::snprintf(extra, sizeof extra, "loss %.3f", TailMean(losses, 20));
-      if (!progress(step, o.steps, extra)) throw InputError(bundle_dir, "", "training cancelled at step " + std::to_string(step));
-    }
+    keeper.After(step, rng, losses, progress);
   }
 
   // Held-out evaluation of f† (never trained on these trajectories).
