@@ -1,8 +1,9 @@
 // Test-side quality report of a trained pipeline against ground truth (issue 3 targets):
-//   learning_quality DATA.h5 BUNDLE GRAPH.h5 EMBEDDINGS.h5 [MAPS_DIR]
+//   learning_quality DATA.h5 BUNDLE GRAPH.h5 [HELDOUT.h5]
 // prints JSON: loop-closure precision of E_p (poses ≤ 0.25 m and ≤ 15° apart, with a
-// small tolerance), and the Spearman correlation of p+ with true geodesic distance on
-// random frame pairs. learn/ never sees poses; only this program does.
+// small tolerance), f†'s action accuracy and the Spearman correlation of p+ with the true
+// geodesic distance on random frame pairs of HELDOUT.h5 (a dataset collected with another
+// seed, never trained on; DATA.h5 when absent). learn/ never sees poses; only this does.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,7 +11,6 @@
 
 #include "o4a/core/connectivity_graph.h"
 #include "o4a/core/dataset.h"
-#include "o4a/core/embeddings_file.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/models.h"
 #include "o4a/sim/map_loader.h"
@@ -48,15 +48,14 @@ double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 5) {
-    std::fprintf(stderr, "usage: %s DATA.h5 BUNDLE GRAPH.h5 EMBEDDINGS.h5 [MAPS_DIR]\n", argv[0]);
+  if (argc < 4) {
+    std::fprintf(stderr, "usage: %s DATA.h5 BUNDLE GRAPH.h5 [HELDOUT.h5]\n", argv[0]);
     return 2;
   }
-  const std::string maps_dir = argc > 5 ? argv[5] : std::string(O4A_SOURCE_DIR) + "/maps";
+  const std::string maps_dir = std::string(O4A_SOURCE_DIR) + "/maps";
   const auto data = o4a::DatasetReader::Open(argv[1]);
   const auto models = o4a::learn::Models::Load(argv[2]);
   const auto graph = o4a::ReadGraphH5(argv[3]);
-  const auto emb = o4a::ReadEmbeddings(argv[4]);
   std::vector<o4a::Pose2> poses;
   for (int e = 0; e < static_cast<int>(data.environments().size()); ++e) {
     const auto p = data.GroundTruthPoses(e);
@@ -74,22 +73,42 @@ int main(int argc, char** argv) {
   }
   std::printf("{\n  \"closure_edges\": %lld,\n  \"closure_precision\": %.4f", static_cast<long long>(closures),
               closures ? static_cast<double>(true_closures) / closures : 0.0);
-  // p+ against the true geodesic on random pairs of each environment.
-  for (int env = 0; env < static_cast<int>(data.environments().size()); ++env) {
-    const auto& info = data.environments()[env];
+  // f† and p+ on held-out frames: embedded here with h.
+  const auto held = o4a::DatasetReader::Open(argc > 4 ? argv[4] : argv[1]);
+  const auto& m = models->info().model;
+  for (int env = 0; env < static_cast<int>(held.environments().size()); ++env) {
+    const auto& info = held.environments()[env];
+    const std::int64_t n = std::min<std::int64_t>(held.NumFrames(env), 4000);
+    const std::int64_t frame = static_cast<std::int64_t>(m.image_height) * m.image_width * 3;
+    std::vector<std::uint8_t> front(n * frame), back(n * frame);
+    held.ReadFrames(env, 0, n, front.data(), back.data());
+    std::vector<float> x(n * models->dim());
+    for (std::int64_t b = 0; b < n; b += 256) {
+      const int c = static_cast<int>(std::min<std::int64_t>(256, n - b));
+      models->Embed(front.data() + b * frame, back.data() + b * frame, c, x.data() + b * models->dim());
+    }
+    const auto hp = held.GroundTruthPoses(env);
+    const auto actions = held.Actions(env);
+    std::int64_t correct = 0, total = 0;
+    for (std::int64_t t = 0; t + 1 < n; ++t) {
+      if (actions[t] < 0) continue;
+      float logits[5];
+      models->InverseKinematicsLogits(&x[t * models->dim()], &x[(t + 1) * models->dim()], 1, logits);
+      correct += static_cast<int>(std::max_element(logits, logits + 5) - logits) == actions[t] + 1;
+      ++total;
+    }
+    std::printf(",\n  \"ik_action_accuracy_%s\": %.4f", info.name.c_str(), total ? double(correct) / total : 0.0);
     const int g = models->GeodesicIndex(info.name);
     if (g < 0) continue;
     const o4a::sim::World world(o4a::sim::ResolveMap(info.map_spec, maps_dir), o4a::sim::SimulatorOptions{}, info.map_spec);
     o4a::Rng rng(7);
-    const std::int64_t off = data.GlobalOffset(env), n = data.NumFrames(env);
     std::vector<double> predicted, truth;
-    std::vector<float> xs(models->dim()), xt(models->dim());
     for (int k = 0; k < 2000; ++k) {
-      const std::int64_t s = off + static_cast<std::int64_t>(rng.UniformInt(n)), t = off + static_cast<std::int64_t>(rng.UniformInt(n));
-      const double d = world.oracle().Distance(poses[s].position(), poses[t].position());
+      const std::int64_t s = static_cast<std::int64_t>(rng.UniformInt(n)), t = static_cast<std::int64_t>(rng.UniformInt(n));
+      const double d = world.oracle().Distance(hp[s].position(), hp[t].position());
       if (!std::isfinite(d)) continue;
       float p = 0;
-      models->Geodesic(g, emb.row(s), emb.row(t), 1, &p);
+      models->Geodesic(g, &x[s * models->dim()], &x[t * models->dim()], 1, &p);
       predicted.push_back(p);
       truth.push_back(d);
     }
