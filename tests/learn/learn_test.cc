@@ -228,6 +228,21 @@ TEST(Bundle, BadBundlesAreRejectedClearly) {
   EXPECT_THROW(ReadBundleInfo(dir), InputError);
 }
 
+TEST(TrainLocal, ResNet18EncoderTrainsAndLoads) {
+  auto model = TinyModel();
+  model.encoder = "resnet18";
+  auto o = TinyLocal(3);
+  o.batch_size = 4;
+  const auto data = DatasetReader::Open(DataPath());
+  const std::string dir = Root() + "/resnet";
+  const auto s = TrainLocal(data, model, o, dir, "", false, nullptr);
+  EXPECT_TRUE(std::isfinite(s.final_loss));
+  const auto m = Models::Load(dir);
+  EXPECT_EQ(m->info().model.encoder, "resnet18");
+  const auto x = m->Embed(data.ReadImage(0, 0, false), data.ReadImage(0, 0, true));
+  EXPECT_EQ(x.size(), 16u);
+}
+
 TEST(TrainLocal, DatasetOfTheWrongImageSizeIsRejected) {
   auto model = TinyModel();
   model.image_width = model.image_height = 48;
