@@ -1,8 +1,8 @@
 #include "o4a/learn/graph_builder.h"
 
-#include <torch/torch.h>
-
+#include <algorithm>
 #include <chrono>
+#include <cstring>
 #include <cmath>
 #include <nanoflann.hpp>
 #include <sstream>
