@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <fstream>
 #include <queue>
 
@@ -100,9 +99,7 @@ constexpr std::int64_t kGraphVersion = 1;
 }  // namespace
 
 void WriteGraphH5(const ConnectivityGraph& graph, const std::string& path, const std::string& config_yaml) {
-  const std::string partial = path + ".partial";
-  {
-    H5File f = H5File::Create(partial);
+  WriteH5Atomically(path, [&](H5File& f) {
     f.WriteAttribute("/", "format", std::string(kGraphFormat));
     f.WriteAttribute("/", "format_version", kGraphVersion);
     f.WriteAttribute("/", "config", config_yaml);
@@ -123,11 +120,7 @@ void WriteGraphH5(const ConnectivityGraph& graph, const std::string& path, const
     f.Write<float>("/weight", {m}, w);
     f.Write<std::int8_t>("/action", {m}, a);
     f.Write<std::int8_t>("/chain", {m}, c);
-    f.Close();
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) throw InputError(path, "", "cannot move graph into place: " + ec.message());
+  });
 }
 
 ConnectivityGraph ReadGraphH5(const std::string& path) {

@@ -1,7 +1,6 @@
 #include "o4a/core/embeddings_file.h"
 
 #include <cmath>
-#include <filesystem>
 
 #include "o4a/core/errors.h"
 #include "o4a/core/hdf5_file.h"
@@ -16,9 +15,7 @@ constexpr std::int64_t kVersion = 1;
 void WriteEmbeddings(const Embeddings& e, const std::string& path, const std::string& config_yaml) {
   O4A_CHECK(e.values.size() == static_cast<size_t>(e.num * e.dim), "embedding size");
   O4A_CHECK(e.env_offsets.size() == e.env_names.size() + 1, "env offsets");
-  const std::string partial = path + ".partial";
-  {
-    H5File f = H5File::Create(partial);
+  WriteH5Atomically(path, [&](H5File& f) {
     f.WriteAttribute("/", "format", std::string(kFormat));
     f.WriteAttribute("/", "format_version", kVersion);
     f.WriteAttribute("/", "config", config_yaml);
@@ -27,11 +24,7 @@ void WriteEmbeddings(const Embeddings& e, const std::string& path, const std::st
     f.WriteAttribute("/", "environments", names);
     f.Write<float>("/embeddings", {e.num, e.dim}, e.values.data(), H5File::WriteOptions{});
     f.Write<std::int64_t>("/env_offsets", {static_cast<std::int64_t>(e.env_offsets.size())}, e.env_offsets);
-    f.Close();
-  }
-  std::error_code ec;
-  std::filesystem::rename(partial, path, ec);
-  if (ec) throw InputError(path, "", "cannot move embeddings into place: " + ec.message());
+  });
 }
 
 Embeddings ReadEmbeddings(const std::string& path) {

@@ -2,6 +2,7 @@
 
 #include <hdf5.h>
 
+#include <filesystem>
 #include <fstream>
 #include <mutex>
 
@@ -401,6 +402,18 @@ std::int64_t H5File::ReadIntAttribute(const std::string& object, const std::stri
 }
 double H5File::ReadDoubleAttribute(const std::string& object, const std::string& name) const {
   return ReadScalarAttribute<double>(id_, path_, object, name);
+}
+
+void WriteH5Atomically(const std::string& path, const std::function<void(H5File&)>& fill) {
+  const std::string partial = path + ".partial";
+  {
+    H5File f = H5File::Create(partial);
+    fill(f);
+    f.Close();
+  }
+  std::error_code ec;
+  std::filesystem::rename(partial, path, ec);
+  if (ec) throw InputError(path, "", "cannot move the finished file into place: " + ec.message());
 }
 
 #define O4A_INSTANTIATE(T)                                                                    \

@@ -3,6 +3,7 @@
 // embeddings, graphs). Every failure is an InputError naming the file and the object,
 // so truncated or foreign files are reported, never crash.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -83,5 +84,9 @@ class H5File {
   std::string path_;
   std::int64_t id_ = -1;
 };
+
+// Creates "<path>.partial", lets `fill` write it, closes it and renames it into place,
+// so a crash never leaves a file under `path` that looks complete.
+void WriteH5Atomically(const std::string& path, const std::function<void(H5File&)>& fill);
 
 }  // namespace o4a
