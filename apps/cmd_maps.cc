@@ -21,12 +21,15 @@ void ListMaps() {
   const std::string def = sim::DefaultMapName(MapsDir());
   std::printf("%-14s %9s %9s %6s %9s  %s\n", "# name", "area_m2", "free_m2", "holes", "size_m", "notes");
   for (const auto& m : sim::ListBuiltinMaps(MapsDir())) {
-    const sim::World world(sim::LoadMapServerYaml(m.yaml_path), sim::SimulatorOptions{}, m.yaml_path);
-    const auto& g = world.map().geometry();
+    // Only the navigable space is needed: no renderer, scanner or oracle.
+    const sim::OccupancyMap map = sim::LoadMapServerYaml(m.yaml_path);
+    sim::NavigableReport report;
+    sim::ComputeNavigableSpace(map, sim::SimulatorOptions{}.agent_radius_m, m.yaml_path, &report);
+    const auto& g = map.geometry();
     char size[32];
     std::snprintf(size, sizeof size, "%.0fx%.0f", g.width * g.resolution, g.height * g.resolution);
-    std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", m.name.c_str(), world.report().navigable_area_m2,
-                world.report().free_area_m2, world.report().holes, size, m.name == def ? "default" : "");
+    std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", m.name.c_str(), report.navigable_area_m2, report.free_area_m2,
+                report.holes, size, m.name == def ? "default" : "");
   }
 }
 

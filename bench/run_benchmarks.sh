@@ -10,6 +10,10 @@ echo "== simulator micro-benchmarks (one thread, medians of 5 repetitions)"
 "$BUILD/bench/o4a_sim_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_min_time=0.5
 
+echo "== f and p+ heads: Models path vs libtorch (one thread, medians of 3)"
+"$BUILD/bench/o4a_heads_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.2
+
 echo "== collection: 100,000 frames (200 trajectories x 500 steps, 64x64) to HDF5, all cores"
 start=$(date +%s%N)
 "$BUILD/o4a" collect --map apartment --trajectories 200 --steps 500 --image-size 64 --seed 1 \

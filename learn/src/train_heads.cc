@@ -30,14 +30,13 @@ std::string HeadTrainSummary::BriefReport() const {
 
 namespace {
 
-void CheckInputs(const std::string& bundle_dir, const Embeddings& e, const ConnectivityGraph& g, const BundleInfo& info) {
+void CheckInputs(const Embeddings& e, const ConnectivityGraph& g, const BundleInfo& info) {
   if (e.dim != info.model.embedding_dim)
     throw InputError("embeddings", "", "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
                                            std::to_string(info.model.embedding_dim));
   if (g.num_nodes() != e.num)
     throw InputError("graph", "", "has " + std::to_string(g.num_nodes()) + " nodes but there are " +
                                       std::to_string(e.num) + " embeddings");
-  (void)bundle_dir;
 }
 
 torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {
@@ -55,7 +54,7 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
   TuneAllocatorForTraining();
   auto models = Models::Load(bundle_dir);
   BundleInfo info = models->info();
-  CheckInputs(bundle_dir, e, g, info);
+  CheckInputs(e, g, info);
 
   // Co-training labels: f† names the action of every edge.
   const auto edges = g.Edges();
@@ -142,7 +141,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
   BundleInfo info = ReadBundleInfo(bundle_dir);
-  CheckInputs(bundle_dir, e, g, info);
+  CheckInputs(e, g, info);
   std::int32_t n_components = 0;
   const auto component = g.WeakComponents(&n_components);
   std::vector<HeadTrainSummary> out;
