@@ -8,9 +8,11 @@ add_library(o4a_core
   src/grid_topology.cc
   src/hdf5_file.cc
   src/one4all_import.cc
+  src/point_table.cc
   src/pose.cc
   src/progress.cc
   src/rng.cc
+  src/statistics.cc
 )
 target_include_directories(o4a_core PUBLIC include)
 target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

@@ -41,3 +41,7 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)
 o4a_add_test(o4a_learn_tests
   SOURCES learn/learn_test.cc test_util.cc
   LIBS o4a_learn o4a_sim o4a_core)
+
+o4a_add_test(o4a_analysis_tests
+  SOURCES analysis/embedding_test.cc analysis/topology_test.cc analysis/graph_audit_test.cc
+  LIBS o4a_analysis o4a_core)
