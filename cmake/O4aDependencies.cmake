@@ -17,6 +17,7 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nanoflann REQUIRED)
+find_package(EXPAT REQUIRED)  # GraphML reading
 
 # Header-only libraries without CMake configs.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)

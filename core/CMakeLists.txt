@@ -5,6 +5,7 @@ add_library(o4a_core
   src/dataset.cc
   src/embeddings_file.cc
   src/errors.cc
+  src/graphml_reader.cc
   src/grid_topology.cc
   src/hdf5_file.cc
   src/one4all_import.cc
@@ -15,5 +16,5 @@ add_library(o4a_core
   src/statistics.cc
 )
 target_include_directories(o4a_core PUBLIC include)
-target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv EXPAT::EXPAT yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 o4a_set_warnings(o4a_core)

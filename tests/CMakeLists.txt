@@ -14,7 +14,7 @@ endfunction()
 o4a_add_test(o4a_core_tests
   SOURCES core/config_test.cc core/rng_test.cc core/grid_topology_test.cc
           core/collision_checker_test.cc core/dataset_test.cc core/one4all_import_test.cc
-          core/connectivity_graph_test.cc
+          core/connectivity_graph_test.cc core/point_table_test.cc
           test_util.cc
   LIBS o4a_core o4a_opencv nlohmann_json::nlohmann_json)
 
@@ -44,4 +44,5 @@ o4a_add_test(o4a_learn_tests
 
 o4a_add_test(o4a_analysis_tests
   SOURCES analysis/embedding_test.cc analysis/topology_test.cc analysis/graph_audit_test.cc
-  LIBS o4a_analysis o4a_core)
+          analysis/peer_crosscheck_test.cc test_util.cc
+  LIBS o4a_analysis o4a_core nlohmann_json::nlohmann_json)

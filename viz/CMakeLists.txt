@@ -1,6 +1,8 @@
 add_library(o4a_viz
+  src/colormap.cc
   src/image_io.cc
   src/map_figure.cc
+  src/plot_figure.cc
 )
 target_include_directories(o4a_viz PUBLIC include)
 target_link_libraries(o4a_viz PUBLIC o4a_core PRIVATE o4a_opencv)

@@ -51,7 +51,8 @@ Image RenderMapFigure(const MapFigureInput& in, int max_side_px) {
   const double scale = std::max(1.0, std::floor(max_side_px / static_cast<double>(std::max(g.width, g.height))));
   const double s = std::min(scale, std::max(1.0, max_side_px / static_cast<double>(std::max(g.width, g.height))));
   const int map_w = static_cast<int>(std::round(g.width * s)), map_h = static_cast<int>(std::round(g.height * s));
-  const int margin = 20, header = 30 + 18 * static_cast<int>(in.notes.size()), legend = 6 * 20 + 50;
+  const int margin = 20, header = 30 + 18 * static_cast<int>(in.notes.size());
+  const int legend = (6 + static_cast<int>(in.legend.size())) * 20 + 50;
   const int canvas_w = std::max(map_w + 2 * margin, 520);
   cv::Mat canvas(header + map_h + legend, canvas_w, CV_8UC3, cv::Scalar(255, 255, 255));
   cv::Mat grid(g.height, g.width, CV_8UC3);
@@ -63,6 +64,17 @@ Image RenderMapFigure(const MapFigureInput& in, int max_side_px) {
   cv::Mat big;
   cv::resize(grid, big, cv::Size(map_w, map_h), 0, 0, cv::INTER_NEAREST);
   big.copyTo(canvas(cv::Rect(margin, header, map_w, map_h)));
+  auto to_px = [&](const Point2& p) {
+    return cv::Point(static_cast<int>(std::round(margin + (p.x - g.origin.x) / g.resolution * s)),
+                     static_cast<int>(std::round(header + map_h - (p.y - g.origin.y) / g.resolution * s)));
+  };
+  cv::Mat map_area = canvas(cv::Rect(0, 0, canvas.cols, header + map_h));
+  for (const auto& l : in.lines)
+    cv::line(map_area, to_px(l.a), to_px(l.b), {double(l.colour.b), double(l.colour.g), double(l.colour.r)},
+             l.thickness, cv::LINE_AA);
+  for (const auto& d : in.dots)
+    cv::circle(map_area, to_px(d.p), d.radius, {double(d.colour.b), double(d.colour.g), double(d.colour.r)},
+               cv::FILLED, cv::LINE_AA);
   cv::rectangle(canvas, cv::Rect(margin - 1, header - 1, map_w + 2, map_h + 2), {0, 0, 0}, 1);
   cv::putText(canvas, in.title, {margin, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
   for (size_t i = 0; i < in.notes.size(); ++i)
@@ -80,13 +92,19 @@ Image RenderMapFigure(const MapFigureInput& in, int max_side_px) {
               cv::LINE_AA);
   // Legend: only the layers present.
   int y = y_bar + 28;
-  for (int l = 0; l <= static_cast<int>(MapLayer::kHole); ++l) {
+  for (int l = 0; in.layer_legend && l <= static_cast<int>(MapLayer::kHole); ++l) {
     const auto layer = static_cast<MapLayer>(l);
     if (std::find(in.layer.begin(), in.layer.end(), layer) == in.layer.end()) continue;
     cv::rectangle(canvas, cv::Rect(margin, y - 10, 14, 14), Colour(layer), cv::FILLED);
     cv::rectangle(canvas, cv::Rect(margin, y - 10, 14, 14), {0, 0, 0}, 1);
     cv::putText(canvas, Label(layer), {margin + 22, y + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1,
                 cv::LINE_AA);
+    y += 20;
+  }
+  for (const auto& e : in.legend) {
+    const cv::Scalar c(e.colour.b, e.colour.g, e.colour.r);
+    cv::rectangle(canvas, cv::Rect(margin, y - 10, 14, 14), c, cv::FILLED);
+    cv::putText(canvas, e.text, {margin + 22, y + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
     y += 20;
   }
   cv::Mat rgb;

@@ -55,5 +55,10 @@ void WriteGraphH5(const ConnectivityGraph& graph, const std::string& path, const
 ConnectivityGraph ReadGraphH5(const std::string& path);
 // Directed GraphML: nodes carry `frame`, edges `weight`, `action` and `chain`.
 void WriteGraphML(const ConnectivityGraph& graph, const std::string& path);
+// Reads GraphML written by o4a or by other tools (networkx): node i is the node whose `frame`
+// is i (document order when no node has `frame`); edge keys are found by attr.name. An
+// undirected graph gives both directions. `has_chain` tells whether edges carried `chain`.
+// InputError for malformed XML, unknown node ids, duplicate or missing frames, NaN weights.
+ConnectivityGraph ReadGraphML(const std::string& path, bool* has_chain = nullptr);
 
 }  // namespace o4a

@@ -7,6 +7,7 @@
 
 #include "o4a/core/grid_geometry.h"
 #include "o4a/core/observation.h"
+#include "o4a/core/pose.h"
 
 namespace o4a::viz {
 
@@ -19,11 +20,35 @@ enum class MapLayer : std::uint8_t {
   kHole,            // an obstacle enclosed by the navigable space
 };
 
+struct Rgb {
+  std::uint8_t r = 0, g = 0, b = 0;
+};
+
+// Drawn over the map in world coordinates (metres): graph edges, nodes, paths, markers.
+struct MapLine {
+  Point2 a, b;
+  Rgb colour;
+  int thickness = 1;
+};
+struct MapDot {
+  Point2 p;
+  Rgb colour;
+  int radius = 2;  // pixels
+};
+struct LegendEntry {
+  std::string text;
+  Rgb colour;
+};
+
 struct MapFigureInput {
   GridGeometry geometry;
   std::vector<MapLayer> layer;  // per cell
   std::string title;
   std::vector<std::string> notes;  // lines printed under the title
+  std::vector<MapLine> lines;      // drawn in order, then the dots
+  std::vector<MapDot> dots;
+  std::vector<LegendEntry> legend;  // entries for the overlays, after the layers'
+  bool layer_legend = true;
 };
 
 Image RenderMapFigure(const MapFigureInput& input, int max_side_px = 900);
