@@ -1,16 +1,21 @@
 add_executable(o4a
   main.cc
+  analysis_figures.cc
   app_context.cc
+  cmd_audit.cc
   cmd_collect.cc
   cmd_demo.cc
   cmd_graph.cc
   cmd_import.cc
   cmd_maps.cc
+  cmd_points.cc
   cmd_render.cc
+  cmd_topology.cc
   cmd_train.cc
   cmd_version.cc
+  report_files.cc
 )
-target_link_libraries(o4a PRIVATE o4a_core o4a_sim o4a_learn o4a_navigator o4a_analysis o4a_viz CLI11::CLI11)
+target_link_libraries(o4a PRIVATE o4a_core o4a_sim o4a_learn o4a_navigator o4a_analysis o4a_viz CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_compile_definitions(o4a PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}" O4A_VERSION="${PROJECT_VERSION}")
 # The CLI lands at build/o4a.
 set_target_properties(o4a PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

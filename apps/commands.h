@@ -14,5 +14,8 @@ void AddTrainCommands(CLI::App& app);
 void AddGraphCommands(CLI::App& app);
 void AddDemoCommand(CLI::App& app);
 void AddVersionCommand(CLI::App& app);
+void AddPointsCommands(CLI::App& app);
+void AddAuditCommands(CLI::App& app);
+void AddTopologyCommand(CLI::App& app);
 
 }  // namespace o4a::app

@@ -19,6 +19,9 @@ int main(int argc, char** argv) {
   o4a::app::AddImportCommand(app);
   o4a::app::AddTrainCommands(app);
   o4a::app::AddGraphCommands(app);
+  o4a::app::AddAuditCommands(app);
+  o4a::app::AddTopologyCommand(app);
+  o4a::app::AddPointsCommands(app);
   o4a::app::AddDemoCommand(app);
   o4a::app::AddVersionCommand(app);
   try {

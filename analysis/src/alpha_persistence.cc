@@ -134,6 +134,9 @@ PersistenceDiagram AlphaPersistence2D(const PointTable& points, const Persistenc
   out.num_triangles = outside;
   // H0: every vertex is born at 0; an edge joining two components kills one.
   UnionFind primal(static_cast<std::size_t>(nv));
+  std::vector<std::int32_t> size(static_cast<std::size_t>(nv), 1);  // distinct points per root
+  std::int32_t largest = 1;
+  out.alpha_connected_95 = nv == 1 ? 0.0 : std::numeric_limits<double>::infinity();
   std::vector<char> positive(edges.size(), 0);
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const std::int32_t a = primal.Find(edges[k].u), b = primal.Find(edges[k].v);
@@ -142,7 +145,10 @@ PersistenceDiagram AlphaPersistence2D(const PointTable& points, const Persistenc
       continue;
     }
     primal.parent[a] = b;
+    size[b] += size[a];
     const double death = std::sqrt(edges[k].value);
+    if (largest < 0.95 * nv && size[b] >= 0.95 * nv) out.alpha_connected_95 = death;
+    largest = std::max(largest, size[b]);
     if (death > options.min_persistence) out.bars.push_back({0, 0.0, death});
   }
   out.bars.push_back({0, 0.0, std::numeric_limits<double>::infinity()});

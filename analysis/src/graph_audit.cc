@@ -150,10 +150,12 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
   out.num_nodes = n;
   out.num_edges = graph.num_edges();
   out.geodesic_from_map = static_cast<bool>(geodesic);
-  auto true_distance = [&](std::int32_t u, std::int32_t v) {
+  constexpr double kNoBound = std::numeric_limits<double>::infinity();
+  // Distance from u to v; the field is built from v, so loops should keep v fixed.
+  auto true_distance = [&](std::int32_t u, std::int32_t v, double bound) {
     if (truth.env[u] != truth.env[v]) return std::numeric_limits<double>::infinity();
     const Point2 a = truth.poses[u].position(), b = truth.poses[v].position();
-    return geodesic ? geodesic(truth.env[u], a, b) : Distance(a, b);
+    return geodesic ? geodesic(truth.env[u], a, b, bound) : Distance(a, b);
   };
 
   // Classify every edge.
@@ -181,9 +183,11 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
       } else if (a.distance_m <= options.near_miss_distance_m && a.angle_deg <= options.near_miss_angle_deg) {
         a.cls = EdgeClass::kNearMiss;
       } else {
-        a.geodesic_m = a.distance_m > options.wormhole_geodesic_m || !same_env
-                           ? (same_env ? true_distance(e.source, e.target) : a.distance_m)
-                           : (geodesic ? true_distance(e.source, e.target) : a.distance_m);
+        // Farther than the threshold in a straight line: a wormhole whatever the walls. Else
+        // only a geodesic bounded just above the threshold is needed to decide.
+        a.geodesic_m = a.distance_m > options.wormhole_geodesic_m
+                           ? a.distance_m
+                           : true_distance(e.source, e.target, 1.01 * options.wormhole_geodesic_m);
         a.cls = a.geodesic_m > options.wormhole_geodesic_m ? EdgeClass::kWormhole : EdgeClass::kSpurious;
       }
     }
@@ -255,7 +259,7 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
         ++out.unreachable_pairs;
         continue;
       }
-      const double t = true_distance(src, dst);
+      const double t = true_distance(dst, src, kNoBound);  // the field from src serves every dst
       if (!std::isfinite(t)) continue;
       pairs.push_back({src, dst, dist[dst], t, 0.0});
     }
@@ -279,14 +283,17 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
     out.worst_pairs = pairs;
   }
 
-  // The worst edges: wormholes, then other spurious edges, farthest first.
+  // The worst edges: wormholes, then other spurious edges, farthest first (straight-line
+  // distance orders them; the listed ones then get their exact geodesic).
   for (const auto& e : out.edges)
     if (e.cls == EdgeClass::kWormhole || e.cls == EdgeClass::kSpurious) out.worst_edges.push_back(e);
   std::sort(out.worst_edges.begin(), out.worst_edges.end(), [](const AuditedEdge& a, const AuditedEdge& b) {
     if ((a.cls == EdgeClass::kWormhole) != (b.cls == EdgeClass::kWormhole)) return a.cls == EdgeClass::kWormhole;
-    return a.geodesic_m > b.geodesic_m;
+    return a.distance_m > b.distance_m;
   });
   out.worst_edges.resize(std::min<std::size_t>(out.worst_edges.size(), static_cast<std::size_t>(options.worst_listed)));
+  for (auto& e : out.worst_edges)
+    if (std::isfinite(e.distance_m)) e.geodesic_m = true_distance(e.source, e.target, kNoBound);
   return out;
 }
 

@@ -68,8 +68,9 @@ std::string TopologyCheck::BriefReport() const {
   std::ostringstream s;
   s.precision(3);
   s << "topology " << (pass ? "PASS" : "FAIL") << ": expected b0 = " << expected_b0 << ", b1 = " << expected_b1
-    << "; found b0 = " << found_b0 << ", b1 = " << found_b1 << " at alpha " << alpha_scale << " m (holes persisting ≥ "
-    << min_persistence << " m), " << matched_obstacles << " of " << expected_b1 << " obstacles matched";
+    << "; found b0 = " << found_b0 << ", b1 = " << found_b1 << " (bars persisting >= " << min_persistence << " m), "
+    << matched_obstacles << " of " << expected_b1 << " obstacles matched; at alpha " << alpha_scale << " m b0 = "
+    << b0_at_scale << ", b1 = " << b1_at_scale;
   return s.str();
 }
 
@@ -92,8 +93,14 @@ TopologyCheck CheckTopology(const MapHoles& map, const PointTable& aligned, cons
     for (std::int64_t k = nn.offsets[u]; k < nn.offsets[u + 1]; ++k) best = std::min<double>(best, nn.weights[k]);
     spacing[u] = best;
   }
-  out.alpha_scale = options.scale_factor * Quantile(spacing, 0.5);
-  out.found_b0 = diagram.BettiAt(0, out.alpha_scale);
+  out.alpha_scale = std::max(options.scale_factor * Quantile(spacing, 0.5), diagram.alpha_connected_95);
+  for (const auto& bar : diagram.bars) {
+    if (bar.Persistence() < out.min_persistence) continue;
+    if (bar.dim == 0) ++out.found_b0;
+    else out.alpha_scale = std::max(out.alpha_scale, bar.birth);
+  }
+  out.b0_at_scale = diagram.BettiAt(0, out.alpha_scale);
+  out.b1_at_scale = diagram.BettiAt(1, out.alpha_scale);
   std::set<int> matched;
   for (const auto& bar : diagram.Holes()) {
     if (bar.Persistence() < out.min_persistence) continue;
@@ -101,7 +108,7 @@ TopologyCheck CheckTopology(const MapHoles& map, const PointTable& aligned, cons
     m.bar = bar;
     m.map_x = bar.x;
     m.map_y = bar.y;
-    if (bar.birth <= out.alpha_scale && out.alpha_scale < bar.death) ++out.found_b1;
+    ++out.found_b1;
     int cx, cy;
     g.ToCell({bar.x, bar.y}, &cx, &cy);
     const int reach = static_cast<int>(std::ceil(options.match_radius_m / g.resolution));

@@ -23,7 +23,7 @@ struct UCorridor {
     truth.env.assign(truth.poses.size(), 0);
     for (int i = 0; i + 1 < 40; ++i) chain.push_back({i, i + 1, 1.0f, 1, true});
     // Around the top of the wall (y = 5): down one leg, across, up the other.
-    geodesic = [](int, const Point2& a, const Point2& b) {
+    geodesic = [](int, const Point2& a, const Point2& b, double) {
       if ((a.x < 0.75) == (b.x < 0.75)) return std::abs(a.y - b.y);
       return (5.0 - a.y) + 1.5 + (5.0 - b.y);
     };

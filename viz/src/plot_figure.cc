@@ -53,7 +53,7 @@ Image RenderPlot(const PlotInput& in) {
     if (sx < sy) h = std::max(80, static_cast<int>(std::round((y1 - y0) * sx)));
     else w = std::max(80, static_cast<int>(std::round((x1 - x0) * sy)));
   }
-  const int left = 70, top = 40 + 18 * static_cast<int>(in.notes.size()), right = 20, bottom = 50;
+  const int left = 84, top = 40 + 18 * static_cast<int>(in.notes.size()), right = 20, bottom = 50;
   const int legend_h = 20 * static_cast<int>(in.legend.size()) + (in.legend.empty() ? 0 : 10);
   const int canvas_w = std::max(left + w + right, 520);
   cv::Mat canvas(top + h + bottom + legend_h, canvas_w, CV_8UC3, cv::Scalar(255, 255, 255));
@@ -77,7 +77,9 @@ Image RenderPlot(const PlotInput& in) {
     cv::line(canvas, {left, y}, {left + w, y}, {235, 235, 235}, 1);
     char text[32];
     std::snprintf(text, sizeof text, "%g", in.log_y ? std::pow(10.0, t) : t);
-    cv::putText(canvas, text, {4, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
+    cv::putText(canvas, text, {left - 6 - size.width, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
   }
   for (const auto& s : in.series)
     for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
@@ -103,7 +105,7 @@ Image RenderPlot(const PlotInput& in) {
     cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
     const int y = std::max(0, top + h / 2 - rotated.rows / 2);
     const int rows = std::min(rotated.rows, canvas.rows - y);
-    rotated(cv::Rect(0, 0, rotated.cols, rows)).copyTo(canvas(cv::Rect(left - 62, y, rotated.cols, rows)));
+    rotated(cv::Rect(0, 0, rotated.cols, rows)).copyTo(canvas(cv::Rect(2, y, rotated.cols, rows)));
   }
   int y = top + h + bottom;
   for (const auto& e : in.legend) {

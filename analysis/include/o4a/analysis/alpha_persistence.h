@@ -31,6 +31,9 @@ struct PersistenceDiagram {
   std::vector<PersistenceBar> bars;  // H0 then H1, each by decreasing persistence
   std::int64_t num_points = 0;
   std::int64_t num_triangles = 0;
+  // The smallest alpha radius at which one component holds ≥ 95 % of the distinct points: the
+  // scale where the sampling has closed up.
+  double alpha_connected_95 = 0.0;
   double seconds = 0.0;
   // Betti numbers of the alpha complex at radius `alpha` (bars alive there).
   int BettiAt(int dim, double alpha) const;

@@ -24,9 +24,12 @@ struct NodeTruth {
   std::vector<std::int32_t> env;
 };
 
-// True geodesic distance within one environment (+inf when unreachable); when absent the
-// audit falls back to the straight-line distance, a lower bound, and says so.
-using GeodesicFunction = std::function<double(int env, const Point2& a, const Point2& b)>;
+// True geodesic distance from `a` to `b` within one environment, +inf when unreachable or
+// longer than `bound` (callers pass a finite bound when they only need to know whether the
+// distance exceeds it, which lets the implementation stop early). Calls with the same `b`
+// in a row are the cheap case. When absent, the audit falls back to the straight-line
+// distance, a lower bound, and says so.
+using GeodesicFunction = std::function<double(int env, const Point2& a, const Point2& b, double bound)>;
 
 struct GraphAuditOptions {
   double closure_distance_m = 0.25;  // one action apart (DESIGN.md) ...
@@ -56,7 +59,8 @@ struct AuditedEdge {
   std::int8_t action = -1;
   double distance_m = 0.0;     // between the GT positions (inf across environments)
   double angle_deg = 0.0;
-  double geodesic_m = 0.0;     // true geodesic (or the straight line without a map)
+  double geodesic_m = 0.0;     // true geodesic (or the straight line without a map); for wormholes
+                               // beyond the listed ones only a lower bound (> wormhole_geodesic_m)
 };
 
 struct DistortionPair {

@@ -31,7 +31,10 @@ MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry&
 
 struct TopologyCheckOptions {
   double min_persistence_fraction = 0.03;  // significant hole: persistence ≥ this × map diameter
-  double scale_factor = 3.0;               // Betti numbers at alpha = scale_factor × median NN spacing
+  // The verdict counts significant bars (persistence ≥ the threshold). For reading the shape at
+  // one scale, Betti numbers are also given at alpha = max(scale_factor × median NN spacing,
+  // the radius where 95 % of the points are connected, the latest birth of a significant hole).
+  double scale_factor = 3.0;
   double match_radius_m = 1.0;             // a hole centre this close to an obstacle matches it
   bool IsValid(std::string* why) const;
 };
@@ -46,10 +49,11 @@ struct HoleMatch {
 struct TopologyCheck {
   int expected_b0 = 1;
   int expected_b1 = 0;
-  double alpha_scale = 0.0;        // where b0/b1 below are counted
   double min_persistence = 0.0;    // the significance threshold used (alpha radius, metres)
-  int found_b0 = 0;                // components alive at alpha_scale
-  int found_b1 = 0;                // significant holes alive at alpha_scale
+  int found_b0 = 0;                // significant components (the essential one included)
+  int found_b1 = 0;                // significant holes
+  double alpha_scale = 0.0;        // one scale to read the shape at ...
+  int b0_at_scale = 0, b1_at_scale = 0;  // ... and all bars alive there
   std::vector<HoleMatch> holes;    // significant holes, longest first
   int matched_obstacles = 0;       // distinct map holes matched
   bool pass = false;
