@@ -40,23 +40,30 @@ struct EmbeddingVerdict {
   analysis::PersistenceDiagram diagram;
   analysis::TopologyCheck check;
   double trustworthiness = 0, continuity = 0, disparity = 0, spearman = 0;
+  std::string error;  // why it could not be judged (e.g. a degenerate, collinear embedding)
 };
 
 EmbeddingVerdict Judge(const std::string& name, const PointTable& embedding, const PointTable& truth,
                        const analysis::MapHoles& holes, const TopologyArgs& args) {
   EmbeddingVerdict v;
   v.name = name;
-  v.alignment = analysis::AlignToMap(embedding, truth, analysis::AlignmentOptions{});
+  try {
+    v.alignment = analysis::AlignToMap(embedding, truth, analysis::AlignmentOptions{});
   v.diagram = analysis::AlphaPersistence2D(v.alignment.aligned);
   v.check = analysis::CheckTopology(holes, v.alignment.aligned, v.diagram, args.check);
   v.trustworthiness = analysis::Trustworthiness(truth, embedding, args.quality_k, 2000);
   v.continuity = analysis::Continuity(truth, embedding, args.quality_k, 2000);
   v.disparity = analysis::ProcrustesDisparity(truth, embedding);
-  v.spearman = analysis::DistanceSpearman(truth, embedding, 100000);
+    v.spearman = analysis::DistanceSpearman(truth, embedding, 100000);
+  } catch (const InputError& e) {
+    v.error = e.what();
+    v.check.pass = false;
+  }
   return v;
 }
 
 nlohmann::json VerdictJson(const EmbeddingVerdict& v) {
+  if (!v.error.empty()) return {{"error", v.error}, {"topology", {{"pass", false}}}};
   nlohmann::json holes = nlohmann::json::array();
   for (const auto& h : v.check.holes)
     holes.push_back({{"birth", Number(h.bar.birth)}, {"death", Number(h.bar.death)},
@@ -79,6 +86,10 @@ nlohmann::json VerdictJson(const EmbeddingVerdict& v) {
 }
 
 void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v, const std::string& png_prefix) {
+  if (!v.error.empty()) {
+    md << "## " << v.name << "\n\n**Not judged**: " << v.error << ".\n\n";
+    return;
+  }
   md << "## " << v.name << "\n\n"
      << "**Topology " << (v.check.pass ? "PASS" : "FAIL") << "**: the map has b0 = " << v.check.expected_b0
      << ", b1 = " << v.check.expected_b1 << "; the aligned embedding has " << v.check.found_b0
@@ -208,6 +219,7 @@ void AddTopologyCommand(CLI::App& app) {
     const char* prefixes[] = {"isomap", "pca_g"};
     for (std::size_t i = 0; i < verdicts.size(); ++i) {
       const auto& v = verdicts[i];
+      if (!v.error.empty()) continue;
       const auto& c = i == 0 ? colours : all_colours;
       std::vector<viz::LegendEntry> legend = {{"learned points after alignment, coloured by GT x + y", viz::Rgb{60, 60, 200}}};
       viz::WritePng(PointsOverMap(*world, v.alignment.aligned, c, v.name + " aligned to the map",

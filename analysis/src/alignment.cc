@@ -107,6 +107,10 @@ AlignmentResult AlignToMap(const PointTable& embedding, const PointTable& truth,
       problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PointResidual, 2, 4>(
                                    new PointResidual{src(0, i), src(1, i), dst(0, i), dst(1, i)}),
                                new ceres::CauchyLoss(options.robust_scale_m), p);
+    // A redescending loss can shrink a poor fit towards a point; keep the scale within a factor
+    // of two of the closed-form one.
+    problem.SetParameterLowerBound(p, 0, p[0] - std::log(2.0));
+    problem.SetParameterUpperBound(p, 0, p[0] + std::log(2.0));
     ceres::Solver::Options solver;
     solver.max_num_iterations = options.max_iterations;
     solver.linear_solver_type = ceres::DENSE_QR;

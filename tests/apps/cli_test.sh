@@ -94,9 +94,70 @@ PY
 "$O4A" train geodesic --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" >/dev/null 2>&1
 grep -q "geodesic: \[apartment\]" "$OUT/full/bundle.yaml" || fail "bundle lacks the geodesic regressor"
 grep -q "fk: true" "$OUT/full/bundle.yaml" || fail "bundle lacks the forward kinematics"
+
+# Analysis on the trained tiny bundle: the graph audit from graph.h5 and from GraphML agree,
+# and the topology report is written with its figures.
+"$O4A" audit graph --graph "$OUT/graph.h5" --data "$OUT/tiny.h5" --map apartment --out "$OUT/audit" >/dev/null 2>&1
+"$O4A" audit graph --graph "$OUT/graph.graphml" --data "$OUT/tiny.h5" --out "$OUT/audit_gml" >/dev/null 2>&1
+for f in graph_audit.md graph_audit.json graph.png distortion.png; do
+  [ -s "$OUT/audit/$f" ] || fail "audit graph did not write $f"
+done
+/usr/bin/python3 - "$OUT/audit/graph_audit.json" "$OUT/audit_gml/graph_audit.json" <<'PY'
+import json, sys
+a, b = (json.load(open(p)) for p in sys.argv[1:])
+assert a["nodes"] == 300 and a["edge_classes"]["chain"] == 295, a["edge_classes"]
+ca, cb = a["edge_classes"], b["edge_classes"]
+for k in ("chain", "closure", "near_miss"):
+    assert ca[k] == cb[k], (ca, cb)
+# Walls make some short spurious edges wormholes; straight lines cannot see that.
+assert ca["spurious"] + ca["wormhole"] == cb["spurious"] + cb["wormhole"] and ca["wormhole"] >= cb["wormhole"], (ca, cb)
+assert a["geodesic_from_map"] and not b["geodesic_from_map"]
+assert 0.0 <= a["loop_closures"]["precision"] <= 1.0
+PY
+"$O4A" topology --embeddings "$OUT/emb.h5" --bundle "$OUT/full" --data "$OUT/tiny.h5" --map apartment \
+  --out "$OUT/topology" >/dev/null 2>&1
+for f in topology_report.md topology_report.json fig4_pca_g.png pca_h.png isomap_aligned.png isomap_persistence.png; do
+  [ -s "$OUT/topology/$f" ] || fail "topology did not write $f"
+done
+/usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['isomap']['nodes']==300 and j['isomap_verdict']['topology']['expected_b1']==3, j['isomap']" "$OUT/topology/topology_report.json"
+# A graph that does not belong to the dataset is refused, naming both files.
+if "$O4A" audit graph --graph "$OUT/graph.h5" --data "$OUT/data.h5" --out "$OUT/bad" 2> "$OUT/bad.txt"; then
+  fail "audit accepted a graph of another dataset"
+fi
+grep -q "graph.h5" "$OUT/bad.txt" && grep -q "frames" "$OUT/bad.txt" || fail "unclear mismatch error: $(cat "$OUT/bad.txt")"
+
 "$O4A" train all --data "$OUT/tiny.h5" --out "$OUT/all" --threads 2 "${TINY[@]}" --set train_local.steps=50 \
   > "$OUT/all.txt" 2>/dev/null
 for f in backbone.pt ik.pt fk.pt geodesic/apartment.pt embeddings.h5 graph.h5 logs/local.csv logs/fk.csv; do
   [ -s "$OUT/all/$f" ] || fail "train all did not write $f"
 done
 echo "cli training end-to-end ok"
+
+# The point-cloud tools: a noisy circle has one long-lived hole; Isomap of a 3-D spiral
+# strip unrolls it; bad input is refused with the file named.
+/usr/bin/python3 - "$OUT" <<'PY'
+import sys, numpy as np
+rng = np.random.default_rng(0)
+a = rng.uniform(0, 2 * np.pi, 600); r = rng.uniform(0.9, 1.0, 600)
+np.savetxt(sys.argv[1] + "/circle.csv", np.c_[r * np.cos(a), r * np.sin(a)], delimiter=",")
+t = rng.uniform(1.5 * np.pi, 4.5 * np.pi, 1500); h = rng.uniform(0, 10, 1500)
+np.save(sys.argv[1] + "/roll.npy", np.c_[t * np.cos(t), h, t * np.sin(t)])
+arc = 0.5 * (t * np.sqrt(1 + t * t) + np.arcsinh(t))  # the unrolled coordinate
+np.save(sys.argv[1] + "/roll_truth.npy", np.c_[arc, h])
+open(sys.argv[1] + "/ragged.csv", "w").write("1,2\n3\n")
+PY
+"$O4A" persistence --points "$OUT/circle.csv" --out "$OUT/bars.csv" --png "$OUT/bars.png" >/dev/null
+[ -s "$OUT/bars.png" ] || fail "persistence wrote no diagram"
+[ "$(awk -F, 'NR > 1 && $1 == 1 && $3 - $2 > 0.5' "$OUT/bars.csv" | wc -l)" -eq 1 ] || fail "circle: not exactly one hole"
+"$O4A" isomap --points "$OUT/roll.npy" --k 10 --dims 2 --out "$OUT/roll_iso.csv" >/dev/null
+/usr/bin/python3 - "$OUT/roll_iso.csv" "$OUT/roll_truth.npy" <<'PY'
+import sys, numpy as np
+from scipy.spatial import procrustes
+y = np.loadtxt(sys.argv[1], delimiter=","); t = np.load(sys.argv[2])
+assert y.shape == (1500, 2), y.shape
+_, _, d = procrustes(t, y)
+assert d < 0.05, d  # the roll is unrolled
+PY
+if "$O4A" isomap --points "$OUT/ragged.csv" --out "$OUT/x.csv" 2> "$OUT/ragged.txt"; then fail "ragged CSV accepted"; fi
+grep -q "ragged.csv" "$OUT/ragged.txt" && grep -q "columns" "$OUT/ragged.txt" || fail "unclear CSV error"
+echo "cli analysis end-to-end ok"
