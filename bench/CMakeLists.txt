@@ -11,3 +11,7 @@ target_compile_definitions(o4a_learning_quality PRIVATE O4A_SOURCE_DIR="${O4A_SO
 add_executable(o4a_heads_bench heads_bench.cc)
 target_link_libraries(o4a_heads_bench PRIVATE o4a_learn o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_heads_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
+
+add_executable(o4a_make_floorplan make_floorplan.cc)
+target_link_libraries(o4a_make_floorplan PRIVATE o4a_core)
+target_include_directories(o4a_make_floorplan PRIVATE ${O4A_SOURCE_DIR}/tests/analysis)

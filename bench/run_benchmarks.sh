@@ -22,3 +22,6 @@ end=$(date +%s%N)
 echo "collect_100k_ms $(( (end - start) / 1000000 ))"
 ls -la "$OUT/collect_100k.h5"
 rm -f "$OUT/collect_100k.h5"
+
+echo "== analysis: Isomap vs scikit-learn, alpha persistence vs GUDHI (floor-plan point sets)"
+/usr/bin/python3 "$ROOT/bench/analysis_vs_peers.py" "$BUILD" "$OUT/analysis"

@@ -46,3 +46,8 @@ o4a_add_test(o4a_analysis_tests
   SOURCES analysis/embedding_test.cc analysis/topology_test.cc analysis/graph_audit_test.cc
           analysis/peer_crosscheck_test.cc test_util.cc
   LIBS o4a_analysis o4a_core nlohmann_json::nlohmann_json)
+
+# The navigator links without o4a_sim (the deployment API needs no simulator).
+o4a_add_test(o4a_navigator_tests
+  SOURCES navigator/navigator_test.cc
+  LIBS o4a_navigator o4a_core)

@@ -1,0 +1,87 @@
+#pragma once
+// The baselines of the paper's Table I (§IV-B), on the same backbone and collision checking:
+// a random agent with an oracle stop, graph planners in the style of SPTM (unweighted graph)
+// and ViNG (graph weighted by d_h) steering with f†, and the ground-truth shortest-path
+// follower that defines SPL = 1. The ablations of O4A are Navigator options.
+#include <cstdint>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "o4a/core/collision_checker.h"
+#include "o4a/core/connectivity_graph.h"
+#include "o4a/navigator/latent_model.h"
+#include "o4a/navigator/policy.h"
+
+namespace o4a::nav {
+
+// Uniform over the collision-free motions; STOP when the ground truth says the goal is
+// within `stop_radius_m` (the oracle stop of the paper's random baseline).
+class RandomPolicy : public Policy {
+ public:
+  RandomPolicy(std::uint64_t seed, double stop_radius_m = 1.0, CollisionChecker::Options collision = {});
+  std::string name() const override { return "random"; }
+  void Reset(const Observation& goal, const EpisodeContext& context) override;
+  Decision Act(const Observation& observation) override;
+
+ private:
+  std::mt19937_64 rng_;
+  double stop_radius_m_;
+  CollisionChecker collision_;
+  EpisodeContext context_;
+};
+
+struct GraphPolicyOptions {
+  bool weighted = false;       // false: SPTM (hop counts); true: ViNG (d_h weights)
+  int waypoint_hops = 3;       // steer towards the node this many hops along the plan
+  double stop_probability = 0.9;  // STOP when f†(x, x_g) says "connected" with this probability
+  bool IsValid(std::string* why) const;
+};
+
+// Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a
+// waypoint along the plan with f†'s most likely motion.
+class GraphPolicy : public Policy {
+ public:
+  // `nodes` are the embeddings of the graph's nodes (num_nodes × dim), `graph` over them.
+  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const ConnectivityGraph> graph,
+              std::shared_ptr<const std::vector<float>> nodes, GraphPolicyOptions options,
+              CollisionChecker::Options collision = {});
+  std::string name() const override { return options_.weighted ? "ving" : "sptm"; }
+  void Reset(const Observation& goal, const EpisodeContext& context) override;
+  Decision Act(const Observation& observation) override;
+  std::int32_t Localise(const Embedding& x) const;
+
+ private:
+  std::shared_ptr<const LatentModel> model_;
+  std::shared_ptr<const ConnectivityGraph> graph_;
+  std::shared_ptr<const std::vector<float>> nodes_;
+  GraphPolicyOptions options_;
+  CollisionChecker collision_;
+  Embedding goal_;
+  std::vector<float> to_goal_;  // plan cost from every node to the goal's node
+  std::mt19937_64 rng_{7};
+};
+
+// Follows the true shortest path: turns towards the heading whose next step is geodesically
+// closest to the goal, moves forward, and STOPs when no step gets closer (or within
+// `stop_radius_m`). Reads only the ground truth of the episode context.
+class OraclePolicy : public Policy {
+ public:
+  struct Options {
+    double forward_step_m = 0.25;
+    double rotate_step_deg = 15.0;
+    double stop_radius_m = 0.2;
+  };
+  explicit OraclePolicy(Options options) : options_(options) {}
+  OraclePolicy() : OraclePolicy(Options{}) {}
+  std::string name() const override { return "oracle"; }
+  void Reset(const Observation& goal, const EpisodeContext& context) override;
+  Decision Act(const Observation& observation) override;
+
+ private:
+  Options options_;
+  EpisodeContext context_;
+};
+
+}  // namespace o4a::nav

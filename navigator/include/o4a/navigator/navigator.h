@@ -1,0 +1,66 @@
+#pragma once
+// The O4A navigator (paper Algorithm 1): embed the current views; candidate waypoints f(x, a)
+// for every collision-free action; potential P = p+(x', x_g) + Σ_b max(0, m_r − d_h(x', b));
+// take the argmin; remember the state in the buffer B; STOP when d_h(x, x_g) < thresh.
+// Usable from a robot's own loop: it needs views, a laser scan and a model, no simulator.
+#include <deque>
+#include <memory>
+#include <string>
+
+#include "o4a/core/collision_checker.h"
+#include "o4a/navigator/latent_model.h"
+#include "o4a/navigator/policy.h"
+#include "o4a/navigator/potential.h"
+
+namespace o4a {
+class Config;
+}
+
+namespace o4a::nav {
+
+struct NavigatorOptions {
+  int buffer_size = 500;          // |B| (paper §IV-A)
+  double repulsor_radius = 2.5;   // m_r (paper §IV-A)
+  double stop_threshold = 3.5;    // STOP when d_h(x, x_g) < thresh (paper §IV-A)
+  bool buffer_predicted = false;  // B holds predicted waypoints f(x, a) (authors' code) instead of visited x
+  bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
+  double attractor_weight = 1.0;
+  double repulsor_weight = 1.0;
+  bool attractor = true;          // off: the "without p+" ablation
+  bool repulsor = true;           // off: the "without p−" ablation
+  int blocked_after = 24;         // FORWARD blocked this many decisions in a row (a full turn): kBlocked
+  CollisionChecker::Options collision;
+  bool IsValid(std::string* why) const;
+  // nav.* keys of the config (configs/demo.yaml); InputError on bad values.
+  static NavigatorOptions FromConfig(const Config& config);
+};
+
+class Navigator : public Policy {
+ public:
+  Navigator(std::shared_ptr<const LatentModel> model, NavigatorOptions options, std::string name = "o4a");
+
+  std::string name() const override { return name_; }
+  void Reset(const Observation& goal, const EpisodeContext& context) override;
+  // The robot API: views + scan in, an action and its reasons out.
+  void Reset(const Image& goal_front, const Image& goal_back);
+  Decision Act(const Observation& observation) override;
+  Decision Act(const Image& front, const Image& back, const LaserScan& scan);
+  // One decision from an embedding (benchmarks and tests skip the backbone this way).
+  Decision Decide(const Embedding& x, bool forward_blocked);
+  void ResetWithGoalEmbedding(const Embedding& goal);
+
+  const std::deque<Embedding>& buffer() const { return buffer_; }
+  const NavigatorOptions& options() const { return options_; }
+
+ private:
+  std::shared_ptr<const LatentModel> model_;
+  NavigatorOptions options_;
+  std::string name_;
+  CollisionChecker collision_;
+  Embedding goal_;
+  std::deque<Embedding> buffer_;
+  std::vector<std::unique_ptr<PotentialTerm>> terms_;
+  int blocked_streak_ = 0;
+};
+
+}  // namespace o4a::nav

@@ -1,0 +1,189 @@
+#include "o4a/navigator/baselines.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <queue>
+
+#include "o4a/core/errors.h"
+#include "o4a/navigator/potential.h"
+
+namespace o4a::nav {
+namespace {
+
+std::vector<Action> FreeMotions(const CollisionChecker& c, const LaserScan& scan) {
+  std::vector<Action> out;
+  if (!c.ForwardBlocked(scan)) out.push_back(Action::kForward);
+  out.push_back(Action::kRotateLeft);
+  out.push_back(Action::kRotateRight);
+  return out;
+}
+
+std::vector<double> Softmax(const std::vector<float>& logits) {
+  const float m = *std::max_element(logits.begin(), logits.end());
+  std::vector<double> p(logits.size());
+  double s = 0;
+  for (std::size_t i = 0; i < logits.size(); ++i) s += p[i] = std::exp(static_cast<double>(logits[i] - m));
+  for (auto& v : p) v /= s;
+  return p;
+}
+
+}  // namespace
+
+RandomPolicy::RandomPolicy(std::uint64_t seed, double stop_radius_m, CollisionChecker::Options collision)
+    : rng_(seed), stop_radius_m_(stop_radius_m), collision_(collision) {}
+
+void RandomPolicy::Reset(const Observation&, const EpisodeContext& context) {
+  O4A_CHECK(context.env != nullptr, "the random agent's oracle stop needs the ground truth");
+  context_ = context;
+}
+
+Decision RandomPolicy::Act(const Observation& observation) {
+  Decision d;
+  d.goal_distance = context_.env->GeodesicDistance(context_.env->TruePose().position(), context_.goal.position());
+  if (d.goal_distance <= stop_radius_m_) {
+    d.action = Action::kStop;
+    d.status = NavStatus::kReached;
+    d.why = "oracle stop";
+    return d;
+  }
+  const auto free = FreeMotions(collision_, observation.scan);
+  d.action = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng_)];
+  d.why = "random";
+  return d;
+}
+
+bool GraphPolicyOptions::IsValid(std::string* why) const {
+  if (waypoint_hops < 1 || !(stop_probability > 0 && stop_probability <= 1)) {
+    if (why) *why = "waypoint_hops must be ≥ 1 and stop_probability in (0, 1]";
+    return false;
+  }
+  return true;
+}
+
+GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const ConnectivityGraph> graph,
+                         std::shared_ptr<const std::vector<float>> nodes, GraphPolicyOptions options,
+                         CollisionChecker::Options collision)
+    : model_(std::move(model)), graph_(std::move(graph)), nodes_(std::move(nodes)), options_(options),
+      collision_(collision) {
+  std::string why;
+  if (!options_.IsValid(&why)) throw InputError("graph policy options", "", why);
+  if (nodes_->size() != static_cast<std::size_t>(graph_->num_nodes()) * model_->dim())
+    throw InputError("graph", "nodes", "the node embeddings do not match the graph (" + std::to_string(graph_->num_nodes()) +
+                                           " nodes of dimension " + std::to_string(model_->dim()) + " expected)");
+  if (graph_->num_nodes() == 0) throw InputError("graph", "", "the graph is empty");
+}
+
+std::int32_t GraphPolicy::Localise(const Embedding& x) const {
+  const int dim = model_->dim();
+  std::int32_t best = 0;
+  double best_d = std::numeric_limits<double>::infinity();
+  for (std::int32_t i = 0; i < graph_->num_nodes(); ++i) {
+    const double d = LatentDistance(x.data(), nodes_->data() + static_cast<std::size_t>(i) * dim, dim);
+    if (d < best_d) best_d = d, best = i;
+  }
+  return best;
+}
+
+void GraphPolicy::Reset(const Observation& goal, const EpisodeContext&) {
+  goal_ = model_->Embed(goal.front, goal.back);
+  const std::int32_t g = Localise(goal_);
+  // Plan costs to the goal's node: Dijkstra from it along reversed edges.
+  const std::int32_t n = graph_->num_nodes();
+  std::vector<std::vector<std::pair<std::int32_t, float>>> reverse(static_cast<std::size_t>(n));
+  for (std::int32_t u = 0; u < n; ++u)
+    for (std::int64_t k = graph_->offsets()[u]; k < graph_->offsets()[u + 1]; ++k)
+      reverse[graph_->targets()[k]].push_back({u, options_.weighted ? graph_->weights()[k] : 1.0f});
+  to_goal_.assign(static_cast<std::size_t>(n), std::numeric_limits<float>::infinity());
+  using Entry = std::pair<float, std::int32_t>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+  to_goal_[g] = 0;
+  queue.push({0.0f, g});
+  while (!queue.empty()) {
+    const auto [d, u] = queue.top();
+    queue.pop();
+    if (d > to_goal_[u]) continue;
+    for (const auto& [v, w] : reverse[u])
+      if (d + w < to_goal_[v]) queue.push({to_goal_[v] = d + w, v});
+  }
+}
+
+Decision GraphPolicy::Act(const Observation& observation) {
+  const Embedding x = model_->Embed(observation.front, observation.back);
+  for (float v : x)
+    if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
+  Decision d;
+  const int dim = model_->dim();
+  d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
+  const auto p_goal = Softmax(model_->IkLogits(x, goal_));
+  if (1.0 - p_goal[0] >= options_.stop_probability) {
+    d.action = Action::kStop;
+    d.status = NavStatus::kReached;
+    d.why = "f† says the goal is reachable";
+    return d;
+  }
+  const auto free = FreeMotions(collision_, observation.scan);
+  std::int32_t u = Localise(x);
+  if (!std::isfinite(to_goal_[u])) {
+    d.action = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng_)];
+    d.why = "no plan from node " + std::to_string(u) + ": random motion";
+    return d;
+  }
+  for (int hop = 0; hop < options_.waypoint_hops && to_goal_[u] > 0; ++hop) {
+    std::int32_t next = u;
+    double best = std::numeric_limits<double>::infinity();
+    for (std::int64_t k = graph_->offsets()[u]; k < graph_->offsets()[u + 1]; ++k) {
+      const std::int32_t v = graph_->targets()[k];
+      const double c = (options_.weighted ? graph_->weights()[k] : 1.0) + to_goal_[v];
+      if (v != u && c < best) best = c, next = v;
+    }
+    if (next == u) break;
+    u = next;
+  }
+  const Embedding waypoint(nodes_->data() + static_cast<std::size_t>(u) * dim,
+                           nodes_->data() + static_cast<std::size_t>(u + 1) * dim);
+  const auto p = Softmax(model_->IkLogits(x, waypoint));
+  d.action = free.front();
+  double best = -1;
+  for (Action a : free) {
+    const double q = p[static_cast<int>(a) + 1];  // class = action id + 1
+    if (q > best) best = q, d.action = a;
+  }
+  d.why = "towards node " + std::to_string(u);
+  return d;
+}
+
+void OraclePolicy::Reset(const Observation&, const EpisodeContext& context) {
+  O4A_CHECK(context.env != nullptr, "the oracle needs the ground truth");
+  context_ = context;
+}
+
+Decision OraclePolicy::Act(const Observation&) {
+  const Environment& env = *context_.env;
+  const Pose2 pose = env.TruePose();
+  const Point2 goal = context_.goal.position();
+  Decision d;
+  d.goal_distance = env.GeodesicDistance(pose.position(), goal);
+  // Best heading: the one whose forward step is geodesically closest to the goal.
+  const double step = DegToRad(options_.rotate_step_deg);
+  const int headings = static_cast<int>(std::lround(2 * kPi / step));
+  int best_k = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = -headings / 2 + 1; k <= headings / 2; ++k) {
+    const double h = pose.theta + k * step;
+    const Point2 q{pose.x + options_.forward_step_m * std::cos(h), pose.y + options_.forward_step_m * std::sin(h)};
+    const double g = env.GeodesicDistance(q, goal);
+    if (g < best - 1e-9 || (std::abs(g - best) <= 1e-9 && std::abs(k) < std::abs(best_k))) best = g, best_k = k;
+  }
+  if (d.goal_distance <= options_.stop_radius_m || !(best < d.goal_distance)) {
+    d.action = Action::kStop;
+    d.status = NavStatus::kReached;
+    d.why = "at the goal";
+    return d;
+  }
+  d.action = best_k == 0 ? Action::kForward : best_k > 0 ? Action::kRotateLeft : Action::kRotateRight;
+  d.why = "shortest path";
+  return d;
+}
+
+}  // namespace o4a::nav

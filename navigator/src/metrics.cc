@@ -1,0 +1,40 @@
+#include "o4a/navigator/metrics.h"
+
+#include <algorithm>
+
+namespace o4a::nav {
+
+EpisodeMetrics ComputeMetrics(const EpisodeOutcome& o, double success_distance) {
+  EpisodeMetrics m;
+  const double d0 = o.start_geodesic;
+  const double efficiency = d0 > 0 ? d0 / std::max(d0, o.path_length) : 1.0;
+  m.success = o.stopped && o.final_geodesic <= success_distance ? 1.0 : 0.0;
+  m.ssr = std::min(o.min_geodesic, o.final_geodesic) <= success_distance ? 1.0 : 0.0;
+  m.spl = m.success * efficiency;
+  m.soft_spl = d0 > 0 ? std::max(0.0, 1.0 - o.final_geodesic / d0) * efficiency : 1.0;
+  m.dtg = o.final_geodesic;
+  m.collisions = o.collisions;
+  m.cft = o.collisions == 0 ? 1.0 : 0.0;
+  return m;
+}
+
+MetricSummary Summarise(const std::vector<EpisodeMetrics>& episodes) {
+  MetricSummary s;
+  s.episodes = static_cast<int>(episodes.size());
+  auto column = [&](double EpisodeMetrics::*field) {
+    std::vector<double> v;
+    v.reserve(episodes.size());
+    for (const auto& e : episodes) v.push_back(e.*field);
+    return MeanWithCi95(v);
+  };
+  s.sr = column(&EpisodeMetrics::success);
+  s.ssr = column(&EpisodeMetrics::ssr);
+  s.spl = column(&EpisodeMetrics::spl);
+  s.soft_spl = column(&EpisodeMetrics::soft_spl);
+  s.dtg = column(&EpisodeMetrics::dtg);
+  s.collisions = column(&EpisodeMetrics::collisions);
+  s.cft = column(&EpisodeMetrics::cft);
+  return s;
+}
+
+}  // namespace o4a::nav

@@ -1,0 +1,164 @@
+#include "o4a/navigator/navigator.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+#include "o4a/core/config.h"
+#include "o4a/core/errors.h"
+
+namespace o4a::nav {
+
+const char* NavStatusName(NavStatus s) {
+  switch (s) {
+    case NavStatus::kRunning: return "running";
+    case NavStatus::kReached: return "reached";
+    case NavStatus::kTimeout: return "timeout";
+    case NavStatus::kBlocked: return "blocked";
+  }
+  return "?";
+}
+
+bool NavigatorOptions::IsValid(std::string* why) const {
+  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  if (buffer_size < 0) return fail("nav.buffer_size must be ≥ 0");
+  if (!(repulsor_radius > 0)) return fail("nav.repulsor_radius must be positive");
+  if (!(stop_threshold >= 0)) return fail("nav.stop_threshold must be ≥ 0");
+  if (!(attractor_weight >= 0) || !(repulsor_weight >= 0)) return fail("nav weights must be ≥ 0");
+  if (!attractor && !repulsor) return fail("at least one of nav.attractor and nav.repulsor must be on");
+  if (blocked_after < 1) return fail("nav.blocked_after must be ≥ 1");
+  return collision.IsValid(why);
+}
+
+NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
+  NavigatorOptions o;
+  o.buffer_size = static_cast<int>(c.GetInt("nav.buffer_size", o.buffer_size));
+  o.repulsor_radius = c.GetDouble("nav.repulsor_radius", o.repulsor_radius);
+  o.stop_threshold = c.GetDouble("nav.stop_threshold", o.stop_threshold);
+  const std::string buffer = c.GetString("nav.buffer", o.buffer_predicted ? "predicted" : "visited");
+  if (buffer != "visited" && buffer != "predicted")
+    throw InputError(c.source(), "nav.buffer", "must be visited or predicted, got '" + buffer + "'");
+  o.buffer_predicted = buffer == "predicted";
+  o.stop_on_ik_connected = c.GetBool("nav.stop_on_ik_connected", o.stop_on_ik_connected);
+  o.attractor_weight = c.GetDouble("nav.attractor_weight", o.attractor_weight);
+  o.repulsor_weight = c.GetDouble("nav.repulsor_weight", o.repulsor_weight);
+  o.attractor = c.GetBool("nav.attractor", o.attractor);
+  o.repulsor = c.GetBool("nav.repulsor", o.repulsor);
+  o.blocked_after = static_cast<int>(c.GetInt("nav.blocked_after", o.blocked_after));
+  o.collision.half_width_m = c.GetDouble("nav.collision_half_width_m", o.collision.half_width_m);
+  o.collision.length_m = c.GetDouble("nav.collision_length_m", o.collision.length_m);
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(c.source(), "nav", why);
+  return o;
+}
+
+Navigator::Navigator(std::shared_ptr<const LatentModel> model, NavigatorOptions options, std::string name)
+    : model_(std::move(model)), options_(options), name_(std::move(name)), collision_(options.collision) {
+  std::string why;
+  O4A_CHECK(options_.IsValid(&why), why);
+  terms_.push_back(std::make_unique<CollisionMaskTerm>(true));
+  terms_.push_back(std::make_unique<AttractorTerm>(*model_, goal_, options_.attractor_weight, options_.attractor));
+  terms_.push_back(
+      std::make_unique<RepulsorTerm>(buffer_, options_.repulsor_radius, options_.repulsor_weight, options_.repulsor));
+}
+
+void Navigator::ResetWithGoalEmbedding(const Embedding& goal) {
+  for (float v : goal)
+    if (!std::isfinite(v)) throw NumericalError("the goal embedding has NaN/Inf: the backbone is broken");
+  goal_ = goal;
+  buffer_.clear();
+  blocked_streak_ = 0;
+}
+
+void Navigator::Reset(const Image& goal_front, const Image& goal_back) {
+  ResetWithGoalEmbedding(model_->Embed(goal_front, goal_back));
+}
+
+void Navigator::Reset(const Observation& goal, const EpisodeContext&) { Reset(goal.front, goal.back); }
+
+Decision Navigator::Act(const Observation& observation) { return Act(observation.front, observation.back, observation.scan); }
+
+Decision Navigator::Act(const Image& front, const Image& back, const LaserScan& scan) {
+  return Decide(model_->Embed(front, back), collision_.ForwardBlocked(scan));
+}
+
+Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
+  O4A_CHECK(!goal_.empty(), "Navigator::Decide before Reset");
+  const int dim = model_->dim();
+  O4A_CHECK(static_cast<int>(x.size()) == dim, "embedding size");
+  for (float v : x)
+    if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
+  Decision d;
+  d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
+  bool stop = d.goal_distance < options_.stop_threshold;
+  std::ostringstream why;
+  if (stop) why << "d_h to goal " << d.goal_distance << " < " << options_.stop_threshold;
+  if (!stop && options_.stop_on_ik_connected) {
+    const auto logits = model_->IkLogits(x, goal_);
+    if (std::max_element(logits.begin(), logits.end()) != logits.begin()) {
+      stop = true;
+      why << "f† says the goal is connected";
+    }
+  }
+  if (stop) {
+    d.action = Action::kStop;
+    d.status = NavStatus::kReached;
+    d.why = why.str();
+    return d;
+  }
+  CandidateBatch batch;
+  batch.actions = {Action::kForward, Action::kRotateLeft, Action::kRotateRight};
+  batch.collides = {forward_blocked, false, false};
+  batch.dim = dim;
+  std::vector<std::int8_t> ids;
+  for (auto a : batch.actions) ids.push_back(static_cast<std::int8_t>(a));
+  model_->Forward(x, ids, &batch.next);
+  for (float v : batch.next)
+    if (!std::isfinite(v)) throw NumericalError("f(x, a) has NaN/Inf: the forward kinematics model is broken");
+  d.candidates.resize(batch.actions.size());
+  for (std::size_t k = 0; k < batch.actions.size(); ++k) {
+    d.candidates[k].action = batch.actions[k];
+    d.candidates[k].collides = batch.collides[k];
+  }
+  std::vector<double> scores;
+  for (const auto& term : terms_) {
+    if (!term->enabled()) continue;
+    term->Score(batch, &scores);
+    for (std::size_t k = 0; k < scores.size(); ++k) {
+      const double s = scores[k];
+      if (std::isnan(s) || (std::isinf(s) && term->name() != "collision_mask"))
+        throw NumericalError("the " + term->name() + " term is " + std::to_string(s) + " for " +
+                             std::string(ActionName(batch.actions[k])));
+      if (term->name() == "attractor") d.candidates[k].attractor = s;
+      if (term->name() == "repulsor") d.candidates[k].repulsor = s;
+      d.candidates[k].total += term->weight() * s;
+    }
+  }
+  std::size_t best = batch.actions.size();
+  for (std::size_t k = 0; k < batch.actions.size(); ++k)
+    if (std::isfinite(d.candidates[k].total) && (best == batch.actions.size() || d.candidates[k].total < d.candidates[best].total))
+      best = k;
+  // Walled in: FORWARD has been blocked for a full turn (or nothing is free at all). Keep
+  // rotating, and say so.
+  blocked_streak_ = forward_blocked ? blocked_streak_ + 1 : 0;
+  if (best == batch.actions.size()) {
+    d.action = Action::kRotateLeft;
+    d.status = NavStatus::kBlocked;
+    d.why = "no collision-free action: rotating";
+    return d;
+  }
+  d.action = batch.actions[best];
+  d.why = std::string(ActionName(d.action)) + ": potential " + std::to_string(d.candidates[best].total);
+  if (blocked_streak_ >= options_.blocked_after) {
+    d.status = NavStatus::kBlocked;
+    d.why = "FORWARD blocked for " + std::to_string(blocked_streak_) + " decisions: rotating in place";
+  }
+  if (options_.buffer_size > 0) {
+    buffer_.push_back(options_.buffer_predicted ? Embedding(batch.row(best), batch.row(best) + dim) : x);
+    while (static_cast<int>(buffer_.size()) > options_.buffer_size) buffer_.pop_front();
+  }
+  return d;
+}
+
+}  // namespace o4a::nav

@@ -1,0 +1,237 @@
+// The O4A navigator, its baselines and the metrics, on a world with known answers. This
+// target links the navigator without o4a_sim: the deployment API needs no simulator.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "fake_world.h"
+#include "o4a/core/errors.h"
+#include "o4a/navigator/baselines.h"
+#include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/metrics.h"
+#include "o4a/navigator/navigator.h"
+
+namespace o4a::nav {
+namespace {
+
+using test::FakeWorld;
+using test::PoseLatent;
+
+NavigatorOptions MetricOptions() {  // thresholds in the fake model's units (metres)
+  NavigatorOptions o;
+  o.stop_threshold = 0.3;
+  o.repulsor_radius = 0.3;
+  return o;
+}
+
+TEST(Navigator, DefaultOptionsAreValidAndArePapers) {
+  NavigatorOptions o;
+  std::string why;
+  EXPECT_TRUE(o.IsValid(&why)) << why;
+  EXPECT_EQ(o.buffer_size, 500);
+  EXPECT_DOUBLE_EQ(o.repulsor_radius, 2.5);
+  EXPECT_DOUBLE_EQ(o.stop_threshold, 3.5);
+  o.attractor = o.repulsor = false;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_TRUE(GraphPolicyOptions{}.IsValid(&why));
+}
+
+TEST(Navigator, StopsOnlyWithinTheThreshold) {
+  auto model = std::make_shared<PoseLatent>();
+  Navigator nav(model, MetricOptions());
+  nav.ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
+  const Decision near = nav.Decide(model->FromPose({5.2, 5, 0}), false);
+  EXPECT_EQ(near.action, Action::kStop);
+  EXPECT_EQ(near.status, NavStatus::kReached);
+  EXPECT_NEAR(near.goal_distance, 0.2, 1e-6);
+  const Decision far = nav.Decide(model->FromPose({6, 5, kPi}), false);
+  EXPECT_NE(far.action, Action::kStop);
+  EXPECT_EQ(far.status, NavStatus::kRunning);
+  EXPECT_EQ(far.action, Action::kForward);  // facing the goal: forward lowers p+ by 0.25
+  ASSERT_EQ(far.candidates.size(), 3u);
+  EXPECT_NEAR(far.candidates[0].attractor, 0.75, 1e-5);
+  EXPECT_NEAR(far.candidates[1].attractor, 1.0, 1e-5);
+}
+
+TEST(Navigator, TheIkStopRuleIsAnOption) {
+  auto model = std::make_shared<PoseLatent>();
+  NavigatorOptions o = MetricOptions();
+  o.stop_threshold = 0.1;
+  Navigator plain(model, o);
+  o.stop_on_ik_connected = true;
+  Navigator with_ik(model, o);
+  for (Navigator* n : {&plain, &with_ik}) n->ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
+  const auto x = model->FromPose({5.2, 5, 0});  // d_h 0.2 > 0.1, but f† says connected (< 0.3)
+  EXPECT_NE(plain.Decide(x, false).action, Action::kStop);
+  EXPECT_EQ(with_ik.Decide(x, false).action, Action::kStop);
+}
+
+TEST(Navigator, BufferHoldsVisitedOrPredictedStatesUpToItsSize) {
+  auto model = std::make_shared<PoseLatent>();
+  NavigatorOptions o = MetricOptions();
+  o.buffer_size = 3;
+  Navigator visited(model, o);
+  o.buffer_predicted = true;
+  Navigator predicted(model, o);
+  for (Navigator* n : {&visited, &predicted}) n->ResetWithGoalEmbedding(model->FromPose({9, 5, 0}));
+  for (int i = 0; i < 5; ++i) {
+    const auto x = model->FromPose({1.0 + i, 5, 0});
+    visited.Decide(x, false);
+    predicted.Decide(x, false);
+  }
+  ASSERT_EQ(visited.buffer().size(), 3u);
+  EXPECT_FLOAT_EQ(visited.buffer().back()[0], 5.0f);    // the last visited state
+  EXPECT_FLOAT_EQ(visited.buffer().front()[0], 3.0f);   // the oldest ones dropped
+  EXPECT_FLOAT_EQ(predicted.buffer().back()[0], 5.25f);  // f(x, FORWARD) of the last one
+}
+
+TEST(Navigator, RepulsorsPushAwayFromVisitedStates) {
+  auto model = std::make_shared<PoseLatent>(0.0);  // heading-blind, as if rotations did not matter
+  NavigatorOptions o = MetricOptions();
+  o.attractor = false;  // only p−: the navigator should avoid where it has been
+  o.repulsor_radius = 1.0;
+  Navigator nav(model, o);
+  nav.ResetWithGoalEmbedding(model->FromPose({9, 9, 0}));
+  nav.Decide(model->FromPose({5.25, 5, 0}), false);  // visited just ahead
+  const Decision d = nav.Decide(model->FromPose({5, 5, 0}), false);
+  EXPECT_NE(d.action, Action::kForward);
+  EXPECT_GT(d.candidates[0].repulsor, d.candidates[1].repulsor);
+}
+
+TEST(Navigator, CollisionMaskNeverDrivesIntoAWall) {
+  auto model = std::make_shared<PoseLatent>();
+  Navigator nav(model, MetricOptions());
+  nav.ResetWithGoalEmbedding(model->FromPose({9, 5, 0}));
+  const Decision d = nav.Decide(model->FromPose({5, 5, 0}), /*forward_blocked=*/true);
+  EXPECT_NE(d.action, Action::kForward);
+  EXPECT_TRUE(d.candidates[0].collides);
+  EXPECT_TRUE(std::isinf(d.candidates[0].total));
+  // Through the robot API: the laser decides.
+  FakeWorld world;
+  world.Teleport({9.7, 5, 0});  // facing the wall 0.3 m away
+  const Observation obs = world.Observe();
+  nav.Reset(test::EncodePose({9.9, 5, 0}), test::EncodePose({9.9, 5, 0}));
+  EXPECT_NE(nav.Act(obs.front, obs.back, obs.scan).action, Action::kForward);
+}
+
+TEST(Navigator, ReportsBlockedAfterAFullTurnAgainstWalls) {
+  auto model = std::make_shared<PoseLatent>();
+  Navigator nav(model, MetricOptions());
+  nav.ResetWithGoalEmbedding(model->FromPose({9, 5, 0}));
+  NavStatus last = NavStatus::kRunning;
+  for (int i = 0; i < 24; ++i) {
+    EXPECT_EQ(last, NavStatus::kRunning) << i;
+    last = nav.Decide(model->FromPose({5, 5, 0.1 * i}), true).status;
+  }
+  EXPECT_EQ(last, NavStatus::kBlocked);
+  EXPECT_EQ(nav.Decide(model->FromPose({5, 5, 0}), false).status, NavStatus::kRunning);
+}
+
+TEST(Navigator, NanIsAnErrorNotAPick) {
+  auto model = std::make_shared<PoseLatent>();
+  Navigator nav(model, MetricOptions());
+  Embedding bad = model->FromPose({1, 1, 0});
+  bad[1] = std::nanf("");
+  EXPECT_THROW(nav.ResetWithGoalEmbedding(bad), NumericalError);
+  nav.ResetWithGoalEmbedding(model->FromPose({9, 9, 0}));
+  EXPECT_THROW(nav.Decide(bad, false), NumericalError);
+  model->attractor_nan_ = true;
+  EXPECT_THROW(nav.Decide(model->FromPose({1, 1, 0}), false), NumericalError);
+}
+
+TEST(Metrics, HandMadeTrajectories) {
+  // The shortest path walked and stopped on: SPL = 1.
+  EpisodeMetrics m = ComputeMetrics({4.0, 4.0, 0.1, 0.1, true, 0});
+  EXPECT_DOUBLE_EQ(m.success, 1.0);
+  EXPECT_DOUBLE_EQ(m.spl, 1.0);
+  EXPECT_DOUBLE_EQ(m.cft, 1.0);
+  EXPECT_NEAR(m.soft_spl, 1.0 - 0.1 / 4.0, 1e-12);
+  // Twice as long a path: SPL = 0.5.
+  m = ComputeMetrics({4.0, 8.0, 0.5, 0.5, true, 2});
+  EXPECT_DOUBLE_EQ(m.spl, 0.5);
+  EXPECT_DOUBLE_EQ(m.collisions, 2.0);
+  EXPECT_DOUBLE_EQ(m.cft, 0.0);
+  // Passed by the goal but stopped 3 m away: a failure with SPL 0, yet SSR 1.
+  m = ComputeMetrics({4.0, 6.0, 3.0, 0.5, true, 0});
+  EXPECT_DOUBLE_EQ(m.success, 0.0);
+  EXPECT_DOUBLE_EQ(m.spl, 0.0);
+  EXPECT_DOUBLE_EQ(m.ssr, 1.0);
+  EXPECT_NEAR(m.soft_spl, (1.0 - 3.0 / 4.0) * 4.0 / 6.0, 1e-12);
+  EXPECT_DOUBLE_EQ(m.dtg, 3.0);
+  // Near the goal but never called STOP: not a success.
+  m = ComputeMetrics({4.0, 4.0, 0.2, 0.2, false, 0});
+  EXPECT_DOUBLE_EQ(m.success, 0.0);
+  EXPECT_DOUBLE_EQ(m.ssr, 1.0);
+  const MetricSummary s = Summarise({ComputeMetrics({4, 4, 0.1, 0.1, true, 0}), ComputeMetrics({4, 4, 3, 3, true, 0})});
+  EXPECT_EQ(s.episodes, 2);
+  EXPECT_DOUBLE_EQ(s.sr.mean, 0.5);
+  EXPECT_NEAR(s.sr.ci95, 1.96 * std::sqrt(0.5 / 2), 1e-12);
+}
+
+TEST(Evaluation, OracleFollowsTheShortestPathWithSplNearOne) {
+  FakeWorld world;
+  OraclePolicy oracle;
+  const EpisodeSpec spec{"medium", {2, 2, 0}, {2, 6, 0}, 4.0};
+  const EpisodeResult r = RunEpisode(world, oracle, spec, EpisodeOptions{});
+  EXPECT_EQ(r.status, NavStatus::kReached);
+  EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);
+  EXPECT_DOUBLE_EQ(r.metrics.spl, 1.0);  // 6 turns then 16 steps of exactly 0.25 m
+  EXPECT_EQ(r.steps, 6 + 16);
+  EXPECT_EQ(r.outcome.collisions, 0);
+}
+
+TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoesNot) {
+  // As in learned embeddings, a 15° turn moves the embedding about as far as a 0.25 m step
+  // (heading scale 1); m_r is 2.5 steps, as the paper's 2.5 is 2.5 m+.
+  auto model = std::make_shared<PoseLatent>(1.0, 0.25);
+  NavigatorOptions options;
+  options.stop_threshold = 1.0;
+  options.repulsor_radius = 0.6;
+  Navigator o4a(model, options);
+  FakeWorld world;
+  const EpisodeResult r = RunEpisode(world, o4a, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, EpisodeOptions{});
+  EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);
+  EXPECT_GT(r.metrics.spl, 0.8);
+  ASSERT_FALSE(r.trace.empty());
+  EXPECT_EQ(r.trace.front().potentials.size(), 3u);
+  // Without p+, nothing pulls towards the goal: it wanders until the step limit.
+  NavigatorOptions o = options;
+  o.attractor = false;
+  Navigator no_attractor(model, o);
+  EpisodeOptions short_run;
+  short_run.max_steps = 150;
+  const EpisodeResult w = RunEpisode(world, no_attractor, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, short_run);
+  EXPECT_EQ(w.status, NavStatus::kTimeout);
+  EXPECT_DOUBLE_EQ(w.metrics.success, 0.0);
+}
+
+TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
+  FakeWorld world;
+  RandomPolicy random(3);
+  const EpisodeResult r = RunEpisode(world, random, {"easy", {5, 5, 0}, {5.5, 5, 0}, 0.5}, EpisodeOptions{});
+  EXPECT_EQ(r.status, NavStatus::kReached);  // already within 1 m: the oracle stop fires at once
+  EXPECT_EQ(r.steps, 0);
+  // A graph along the line y = 5 from x = 1 to x = 9 (0.25 m apart), both directions.
+  auto model = std::make_shared<PoseLatent>();
+  auto nodes = std::make_shared<std::vector<float>>();
+  std::vector<GraphEdge> edges;
+  for (int i = 0; i <= 32; ++i) {
+    const auto e = model->FromPose({1 + 0.25 * i, 5, 0});
+    nodes->insert(nodes->end(), e.begin(), e.end());
+    if (i > 0) {
+      edges.push_back({i - 1, i, 0.25f, 1, true});
+      edges.push_back({i, i - 1, 0.25f, 1, false});
+    }
+  }
+  auto graph = std::make_shared<ConnectivityGraph>(33, edges);
+  GraphPolicyOptions options;
+  options.weighted = true;
+  GraphPolicy ving(model, graph, nodes, options);
+  EXPECT_EQ(ving.name(), "ving");
+  ving.Reset(world.Observe(), {});
+  EXPECT_EQ(ving.Localise(model->FromPose({3.01, 5.1, 0})), 8);
+  EXPECT_THROW(GraphPolicy(model, graph, std::make_shared<std::vector<float>>(7), options), InputError);
+}
+
+}  // namespace
+}  // namespace o4a::nav
