@@ -128,9 +128,10 @@ Image ScatterFigure(const PointTable& points, const std::vector<viz::Rgb>& colou
 
 Image PointsOverMap(const sim::World& world, const PointTable& points, const std::vector<viz::Rgb>& colours,
                     const std::string& title, const std::vector<std::string>& notes,
-                    const std::vector<viz::LegendEntry>& legend) {
+                    const std::vector<viz::LegendEntry>& legend, const std::vector<viz::MapLine>& lines) {
   viz::MapFigureInput in = MapFigureFor(world, title);
   in.notes = notes;
+  in.lines = lines;
   for (std::int64_t i = 0; i < points.rows; ++i) in.dots.push_back({{points.at(i, 0), points.at(i, 1)}, colours[i], 2});
   in.legend = legend;
   return viz::RenderMapFigure(in, 900);

@@ -29,7 +29,8 @@ Image ScatterFigure(const PointTable& points, const std::vector<viz::Rgb>& colou
 // Points drawn over the map in map coordinates, each in its colour.
 Image PointsOverMap(const sim::World& world, const PointTable& points, const std::vector<viz::Rgb>& colours,
                     const std::string& title, const std::vector<std::string>& notes,
-                    const std::vector<viz::LegendEntry>& legend = {});
+                    const std::vector<viz::LegendEntry>& legend = {},
+                    const std::vector<viz::MapLine>& lines = {});
 
 // Colour per point from its ground-truth x + y (the paper's Fig. 4 colouring).
 std::vector<viz::Rgb> ColoursByXPlusY(const std::vector<Pose2>& poses);

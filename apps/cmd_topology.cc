@@ -3,6 +3,7 @@
 // check against the map's holes, and PCA renderings of g(x) and of h (the paper's Fig. 4).
 #include <CLI/CLI.hpp>
 #include <iostream>
+#include <random>
 #include <sstream>
 
 #include "analysis_figures.h"
@@ -157,13 +158,24 @@ void AddTopologyCommand(CLI::App& app) {
 
     // Isomap (on the kNN graph of h, or on the given graph), then stress refinement.
     analysis::NeighborGraph neighbours;
+    std::vector<viz::MapLine> graph_lines;  // drawn on the ground-truth panel
     if (!args->graph.empty()) {
-      const ConnectivityGraph g = ReadGraphH5(args->graph);
+      const bool graphml = args->graph.size() > 8 && args->graph.substr(args->graph.size() - 8) == ".graphml";
+      const ConnectivityGraph g = graphml ? ReadGraphML(args->graph) : ReadGraphH5(args->graph);
       if (g.num_nodes() != data.TotalFrames())
         throw InputError(args->graph, "nodes", "does not match the dataset's frame count");
       std::vector<std::int32_t> nodes;
       for (std::int64_t i = 0; i < count; ++i) nodes.push_back(static_cast<std::int32_t>(first + i));
       neighbours = analysis::Undirected(g).Induced(nodes);
+      std::mt19937 rng(1);
+      auto edges = g.Edges();
+      std::shuffle(edges.begin(), edges.end(), rng);
+      for (const auto& ed : edges) {
+        if (graph_lines.size() >= 4000) break;
+        if (ed.source < first || ed.source >= first + count || ed.target < first || ed.target >= first + count) continue;
+        graph_lines.push_back({poses[ed.source - first].position(), poses[ed.target - first].position(),
+                               ed.chain ? viz::Rgb{150, 150, 150} : viz::Rgb{220, 40, 40}, 1});
+      }
     } else {
       neighbours = analysis::BuildKnnGraph(h, args->isomap.k);
     }
@@ -194,8 +206,11 @@ void AddTopologyCommand(CLI::App& app) {
     const std::string dir = args->out;
     EnsureParentDir(dir + "/x.png");
     const auto all_colours = ColoursByXPlusY(poses);
+    std::vector<viz::LegendEntry> gt_legend;
+    if (!graph_lines.empty())
+      gt_legend = {{"graph: chain edges", {150, 150, 150}}, {"graph: loop closures (up to 4,000 edges drawn)", {220, 40, 40}}};
     std::vector<Image> fig4 = {PointsOverMap(*world, positions, all_colours, "Ground truth: frames at their poses",
-                                             {"map " + args->map + ", coloured by x + y"})};
+                                             {"map " + args->map + ", coloured by x + y"}, gt_legend, graph_lines)};
     analysis::PcaResult pca_g;
     if (g_index >= 0) {
       PointTable code;
