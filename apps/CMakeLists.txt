@@ -8,6 +8,7 @@ add_executable(o4a
   cmd_graph.cc
   cmd_import.cc
   cmd_maps.cc
+  cmd_navigate.cc
   cmd_points.cc
   cmd_render.cc
   cmd_topology.cc

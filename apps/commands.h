@@ -17,5 +17,6 @@ void AddVersionCommand(CLI::App& app);
 void AddPointsCommands(CLI::App& app);
 void AddAuditCommands(CLI::App& app);
 void AddTopologyCommand(CLI::App& app);
+void AddNavigateCommands(CLI::App& app);
 
 }  // namespace o4a::app

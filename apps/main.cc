@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   o4a::app::AddImportCommand(app);
   o4a::app::AddTrainCommands(app);
   o4a::app::AddGraphCommands(app);
+  o4a::app::AddNavigateCommands(app);
   o4a::app::AddAuditCommands(app);
   o4a::app::AddTopologyCommand(app);
   o4a::app::AddPointsCommands(app);

@@ -65,3 +65,18 @@ train_geodesic:
   resample_every: 250
   checkpoint_every: 500
   log_every: 20
+nav:
+  buffer_size: 500         # |B|, paper §IV-A
+  repulsor_radius: 2.5     # m_r, paper §IV-A
+  stop_threshold: 3.5      # STOP when d_h(x, x_g) < thresh, paper §IV-A
+  buffer: visited          # visited (Algorithm 1) | predicted (the authors' code keeps f(x, a))
+  stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
+  attractor: true          # p+ on (off: the "without p+" ablation)
+  repulsor: true           # p- on (off: the "without p-" ablation)
+  attractor_weight: 1.0
+  repulsor_weight: 1.0
+  blocked_after: 24        # FORWARD blocked this many decisions in a row: report "blocked"
+  collision_length_m: 0.5  # scan box in front, 0 < x < length (authors' code)
+  collision_half_width_m: 0.2  # |y| < half width: authors' 0.17, widened to cover our 0.18 m agent disc
+  graph_waypoint_hops: 3   # SPTM/ViNG: steer to the node this many hops along the plan
+  graph_stop_probability: 0.9  # SPTM/ViNG: STOP when f† says the goal is reachable this surely

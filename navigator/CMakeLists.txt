@@ -1,5 +1,6 @@
 add_library(o4a_navigator
   src/baselines.cc
+  src/calibration.cc
   src/dependencies.cc
   src/evaluation.cc
   src/metrics.cc

@@ -156,33 +156,84 @@ Decision GraphPolicy::Act(const Observation& observation) {
 void OraclePolicy::Reset(const Observation&, const EpisodeContext& context) {
   O4A_CHECK(context.env != nullptr, "the oracle needs the ground truth");
   context_ = context;
+  detour_ = false;
+  blocked_headings_.clear();
 }
 
-Decision OraclePolicy::Act(const Observation&) {
+Decision OraclePolicy::Act(const Observation& observation) {
   const Environment& env = *context_.env;
   const Pose2 pose = env.TruePose();
   const Point2 goal = context_.goal.position();
   Decision d;
   d.goal_distance = env.GeodesicDistance(pose.position(), goal);
-  // Best heading: the one whose forward step is geodesically closest to the goal.
-  const double step = DegToRad(options_.rotate_step_deg);
-  const int headings = static_cast<int>(std::lround(2 * kPi / step));
-  int best_k = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for (int k = -headings / 2 + 1; k <= headings / 2; ++k) {
-    const double h = pose.theta + k * step;
-    const Point2 q{pose.x + options_.forward_step_m * std::cos(h), pose.y + options_.forward_step_m * std::sin(h)};
-    const double g = env.GeodesicDistance(q, goal);
-    if (g < best - 1e-9 || (std::abs(g - best) <= 1e-9 && std::abs(k) < std::abs(best_k))) best = g, best_k = k;
-  }
-  if (d.goal_distance <= options_.stop_radius_m || !(best < d.goal_distance)) {
+  if (d.goal_distance <= options_.stop_radius_m) {
     d.action = Action::kStop;
     d.status = NavStatus::kReached;
     d.why = "at the goal";
     return d;
   }
-  d.action = best_k == 0 ? Action::kForward : best_k > 0 ? Action::kRotateLeft : Action::kRotateRight;
-  d.why = "shortest path";
+  // Turn towards the next corner of the shortest path; walk when facing it within half a turn step.
+  const Point2 w = env.NextWaypoint(pose.position(), goal);
+  const double error = WrapAngle(std::atan2(w.y - pose.y, w.x - pose.x) - pose.theta);
+  const double half = 0.5 * DegToRad(options_.rotate_step_deg);
+  const bool blocked = collision_.ForwardBlocked(observation.scan);
+  // Headings found blocked here (forgotten once the agent moves), so detours do not cycle.
+  if (Distance(pose.position(), blocked_at_) > 1e-6) {
+    blocked_headings_.clear();
+    blocked_at_ = pose.position();
+  }
+  if (blocked) blocked_headings_.push_back(pose.theta);
+  if (detour_) {  // committed to a detour heading: turn to it, then take one step
+    const double e = WrapAngle(detour_heading_ - pose.theta);
+    if (std::abs(e) > half + 1e-9) {
+      d.action = e > 0 ? Action::kRotateLeft : Action::kRotateRight;
+      d.why = "turning to the detour";
+      return d;
+    }
+    detour_ = false;
+    if (!blocked) {
+      d.action = Action::kForward;
+      d.why = "detour step";
+      return d;
+    }
+  }
+  if (std::abs(error) <= half + 1e-9 && !blocked) {
+    // Stepping past a goal that is nearer than a step would only move away from it.
+    if (Distance(pose.position(), goal) < 0.5 * options_.forward_step_m) {
+      d.action = Action::kStop;
+      d.status = NavStatus::kReached;
+      d.why = "at the goal";
+      return d;
+    }
+    d.action = Action::kForward;
+    d.why = "shortest path";
+    return d;
+  }
+  if (!blocked) {
+    d.action = error > 0 ? Action::kRotateLeft : Action::kRotateRight;
+    d.why = "turning to the path";
+    return d;
+  }
+  // The quantised heading clips a corner: turn to the free heading whose step lands
+  // geodesically closest to the goal.
+  const double step = DegToRad(options_.rotate_step_deg);
+  const int headings = static_cast<int>(std::lround(2 * kPi / step));
+  int best_k = 1;
+  double best = std::numeric_limits<double>::infinity();
+  for (int k = -headings / 2 + 1; k <= headings / 2; ++k) {
+    if (k == 0) continue;
+    const double h = pose.theta + k * step;
+    bool known_blocked = false;
+    for (double b : blocked_headings_) known_blocked |= std::abs(WrapAngle(b - h)) < half;
+    if (known_blocked) continue;
+    const Point2 q{pose.x + options_.forward_step_m * std::cos(h), pose.y + options_.forward_step_m * std::sin(h)};
+    const double g = env.GeodesicDistance(q, goal) + 1e-3 * std::abs(k);
+    if (g < best) best = g, best_k = k;
+  }
+  detour_ = true;
+  detour_heading_ = WrapAngle(pose.theta + best_k * step);
+  d.action = best_k > 0 ? Action::kRotateLeft : Action::kRotateRight;
+  d.why = "forward blocked: turning to a detour";
   return d;
 }
 

@@ -154,7 +154,13 @@ DistanceField GeodesicOracle::FieldFrom(const Point2& source, double max_distanc
   return field;
 }
 
-double GeodesicOracle::Distance(const Point2& from, const Point2& to) const {
+double GeodesicOracle::Distance(const Point2& from, const Point2& to) const { return CachedField(to)->At(from); }
+
+Point2 GeodesicOracle::NextWaypoint(const Point2& from, const Point2& to) const {
+  return CachedField(to)->NextWaypoint(from);
+}
+
+std::shared_ptr<const DistanceField> GeodesicOracle::CachedField(const Point2& to) const {
   const GridGeometry& g = space_.geometry;
   int tx, ty;
   g.ToCell(to, &tx, &ty);
@@ -180,7 +186,7 @@ double GeodesicOracle::Distance(const Point2& from, const Point2& to) const {
     cache_.emplace_front(key, field);
     while (static_cast<int>(cache_.size()) > options_.cache_fields) cache_.pop_back();
   }
-  return field->At(from);
+  return field;
 }
 
 double DistanceField::AtCell(int cx, int cy) const {

@@ -7,6 +7,7 @@
 #include "fake_world.h"
 #include "o4a/core/errors.h"
 #include "o4a/navigator/baselines.h"
+#include "o4a/navigator/calibration.h"
 #include "o4a/navigator/evaluation.h"
 #include "o4a/navigator/metrics.h"
 #include "o4a/navigator/navigator.h"
@@ -231,6 +232,30 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   ving.Reset(world.Observe(), {});
   EXPECT_EQ(ving.Localise(model->FromPose({3.01, 5.1, 0})), 8);
   EXPECT_THROW(GraphPolicy(model, graph, std::make_shared<std::vector<float>>(7), options), InputError);
+}
+
+}  // namespace
+}  // namespace o4a::nav
+
+namespace o4a::nav {
+namespace {
+
+TEST(Calibration, FindsTheMaximumWithinTheBudgetAndRespectsBounds) {
+  const std::vector<TunedParameter> params = {{"a", 0, 1, 0.5}, {"b", 0, 2, 1.0}};
+  int calls = 0;
+  const auto r = Calibrate(params, [&](const std::vector<double>& v) {
+    ++calls;
+    return -(v[0] - 0.3) * (v[0] - 0.3) - (v[1] - 1.7) * (v[1] - 1.7);
+  }, CalibrationOptions{30});
+  EXPECT_LE(calls, 30);
+  EXPECT_EQ(r.evaluations, calls);
+  EXPECT_NEAR(r.best[0], 0.3, 0.02);
+  EXPECT_NEAR(r.best[1], 1.7, 0.02);
+  // The optimum outside the box: the answer sits on the bound.
+  const auto b = Calibrate({{"c", 0, 1, 0.5}}, [](const std::vector<double>& v) { return v[0]; }, CalibrationOptions{20});
+  EXPECT_NEAR(b.best[0], 1.0, 1e-6);
+  EXPECT_THROW(Calibrate({{"d", 1, 0, 0.5}}, [](const std::vector<double>&) { return 0.0; }, CalibrationOptions{}),
+               InputError);
 }
 
 }  // namespace

@@ -23,6 +23,12 @@ class Environment {
   virtual void Teleport(const Pose2& pose) = 0;
   // Shortest collision-free path length between two positions; +inf if unreachable.
   virtual double GeodesicDistance(const Point2& from, const Point2& to) const = 0;
+  // The next corner of that shortest path (for the shortest-path follower); `to` itself
+  // when it is in sight. The default walks straight at the goal.
+  virtual Point2 NextWaypoint(const Point2& from, const Point2& to) const {
+    (void)from;
+    return to;
+  }
 };
 
 }  // namespace o4a

@@ -63,17 +63,19 @@ class GraphPolicy : public Policy {
   std::mt19937_64 rng_{7};
 };
 
-// Follows the true shortest path: turns towards the heading whose next step is geodesically
-// closest to the goal, moves forward, and STOPs when no step gets closer (or within
-// `stop_radius_m`). Reads only the ground truth of the episode context.
+// Follows the true shortest path: turns towards the path's next corner and walks when facing
+// it; when the laser says the quantised heading would clip a corner, turns to the free heading
+// whose step lands geodesically closest. STOPs within `stop_radius_m`. Reads the ground
+// truth of the episode context.
 class OraclePolicy : public Policy {
  public:
   struct Options {
     double forward_step_m = 0.25;
     double rotate_step_deg = 15.0;
     double stop_radius_m = 0.2;
+    CollisionChecker::Options collision;
   };
-  explicit OraclePolicy(Options options) : options_(options) {}
+  explicit OraclePolicy(Options options) : options_(options), collision_(options.collision) {}
   OraclePolicy() : OraclePolicy(Options{}) {}
   std::string name() const override { return "oracle"; }
   void Reset(const Observation& goal, const EpisodeContext& context) override;
@@ -81,7 +83,12 @@ class OraclePolicy : public Policy {
 
  private:
   Options options_;
+  CollisionChecker collision_;
   EpisodeContext context_;
+  bool detour_ = false;
+  double detour_heading_ = 0.0;
+  std::vector<double> blocked_headings_;
+  Point2 blocked_at_;
 };
 
 }  // namespace o4a::nav

@@ -59,10 +59,13 @@ class GeodesicOracle {
   DistanceField FieldFrom(const Point2& source, double max_distance = kUnreachable) const;
   // Geodesic distance between two points (the field of `to` is cached; thread-safe).
   double Distance(const Point2& from, const Point2& to) const;
+  // The next corner of the shortest path from `from` to `to` (same cache).
+  Point2 NextWaypoint(const Point2& from, const Point2& to) const;
   bool LineOfSight(const Point2& a, const Point2& b) const;
   const NavigableSpace& space() const { return space_; }
 
  private:
+  std::shared_ptr<const DistanceField> CachedField(const Point2& to) const;
   const NavigableSpace& space_;
   Options options_;
   mutable std::mutex cache_mutex_;

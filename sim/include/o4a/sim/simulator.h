@@ -62,6 +62,9 @@ class Simulator : public Environment {
   double GeodesicDistance(const Point2& from, const Point2& to) const override {
     return world_.oracle().Distance(from, to);
   }
+  Point2 NextWaypoint(const Point2& from, const Point2& to) const override {
+    return world_.oracle().NextWaypoint(from, to);
+  }
   // Would a FORWARD from `pose` hit a wall (the agent's disc, not the scan box)?
   bool ForwardCollides(const Pose2& pose) const;
   const World& world() const { return world_; }

@@ -1,0 +1,410 @@
+// o4a navigate eval | calibrate: the paper's Table I on our maps, for O4A, its ablations and
+// the baselines, with every method's thresholds tunable by NLopt under the same budget.
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <fstream>
+#include <iostream>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+#include "app_context.h"
+#include "commands.h"
+#include "o4a/core/config.h"
+#include "o4a/core/embeddings_file.h"
+#include "o4a/core/progress.h"
+#include "o4a/core/errors.h"
+#include "o4a/learn/models.h"
+#include "o4a/learn/torch_runtime.h"
+#include "o4a/navigator/baselines.h"
+#include "o4a/navigator/calibration.h"
+#include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/navigator.h"
+#include "o4a/sim/episode_sampler.h"
+#include "report_files.h"
+
+namespace o4a::app {
+
+namespace {
+
+const std::vector<std::string> kAllMethods = {"o4a", "random", "sptm", "ving", "no_repulsor", "no_attractor", "oracle"};
+const std::vector<std::string> kBinNames = {"easy", "medium", "hard", "very_hard"};
+
+struct NavigateArgs {
+  std::string bundle, config, out, graph, embeddings, tuned, env, methods = "o4a,random,sptm,ving,no_repulsor,no_attractor,oracle";
+  std::string method = "o4a";
+  std::vector<std::string> maps, set;
+  int episodes_per_bin = 20, max_steps = 500, threads = 0, budget = 20;
+  std::uint64_t seed = 1000;
+  bool no_trace = false;
+};
+
+// Everything the methods of one map share.
+struct MapSetup {
+  std::string map, env;
+  std::unique_ptr<sim::World> world;
+  std::shared_ptr<const nav::LatentModel> latent;
+  std::shared_ptr<const ConnectivityGraph> graph;  // the environment's nodes only
+  std::shared_ptr<const std::vector<float>> nodes;
+};
+
+// The bundle's config, with the nav.* keys of configs/demo.yaml that it lacks (bundles
+// trained before the navigator existed), so --set nav.KEY works on every bundle.
+Config NavigationConfig(const NavigateArgs& args, const learn::Models& models) {
+  Config base = args.config.empty() ? Config::FromString(models.info().config_yaml, args.bundle + "/bundle.yaml")
+                                    : LoadConfig(args.config, {});
+  const Config defaults = LoadConfig("", {});
+  for (const std::string key :
+       {"nav.buffer_size", "nav.repulsor_radius", "nav.stop_threshold", "nav.buffer", "nav.stop_on_ik_connected",
+        "nav.attractor", "nav.repulsor", "nav.attractor_weight", "nav.repulsor_weight", "nav.blocked_after",
+        "nav.collision_length_m", "nav.collision_half_width_m", "nav.graph_waypoint_hops", "nav.graph_stop_probability"})
+    if (!base.Has(key) && defaults.Has(key)) base.Override(key, defaults.GetString(key, ""));
+  for (const auto& s : args.set) base.Set(s);
+  return base;
+}
+
+std::vector<std::string> SplitMethods(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream s(text);
+  std::string m;
+  while (std::getline(s, m, ','))
+    if (!m.empty()) {
+      if (std::find(kAllMethods.begin(), kAllMethods.end(), m) == kAllMethods.end())
+        throw InputError("--methods", m, "unknown method (known: o4a, random, sptm, ving, no_repulsor, no_attractor, oracle)");
+      out.push_back(m);
+    }
+  if (out.empty()) throw InputError("--methods", "", "no method given");
+  return out;
+}
+
+// The config of one method: the base config plus its tuned keys (tuned.yaml: method → key → value).
+Config MethodConfig(const Config& base, const std::string& tuned_path, const std::string& method) {
+  Config c = base;
+  if (tuned_path.empty()) return c;
+  const Config tuned = Config::Load(tuned_path);
+  for (const std::string key : {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
+                                "nav.graph_waypoint_hops"}) {
+    const std::string full = method + "." + key;
+    if (tuned.Has(full)) c.Override(key, std::to_string(tuned.GetDouble(full, 0.0)));
+  }
+  return c;
+}
+
+nav::GraphPolicyOptions GraphOptions(const Config& c, bool weighted) {
+  nav::GraphPolicyOptions o;
+  o.weighted = weighted;
+  o.waypoint_hops = static_cast<int>(std::lround(c.GetDouble("nav.graph_waypoint_hops", o.waypoint_hops)));
+  o.stop_probability = c.GetDouble("nav.graph_stop_probability", o.stop_probability);
+  std::string why;
+  if (!o.IsValid(&why)) throw InputError(c.source(), "nav.graph_*", why);
+  return o;
+}
+
+std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetup& m, const Config& c, std::uint64_t seed) {
+  nav::NavigatorOptions o = nav::NavigatorOptions::FromConfig(c);
+  if (method == "o4a") return std::make_unique<nav::Navigator>(m.latent, o, "o4a");
+  if (method == "no_repulsor") {
+    o.repulsor = false;
+    return std::make_unique<nav::Navigator>(m.latent, o, "no_repulsor");
+  }
+  if (method == "no_attractor") {
+    o.attractor = false;
+    return std::make_unique<nav::Navigator>(m.latent, o, "no_attractor");
+  }
+  if (method == "random") return std::make_unique<nav::RandomPolicy>(seed, 1.0, o.collision);
+  if (method == "sptm" || method == "ving") {
+    if (!m.graph) throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
+    return std::make_unique<nav::GraphPolicy>(m.latent, m.graph, m.nodes, GraphOptions(c, method == "ving"), o.collision);
+  }
+  nav::OraclePolicy::Options oracle;
+  oracle.forward_step_m = m.world->options().forward_step_m;
+  oracle.rotate_step_deg = m.world->options().rotate_step_deg;
+  oracle.collision = o.collision;
+  return std::make_unique<nav::OraclePolicy>(oracle);
+}
+
+MapSetup Setup(const std::string& map, const NavigateArgs& args, const std::shared_ptr<const learn::Models>& models,
+               const Config& config, bool need_graph) {
+  MapSetup m;
+  m.map = map;
+  m.env = !args.env.empty() ? args.env : map;
+  m.world = MakeWorld(map, sim::SimulatorOptions::FromConfig(config));
+  m.latent = nav::MakeModelsLatent(models, m.env);
+  if (!need_graph) return m;
+  const std::string graph_path = args.graph.empty() ? args.bundle + "/graph.h5" : args.graph;
+  const std::string emb_path = args.embeddings.empty() ? args.bundle + "/embeddings.h5" : args.embeddings;
+  const ConnectivityGraph g = ReadGraphH5(graph_path);
+  const Embeddings e = ReadEmbeddings(emb_path);
+  if (g.num_nodes() != e.num) throw InputError(graph_path, "nodes", "does not match " + emb_path);
+  const auto it = std::find(e.env_names.begin(), e.env_names.end(), m.env);
+  if (it == e.env_names.end()) throw InputError(emb_path, "env", "has no environment '" + m.env + "'");
+  const std::size_t k = static_cast<std::size_t>(it - e.env_names.begin());
+  const std::int64_t first = e.env_offsets[k], last = e.env_offsets[k + 1];
+  std::vector<GraphEdge> edges;
+  for (const auto& ed : g.Edges())
+    if (ed.source >= first && ed.source < last && ed.target >= first && ed.target < last)
+      edges.push_back({static_cast<std::int32_t>(ed.source - first), static_cast<std::int32_t>(ed.target - first), ed.weight,
+                       ed.action, ed.chain});
+  m.graph = std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges));
+  m.nodes = std::make_shared<std::vector<float>>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim);
+  return m;
+}
+
+std::vector<nav::EpisodeSpec> Episodes(const sim::World& world, int per_bin, std::uint64_t seed) {
+  sim::EpisodeSamplerOptions o;
+  o.episodes_per_bin = per_bin;
+  const sim::EpisodeSet set = sim::SampleEpisodes(world, o, seed);
+  std::vector<nav::EpisodeSpec> out;
+  for (const auto& e : set.episodes) out.push_back({set.bins[e.bin].name, e.start, e.goal, e.geodesic_m});
+  return out;
+}
+
+// Runs `episodes` with fresh policies in parallel (one simulator per worker), in order.
+std::vector<nav::EpisodeResult> RunAll(const MapSetup& m, const std::string& method, const Config& c,
+                                       const std::vector<nav::EpisodeSpec>& episodes, const nav::EpisodeOptions& eo,
+                                       int threads, std::uint64_t seed, ProgressBar* bar, std::atomic<int>* done,
+                                       std::atomic<int>* successes, int total) {
+  std::vector<nav::EpisodeResult> results(episodes.size());
+  std::atomic<std::size_t> next{0};
+  std::mutex mutex;
+  std::exception_ptr failure;
+  auto worker = [&] {
+    try {
+      sim::Simulator env(*m.world);
+      for (std::size_t i; (i = next++) < episodes.size();) {
+        auto policy = MakePolicy(method, m, c, seed + i);
+        results[i] = nav::RunEpisode(env, *policy, episodes[i], eo);
+        const int d = ++*done;
+        const int s = (*successes += static_cast<int>(results[i].metrics.success));
+        std::lock_guard<std::mutex> lock(mutex);
+        if (bar) bar->Update(d, total, method + " SR so far " + Fmt(static_cast<double>(s) / d, 3));
+      }
+    } catch (...) {
+      std::lock_guard<std::mutex> lock(mutex);
+      if (!failure) failure = std::current_exception();
+      next = episodes.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  if (failure) std::rethrow_exception(failure);
+  return results;
+}
+
+nlohmann::json SummaryJson(const nav::MetricSummary& s) {
+  nlohmann::json j;
+  j["episodes"] = s.episodes;
+  auto put = [&](const char* name, const MeanCi& v) {
+    j[name] = Number(v.mean);
+    j[std::string(name) + "_ci95"] = Number(v.ci95);
+  };
+  put("sr", s.sr);
+  put("ssr", s.ssr);
+  put("spl", s.spl);
+  put("soft_spl", s.soft_spl);
+  put("dtg", s.dtg);
+  put("collisions", s.collisions);
+  put("cft", s.cft);
+  return j;
+}
+
+nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) {
+  nlohmann::json j = {{"method", r.method}, {"map", map}, {"bin", r.spec.bin},
+                      {"start", {r.spec.start.x, r.spec.start.y, r.spec.start.theta}},
+                      {"goal", {r.spec.goal.x, r.spec.goal.y, r.spec.goal.theta}}, {"d0", r.spec.geodesic_m},
+                      {"status", nav::NavStatusName(r.status)}, {"steps", r.steps}, {"blocked_decisions", r.blocked_decisions},
+                      {"path_length", r.outcome.path_length}, {"success", r.metrics.success}, {"ssr", r.metrics.ssr},
+                      {"spl", r.metrics.spl}, {"soft_spl", r.metrics.soft_spl}, {"dtg", Number(r.metrics.dtg)},
+                      {"collisions", r.outcome.collisions}};
+  nlohmann::json poses = nlohmann::json::array(), actions = nlohmann::json::array(), potentials = nlohmann::json::array();
+  for (const auto& t : r.trace) {
+    poses.push_back({t.pose.x, t.pose.y, t.pose.theta});
+    actions.push_back(static_cast<int>(t.action));
+    nlohmann::json p = nlohmann::json::array();
+    for (double v : t.potentials) p.push_back(Number(v));
+    potentials.push_back(p);
+  }
+  j["poses"] = poses;
+  j["actions"] = actions;
+  j["potentials"] = potentials;
+  return j;
+}
+
+std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
+  std::ostringstream md;
+  md << "| method |";
+  for (const auto& b : kBinNames) md << " " << b << " SR | " << b << " SPL |";
+  md << " overall SR | SPL | SSR | soft-SPL | DTG (m) | CFT |\n|---|";
+  for (std::size_t i = 0; i < kBinNames.size() * 2 + 6; ++i) md << "---:|";
+  md << "\n";
+  auto cell = [](const nlohmann::json& bin, const char* key) {
+    if (!bin.contains(key) || bin[key].is_null()) return std::string("–");
+    std::string s = Fmt(bin[key].get<double>(), 2);
+    const std::string ci = std::string(key) + "_ci95";
+    if (bin.contains(ci) && !bin[ci].is_null()) s += " ± " + Fmt(bin[ci].get<double>(), 2);
+    return s;
+  };
+  for (const auto& m : methods) {
+    const auto& r = report[m];
+    md << "| " << m << " |";
+    for (const auto& b : kBinNames) md << " " << (r.contains(b) ? cell(r[b], "sr") : "–") << " | "
+                                      << (r.contains(b) ? cell(r[b], "spl") : "–") << " |";
+    const auto& o = r["overall"];
+    md << " " << cell(o, "sr") << " | " << cell(o, "spl") << " | " << cell(o, "ssr") << " | " << cell(o, "soft_spl")
+       << " | " << cell(o, "dtg") << " | " << cell(o, "cft") << " |\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
+void AddNavigateCommands(CLI::App& app) {
+  auto args = std::make_shared<NavigateArgs>();
+  auto* nav_cmd = app.add_subcommand("navigate", "Navigation: evaluate O4A and the baselines, tune their thresholds");
+  nav_cmd->require_subcommand(1);
+  auto common = [&](CLI::App* c) {
+    c->add_option("--bundle", args->bundle, "Model bundle (h, f†, f, p+ for each map)")->required();
+    c->add_option("--map", args->maps, "Map(s) to navigate (built-in name or YAML; repeatable)")->required();
+    c->add_option("--env", args->env, "The bundle's environment name for the map (default: the map's name)");
+    c->add_option("--graph", args->graph, "graph.h5 for sptm/ving (default: BUNDLE/graph.h5)");
+    c->add_option("--embeddings", args->embeddings, "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
+    c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
+    c->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
+    c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")->capture_default_str();
+    c->add_option("--max-steps", args->max_steps, "Step limit of an episode (paper: 500)")->capture_default_str();
+    c->add_option("--threads", args->threads, "Episodes run in parallel (default: all cores)");
+  };
+  auto* eval = nav_cmd->add_subcommand("eval", "Table I: SR, SSR, SPL, soft-SPL, DTG, collisions, CFT per method and bin");
+  common(eval);
+  eval->add_option("--methods", args->methods, "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle")
+      ->capture_default_str();
+  eval->add_option("--seed", args->seed, "Episode seed (keep it apart from calibration's)")->capture_default_str();
+  eval->add_option("--tuned", args->tuned, "tuned.yaml from `o4a navigate calibrate`");
+  eval->add_flag("--no-trace", args->no_trace, "Leave poses/actions/potentials out of episodes.jsonl");
+  eval->add_option("--out", args->out, "Output folder: navigation_report.md/.json, episodes.jsonl")->required();
+  eval->callback([args] {
+    const std::vector<std::string> methods = SplitMethods(args->methods);
+    learn::SetTorchThreads(1);  // episodes run in parallel instead
+    std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
+    const Config base = NavigationConfig(*args, *models);
+    const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+    const bool need_graph = std::find(methods.begin(), methods.end(), "sptm") != methods.end() ||
+                            std::find(methods.begin(), methods.end(), "ving") != methods.end();
+    nav::EpisodeOptions eo;
+    eo.max_steps = args->max_steps;
+    eo.keep_trace = !args->no_trace;
+    EnsureParentDir(args->out + "/x");
+    std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
+    nlohmann::json report;
+    std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin;
+    for (const auto& map : args->maps) {
+      const MapSetup m = Setup(map, *args, models, base, need_graph);
+      const auto episodes = Episodes(*m.world, args->episodes_per_bin, args->seed);
+      std::cerr << map << ": " << episodes.size() << " episodes per method\n";
+      ProgressBar bar("navigate " + map, std::cerr, IsTerminal(std::cerr));
+      std::atomic<int> done{0};
+      const int total = static_cast<int>(episodes.size() * methods.size());
+      for (const auto& method : methods) {
+        std::atomic<int> successes{0};
+        const Config c = MethodConfig(base, args->tuned, method);
+        const auto results = RunAll(m, method, c, episodes, eo, threads, args->seed, &bar, &done, &successes, total);
+        for (const auto& r : results) {
+          jsonl << EpisodeJson(r, map).dump() << "\n";
+          by_method_bin[method][r.spec.bin].push_back(r.metrics);
+          by_method_bin[method]["overall"].push_back(r.metrics);
+        }
+      }
+      bar.Finish();
+    }
+    jsonl.close();
+    std::rename((args->out + "/episodes.jsonl.partial").c_str(), (args->out + "/episodes.jsonl").c_str());
+    for (const auto& method : methods)
+      for (const auto& [bin, metrics] : by_method_bin[method]) report[method][bin] = SummaryJson(nav::Summarise(metrics));
+    WriteJson(args->out + "/navigation_report.json", report);
+    std::ostringstream md;
+    md << "# Navigation report\n\nBundle `" << args->bundle << "`, map(s)";
+    for (const auto& m : args->maps) md << " `" << m << "`";
+    md << "; " << args->episodes_per_bin << " episodes per bin and map (seed " << args->seed << "), at most "
+       << args->max_steps << " steps. Success = STOP within 1 m (geodesic) of the goal; SPL and soft-SPL as in "
+       << "habitat-lab; CFT = share of episodes without a collision. Values are means ± 95 % confidence half-widths"
+       << (args->tuned.empty() ? "" : "; thresholds from `" + args->tuned + "`") << ".\n\n"
+       << TableMarkdown(report, methods) << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
+    WriteTextAtomically(args->out + "/navigation_report.md", md.str());
+    std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
+  });
+
+  auto* cal = nav_cmd->add_subcommand(
+      "calibrate", "Tune a method's thresholds on validation episodes with NLopt (BOBYQA), maximising mean SPL");
+  common(cal);
+  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, sptm or ving")->capture_default_str();
+  cal->add_option("--budget", args->budget, "Evaluations of the objective (each one runs every validation episode)")
+      ->capture_default_str();
+  cal->add_option("--seed", args->seed, "Validation episode seed (default 2000, apart from eval's 1000)");
+  cal->add_option("--out", args->out, "tuned.yaml to write (other methods' entries in it are kept)")->required();
+  cal->callback([args] {
+    if (args->seed == 1000) args->seed = 2000;
+    SplitMethods(args->method);
+    learn::SetTorchThreads(1);
+    std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
+    const Config base = NavigationConfig(*args, *models);
+    const std::string& method = args->method;
+    std::vector<nav::TunedParameter> params;
+    if (method == "sptm" || method == "ving") {
+      params = {{"nav.graph_stop_probability", 0.3, 0.99, 0.9}, {"nav.graph_waypoint_hops", 1, 8, 3}};
+    } else if (method == "o4a" || method == "no_repulsor" || method == "no_attractor") {
+      const auto o = nav::NavigatorOptions::FromConfig(base);
+      params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold}, {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
+    } else {
+      throw InputError("--method", method, "has no thresholds to tune");
+    }
+    const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+    std::vector<MapSetup> setups;
+    std::vector<std::vector<nav::EpisodeSpec>> episodes;
+    for (const auto& map : args->maps) {
+      setups.push_back(Setup(map, *args, models, base, method == "sptm" || method == "ving"));
+      episodes.push_back(Episodes(*setups.back().world, args->episodes_per_bin, args->seed));
+    }
+    nav::EpisodeOptions eo;
+    eo.max_steps = args->max_steps;
+    eo.keep_trace = false;
+    ProgressBar bar("calibrate " + method, std::cerr, IsTerminal(std::cerr));
+    int evaluation = 0;
+    const auto objective = [&](const std::vector<double>& v) {
+      Config c = base;
+      for (std::size_t i = 0; i < params.size(); ++i) c.Override(params[i].key, std::to_string(v[i]));
+      std::vector<nav::EpisodeMetrics> all;
+      for (std::size_t k = 0; k < setups.size(); ++k) {
+        std::atomic<int> done{0}, successes{0};
+        for (const auto& r : RunAll(setups[k], method, c, episodes[k], eo, threads, args->seed, nullptr, &done, &successes,
+                                    static_cast<int>(episodes[k].size())))
+          all.push_back(r.metrics);
+      }
+      const double spl = nav::Summarise(all).spl.mean;
+      bar.Update(++evaluation, args->budget, "SPL " + Fmt(spl, 3));
+      return spl;
+    };
+    const auto result = nav::Calibrate(params, objective, nav::CalibrationOptions{args->budget});
+    bar.Finish();
+    // Merge into tuned.yaml: method → key → value.
+    std::map<std::string, std::map<std::string, double>> tuned;
+    if (std::ifstream(args->out).good()) {
+      const Config old = Config::Load(args->out);
+      for (const auto& m : kAllMethods)
+        for (const std::string key : {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
+                                      "nav.graph_waypoint_hops"})
+          if (old.Has(m + "." + key)) tuned[m][key] = old.GetDouble(m + "." + key, 0.0);
+    }
+    for (std::size_t i = 0; i < params.size(); ++i) tuned[method][params[i].key] = result.best[i];
+    std::ostringstream yaml;
+    yaml << "# o4a navigate calibrate: thresholds per method (mean SPL on validation episodes, seed " << args->seed << ")\n";
+    for (const auto& [m, keys] : tuned) {
+      yaml << m << ":\n";
+      for (const auto& [k, v] : keys) yaml << "  " << k << ": " << v << "\n";
+    }
+    WriteTextAtomically(args->out, yaml.str());
+    std::cout << result.BriefReport(params) << "\nwrote " << args->out << "\n";
+  });
+}
+
+}  // namespace o4a::app
