@@ -15,3 +15,7 @@ target_compile_definitions(o4a_heads_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_
 add_executable(o4a_make_floorplan make_floorplan.cc)
 target_link_libraries(o4a_make_floorplan PRIVATE o4a_core)
 target_include_directories(o4a_make_floorplan PRIVATE ${O4A_SOURCE_DIR}/tests/analysis)
+
+add_executable(o4a_navigator_bench navigator_bench.cc)
+target_link_libraries(o4a_navigator_bench PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core benchmark::benchmark)
+target_compile_definitions(o4a_navigator_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")

@@ -3,58 +3,11 @@
 // training evaluate thousands. Builds a bundle with the demo model sizes on the fly.
 #include <benchmark/benchmark.h>
 
-#include <filesystem>
-
-#include "o4a/core/dataset.h"
-#include "o4a/learn/graph_builder.h"
-#include "o4a/learn/models.h"
-#include "o4a/learn/torch_runtime.h"
-#include "o4a/learn/train_heads.h"
-#include "o4a/learn/train_local.h"
-#include "o4a/sim/explorer.h"
-#include "o4a/sim/map_loader.h"
+#include "bench_bundle.h"
 
 namespace {
 
-const o4a::learn::Models& Bundle() {
-  static std::unique_ptr<o4a::learn::Models> models = [] {
-    namespace fs = std::filesystem;
-    const std::string dir = (fs::temp_directory_path() / "o4a_heads_bench").string();
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-    o4a::sim::SimulatorOptions so;
-    const o4a::sim::World world(o4a::sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so,
-                                "apartment");
-    {
-      o4a::DatasetWriter w(dir + "/data.h5", "");
-      w.BeginEnvironment(o4a::sim::MakeEnvironmentInfo("apartment", "apartment", so, 1));
-      o4a::sim::CollectOptions c;
-      c.trajectories = 2;
-      c.explorer.steps = 40;
-      o4a::sim::CollectEnvironment(world, c, 1, &w, nullptr);
-      w.EndEnvironment();
-      w.Finish();
-    }
-    const auto data = o4a::DatasetReader::Open(dir + "/data.h5");
-    o4a::learn::LocalTrainOptions lo;
-    lo.steps = 1;
-    lo.batch_size = 8;
-    o4a::learn::TrainLocal(data, o4a::learn::ModelOptions{}, lo, dir, "", false, nullptr);
-    auto m = o4a::learn::Models::Load(dir);
-    const auto e = o4a::learn::EmbedDataset(*m, data, nullptr);
-    const auto g = o4a::learn::BuildGraph(*m, e, data, o4a::learn::GraphBuildOptions{}, 1.0, 10.0, nullptr, nullptr);
-    o4a::learn::FkTrainOptions fo;
-    fo.steps = 1;
-    o4a::learn::TrainForwardKinematics(dir, e, g, fo, false, nullptr);
-    o4a::learn::GeodesicTrainOptions go;
-    go.steps = 1;
-    go.sources = 2;
-    o4a::learn::TrainGeodesic(dir, e, g, go, false, nullptr);
-    o4a::learn::SetTorchThreads(1);
-    return o4a::learn::Models::Load(dir);
-  }();
-  return *models;
-}
+const o4a::learn::Models& Bundle() { return *o4a::bench::DemoSizedBundle(); }
 
 template <bool kTorch>
 void BM_ForwardKinematics(benchmark::State& state) {

@@ -14,6 +14,10 @@ echo "== f and p+ heads: Models path vs libtorch (one thread, medians of 3)"
 "$BUILD/bench/o4a_heads_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
   --benchmark_min_time=0.2
 
+echo "== navigation: one O4A decision (|B| = 500 / 1,000) and a whole step with the backbone (one thread, medians of 5)"
+"$BUILD/bench/o4a_navigator_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.3
+
 echo "== collection: 100,000 frames (200 trajectories x 500 steps, 64x64) to HDF5, all cores"
 start=$(date +%s%N)
 "$BUILD/o4a" collect --map apartment --trajectories 200 --steps 500 --image-size 64 --seed 1 \

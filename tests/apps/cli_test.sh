@@ -133,6 +133,39 @@ for f in backbone.pt ik.pt fk.pt geodesic/apartment.pt embeddings.h5 graph.h5 lo
 done
 echo "cli training end-to-end ok"
 
+# Navigation on the tiny bundle: every method runs, the JSON has every number keyed
+# method -> bin -> metric, the oracle succeeds, and calibration writes a usable tuned.yaml.
+"$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 2 --max-steps 120 \
+  --methods o4a,random,sptm,ving,no_repulsor,no_attractor,oracle --out "$OUT/nav" > "$OUT/nav.txt" 2>/dev/null
+grep -q "| oracle |" "$OUT/nav.txt" || fail "navigate eval printed no table"
+/usr/bin/python3 - "$OUT/nav/navigation_report.json" "$OUT/nav/episodes.jsonl" <<'PY'
+import json, sys
+r = json.load(open(sys.argv[1]))
+methods = ["o4a", "random", "sptm", "ving", "no_repulsor", "no_attractor", "oracle"]
+for m in methods:
+    for b in ["easy", "medium", "hard", "very_hard", "overall"]:
+        for k in ["sr", "ssr", "spl", "soft_spl", "dtg", "collisions", "cft"]:
+            assert k in r[m][b] and k + "_ci95" in r[m][b], (m, b, k)
+        assert r[m][b]["episodes"] == (8 if b == "overall" else 2), (m, b, r[m][b]["episodes"])
+assert r["oracle"]["overall"]["sr"] == 1.0, r["oracle"]["overall"]
+assert r["oracle"]["overall"]["spl"] > 0.9, r["oracle"]["overall"]
+episodes = [json.loads(l) for l in open(sys.argv[2])]
+assert len(episodes) == 7 * 8
+o4a = [e for e in episodes if e["method"] == "o4a"][0]
+assert len(o4a["poses"]) == len(o4a["actions"]) == len(o4a["potentials"]) and len(o4a["potentials"][0]) in (0, 3)
+PY
+"$O4A" navigate calibrate --bundle "$OUT/all" --map apartment --method o4a --episodes-per-bin 1 --max-steps 40 \
+  --budget 3 --out "$OUT/tuned.yaml" >/dev/null 2>&1
+grep -q "nav.stop_threshold" "$OUT/tuned.yaml" || fail "calibrate wrote no threshold"
+"$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods o4a \
+  --tuned "$OUT/tuned.yaml" --out "$OUT/nav_tuned" >/dev/null 2>&1
+grep -q "tuned.yaml" "$OUT/nav_tuned/navigation_report.md" || fail "eval did not say it used the tuned thresholds"
+if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods o4a,teleport --out "$OUT/x" 2> "$OUT/m.txt"; then
+  fail "an unknown method was accepted"
+fi
+grep -q "teleport" "$OUT/m.txt" || fail "unclear unknown-method error"
+echo "cli navigation end-to-end ok"
+
 # The point-cloud tools: a noisy circle has one long-lived hole; Isomap of a 3-D spiral
 # strip unrolls it; bad input is refused with the file named.
 /usr/bin/python3 - "$OUT" <<'PY'
