@@ -5,6 +5,7 @@ add_executable(o4a
   cmd_audit.cc
   cmd_collect.cc
   cmd_demo.cc
+  demo_figures.cc
   cmd_graph.cc
   cmd_import.cc
   cmd_maps.cc

@@ -1,29 +1,39 @@
-// o4a demo: the pipeline on the default built-in map, into runs/demo/.
-// Stages so far: map figure → sample views → dataset collection → index.md.
+// o4a demo: the whole pipeline on one map into runs/demo/: collect → train h + f† → embed →
+// graph → train f → train p+ → graph audit → topology report → navigation evaluation →
+// figures → index.md. Every stage checks whether its output is already complete and valid,
+// so a rerun (or a run after a crash) continues where it stopped.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "app_context.h"
 #include "commands.h"
+#include "demo_figures.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/rng.h"
+#include "o4a/learn/models.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/viz/image_io.h"
+#include "report_files.h"
+#include "stages.h"
 
 namespace o4a::app {
 
 namespace fs = std::filesystem;
 
 namespace {
+
 struct DemoArgs {
   std::string out = "runs/demo", map, config;
   std::vector<std::string> set;
   std::uint64_t seed = 1;
+  int threads = 0;
   bool quick = false;
 };
 
@@ -38,18 +48,67 @@ bool DatasetIsValid(const std::string& path) {
   }
 }
 
+bool JsonIsValid(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    (void)nlohmann::json::parse(in);
+    return true;
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+// --quick: the same stages on a small dataset with short trainings (≤ 3 minutes here).
+const std::vector<std::string> kQuickSettings = {
+    "collect.trajectories=4",     "collect.steps=100",           "train_local.steps=120",
+    "train_local.batch_size=64",  "train_local.checkpoint_every=40", "train_fk.steps=100",
+    "train_fk.batch_size=256",    "train_geodesic.steps=150",    "train_geodesic.batch_size=256",
+    "train_geodesic.sources=16"};
+
+struct StageLog {
+  std::vector<std::pair<std::string, std::string>> rows;  // stage, result
+  std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
+  int index = 0, total = 0;
+  void Begin(const std::string& name) {
+    t = std::chrono::steady_clock::now();
+    std::cout << "[" << ++index << "/" << total << "] " << name << std::endl;
+  }
+  void End(const std::string& name, const std::string& result) {
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
+    rows.push_back({name, result + " (" + Fmt(s, 3) + " s)"});
+  }
+};
+
+double J(const nlohmann::json& j, const std::vector<std::string>& path) {
+  const nlohmann::json* p = &j;
+  for (const auto& k : path) {
+    if (!p->contains(k)) return std::numeric_limits<double>::quiet_NaN();
+    p = &(*p)[k];
+  }
+  return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
 void RunDemo(const DemoArgs& a) {
   const auto t0 = std::chrono::steady_clock::now();
-  Config config = LoadConfig(a.config, a.set);
+  std::vector<std::string> settings = a.quick ? kQuickSettings : std::vector<std::string>{};
+  settings.insert(settings.end(), a.set.begin(), a.set.end());
+  const Config config = LoadConfig(a.config, settings);
   const std::string map = a.map.empty() ? sim::DefaultMapName(MapsDir()) : a.map;
-  fs::create_directories(a.out);
+  const std::string out = a.out, bundle = out + "/bundle", figures = out + "/figures";
+  fs::create_directories(figures);
   const auto sim_options = sim::SimulatorOptions::FromConfig(config);
   auto world = MakeWorld(map, sim_options);
+  StageLog log;
+  log.total = 8;
 
-  std::cout << "[1/3] map figure\n";
-  viz::WritePng(viz::RenderMapFigure(MapFigureFor(*world, "map: " + map)), a.out + "/map.png");
-
-  std::cout << "[2/3] sample views\n";
+  log.Begin("map and sample views");
+  viz::WritePng(viz::RenderMapFigure(MapFigureFor(*world, "map: " + map)), out + "/map.png");
   Rng rng = Rng(a.seed).Derive(streams::kEpisodes);
   sim::Simulator simulator(*world);
   std::vector<std::string> views;
@@ -63,58 +122,168 @@ void RunDemo(const DemoArgs& a) {
     simulator.Teleport({p.x, p.y, rng.Uniform(-kPi, kPi)});
     const Observation obs = simulator.Observe();
     const std::string name = "view_" + std::to_string(k) + ".png";
-    viz::WritePng(viz::Upscale(viz::HStack({obs.front, obs.back}), 4), a.out + "/" + name);
+    viz::WritePng(viz::Upscale(viz::HStack({obs.front, obs.back}), 4), out + "/" + name);
     views.push_back(name);
   }
+  log.End("map", std::to_string(static_cast<int>(world->report().navigable_area_m2)) + " m² navigable, " +
+                     std::to_string(world->report().holes) + " holes");
 
-  std::cout << "[3/3] collect dataset\n";
-  const std::string data = a.out + "/data.h5";
-  auto collect = sim::CollectOptions::FromConfig(config);
-  if (a.quick) {
-    collect.trajectories = std::min(collect.trajectories, 4);
-    collect.explorer.steps = std::min(collect.explorer.steps, 100);
-  }
+  log.Begin("collect the dataset");
+  const std::string data_path = out + "/data.h5";
   std::string collect_note;
-  if (DatasetIsValid(data)) {
-    collect_note = "kept the existing, valid " + data;
-    std::cout << "      " << collect_note << "\n";
+  if (DatasetIsValid(data_path)) {
+    collect_note = "kept the existing, valid data.h5";
   } else {
-    DatasetWriter writer(data, config.ToYaml());
-    const EnvironmentInfo info = sim::MakeEnvironmentInfo(world->map().name(), map, sim_options, a.seed);
-    writer.BeginEnvironment(info);
+    DatasetWriter writer(data_path, config.ToYaml());
+    writer.BeginEnvironment(sim::MakeEnvironmentInfo(world->map().name(), map, sim_options, a.seed));
     ProgressBar bar("collect", std::cerr, IsTerminal(std::cerr));
-    const auto summary = sim::CollectEnvironment(*world, collect, a.seed, &writer, bar.AsCallback());
+    const auto summary = sim::CollectEnvironment(*world, sim::CollectOptions::FromConfig(config), a.seed, &writer,
+                                                 bar.AsCallback());
     bar.Finish();
     writer.EndEnvironment();
     writer.Finish();
     collect_note = summary.BriefReport();
   }
+  const DatasetReader data = DatasetReader::Open(data_path);
+  log.End("dataset", std::to_string(data.TotalFrames()) + " frames; " + collect_note);
 
-  std::ofstream index(a.out + "/index.md");
-  index << "# o4a demo on `" << map << "`\n\n"
-        << "Stages run so far: map figure, sample views, dataset collection. Training, the graph,\n"
-        << "audits, topology and navigation join as their issues land.\n\n"
-        << "## Map\n\n![map](map.png)\n\n"
-        << "Navigable area " << world->report().navigable_area_m2 << " m², " << world->report().holes
-        << " hole(s).\n\n## Views (front | back)\n\n";
-  for (const auto& v : views) index << "![" << v << "](" << v << ")\n";
-  index << "\n## Dataset\n\n`data.h5`: " << collect_note << "\n";
+  log.Begin("train h + f†, embed, graph, train f, train p+");
+  RunTrainingStages(data, config, bundle, a.threads, /*keep_completed=*/true);
+  const auto models = learn::Models::Load(bundle);
+  log.End("training", "bundle " + bundle);
+
+  log.Begin("graph audit");
+  if (!JsonIsValid(out + "/audit/graph_audit.json")) {
+    AuditRequest r;
+    r.graph = bundle + "/graph.h5";
+    r.data = data_path;
+    r.map = map;
+    r.out = out + "/audit";
+    RunAuditGraph(r);
+  }
+  const auto audit = ReadJson(out + "/audit/graph_audit.json");
+  log.End("graph audit", "loop-closure precision " + Fmt(J(audit, {"loop_closures", "precision"}), 3) + ", recall " +
+                             Fmt(J(audit, {"loop_closures", "recall"}), 3) + ", " +
+                             Fmt(J(audit, {"edge_classes", "wormhole"}), 6) + " wormholes");
+
+  log.Begin("topology report");
+  if (!JsonIsValid(out + "/topology/topology_report.json")) {
+    TopologyRequest r;
+    r.embeddings = bundle + "/embeddings.h5";
+    r.bundle = bundle;
+    r.data = data_path;
+    r.map = map;
+    r.graph = bundle + "/graph.h5";
+    r.out = out + "/topology";
+    RunTopology(r);
+  }
+  const auto topo = ReadJson(out + "/topology/topology_report.json");
+  const auto& iso = topo["isomap_verdict"];
+  log.End("topology", std::string(topo["pass"].get<bool>() ? "PASS" : "FAIL") + ": " +
+                          Fmt(J(iso, {"topology", "found_b1"}), 3) + " of " + Fmt(J(iso, {"topology", "expected_b1"}), 3) +
+                          " holes, alignment RMSE " + Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
+
+  log.Begin("navigation evaluation (O4A, ablations, baselines)");
+  if (!JsonIsValid(out + "/navigation/navigation_report.json")) {
+    NavigateRequest r;
+    r.bundle = bundle;
+    r.maps = {map};
+    r.env = world->map().name();
+    r.episodes_per_bin = a.quick ? 2 : 20;
+    r.max_steps = a.quick ? 150 : 500;
+    r.threads = a.threads;
+    r.set = a.set;
+    r.out = out + "/navigation";
+    RunNavigateEval(r);
+  }
+  const auto nav = ReadJson(out + "/navigation/navigation_report.json");
+  log.End("navigation", "SR overall: O4A " + Fmt(J(nav, {"o4a", "overall", "sr"}), 3) + ", ViNG " +
+                            Fmt(J(nav, {"ving", "overall", "sr"}), 3) + ", random " +
+                            Fmt(J(nav, {"random", "overall", "sr"}), 3) + ", oracle " +
+                            Fmt(J(nav, {"oracle", "overall", "sr"}), 3));
+
+  log.Begin("figures");
+  viz::WritePng(LearningCurvesFigure(bundle), figures + "/learning_curves.png");
+  const auto episodes = ReadEpisodes(out + "/navigation/episodes.jsonl");
+  auto pick = [&](const std::string& bin) -> const EpisodeRecord* {
+    const EpisodeRecord* first = nullptr;
+    for (const auto& e : episodes)
+      if (e.method == "o4a" && e.bin == bin) {
+        if (!first) first = &e;
+        if (e.success > 0) return &e;  // a success shows the method best; else the first
+      }
+    return first;
+  };
+  std::vector<std::string> episode_figures;
+  for (const std::string bin : {"easy", "very_hard"})
+    if (const auto* e = pick(bin)) {
+      const std::string name = "episode_" + bin + ".png";
+      viz::WritePng(EpisodeFigure(*world, *e), figures + "/" + name);
+      episode_figures.push_back(name);
+    }
+  const EpisodeRecord* shown = pick("easy");
+  if (shown) {
+    viz::WritePng(EpisodeStrip(*world, *shown, 8), figures + "/episode_views.png");
+    PotentialOptions po;
+    po.repulsor_radius = config.GetDouble("nav.repulsor_radius", 2.5);
+    if (a.quick) po.cell_m = 0.5, po.headings = 4;
+    viz::WritePng(PotentialFieldsFigure(*world, *models, models->GeodesicIndex(world->map().name()), *shown, po),
+                  figures + "/potential_fields.png");
+  }
+  log.End("figures", "learning curves, episodes, views along an episode, potential fields");
+
+  log.Begin("index.md");
+  const double o4a_sr = J(nav, {"o4a", "overall", "sr"}), ving_sr = J(nav, {"ving", "overall", "sr"}),
+               random_sr = J(nav, {"random", "overall", "sr"}), oracle_spl = J(nav, {"oracle", "overall", "spl"});
+  std::ostringstream md;
+  md << "# o4a demo on `" << map << "`" << (a.quick ? " (--quick)" : "") << "\n\n"
+     << "**Reading.** From " << data.TotalFrames() << " images and actions (no poses), o4a learned an embedding whose "
+     << "connectivity graph has loop closures of precision " << Fmt(J(audit, {"loop_closures", "precision"}), 2)
+     << " and recall " << Fmt(J(audit, {"loop_closures", "recall"}), 2) << " against the ground truth, with "
+     << Fmt(J(audit, {"edge_classes", "wormhole"}), 6) << " wormhole edges; its shortest paths follow true geodesics "
+     << "with Spearman ρ " << Fmt(J(audit, {"distortion", "spearman"}), 2) << ". The Isomap of the graph, aligned to the "
+     << "map, is off by " << Fmt(J(iso, {"alignment", "rmse_m"}), 2) << " m RMSE and shows "
+     << Fmt(J(iso, {"topology", "found_b1"}), 3) << " of the map's " << Fmt(J(iso, {"topology", "expected_b1"}), 3)
+     << " holes (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
+     << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
+     << " % for the ViNG-like graph planner and " << Fmt(100 * random_sr, 3) << " % for a random walk with an oracle "
+     << "stop; the shortest-path oracle's SPL is " << Fmt(oracle_spl, 2) << ". "
+     << (o4a_sr >= 0.85 ? "This reproduces the paper's story." :
+                          "O4A is far from the paper's 0.85-0.95: the learned models are the limit (see the graph audit "
+                          "and BENCHMARKS.md), not the navigator, which the oracle and unit tests check.")
+     << "\n\n## Stages\n\n| stage | result |\n|---|---|\n";
+  for (const auto& [stage, result] : log.rows) md << "| " << stage << " | " << result << " |\n";
+  md << "\n## Reports\n\n- [Graph audit](audit/graph_audit.md)\n- [Topology report](topology/topology_report.md)\n"
+     << "- [Navigation report](navigation/navigation_report.md) (Table I layout; JSON and every episode beside it)\n\n"
+     << "## The map and the learned graph\n\n![map](map.png)\n\n![graph](audit/graph.png)\n\n"
+     << "## What the latent space learned (Fig. 4)\n\n![fig4](topology/fig4_pca_g.png)\n\n"
+     << "![isomap](topology/isomap_aligned.png) ![persistence](topology/isomap_persistence.png)\n\n"
+     << "## Potential fields for one goal (Fig. 3)\n\n![potential](figures/potential_fields.png)\n\n"
+     << "## Navigation\n\n";
+  for (const auto& f : episode_figures) md << "![" << f << "](figures/" << f << ") ";
+  md << "\n\nThe front view every few steps of the easy episode, the goal image last:\n\n"
+     << "![views](figures/episode_views.png)\n\n## Training\n\n![curves](figures/learning_curves.png)\n\n"
+     << "## Views (front | back)\n\n";
+  for (const auto& v : views) md << "![" << v << "](" << v << ")\n";
+  WriteTextAtomically(out + "/index.md", md.str());
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  std::cout << "\nsummary\n  map        " << map << " (" << world->report().navigable_area_m2
-            << " m² navigable, " << world->report().holes << " holes)\n  dataset    " << data << ": "
-            << collect_note << "\n  report     " << a.out << "/index.md\n  time       " << secs << " s\n";
+  log.End("index", out + "/index.md");
+  std::cout << "\nsummary (" << Fmt(secs, 4) << " s)\n";
+  for (const auto& [stage, result] : log.rows) std::cout << "  " << stage << std::string(14 - std::min<std::size_t>(13, stage.size()), ' ') << result << "\n";
 }
 }  // namespace
 
 void AddDemoCommand(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
-  auto* cmd = app.add_subcommand("demo", "Run the pipeline on the default map into runs/demo/ (resumable)");
-  cmd->add_option("--out", args->out, "Output folder");
+  auto* cmd = app.add_subcommand("demo", "The whole pipeline on one map into runs/demo/ (resumable): data, models, "
+                                         "graph audit, topology, navigation, figures, index.md");
+  cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--map", args->map, "Map (default: the default built-in map)");
   cmd->add_option("--config", args->config, "Config YAML (default configs/demo.yaml)");
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
-  cmd->add_option("--seed", args->seed, "Random seed");
-  cmd->add_flag("--quick", args->quick, "Smaller everything, same stages (≤ 3 minutes)");
+  cmd->add_option("--seed", args->seed, "Random seed of the collection and the sample views")->capture_default_str();
+  cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
+  cmd->add_flag("--quick", args->quick, "Smaller everything, same stages (about 3 minutes)");
   cmd->callback([args] { RunDemo(*args); });
 }
 

@@ -12,8 +12,8 @@
 #include "commands.h"
 #include "o4a/core/config.h"
 #include "o4a/core/embeddings_file.h"
-#include "o4a/core/progress.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/progress.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 #include "o4a/navigator/baselines.h"
@@ -22,22 +22,15 @@
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/episode_sampler.h"
 #include "report_files.h"
+#include "stages.h"
 
 namespace o4a::app {
 
 namespace {
 
-const std::vector<std::string> kAllMethods = {"o4a", "random", "sptm", "ving", "no_repulsor", "no_attractor", "oracle"};
+const std::vector<std::string> kAllMethods = {"o4a",         "random",       "sptm",  "ving",
+                                              "no_repulsor", "no_attractor", "oracle"};
 const std::vector<std::string> kBinNames = {"easy", "medium", "hard", "very_hard"};
-
-struct NavigateArgs {
-  std::string bundle, config, out, graph, embeddings, tuned, env, methods = "o4a,random,sptm,ving,no_repulsor,no_attractor,oracle";
-  std::string method = "o4a";
-  std::vector<std::string> maps, set;
-  int episodes_per_bin = 20, max_steps = 500, threads = 0, budget = 20;
-  std::uint64_t seed = 1000;
-  bool no_trace = false;
-};
 
 // Everything the methods of one map share.
 struct MapSetup {
@@ -50,14 +43,16 @@ struct MapSetup {
 
 // The bundle's config, with the nav.* keys of configs/demo.yaml that it lacks (bundles
 // trained before the navigator existed), so --set nav.KEY works on every bundle.
-Config NavigationConfig(const NavigateArgs& args, const learn::Models& models) {
-  Config base = args.config.empty() ? Config::FromString(models.info().config_yaml, args.bundle + "/bundle.yaml")
-                                    : LoadConfig(args.config, {});
+Config NavigationConfig(const NavigateRequest& args, const learn::Models& models) {
+  Config base = args.config.empty()
+                    ? Config::FromString(models.info().config_yaml, args.bundle + "/bundle.yaml")
+                    : LoadConfig(args.config, {});
   const Config defaults = LoadConfig("", {});
   for (const std::string key :
-       {"nav.buffer_size", "nav.repulsor_radius", "nav.stop_threshold", "nav.buffer", "nav.stop_on_ik_connected",
-        "nav.attractor", "nav.repulsor", "nav.attractor_weight", "nav.repulsor_weight", "nav.blocked_after",
-        "nav.collision_length_m", "nav.collision_half_width_m", "nav.graph_waypoint_hops", "nav.graph_stop_probability"})
+       {"nav.buffer_size", "nav.repulsor_radius", "nav.stop_threshold", "nav.buffer",
+        "nav.stop_on_ik_connected", "nav.attractor", "nav.repulsor", "nav.attractor_weight",
+        "nav.repulsor_weight", "nav.blocked_after", "nav.collision_length_m", "nav.collision_half_width_m",
+        "nav.graph_waypoint_hops", "nav.graph_stop_probability"})
     if (!base.Has(key) && defaults.Has(key)) base.Override(key, defaults.GetString(key, ""));
   for (const auto& s : args.set) base.Set(s);
   return base;
@@ -70,7 +65,9 @@ std::vector<std::string> SplitMethods(const std::string& text) {
   while (std::getline(s, m, ','))
     if (!m.empty()) {
       if (std::find(kAllMethods.begin(), kAllMethods.end(), m) == kAllMethods.end())
-        throw InputError("--methods", m, "unknown method (known: o4a, random, sptm, ving, no_repulsor, no_attractor, oracle)");
+        throw InputError(
+            "--methods", m,
+            "unknown method (known: o4a, random, sptm, ving, no_repulsor, no_attractor, oracle)");
       out.push_back(m);
     }
   if (out.empty()) throw InputError("--methods", "", "no method given");
@@ -100,7 +97,8 @@ nav::GraphPolicyOptions GraphOptions(const Config& c, bool weighted) {
   return o;
 }
 
-std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetup& m, const Config& c, std::uint64_t seed) {
+std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetup& m, const Config& c,
+                                        std::uint64_t seed) {
   nav::NavigatorOptions o = nav::NavigatorOptions::FromConfig(c);
   if (method == "o4a") return std::make_unique<nav::Navigator>(m.latent, o, "o4a");
   if (method == "no_repulsor") {
@@ -113,8 +111,10 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
   }
   if (method == "random") return std::make_unique<nav::RandomPolicy>(seed, 1.0, o.collision);
   if (method == "sptm" || method == "ving") {
-    if (!m.graph) throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
-    return std::make_unique<nav::GraphPolicy>(m.latent, m.graph, m.nodes, GraphOptions(c, method == "ving"), o.collision);
+    if (!m.graph)
+      throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
+    return std::make_unique<nav::GraphPolicy>(m.latent, m.graph, m.nodes, GraphOptions(c, method == "ving"),
+                                              o.collision);
   }
   nav::OraclePolicy::Options oracle;
   oracle.forward_step_m = m.world->options().forward_step_m;
@@ -123,8 +123,8 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
   return std::make_unique<nav::OraclePolicy>(oracle);
 }
 
-MapSetup Setup(const std::string& map, const NavigateArgs& args, const std::shared_ptr<const learn::Models>& models,
-               const Config& config, bool need_graph) {
+MapSetup Setup(const std::string& map, const NavigateRequest& args,
+               const std::shared_ptr<const learn::Models>& models, const Config& config, bool need_graph) {
   MapSetup m;
   m.map = map;
   m.env = !args.env.empty() ? args.env : map;
@@ -143,10 +143,11 @@ MapSetup Setup(const std::string& map, const NavigateArgs& args, const std::shar
   std::vector<GraphEdge> edges;
   for (const auto& ed : g.Edges())
     if (ed.source >= first && ed.source < last && ed.target >= first && ed.target < last)
-      edges.push_back({static_cast<std::int32_t>(ed.source - first), static_cast<std::int32_t>(ed.target - first), ed.weight,
-                       ed.action, ed.chain});
+      edges.push_back({static_cast<std::int32_t>(ed.source - first),
+                       static_cast<std::int32_t>(ed.target - first), ed.weight, ed.action, ed.chain});
   m.graph = std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges));
-  m.nodes = std::make_shared<std::vector<float>>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim);
+  m.nodes =
+      std::make_shared<std::vector<float>>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim);
   return m;
 }
 
@@ -161,9 +162,10 @@ std::vector<nav::EpisodeSpec> Episodes(const sim::World& world, int per_bin, std
 
 // Runs `episodes` with fresh policies in parallel (one simulator per worker), in order.
 std::vector<nav::EpisodeResult> RunAll(const MapSetup& m, const std::string& method, const Config& c,
-                                       const std::vector<nav::EpisodeSpec>& episodes, const nav::EpisodeOptions& eo,
-                                       int threads, std::uint64_t seed, ProgressBar* bar, std::atomic<int>* done,
-                                       std::atomic<int>* successes, int total) {
+                                       const std::vector<nav::EpisodeSpec>& episodes,
+                                       const nav::EpisodeOptions& eo, int threads, std::uint64_t seed,
+                                       ProgressBar* bar, std::atomic<int>* done, std::atomic<int>* successes,
+                                       int total) {
   std::vector<nav::EpisodeResult> results(episodes.size());
   std::atomic<std::size_t> next{0};
   std::mutex mutex;
@@ -210,14 +212,24 @@ nlohmann::json SummaryJson(const nav::MetricSummary& s) {
 }
 
 nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) {
-  nlohmann::json j = {{"method", r.method}, {"map", map}, {"bin", r.spec.bin},
+  nlohmann::json j = {{"method", r.method},
+                      {"map", map},
+                      {"bin", r.spec.bin},
                       {"start", {r.spec.start.x, r.spec.start.y, r.spec.start.theta}},
-                      {"goal", {r.spec.goal.x, r.spec.goal.y, r.spec.goal.theta}}, {"d0", r.spec.geodesic_m},
-                      {"status", nav::NavStatusName(r.status)}, {"steps", r.steps}, {"blocked_decisions", r.blocked_decisions},
-                      {"path_length", r.outcome.path_length}, {"success", r.metrics.success}, {"ssr", r.metrics.ssr},
-                      {"spl", r.metrics.spl}, {"soft_spl", r.metrics.soft_spl}, {"dtg", Number(r.metrics.dtg)},
+                      {"goal", {r.spec.goal.x, r.spec.goal.y, r.spec.goal.theta}},
+                      {"d0", r.spec.geodesic_m},
+                      {"status", nav::NavStatusName(r.status)},
+                      {"steps", r.steps},
+                      {"blocked_decisions", r.blocked_decisions},
+                      {"path_length", r.outcome.path_length},
+                      {"success", r.metrics.success},
+                      {"ssr", r.metrics.ssr},
+                      {"spl", r.metrics.spl},
+                      {"soft_spl", r.metrics.soft_spl},
+                      {"dtg", Number(r.metrics.dtg)},
                       {"collisions", r.outcome.collisions}};
-  nlohmann::json poses = nlohmann::json::array(), actions = nlohmann::json::array(), potentials = nlohmann::json::array();
+  nlohmann::json poses = nlohmann::json::array(), actions = nlohmann::json::array(),
+                 potentials = nlohmann::json::array();
   for (const auto& t : r.trace) {
     poses.push_back({t.pose.x, t.pose.y, t.pose.theta});
     actions.push_back(static_cast<int>(t.action));
@@ -248,100 +260,120 @@ std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::s
   for (const auto& m : methods) {
     const auto& r = report[m];
     md << "| " << m << " |";
-    for (const auto& b : kBinNames) md << " " << (r.contains(b) ? cell(r[b], "sr") : "–") << " | "
-                                      << (r.contains(b) ? cell(r[b], "spl") : "–") << " |";
+    for (const auto& b : kBinNames)
+      md << " " << (r.contains(b) ? cell(r[b], "sr") : "–") << " | "
+         << (r.contains(b) ? cell(r[b], "spl") : "–") << " |";
     const auto& o = r["overall"];
-    md << " " << cell(o, "sr") << " | " << cell(o, "spl") << " | " << cell(o, "ssr") << " | " << cell(o, "soft_spl")
-       << " | " << cell(o, "dtg") << " | " << cell(o, "cft") << " |\n";
+    md << " " << cell(o, "sr") << " | " << cell(o, "spl") << " | " << cell(o, "ssr") << " | "
+       << cell(o, "soft_spl") << " | " << cell(o, "dtg") << " | " << cell(o, "cft") << " |\n";
   }
   return md.str();
 }
 
 }  // namespace
 
+void RunNavigateEval(const NavigateRequest& request) {
+  const NavigateRequest* args = &request;
+  const std::vector<std::string> methods = SplitMethods(args->methods);
+  learn::SetTorchThreads(1);  // episodes run in parallel instead
+  std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
+  const Config base = NavigationConfig(*args, *models);
+  const int threads =
+      args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+  const bool need_graph = std::find(methods.begin(), methods.end(), "sptm") != methods.end() ||
+                          std::find(methods.begin(), methods.end(), "ving") != methods.end();
+  nav::EpisodeOptions eo;
+  eo.max_steps = args->max_steps;
+  eo.keep_trace = !args->no_trace;
+  EnsureParentDir(args->out + "/x");
+  std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
+  nlohmann::json report;
+  std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin;
+  for (const auto& map : args->maps) {
+    const MapSetup m = Setup(map, *args, models, base, need_graph);
+    const auto episodes = Episodes(*m.world, args->episodes_per_bin, args->seed);
+    std::cerr << map << ": " << episodes.size() << " episodes per method\n";
+    ProgressBar bar("navigate " + map, std::cerr, IsTerminal(std::cerr));
+    std::atomic<int> done{0};
+    const int total = static_cast<int>(episodes.size() * methods.size());
+    for (const auto& method : methods) {
+      std::atomic<int> successes{0};
+      const Config c = MethodConfig(base, args->tuned, method);
+      const auto results =
+          RunAll(m, method, c, episodes, eo, threads, args->seed, &bar, &done, &successes, total);
+      for (const auto& r : results) {
+        jsonl << EpisodeJson(r, map).dump() << "\n";
+        by_method_bin[method][r.spec.bin].push_back(r.metrics);
+        by_method_bin[method]["overall"].push_back(r.metrics);
+      }
+    }
+    bar.Finish();
+  }
+  jsonl.close();
+  std::rename((args->out + "/episodes.jsonl.partial").c_str(), (args->out + "/episodes.jsonl").c_str());
+  for (const auto& method : methods)
+    for (const auto& [bin, metrics] : by_method_bin[method])
+      report[method][bin] = SummaryJson(nav::Summarise(metrics));
+  WriteJson(args->out + "/navigation_report.json", report);
+  std::ostringstream md;
+  md << "# Navigation report\n\nBundle `" << args->bundle << "`, map(s)";
+  for (const auto& m : args->maps) md << " `" << m << "`";
+  md << "; " << args->episodes_per_bin << " episodes per bin and map (seed " << args->seed << "), at most "
+     << args->max_steps << " steps. Success = STOP within 1 m (geodesic) of the goal; SPL and soft-SPL as in "
+     << "habitat-lab; CFT = share of episodes without a collision. Values are means ± 95 % confidence "
+        "half-widths"
+     << (args->tuned.empty() ? "" : "; thresholds from `" + args->tuned + "`") << ".\n\n"
+     << TableMarkdown(report, methods) << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
+  WriteTextAtomically(args->out + "/navigation_report.md", md.str());
+  std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
+}
+
 void AddNavigateCommands(CLI::App& app) {
-  auto args = std::make_shared<NavigateArgs>();
-  auto* nav_cmd = app.add_subcommand("navigate", "Navigation: evaluate O4A and the baselines, tune their thresholds");
+  auto args = std::make_shared<NavigateRequest>();
+  auto* nav_cmd =
+      app.add_subcommand("navigate", "Navigation: evaluate O4A and the baselines, tune their thresholds");
   nav_cmd->require_subcommand(1);
   auto common = [&](CLI::App* c) {
     c->add_option("--bundle", args->bundle, "Model bundle (h, f†, f, p+ for each map)")->required();
     c->add_option("--map", args->maps, "Map(s) to navigate (built-in name or YAML; repeatable)")->required();
     c->add_option("--env", args->env, "The bundle's environment name for the map (default: the map's name)");
     c->add_option("--graph", args->graph, "graph.h5 for sptm/ving (default: BUNDLE/graph.h5)");
-    c->add_option("--embeddings", args->embeddings, "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
+    c->add_option("--embeddings", args->embeddings,
+                  "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
     c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
     c->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
-    c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")->capture_default_str();
-    c->add_option("--max-steps", args->max_steps, "Step limit of an episode (paper: 500)")->capture_default_str();
+    c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")
+        ->capture_default_str();
+    c->add_option("--max-steps", args->max_steps, "Step limit of an episode (paper: 500)")
+        ->capture_default_str();
     c->add_option("--threads", args->threads, "Episodes run in parallel (default: all cores)");
   };
-  auto* eval = nav_cmd->add_subcommand("eval", "Table I: SR, SSR, SPL, soft-SPL, DTG, collisions, CFT per method and bin");
+  auto* eval = nav_cmd->add_subcommand(
+      "eval", "Table I: SR, SSR, SPL, soft-SPL, DTG, collisions, CFT per method and bin");
   common(eval);
-  eval->add_option("--methods", args->methods, "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle")
+  eval->add_option("--methods", args->methods,
+                   "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle")
       ->capture_default_str();
-  eval->add_option("--seed", args->seed, "Episode seed (keep it apart from calibration's)")->capture_default_str();
+  eval->add_option("--seed", args->seed, "Episode seed (keep it apart from calibration's)")
+      ->capture_default_str();
   eval->add_option("--tuned", args->tuned, "tuned.yaml from `o4a navigate calibrate`");
   eval->add_flag("--no-trace", args->no_trace, "Leave poses/actions/potentials out of episodes.jsonl");
-  eval->add_option("--out", args->out, "Output folder: navigation_report.md/.json, episodes.jsonl")->required();
-  eval->callback([args] {
-    const std::vector<std::string> methods = SplitMethods(args->methods);
-    learn::SetTorchThreads(1);  // episodes run in parallel instead
-    std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
-    const Config base = NavigationConfig(*args, *models);
-    const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
-    const bool need_graph = std::find(methods.begin(), methods.end(), "sptm") != methods.end() ||
-                            std::find(methods.begin(), methods.end(), "ving") != methods.end();
-    nav::EpisodeOptions eo;
-    eo.max_steps = args->max_steps;
-    eo.keep_trace = !args->no_trace;
-    EnsureParentDir(args->out + "/x");
-    std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
-    nlohmann::json report;
-    std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin;
-    for (const auto& map : args->maps) {
-      const MapSetup m = Setup(map, *args, models, base, need_graph);
-      const auto episodes = Episodes(*m.world, args->episodes_per_bin, args->seed);
-      std::cerr << map << ": " << episodes.size() << " episodes per method\n";
-      ProgressBar bar("navigate " + map, std::cerr, IsTerminal(std::cerr));
-      std::atomic<int> done{0};
-      const int total = static_cast<int>(episodes.size() * methods.size());
-      for (const auto& method : methods) {
-        std::atomic<int> successes{0};
-        const Config c = MethodConfig(base, args->tuned, method);
-        const auto results = RunAll(m, method, c, episodes, eo, threads, args->seed, &bar, &done, &successes, total);
-        for (const auto& r : results) {
-          jsonl << EpisodeJson(r, map).dump() << "\n";
-          by_method_bin[method][r.spec.bin].push_back(r.metrics);
-          by_method_bin[method]["overall"].push_back(r.metrics);
-        }
-      }
-      bar.Finish();
-    }
-    jsonl.close();
-    std::rename((args->out + "/episodes.jsonl.partial").c_str(), (args->out + "/episodes.jsonl").c_str());
-    for (const auto& method : methods)
-      for (const auto& [bin, metrics] : by_method_bin[method]) report[method][bin] = SummaryJson(nav::Summarise(metrics));
-    WriteJson(args->out + "/navigation_report.json", report);
-    std::ostringstream md;
-    md << "# Navigation report\n\nBundle `" << args->bundle << "`, map(s)";
-    for (const auto& m : args->maps) md << " `" << m << "`";
-    md << "; " << args->episodes_per_bin << " episodes per bin and map (seed " << args->seed << "), at most "
-       << args->max_steps << " steps. Success = STOP within 1 m (geodesic) of the goal; SPL and soft-SPL as in "
-       << "habitat-lab; CFT = share of episodes without a collision. Values are means ± 95 % confidence half-widths"
-       << (args->tuned.empty() ? "" : "; thresholds from `" + args->tuned + "`") << ".\n\n"
-       << TableMarkdown(report, methods) << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
-    WriteTextAtomically(args->out + "/navigation_report.md", md.str());
-    std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
-  });
+  eval->add_option("--out", args->out, "Output folder: navigation_report.md/.json, episodes.jsonl")
+      ->required();
+  eval->callback([args] { RunNavigateEval(*args); });
 
   auto* cal = nav_cmd->add_subcommand(
-      "calibrate", "Tune a method's thresholds on validation episodes with NLopt (BOBYQA), maximising mean SPL");
+      "calibrate",
+      "Tune a method's thresholds on validation episodes with NLopt (BOBYQA), maximising mean SPL");
   common(cal);
-  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, sptm or ving")->capture_default_str();
-  cal->add_option("--budget", args->budget, "Evaluations of the objective (each one runs every validation episode)")
+  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, sptm or ving")
+      ->capture_default_str();
+  cal->add_option("--budget", args->budget,
+                  "Evaluations of the objective (each one runs every validation episode)")
       ->capture_default_str();
   cal->add_option("--seed", args->seed, "Validation episode seed (default 2000, apart from eval's 1000)");
-  cal->add_option("--out", args->out, "tuned.yaml to write (other methods' entries in it are kept)")->required();
+  cal->add_option("--out", args->out, "tuned.yaml to write (other methods' entries in it are kept)")
+      ->required();
   cal->callback([args] {
     if (args->seed == 1000) args->seed = 2000;
     SplitMethods(args->method);
@@ -354,11 +386,13 @@ void AddNavigateCommands(CLI::App& app) {
       params = {{"nav.graph_stop_probability", 0.3, 0.99, 0.9}, {"nav.graph_waypoint_hops", 1, 8, 3}};
     } else if (method == "o4a" || method == "no_repulsor" || method == "no_attractor") {
       const auto o = nav::NavigatorOptions::FromConfig(base);
-      params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold}, {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
+      params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},
+                {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
     } else {
       throw InputError("--method", method, "has no thresholds to tune");
     }
-    const int threads = args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+    const int threads =
+        args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
     std::vector<MapSetup> setups;
     std::vector<std::vector<nav::EpisodeSpec>> episodes;
     for (const auto& map : args->maps) {
@@ -376,8 +410,8 @@ void AddNavigateCommands(CLI::App& app) {
       std::vector<nav::EpisodeMetrics> all;
       for (std::size_t k = 0; k < setups.size(); ++k) {
         std::atomic<int> done{0}, successes{0};
-        for (const auto& r : RunAll(setups[k], method, c, episodes[k], eo, threads, args->seed, nullptr, &done, &successes,
-                                    static_cast<int>(episodes[k].size())))
+        for (const auto& r : RunAll(setups[k], method, c, episodes[k], eo, threads, args->seed, nullptr,
+                                    &done, &successes, static_cast<int>(episodes[k].size())))
           all.push_back(r.metrics);
       }
       const double spl = nav::Summarise(all).spl.mean;
@@ -391,13 +425,14 @@ void AddNavigateCommands(CLI::App& app) {
     if (std::ifstream(args->out).good()) {
       const Config old = Config::Load(args->out);
       for (const auto& m : kAllMethods)
-        for (const std::string key : {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
-                                      "nav.graph_waypoint_hops"})
+        for (const std::string key : {"nav.stop_threshold", "nav.repulsor_radius",
+                                      "nav.graph_stop_probability", "nav.graph_waypoint_hops"})
           if (old.Has(m + "." + key)) tuned[m][key] = old.GetDouble(m + "." + key, 0.0);
     }
     for (std::size_t i = 0; i < params.size(); ++i) tuned[method][params[i].key] = result.best[i];
     std::ostringstream yaml;
-    yaml << "# o4a navigate calibrate: thresholds per method (mean SPL on validation episodes, seed " << args->seed << ")\n";
+    yaml << "# o4a navigate calibrate: thresholds per method (mean SPL on validation episodes, seed "
+         << args->seed << ")\n";
     for (const auto& [m, keys] : tuned) {
       yaml << m << ":\n";
       for (const auto& [k, v] : keys) yaml << "  " << k << ": " << v << "\n";

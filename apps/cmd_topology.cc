@@ -22,18 +22,11 @@
 #include "o4a/sim/occupancy_map.h"
 #include "o4a/viz/image_io.h"
 #include "report_files.h"
+#include "stages.h"
 
 namespace o4a::app {
 
 namespace {
-
-struct TopologyArgs {
-  std::string embeddings, bundle, data, map, out, env, graph;
-  analysis::IsomapOptions isomap;
-  analysis::TopologyCheckOptions check;
-  bool refine = true;
-  int quality_k = 10;
-};
 
 struct EmbeddingVerdict {
   std::string name;
@@ -45,16 +38,16 @@ struct EmbeddingVerdict {
 };
 
 EmbeddingVerdict Judge(const std::string& name, const PointTable& embedding, const PointTable& truth,
-                       const analysis::MapHoles& holes, const TopologyArgs& args) {
+                       const analysis::MapHoles& holes, const TopologyRequest& args) {
   EmbeddingVerdict v;
   v.name = name;
   try {
     v.alignment = analysis::AlignToMap(embedding, truth, analysis::AlignmentOptions{});
-  v.diagram = analysis::AlphaPersistence2D(v.alignment.aligned);
-  v.check = analysis::CheckTopology(holes, v.alignment.aligned, v.diagram, args.check);
-  v.trustworthiness = analysis::Trustworthiness(truth, embedding, args.quality_k, 2000);
-  v.continuity = analysis::Continuity(truth, embedding, args.quality_k, 2000);
-  v.disparity = analysis::ProcrustesDisparity(truth, embedding);
+    v.diagram = analysis::AlphaPersistence2D(v.alignment.aligned);
+    v.check = analysis::CheckTopology(holes, v.alignment.aligned, v.diagram, args.check);
+    v.trustworthiness = analysis::Trustworthiness(truth, embedding, args.quality_k, 2000);
+    v.continuity = analysis::Continuity(truth, embedding, args.quality_k, 2000);
+    v.disparity = analysis::ProcrustesDisparity(truth, embedding);
     v.spearman = analysis::DistanceSpearman(truth, embedding, 100000);
   } catch (const InputError& e) {
     v.error = e.what();
@@ -67,23 +60,38 @@ nlohmann::json VerdictJson(const EmbeddingVerdict& v) {
   if (!v.error.empty()) return {{"error", v.error}, {"topology", {{"pass", false}}}};
   nlohmann::json holes = nlohmann::json::array();
   for (const auto& h : v.check.holes)
-    holes.push_back({{"birth", Number(h.bar.birth)}, {"death", Number(h.bar.death)},
-                     {"persistence", Number(h.bar.Persistence())}, {"x", h.map_x}, {"y", h.map_y},
-                     {"matched_obstacle", h.matched_hole}, {"distance_m", h.distance_m}});
+    holes.push_back({{"birth", Number(h.bar.birth)},
+                     {"death", Number(h.bar.death)},
+                     {"persistence", Number(h.bar.Persistence())},
+                     {"x", h.map_x},
+                     {"y", h.map_y},
+                     {"matched_obstacle", h.matched_hole},
+                     {"distance_m", h.distance_m}});
   return {{"alignment",
-           {{"scale", v.alignment.transform.scale}, {"rotation_deg", RadToDeg(v.alignment.transform.rotation_rad)},
-            {"reflected", v.alignment.transform.reflect}, {"rmse_m", Number(v.alignment.rmse_m)},
-            {"median_error_m", Number(v.alignment.median_error_m)}, {"diameter_m", v.alignment.diameter_m},
+           {{"scale", v.alignment.transform.scale},
+            {"rotation_deg", RadToDeg(v.alignment.transform.rotation_rad)},
+            {"reflected", v.alignment.transform.reflect},
+            {"rmse_m", Number(v.alignment.rmse_m)},
+            {"median_error_m", Number(v.alignment.median_error_m)},
+            {"diameter_m", v.alignment.diameter_m},
             {"rmse_normalised", Number(v.alignment.rmse_normalised)}}},
           {"quality",
-           {{"trustworthiness", Number(v.trustworthiness)}, {"continuity", Number(v.continuity)},
-            {"procrustes_disparity", Number(v.disparity)}, {"distance_spearman", Number(v.spearman)}}},
+           {{"trustworthiness", Number(v.trustworthiness)},
+            {"continuity", Number(v.continuity)},
+            {"procrustes_disparity", Number(v.disparity)},
+            {"distance_spearman", Number(v.spearman)}}},
           {"topology",
-           {{"expected_b0", v.check.expected_b0}, {"expected_b1", v.check.expected_b1},
-            {"found_b0", v.check.found_b0}, {"found_b1", v.check.found_b1}, {"alpha_scale_m", v.check.alpha_scale},
-            {"b0_at_scale", v.check.b0_at_scale}, {"b1_at_scale", v.check.b1_at_scale},
-            {"min_persistence_m", v.check.min_persistence}, {"matched_obstacles", v.check.matched_obstacles},
-            {"pass", v.check.pass}, {"holes", holes}}}};
+           {{"expected_b0", v.check.expected_b0},
+            {"expected_b1", v.check.expected_b1},
+            {"found_b0", v.check.found_b0},
+            {"found_b1", v.check.found_b1},
+            {"alpha_scale_m", v.check.alpha_scale},
+            {"b0_at_scale", v.check.b0_at_scale},
+            {"b1_at_scale", v.check.b1_at_scale},
+            {"min_persistence_m", v.check.min_persistence},
+            {"matched_obstacles", v.check.matched_obstacles},
+            {"pass", v.check.pass},
+            {"holes", holes}}}};
 }
 
 void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v, const std::string& png_prefix) {
@@ -94,13 +102,16 @@ void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v, const st
   md << "## " << v.name << "\n\n"
      << "**Topology " << (v.check.pass ? "PASS" : "FAIL") << "**: the map has b0 = " << v.check.expected_b0
      << ", b1 = " << v.check.expected_b1 << "; the aligned embedding has " << v.check.found_b0
-     << " component(s) and " << v.check.found_b1 << " hole(s) that persist ≥ " << Fmt(v.check.min_persistence, 3)
-     << " m (a fixed fraction of the map's diagonal), matching " << v.check.matched_obstacles << " of " << v.check.expected_b1
-     << " obstacles. At alpha = " << Fmt(v.check.alpha_scale, 3) << " m its alpha complex has b0 = "
-     << v.check.b0_at_scale << ", b1 = " << v.check.b1_at_scale << " (every bar counted).\n\n"
+     << " component(s) and " << v.check.found_b1 << " hole(s) that persist ≥ "
+     << Fmt(v.check.min_persistence, 3) << " m (a fixed fraction of the map's diagonal), matching "
+     << v.check.matched_obstacles << " of " << v.check.expected_b1
+     << " obstacles. At alpha = " << Fmt(v.check.alpha_scale, 3)
+     << " m its alpha complex has b0 = " << v.check.b0_at_scale << ", b1 = " << v.check.b1_at_scale
+     << " (every bar counted).\n\n"
      << "| metric | value |\n|---|---:|\n"
-     << "| alignment RMSE | " << Fmt(v.alignment.rmse_m, 3) << " m (" << Fmt(100 * v.alignment.rmse_normalised, 3)
-     << " % of the " << Fmt(v.alignment.diameter_m, 3) << " m diameter) |\n"
+     << "| alignment RMSE | " << Fmt(v.alignment.rmse_m, 3) << " m ("
+     << Fmt(100 * v.alignment.rmse_normalised, 3) << " % of the " << Fmt(v.alignment.diameter_m, 3)
+     << " m diameter) |\n"
      << "| median alignment error | " << Fmt(v.alignment.median_error_m, 3) << " m |\n"
      << "| trustworthiness / continuity (k = 10, vs GT positions) | " << Fmt(v.trustworthiness, 4) << " / "
      << Fmt(v.continuity, 4) << " |\n"
@@ -110,8 +121,8 @@ void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v, const st
     md << "| hole | birth | death | centre (map) | obstacle |\n|---:|---:|---:|---|---|\n";
     for (std::size_t i = 0; i < v.check.holes.size(); ++i) {
       const auto& h = v.check.holes[i];
-      md << "| " << i << " | " << Fmt(h.bar.birth, 3) << " | " << Fmt(h.bar.death, 3) << " | (" << Fmt(h.map_x, 3)
-         << ", " << Fmt(h.map_y, 3) << ") | "
+      md << "| " << i << " | " << Fmt(h.bar.birth, 3) << " | " << Fmt(h.bar.death, 3) << " | ("
+         << Fmt(h.map_x, 3) << ", " << Fmt(h.map_y, 3) << ") | "
          << (h.matched_hole >= 0 ? "#" + std::to_string(h.matched_hole) : std::string("none")) << " |\n";
     }
     md << "\n";
@@ -122,164 +133,187 @@ void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v, const st
 
 }  // namespace
 
+void RunTopology(const TopologyRequest& request) {
+  const TopologyRequest* args = &request;
+  const DatasetReader data = DatasetReader::Open(args->data);
+  const int env = args->env.empty() ? 0 : data.FindEnvironment(args->env);
+  if (env < 0) throw InputError(args->data, "--env", "no environment named '" + args->env + "'");
+  const std::string env_name = data.environments()[env].name;
+  const Embeddings e = ReadEmbeddings(args->embeddings);
+  if (e.num != data.TotalFrames())
+    throw InputError(args->embeddings, "embeddings",
+                     "has " + std::to_string(e.num) + " rows but " + args->data + " has " +
+                         std::to_string(data.TotalFrames()) + " frames");
+  const std::int64_t first = data.GlobalOffset(env), count = data.NumFrames(env);
+  const std::vector<Pose2> poses = data.GroundTruthPoses(env);
+  PointTable h;
+  h.rows = count;
+  h.cols = static_cast<int>(e.dim);
+  h.values.assign(e.values.begin() + first * e.dim, e.values.begin() + (first + count) * e.dim);
+  PointTable positions;
+  positions.rows = count;
+  positions.cols = 2;
+  for (const auto& p : poses) positions.values.insert(positions.values.end(), {p.x, p.y});
+
+  // Isomap (on the kNN graph of h, or on the given graph), then stress refinement.
+  analysis::NeighborGraph neighbours;
+  std::vector<viz::MapLine> graph_lines;  // drawn on the ground-truth panel
+  if (!args->graph.empty()) {
+    const bool graphml = args->graph.size() > 8 && args->graph.substr(args->graph.size() - 8) == ".graphml";
+    const ConnectivityGraph g = graphml ? ReadGraphML(args->graph) : ReadGraphH5(args->graph);
+    if (g.num_nodes() != data.TotalFrames())
+      throw InputError(args->graph, "nodes", "does not match the dataset's frame count");
+    std::vector<std::int32_t> nodes;
+    for (std::int64_t i = 0; i < count; ++i) nodes.push_back(static_cast<std::int32_t>(first + i));
+    neighbours = analysis::Undirected(g).Induced(nodes);
+    std::mt19937 rng(1);
+    auto edges = g.Edges();
+    std::shuffle(edges.begin(), edges.end(), rng);
+    for (const auto& ed : edges) {
+      if (graph_lines.size() >= 4000) break;
+      if (ed.source < first || ed.source >= first + count || ed.target < first || ed.target >= first + count)
+        continue;
+      graph_lines.push_back({poses[ed.source - first].position(), poses[ed.target - first].position(),
+                             ed.chain ? viz::Rgb{150, 150, 150} : viz::Rgb{220, 40, 40}, 1});
+    }
+  } else {
+    neighbours = analysis::BuildKnnGraph(h, args->isomap.k);
+  }
+  ProgressBar bar("isomap", std::cerr, IsTerminal(std::cerr));
+  const analysis::IsomapResult iso = analysis::IsomapFromGraph(neighbours, args->isomap, bar.AsCallback());
+  bar.Finish();
+  std::cerr << iso.BriefReport() << "\n";
+  PointTable embedding = iso.embedding;
+  analysis::StressSummary stress;
+  if (args->refine) {
+    stress = analysis::RefineStress(neighbours.Induced(iso.nodes), &embedding, analysis::StressOptions{});
+    std::cerr << stress.BriefReport() << "\n";
+  }
+  const PointTable truth = analysis::SelectRows(positions, iso.nodes);
+  std::vector<Pose2> node_poses;
+  for (auto n : iso.nodes) node_poses.push_back(poses[n]);
+  const auto colours = ColoursByXPlusY(node_poses);
+
+  const auto world = MakeWorld(args->map, sim::SimulatorOptions{});
+  const analysis::MapHoles holes =
+      analysis::FindMapHoles(world->space().mask, world->space().geometry, sim::kMinHoleAreaM2);
+  std::vector<EmbeddingVerdict> verdicts;
+  verdicts.push_back(
+      Judge(args->graph.empty() ? "Isomap of h" : "Isomap of the graph", embedding, truth, holes, *args));
+
+  // PCA of g(x) (when the bundle has this environment's p+) and of h.
+  const auto models = learn::Models::Load(args->bundle);
+  const int g_index = models->GeodesicIndex(env_name);
+  const std::string dir = args->out;
+  EnsureParentDir(dir + "/x.png");
+  const auto all_colours = ColoursByXPlusY(poses);
+  std::vector<viz::LegendEntry> gt_legend;
+  if (!graph_lines.empty())
+    gt_legend = {{"graph: chain edges", {150, 150, 150}},
+                 {"graph: loop closures (up to 4,000 edges drawn)", {220, 40, 40}}};
+  std::vector<Image> fig4 = {
+      PointsOverMap(*world, positions, all_colours, "Ground truth: frames at their poses",
+                    {"map " + args->map + ", coloured by x + y"}, gt_legend, graph_lines)};
+  analysis::PcaResult pca_g;
+  if (g_index >= 0) {
+    PointTable code;
+    code.rows = count;
+    code.cols = models->code_dim();
+    std::vector<float> out(static_cast<std::size_t>(count) * code.cols);
+    models->GeodesicCode(g_index, e.values.data() + first * e.dim, static_cast<int>(count), out.data());
+    code.values.assign(out.begin(), out.end());
+    pca_g = analysis::Pca(code, 2);
+    fig4.push_back(ScatterFigure(pca_g.projected, all_colours, "PCA of g(x), the geodesic regressor's code",
+                                 "PC 1", "PC 2",
+                                 {"explained variance " + Fmt(100 * pca_g.explained_ratio[0], 3) + " % + " +
+                                  Fmt(100 * pca_g.explained_ratio[1], 3) + " %"}));
+    verdicts.push_back(Judge("PCA of g(x)", pca_g.projected, positions, holes, *args));
+  }
+  const analysis::PcaResult pca_h = analysis::Pca(h, 2);
+  viz::WritePng(viz::HStack(fig4, 8), dir + "/fig4_pca_g.png");
+  viz::WritePng(
+      ScatterFigure(pca_h.projected, all_colours, "PCA of the backbone embeddings h", "PC 1", "PC 2",
+                    {"explained variance " + Fmt(100 * pca_h.explained_ratio[0], 3) + " % + " +
+                     Fmt(100 * pca_h.explained_ratio[1], 3) + " %"}),
+      dir + "/pca_h.png");
+  const char* prefixes[] = {"isomap", "pca_g"};
+  for (std::size_t i = 0; i < verdicts.size(); ++i) {
+    const auto& v = verdicts[i];
+    if (!v.error.empty()) continue;
+    const auto& c = i == 0 ? colours : all_colours;
+    std::vector<viz::LegendEntry> legend = {
+        {"learned points after alignment, coloured by GT x + y", viz::Rgb{60, 60, 200}}};
+    viz::WritePng(
+        PointsOverMap(*world, v.alignment.aligned, c, v.name + " aligned to the map",
+                      {v.alignment.BriefReport().substr(0, 110), v.check.BriefReport().substr(0, 110)},
+                      legend),
+        dir + "/" + prefixes[i] + "_aligned.png");
+    viz::WritePng(PersistenceFigure(v.diagram, "Alpha persistence: " + v.name, v.check.min_persistence),
+                  dir + "/" + prefixes[i] + "_persistence.png");
+  }
+
+  nlohmann::json j;
+  j["embeddings"] = args->embeddings;
+  j["data"] = args->data;
+  j["env"] = env_name;
+  j["map"] = args->map;
+  j["frames"] = count;
+  j["isomap"] = {{"nodes", iso.nodes.size()},       {"components", iso.components},
+                 {"dropped", iso.dropped},          {"landmarks", iso.landmarks_used},
+                 {"seconds", iso.seconds},          {"eigenvalues", iso.eigenvalues},
+                 {"on_graph", !args->graph.empty()}};
+  j["stress"] = {{"refined", args->refine},
+                 {"initial", Number(stress.initial_stress)},
+                 {"final", Number(stress.final_stress)},
+                 {"pairs", stress.pairs}};
+  nlohmann::json map_holes = nlohmann::json::array();
+  for (const auto& mh : holes.holes)
+    map_holes.push_back({{"id", mh.id}, {"area_m2", mh.area_m2}, {"x", mh.cx}, {"y", mh.cy}});
+  j["map_holes"] = map_holes;
+  j["pca_h_explained"] = pca_h.explained_ratio;
+  if (g_index >= 0) j["pca_g_explained"] = pca_g.explained_ratio;
+  j["isomap_verdict"] = VerdictJson(verdicts[0]);
+  if (verdicts.size() > 1) j["pca_g_verdict"] = VerdictJson(verdicts[1]);
+  j["pass"] = verdicts[0].check.pass;
+  WriteJson(dir + "/topology_report.json", j);
+
+  std::ostringstream md;
+  md << "# Topology report\n\nEmbeddings `" << args->embeddings << "` of environment `" << env_name << "` ("
+     << count << " frames) against map `" << args->map << "`, which has " << holes.holes.size()
+     << " hole(s) (obstacles enclosed by the navigable space, ≥ " << sim::kMinHoleAreaM2 << " m²):";
+  for (const auto& mh : holes.holes)
+    md << " #" << mh.id << " at (" << Fmt(mh.cx, 3) << ", " << Fmt(mh.cy, 3) << "), " << Fmt(mh.area_m2, 3)
+       << " m²;";
+  md << "\n\n" << iso.BriefReport() << ".";
+  if (args->refine) md << " " << stress.BriefReport() << ".";
+  md << "\n\n";
+  for (std::size_t i = 0; i < verdicts.size(); ++i) VerdictMarkdown(md, verdicts[i], prefixes[i]);
+  if (g_index < 0) md << "The bundle has no geodesic regressor for `" << env_name << "`: no PCA of g(x).\n\n";
+  md << "## PCA renderings (paper Fig. 4)\n\n![Fig. 4](fig4_pca_g.png)\n\n![PCA of h](pca_h.png)\n";
+  WriteTextAtomically(dir + "/topology_report.md", md.str());
+  std::cout << verdicts[0].name << ": " << verdicts[0].check.BriefReport() << "\n"
+            << verdicts[0].alignment.BriefReport() << "\nwrote " << dir << "/topology_report.md\n";
+}
+
 void AddTopologyCommand(CLI::App& app) {
-  auto args = std::make_shared<TopologyArgs>();
+  auto args = std::make_shared<TopologyRequest>();
   auto* cmd = app.add_subcommand(
-      "topology", "Topology report: Isomap + alignment + alpha-persistence check vs the map, and PCA of g(x) and h");
+      "topology",
+      "Topology report: Isomap + alignment + alpha-persistence check vs the map, and PCA of g(x) and h");
   cmd->add_option("--embeddings", args->embeddings, "embeddings.h5 (o4a embed)")->required();
   cmd->add_option("--bundle", args->bundle, "Model bundle (for g(x) of the geodesic regressor)")->required();
   cmd->add_option("--data", args->data, "The dataset the embeddings came from (GT poses)")->required();
   cmd->add_option("--map", args->map, "The environment's map (built-in name or YAML)")->required();
   cmd->add_option("--env", args->env, "Environment of the dataset (default: the first)");
-  cmd->add_option("--graph", args->graph, "Run Isomap on this connectivity graph instead of a kNN graph of h");
-  cmd->add_option("--out", args->out, "Output folder: topology_report.md, topology_report.json, PNGs")->required();
+  cmd->add_option("--graph", args->graph,
+                  "Run Isomap on this connectivity graph instead of a kNN graph of h");
+  cmd->add_option("--out", args->out, "Output folder: topology_report.md, topology_report.json, PNGs")
+      ->required();
   cmd->add_option("--k", args->isomap.k, "kNN of the Isomap graph")->capture_default_str();
-  cmd->add_option("--landmarks", args->isomap.landmarks, "Isomap landmarks (-1 automatic, 0 all)")->capture_default_str();
+  cmd->add_option("--landmarks", args->isomap.landmarks, "Isomap landmarks (-1 automatic, 0 all)")
+      ->capture_default_str();
   cmd->add_flag("!--no-refine", args->refine, "Skip the Ceres stress refinement");
-  cmd->callback([args] {
-    const DatasetReader data = DatasetReader::Open(args->data);
-    const int env = args->env.empty() ? 0 : data.FindEnvironment(args->env);
-    if (env < 0) throw InputError(args->data, "--env", "no environment named '" + args->env + "'");
-    const std::string env_name = data.environments()[env].name;
-    const Embeddings e = ReadEmbeddings(args->embeddings);
-    if (e.num != data.TotalFrames())
-      throw InputError(args->embeddings, "embeddings", "has " + std::to_string(e.num) + " rows but " + args->data +
-                                                           " has " + std::to_string(data.TotalFrames()) + " frames");
-    const std::int64_t first = data.GlobalOffset(env), count = data.NumFrames(env);
-    const std::vector<Pose2> poses = data.GroundTruthPoses(env);
-    PointTable h;
-    h.rows = count;
-    h.cols = static_cast<int>(e.dim);
-    h.values.assign(e.values.begin() + first * e.dim, e.values.begin() + (first + count) * e.dim);
-    PointTable positions;
-    positions.rows = count;
-    positions.cols = 2;
-    for (const auto& p : poses) positions.values.insert(positions.values.end(), {p.x, p.y});
-
-    // Isomap (on the kNN graph of h, or on the given graph), then stress refinement.
-    analysis::NeighborGraph neighbours;
-    std::vector<viz::MapLine> graph_lines;  // drawn on the ground-truth panel
-    if (!args->graph.empty()) {
-      const bool graphml = args->graph.size() > 8 && args->graph.substr(args->graph.size() - 8) == ".graphml";
-      const ConnectivityGraph g = graphml ? ReadGraphML(args->graph) : ReadGraphH5(args->graph);
-      if (g.num_nodes() != data.TotalFrames())
-        throw InputError(args->graph, "nodes", "does not match the dataset's frame count");
-      std::vector<std::int32_t> nodes;
-      for (std::int64_t i = 0; i < count; ++i) nodes.push_back(static_cast<std::int32_t>(first + i));
-      neighbours = analysis::Undirected(g).Induced(nodes);
-      std::mt19937 rng(1);
-      auto edges = g.Edges();
-      std::shuffle(edges.begin(), edges.end(), rng);
-      for (const auto& ed : edges) {
-        if (graph_lines.size() >= 4000) break;
-        if (ed.source < first || ed.source >= first + count || ed.target < first || ed.target >= first + count) continue;
-        graph_lines.push_back({poses[ed.source - first].position(), poses[ed.target - first].position(),
-                               ed.chain ? viz::Rgb{150, 150, 150} : viz::Rgb{220, 40, 40}, 1});
-      }
-    } else {
-      neighbours = analysis::BuildKnnGraph(h, args->isomap.k);
-    }
-    ProgressBar bar("isomap", std::cerr, IsTerminal(std::cerr));
-    const analysis::IsomapResult iso = analysis::IsomapFromGraph(neighbours, args->isomap, bar.AsCallback());
-    bar.Finish();
-    std::cerr << iso.BriefReport() << "\n";
-    PointTable embedding = iso.embedding;
-    analysis::StressSummary stress;
-    if (args->refine) {
-      stress = analysis::RefineStress(neighbours.Induced(iso.nodes), &embedding, analysis::StressOptions{});
-      std::cerr << stress.BriefReport() << "\n";
-    }
-    const PointTable truth = analysis::SelectRows(positions, iso.nodes);
-    std::vector<Pose2> node_poses;
-    for (auto n : iso.nodes) node_poses.push_back(poses[n]);
-    const auto colours = ColoursByXPlusY(node_poses);
-
-    const auto world = MakeWorld(args->map, sim::SimulatorOptions{});
-    const analysis::MapHoles holes =
-        analysis::FindMapHoles(world->space().mask, world->space().geometry, sim::kMinHoleAreaM2);
-    std::vector<EmbeddingVerdict> verdicts;
-    verdicts.push_back(Judge(args->graph.empty() ? "Isomap of h" : "Isomap of the graph", embedding, truth, holes, *args));
-
-    // PCA of g(x) (when the bundle has this environment's p+) and of h.
-    const auto models = learn::Models::Load(args->bundle);
-    const int g_index = models->GeodesicIndex(env_name);
-    const std::string dir = args->out;
-    EnsureParentDir(dir + "/x.png");
-    const auto all_colours = ColoursByXPlusY(poses);
-    std::vector<viz::LegendEntry> gt_legend;
-    if (!graph_lines.empty())
-      gt_legend = {{"graph: chain edges", {150, 150, 150}}, {"graph: loop closures (up to 4,000 edges drawn)", {220, 40, 40}}};
-    std::vector<Image> fig4 = {PointsOverMap(*world, positions, all_colours, "Ground truth: frames at their poses",
-                                             {"map " + args->map + ", coloured by x + y"}, gt_legend, graph_lines)};
-    analysis::PcaResult pca_g;
-    if (g_index >= 0) {
-      PointTable code;
-      code.rows = count;
-      code.cols = models->code_dim();
-      std::vector<float> out(static_cast<std::size_t>(count) * code.cols);
-      models->GeodesicCode(g_index, e.values.data() + first * e.dim, static_cast<int>(count), out.data());
-      code.values.assign(out.begin(), out.end());
-      pca_g = analysis::Pca(code, 2);
-      fig4.push_back(ScatterFigure(pca_g.projected, all_colours, "PCA of g(x), the geodesic regressor's code", "PC 1",
-                                   "PC 2", {"explained variance " + Fmt(100 * pca_g.explained_ratio[0], 3) + " % + " +
-                                            Fmt(100 * pca_g.explained_ratio[1], 3) + " %"}));
-      verdicts.push_back(Judge("PCA of g(x)", pca_g.projected, positions, holes, *args));
-    }
-    const analysis::PcaResult pca_h = analysis::Pca(h, 2);
-    viz::WritePng(viz::HStack(fig4, 8), dir + "/fig4_pca_g.png");
-    viz::WritePng(ScatterFigure(pca_h.projected, all_colours, "PCA of the backbone embeddings h", "PC 1", "PC 2",
-                                {"explained variance " + Fmt(100 * pca_h.explained_ratio[0], 3) + " % + " +
-                                 Fmt(100 * pca_h.explained_ratio[1], 3) + " %"}),
-                  dir + "/pca_h.png");
-    const char* prefixes[] = {"isomap", "pca_g"};
-    for (std::size_t i = 0; i < verdicts.size(); ++i) {
-      const auto& v = verdicts[i];
-      if (!v.error.empty()) continue;
-      const auto& c = i == 0 ? colours : all_colours;
-      std::vector<viz::LegendEntry> legend = {{"learned points after alignment, coloured by GT x + y", viz::Rgb{60, 60, 200}}};
-      viz::WritePng(PointsOverMap(*world, v.alignment.aligned, c, v.name + " aligned to the map",
-                                  {v.alignment.BriefReport().substr(0, 110), v.check.BriefReport().substr(0, 110)}, legend),
-                    dir + "/" + prefixes[i] + "_aligned.png");
-      viz::WritePng(PersistenceFigure(v.diagram, "Alpha persistence: " + v.name, v.check.min_persistence),
-                    dir + "/" + prefixes[i] + "_persistence.png");
-    }
-
-    nlohmann::json j;
-    j["embeddings"] = args->embeddings;
-    j["data"] = args->data;
-    j["env"] = env_name;
-    j["map"] = args->map;
-    j["frames"] = count;
-    j["isomap"] = {{"nodes", iso.nodes.size()}, {"components", iso.components}, {"dropped", iso.dropped},
-                   {"landmarks", iso.landmarks_used}, {"seconds", iso.seconds}, {"eigenvalues", iso.eigenvalues},
-                   {"on_graph", !args->graph.empty()}};
-    j["stress"] = {{"refined", args->refine}, {"initial", Number(stress.initial_stress)},
-                   {"final", Number(stress.final_stress)}, {"pairs", stress.pairs}};
-    nlohmann::json map_holes = nlohmann::json::array();
-    for (const auto& mh : holes.holes) map_holes.push_back({{"id", mh.id}, {"area_m2", mh.area_m2}, {"x", mh.cx}, {"y", mh.cy}});
-    j["map_holes"] = map_holes;
-    j["pca_h_explained"] = pca_h.explained_ratio;
-    if (g_index >= 0) j["pca_g_explained"] = pca_g.explained_ratio;
-    j["isomap_verdict"] = VerdictJson(verdicts[0]);
-    if (verdicts.size() > 1) j["pca_g_verdict"] = VerdictJson(verdicts[1]);
-    j["pass"] = verdicts[0].check.pass;
-    WriteJson(dir + "/topology_report.json", j);
-
-    std::ostringstream md;
-    md << "# Topology report\n\nEmbeddings `" << args->embeddings << "` of environment `" << env_name << "` ("
-       << count << " frames) against map `" << args->map << "`, which has " << holes.holes.size()
-       << " hole(s) (obstacles enclosed by the navigable space, ≥ " << sim::kMinHoleAreaM2 << " m²):";
-    for (const auto& mh : holes.holes) md << " #" << mh.id << " at (" << Fmt(mh.cx, 3) << ", " << Fmt(mh.cy, 3) << "), " << Fmt(mh.area_m2, 3) << " m²;";
-    md << "\n\n" << iso.BriefReport() << ".";
-    if (args->refine) md << " " << stress.BriefReport() << ".";
-    md << "\n\n";
-    for (std::size_t i = 0; i < verdicts.size(); ++i) VerdictMarkdown(md, verdicts[i], prefixes[i]);
-    if (g_index < 0) md << "The bundle has no geodesic regressor for `" << env_name << "`: no PCA of g(x).\n\n";
-    md << "## PCA renderings (paper Fig. 4)\n\n![Fig. 4](fig4_pca_g.png)\n\n![PCA of h](pca_h.png)\n";
-    WriteTextAtomically(dir + "/topology_report.md", md.str());
-    std::cout << verdicts[0].name << ": " << verdicts[0].check.BriefReport() << "\n"
-              << verdicts[0].alignment.BriefReport() << "\nwrote " << dir << "/topology_report.md\n";
-  });
+  cmd->callback([args] { RunTopology(*args); });
 }
 
 }  // namespace o4a::app

@@ -1,10 +1,12 @@
 // o4a train local | fk | geodesic | all
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 
 #include "app_context.h"
 #include "commands.h"
+#include "stages.h"
 #include "o4a/core/connectivity_graph.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/embeddings_file.h"
@@ -79,7 +81,63 @@ Config BundleConfig(const TrainArgs& a) {
   for (const auto& s : a.set) config.Set(s);
   return config;
 }
+bool Readable(const std::function<void()>& read) {
+  try {
+    read();
+    return true;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 }  // namespace
+
+void RunTrainingStages(const DatasetReader& data, const Config& config, const std::string& bundle, int threads,
+                       bool keep_completed) {
+  TrainArgs a;
+  a.threads = threads;
+  a.resume = keep_completed;
+  learn::BundleInfo info;
+  const bool has_bundle = keep_completed && Readable([&] { info = learn::ReadBundleInfo(bundle); });
+  if (has_bundle && info.has_local) std::cout << "train local: kept (the bundle has h and f†)\n";
+  else RunLocal(a, config, data, bundle);
+  learn::SetTorchThreads(threads);
+  const auto models = learn::Models::Load(bundle);
+  const std::string emb_path = bundle + "/embeddings.h5", graph_path = bundle + "/graph.h5";
+  Embeddings e;
+  const bool emb_done = has_bundle && info.has_local &&
+                        Readable([&] { e = ReadEmbeddings(emb_path); }) && e.num == data.TotalFrames();
+  if (emb_done) {
+    std::cout << "embed: kept " << emb_path << "\n";
+  } else {
+    ProgressBar embed_bar("embed", std::cerr, IsTerminal(std::cerr));
+    e = learn::EmbedDataset(*models, data, embed_bar.AsCallback());
+    embed_bar.Finish();
+    WriteEmbeddings(e, emb_path, config.ToYaml());
+  }
+  ConnectivityGraph g;
+  if (emb_done && Readable([&] { g = ReadGraphH5(graph_path); }) && g.num_nodes() == data.TotalFrames()) {
+    std::cout << "graph: kept " << graph_path << "\n";
+  } else {
+    const auto local = learn::LocalTrainOptions::FromConfig(config);
+    auto graph_options = learn::GraphBuildOptions::FromConfig(config);
+    graph_options.threads = threads;
+    ProgressBar graph_bar("graph", std::cerr, IsTerminal(std::cerr));
+    learn::GraphBuildSummary gs;
+    g = learn::BuildGraph(*models, e, data, graph_options, local.margin_pos, local.margin_neg, graph_bar.AsCallback(),
+                          &gs);
+    graph_bar.Finish();
+    WriteGraphH5(g, graph_path, config.ToYaml());
+    std::cout << "graph: " << gs.BriefReport() << "\n";
+  }
+  info = learn::ReadBundleInfo(bundle);
+  if (keep_completed && info.has_fk) std::cout << "train fk: kept\n";
+  else RunFk(a, config, bundle, e, g);
+  info = learn::ReadBundleInfo(bundle);
+  if (keep_completed && info.geodesic_envs.size() == data.environments().size()) std::cout << "train geodesic: kept\n";
+  else RunGeodesic(a, config, bundle, e, g);
+  std::cout << "bundle ready: " << bundle << "\n";
+}
 
 void AddTrainCommands(CLI::App& app) {
   auto* train = app.add_subcommand("train", "Train the O4A modules: local (h + f†), fk (f), geodesic (p+), all");
@@ -119,30 +177,12 @@ void AddTrainCommands(CLI::App& app) {
   all->add_option("--data", args->data, "Dataset (HDF5)")->required();
   all->add_option("--out", args->out, "Bundle folder; embeddings.h5 and graph.h5 are written inside it")->required();
   AddCommon(all, *args);
+  all->footer("With --resume, stages already complete in the bundle are checked and kept, and an interrupted stage "
+              "continues from its checkpoint.");
   all->callback([args] {
     CheckDevice(args->device);
-    const Config config = LoadConfig(args->config, args->set);
-    const auto data = DatasetReader::Open(args->data);
-    RunLocal(*args, config, data, args->out);
-    learn::SetTorchThreads(args->threads);
-    const auto models = learn::Models::Load(args->out);
-    ProgressBar embed_bar("embed", std::cerr, IsTerminal(std::cerr));
-    const Embeddings e = learn::EmbedDataset(*models, data, embed_bar.AsCallback());
-    embed_bar.Finish();
-    WriteEmbeddings(e, args->out + "/embeddings.h5", config.ToYaml());
-    const auto local = learn::LocalTrainOptions::FromConfig(config);
-    auto graph_options = learn::GraphBuildOptions::FromConfig(config);
-    graph_options.threads = args->threads;
-    ProgressBar graph_bar("graph", std::cerr, IsTerminal(std::cerr));
-    learn::GraphBuildSummary gs;
-    const auto g = learn::BuildGraph(*models, e, data, graph_options, local.margin_pos, local.margin_neg,
-                                     graph_bar.AsCallback(), &gs);
-    graph_bar.Finish();
-    WriteGraphH5(g, args->out + "/graph.h5", config.ToYaml());
-    std::cout << "graph: " << gs.BriefReport() << "\n";
-    RunFk(*args, config, args->out, e, g);
-    RunGeodesic(*args, config, args->out, e, g);
-    std::cout << "bundle ready: " << args->out << "\n";
+    RunTrainingStages(DatasetReader::Open(args->data), LoadConfig(args->config, args->set), args->out, args->threads,
+                      args->resume);
   });
 }
 

@@ -69,6 +69,11 @@ Image RenderMapFigure(const MapFigureInput& in, int max_side_px) {
                      static_cast<int>(std::round(header + map_h - (p.y - g.origin.y) / g.resolution * s)));
   };
   cv::Mat map_area = canvas(cv::Rect(0, 0, canvas.cols, header + map_h));
+  for (const auto& r : in.rects) {
+    const double h = 0.5 * r.size_m;
+    cv::rectangle(map_area, to_px({r.center.x - h, r.center.y + h}), to_px({r.center.x + h, r.center.y - h}),
+                  {double(r.colour.b), double(r.colour.g), double(r.colour.r)}, cv::FILLED);
+  }
   for (const auto& l : in.lines)
     cv::line(map_area, to_px(l.a), to_px(l.b), {double(l.colour.b), double(l.colour.g), double(l.colour.r)},
              l.thickness, cv::LINE_AA);

@@ -35,6 +35,11 @@ struct MapDot {
   Rgb colour;
   int radius = 2;  // pixels
 };
+struct MapRect {  // a filled square (heatmap cell)
+  Point2 center;
+  double size_m = 0.25;
+  Rgb colour;
+};
 struct LegendEntry {
   std::string text;
   Rgb colour;
@@ -45,6 +50,7 @@ struct MapFigureInput {
   std::vector<MapLayer> layer;  // per cell
   std::string title;
   std::vector<std::string> notes;  // lines printed under the title
+  std::vector<MapRect> rects;      // drawn first (heatmaps)
   std::vector<MapLine> lines;      // drawn in order, then the dots
   std::vector<MapDot> dots;
   std::vector<LegendEntry> legend;  // entries for the overlays, after the layers'

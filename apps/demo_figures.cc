@@ -1,0 +1,197 @@
+#include "demo_figures.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "app_context.h"
+#include "o4a/core/errors.h"
+#include "o4a/viz/colormap.h"
+#include "o4a/viz/image_io.h"
+#include "o4a/viz/plot_figure.h"
+
+namespace o4a::app {
+
+namespace fs = std::filesystem;
+
+Image LearningCurvesFigure(const std::string& bundle) {
+  std::vector<Image> panels;
+  std::vector<fs::path> logs;
+  for (const auto& entry : fs::directory_iterator(bundle + "/logs"))
+    if (entry.path().extension() == ".csv") logs.push_back(entry.path());
+  std::sort(logs.begin(), logs.end());
+  for (const auto& path : logs) {
+    std::ifstream in(path);
+    std::string header, line;
+    std::getline(in, header);
+    viz::PlotSeries loss{{}, {}, {40, 90, 200}, 2, false};
+    while (std::getline(in, line)) {
+      std::stringstream s(line);
+      std::string step, value;
+      std::getline(s, step, ',');
+      std::getline(s, value, ',');
+      if (step.empty() || value.empty()) continue;
+      loss.x.push_back(std::stod(step));
+      loss.y.push_back(std::stod(value));
+    }
+    viz::PlotInput p;
+    p.title = "Training: " + path.stem().string();
+    p.x_label = "step";
+    p.y_label = "loss (log scale)";
+    p.log_y = true;
+    p.width_px = 420;
+    p.height_px = 260;
+    p.series.push_back(loss);
+    p.notes.push_back(std::to_string(loss.x.size()) + " logged steps, " + path.filename().string());
+    panels.push_back(viz::RenderPlot(p));
+  }
+  if (panels.empty()) throw InputError(bundle + "/logs", "", "no training logs to plot");
+  // Equal heights for HStack.
+  int h = 0;
+  for (const auto& p : panels) h = std::max(h, p.height);
+  for (auto& p : panels) {
+    Image padded(p.width, h);
+    std::fill(padded.rgb.begin(), padded.rgb.end(), 255);
+    for (int v = 0; v < p.height; ++v) std::copy(p.pixel(0, v), p.pixel(0, v) + 3 * p.width, padded.pixel(0, v));
+    p = padded;
+  }
+  return viz::HStack(panels, 8);
+}
+
+std::vector<EpisodeRecord> ReadEpisodes(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot open the episode log");
+  std::vector<EpisodeRecord> out;
+  std::string line;
+  while (std::getline(in, line)) {
+    const auto j = nlohmann::json::parse(line);
+    EpisodeRecord e;
+    e.method = j["method"];
+    e.bin = j["bin"];
+    e.status = j["status"];
+    e.start = {j["start"][0], j["start"][1], j["start"][2]};
+    e.goal = {j["goal"][0], j["goal"][1], j["goal"][2]};
+    e.d0 = j["d0"];
+    e.spl = j["spl"];
+    e.success = j["success"];
+    e.steps = j["steps"];
+    e.collisions = j["collisions"];
+    if (j.contains("poses"))
+      for (const auto& p : j["poses"]) e.poses.push_back({p[0], p[1], p[2]});
+    if (j.contains("actions"))
+      for (const auto& a : j["actions"]) e.actions.push_back(a);
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+Image EpisodeFigure(const sim::World& world, const EpisodeRecord& e) {
+  viz::MapFigureInput in = MapFigureFor(world, e.method + " on a " + e.bin + " episode: " + e.status);
+  char note[200];
+  std::snprintf(note, sizeof note, "d0 %.2f m, %d steps, SPL %.2f, %d collisions", e.d0, e.steps, e.spl, e.collisions);
+  in.notes = {note};
+  const viz::Rgb path_colour{30, 110, 220}, shortest{30, 160, 60}, start{250, 160, 0}, goal{220, 30, 30};
+  const auto field = world.oracle().FieldFrom(e.goal.position());
+  std::vector<Point2> best = field.PathFrom(e.start.position());
+  for (std::size_t i = 0; i + 1 < best.size(); ++i) in.lines.push_back({best[i], best[i + 1], shortest, 2});
+  for (std::size_t i = 0; i + 1 < e.poses.size(); ++i)
+    in.lines.push_back({e.poses[i].position(), e.poses[i + 1].position(), path_colour, 2});
+  in.dots.push_back({e.start.position(), start, 6});
+  in.dots.push_back({e.goal.position(), goal, 6});
+  in.legend = {{"path taken", path_colour}, {"shortest path", shortest}, {"start", start}, {"goal", goal}};
+  return viz::RenderMapFigure(in, 700);
+}
+
+Image EpisodeStrip(const sim::World& world, const EpisodeRecord& e, int frames) {
+  if (e.poses.empty()) throw InputError("episodes.jsonl", "poses", "the episode has no trace (run without --no-trace)");
+  sim::Simulator sim(world);
+  std::vector<Image> views;
+  for (int k = 0; k < frames; ++k) {
+    const std::size_t i = std::min(e.poses.size() - 1, k * (e.poses.size() - 1) / std::max(1, frames - 1));
+    sim.Teleport(e.poses[i]);
+    views.push_back(sim.Observe().front);
+  }
+  sim.Teleport(e.goal);
+  views.push_back(sim.Observe().front);  // the goal image last
+  return viz::Upscale(viz::HStack(views, 3), 2);
+}
+
+Image PotentialFieldsFigure(const sim::World& world, const learn::Models& models, int env, const EpisodeRecord& e,
+                            const PotentialOptions& o) {
+  sim::Simulator sim(world);
+  const int dim = models.dim();
+  auto embed = [&](const std::vector<Pose2>& poses) {
+    std::vector<float> out(poses.size() * dim);
+    for (std::size_t i = 0; i < poses.size(); ++i) {
+      sim.Teleport(poses[i]);
+      const Observation obs = sim.Observe();
+      const auto x = models.Embed(obs.front, obs.back);
+      std::copy(x.begin(), x.end(), out.begin() + static_cast<std::ptrdiff_t>(i * dim));
+    }
+    return out;
+  };
+  const std::vector<float> goal = embed({e.goal});
+  const std::vector<float> visited = embed(e.poses);
+  const auto& space = world.space();
+  const GridGeometry& g = space.geometry;
+  struct Cell {
+    Point2 c;
+    double attractor, repulsor, total;
+  };
+  std::vector<Cell> cells;
+  for (double y = g.origin.y + 0.5 * o.cell_m; y < g.origin.y + g.height * g.resolution; y += o.cell_m)
+    for (double x = g.origin.x + 0.5 * o.cell_m; x < g.origin.x + g.width * g.resolution; x += o.cell_m) {
+      if (!space.IsNavigable(Point2{x, y})) continue;
+      std::vector<Pose2> poses;
+      for (int h = 0; h < o.headings; ++h) poses.push_back({x, y, 2 * kPi * h / o.headings});
+      const std::vector<float> xs = embed(poses);
+      std::vector<float> goals(xs.size());
+      for (int h = 0; h < o.headings; ++h) std::copy(goal.begin(), goal.end(), goals.begin() + h * dim);
+      std::vector<float> attr(static_cast<std::size_t>(o.headings));
+      models.Geodesic(env, xs.data(), goals.data(), o.headings, attr.data());
+      Cell best{{x, y}, 0, 0, std::numeric_limits<double>::infinity()};
+      for (int h = 0; h < o.headings; ++h) {
+        double rep = 0;
+        for (std::size_t b = 0; b < e.poses.size(); ++b) {
+          double d2 = 0;
+          for (int k = 0; k < dim; ++k) {
+            const double d = xs[h * dim + k] - visited[b * dim + k];
+            d2 += d * d;
+          }
+          rep += std::max(0.0, o.repulsor_radius - std::sqrt(d2));
+        }
+        if (attr[h] + rep < best.total) best = {{x, y}, attr[h], rep, attr[h] + rep};
+      }
+      cells.push_back(best);
+    }
+  if (cells.empty()) throw InputError("potential fields", "", "no navigable cell");
+  std::vector<Image> panels;
+  const char* titles[3] = {"attractor p+(x, x_g)", "repulsors of the episode", "potential P = p+ + p-"};
+  for (int which = 0; which < 3; ++which) {
+    std::vector<double> v;
+    for (const auto& c : cells) v.push_back(which == 0 ? c.attractor : which == 1 ? c.repulsor : c.total);
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    const auto colours = viz::TurboColours(v);
+    viz::MapFigureInput in = MapFigureFor(world, std::string("Fig. 3: ") + titles[which]);
+    in.notes = {"best of " + std::to_string(o.headings) + " headings per " + std::to_string(o.cell_m).substr(0, 4) +
+                " m cell; goal in red, visited path in white"};
+    for (std::size_t i = 0; i < cells.size(); ++i) in.rects.push_back({cells[i].c, o.cell_m, colours[i]});
+    for (std::size_t i = 0; i + 1 < e.poses.size(); ++i)
+      in.lines.push_back({e.poses[i].position(), e.poses[i + 1].position(), {255, 255, 255}, 2});
+    in.dots.push_back({e.goal.position(), {220, 30, 30}, 6});
+    char lo_text[64], mid_text[64], hi_text[64];
+    std::snprintf(lo_text, sizeof lo_text, "low: %.3g", *lo);
+    std::snprintf(mid_text, sizeof mid_text, "middle: %.3g", 0.5 * (*lo + *hi));
+    std::snprintf(hi_text, sizeof hi_text, "high: %.3g", *hi);
+    in.legend = {{lo_text, viz::Turbo(0.0)}, {mid_text, viz::Turbo(0.5)}, {hi_text, viz::Turbo(1.0)}};
+    in.layer_legend = false;
+    panels.push_back(viz::RenderMapFigure(in, 520));
+  }
+  return viz::HStack(panels, 8);
+}
+
+}  // namespace o4a::app
