@@ -27,6 +27,7 @@ add_subdirectory(navigator)
 add_subdirectory(analysis)
 add_subdirectory(viz)
 add_subdirectory(apps)
+add_subdirectory(examples)
 
 if(O4A_BUILD_TESTS)
   enable_testing()

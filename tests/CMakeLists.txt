@@ -51,3 +51,9 @@ o4a_add_test(o4a_analysis_tests
 o4a_add_test(o4a_navigator_tests
   SOURCES navigator/navigator_test.cc
   LIBS o4a_navigator o4a_core)
+
+# The notebooks: every command block runs, in order, on the tiny config, and every figure shown exists.
+add_test(NAME notebooks
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py ${O4A_SOURCE_DIR} ${CMAKE_BINARY_DIR}
+          ${CMAKE_BINARY_DIR}/test_tmp/notebooks)
+set_tests_properties(notebooks PROPERTIES TIMEOUT 900)
