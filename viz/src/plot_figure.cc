@@ -76,7 +76,7 @@ Image RenderPlot(const PlotInput& in) {
     const int y = static_cast<int>(std::round(top + h - (t - y0) / (y1 - y0) * h));
     cv::line(canvas, {left, y}, {left + w, y}, {235, 235, 235}, 1);
     char text[32];
-    std::snprintf(text, sizeof text, "%g", in.log_y ? std::pow(10.0, t) : t);
+    std::snprintf(text, sizeof text, "%.3g", in.log_y ? std::pow(10.0, t) : t);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
     cv::putText(canvas, text, {left - 6 - size.width, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
