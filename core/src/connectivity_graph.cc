@@ -48,6 +48,15 @@ std::vector<GraphEdge> ConnectivityGraph::Edges() const {
   return out;
 }
 
+ConnectivityGraph ConnectivityGraph::Reversed(bool unit_weights) const {
+  std::vector<GraphEdge> edges = Edges();
+  for (auto& e : edges) {
+    std::swap(e.source, e.target);
+    if (unit_weights) e.weight = 1.0f;
+  }
+  return ConnectivityGraph(num_nodes_, std::move(edges));
+}
+
 std::vector<float> ConnectivityGraph::Dijkstra(std::int32_t source) const {
   O4A_CHECK(source >= 0 && source < num_nodes_, "Dijkstra source out of range");
   std::vector<float> dist(static_cast<size_t>(num_nodes_), kGraphUnreachable);

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <queue>
 
 #include "o4a/core/errors.h"
 #include "o4a/navigator/potential.h"
@@ -72,6 +71,7 @@ GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_p
     throw InputError("graph", "nodes", "the node embeddings do not match the graph (" + std::to_string(graph_->num_nodes()) +
                                            " nodes of dimension " + std::to_string(model_->dim()) + " expected)");
   if (graph_->num_nodes() == 0) throw InputError("graph", "", "the graph is empty");
+  reverse_ = graph_->Reversed(/*unit_weights=*/!options_.weighted);
 }
 
 std::int32_t GraphPolicy::Localise(const Embedding& x) const {
@@ -88,24 +88,7 @@ std::int32_t GraphPolicy::Localise(const Embedding& x) const {
 void GraphPolicy::Reset(const Observation& goal, const EpisodeContext&) {
   goal_ = model_->Embed(goal.front, goal.back);
   const std::int32_t g = Localise(goal_);
-  // Plan costs to the goal's node: Dijkstra from it along reversed edges.
-  const std::int32_t n = graph_->num_nodes();
-  std::vector<std::vector<std::pair<std::int32_t, float>>> reverse(static_cast<std::size_t>(n));
-  for (std::int32_t u = 0; u < n; ++u)
-    for (std::int64_t k = graph_->offsets()[u]; k < graph_->offsets()[u + 1]; ++k)
-      reverse[graph_->targets()[k]].push_back({u, options_.weighted ? graph_->weights()[k] : 1.0f});
-  to_goal_.assign(static_cast<std::size_t>(n), std::numeric_limits<float>::infinity());
-  using Entry = std::pair<float, std::int32_t>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-  to_goal_[g] = 0;
-  queue.push({0.0f, g});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > to_goal_[u]) continue;
-    for (const auto& [v, w] : reverse[u])
-      if (d + w < to_goal_[v]) queue.push({to_goal_[v] = d + w, v});
-  }
+  to_goal_ = reverse_.Dijkstra(g);  // plan costs to the goal's node
 }
 
 Decision GraphPolicy::Act(const Observation& observation) {

@@ -34,6 +34,9 @@ class ConnectivityGraph {
   const std::vector<std::uint8_t>& chain() const { return chain_; }
   std::vector<GraphEdge> Edges() const;
 
+  // Every edge turned around (paths *to* a node are paths from it in the reverse), with
+  // unit weights when `unit_weights` (hop counts).
+  ConnectivityGraph Reversed(bool unit_weights = false) const;
   // Shortest-path lengths from `source` along directed edges (+inf when unreachable).
   std::vector<float> Dijkstra(std::int32_t source) const;
   // Weakly connected components: label per node, and their count.

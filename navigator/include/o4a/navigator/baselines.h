@@ -55,6 +55,7 @@ class GraphPolicy : public Policy {
  private:
   std::shared_ptr<const LatentModel> model_;
   std::shared_ptr<const ConnectivityGraph> graph_;
+  ConnectivityGraph reverse_;  // SPTM: hop counts; ViNG: d_h weights
   std::shared_ptr<const std::vector<float>> nodes_;
   GraphPolicyOptions options_;
   CollisionChecker collision_;
