@@ -249,8 +249,9 @@ void RunDemo(const DemoArgs& a) {
      << " % for the ViNG-like graph planner and " << Fmt(100 * random_sr, 3) << " % for a random walk with an oracle "
      << "stop; the shortest-path oracle's SPL is " << Fmt(oracle_spl, 2) << ". "
      << (o4a_sr >= 0.85 ? "This reproduces the paper's story." :
-                          "O4A is far from the paper's 0.85-0.95: the learned models are the limit (see the graph audit "
-                          "and BENCHMARKS.md), not the navigator, which the oracle and unit tests check.")
+                          "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "
+                          "and BENCHMARKS.md), not the harness: in the same episodes the shortest-path oracle reaches "
+                          "SPL near 1, and the navigator's rules are unit-tested on an analytic model.")
      << "\n\n## Stages\n\n| stage | result |\n|---|---|\n";
   for (const auto& [stage, result] : log.rows) md << "| " << stage << " | " << result << " |\n";
   md << "\n## Reports\n\n- [Graph audit](audit/graph_audit.md)\n- [Topology report](topology/topology_report.md)\n"
