@@ -83,6 +83,12 @@ Decision Navigator::Act(const Image& front, const Image& back, const LaserScan& 
   return Decide(model_->Embed(front, back), collision_.ForwardBlocked(scan));
 }
 
+void Navigator::Remember(const Embedding& x) {
+  if (options_.buffer_size == 0) return;
+  buffer_.push_back(x);
+  while (static_cast<int>(buffer_.size()) > options_.buffer_size) buffer_.pop_front();
+}
+
 Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   O4A_CHECK(!goal_.empty(), "Navigator::Decide before Reset");
   const int dim = model_->dim();
@@ -107,6 +113,8 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     d.why = why.str();
     return d;
   }
+  // Algorithm 1 keeps the current state in B while scoring (B starts as {x_0}).
+  if (!options_.buffer_predicted) Remember(x);
   CandidateBatch batch;
   batch.actions = {Action::kForward, Action::kRotateLeft, Action::kRotateRight};
   batch.collides = {forward_blocked, false, false};
@@ -154,10 +162,7 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     d.status = NavStatus::kBlocked;
     d.why = "FORWARD blocked for " + std::to_string(blocked_streak_) + " decisions: rotating in place";
   }
-  if (options_.buffer_size > 0) {
-    buffer_.push_back(options_.buffer_predicted ? Embedding(batch.row(best), batch.row(best) + dim) : x);
-    while (static_cast<int>(buffer_.size()) > options_.buffer_size) buffer_.pop_front();
-  }
+  if (options_.buffer_predicted) Remember(Embedding(batch.row(best), batch.row(best) + dim));
   return d;
 }
 

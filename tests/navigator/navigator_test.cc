@@ -93,8 +93,13 @@ TEST(Navigator, RepulsorsPushAwayFromVisitedStates) {
   o.repulsor_radius = 1.0;
   Navigator nav(model, o);
   nav.ResetWithGoalEmbedding(model->FromPose({9, 9, 0}));
-  nav.Decide(model->FromPose({5.25, 5, 0}), false);  // visited just ahead
+  nav.Decide(model->FromPose({5.5, 5, 0}), false);  // visited just ahead
+  nav.Decide(model->FromPose({5.25, 5, 0}), false);
+  // From (5, 5): FORWARD lands on a visited state (repulsion 1 + 0.75 + 0.75, the current
+  // state being in B as in Algorithm 1); turning stays put (0.5 + 0.75 + 1).
   const Decision d = nav.Decide(model->FromPose({5, 5, 0}), false);
+  EXPECT_NEAR(d.candidates[0].repulsor, 2.5, 1e-5);
+  EXPECT_NEAR(d.candidates[1].repulsor, 2.25, 1e-5);
   EXPECT_NE(d.action, Action::kForward);
   EXPECT_GT(d.candidates[0].repulsor, d.candidates[1].repulsor);
 }

@@ -22,7 +22,7 @@ struct NavigatorOptions {
   int buffer_size = 500;          // |B| (paper §IV-A)
   double repulsor_radius = 2.5;   // m_r (paper §IV-A)
   double stop_threshold = 3.5;    // STOP when d_h(x, x_g) < thresh (paper §IV-A)
-  bool buffer_predicted = false;  // B holds predicted waypoints f(x, a) (authors' code) instead of visited x
+  bool buffer_predicted = false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
   bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
   double attractor_weight = 1.0;
   double repulsor_weight = 1.0;
@@ -53,6 +53,8 @@ class Navigator : public Policy {
   const NavigatorOptions& options() const { return options_; }
 
  private:
+  void Remember(const Embedding& x);  // push to B, dropping the oldest beyond |B|
+
   std::shared_ptr<const LatentModel> model_;
   NavigatorOptions options_;
   std::string name_;
