@@ -127,8 +127,8 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
                const std::shared_ptr<const learn::Models>& models, const Config& config, bool need_graph) {
   MapSetup m;
   m.map = map;
-  m.env = !args.env.empty() ? args.env : map;
   m.world = MakeWorld(map, sim::SimulatorOptions::FromConfig(config));
+  m.env = !args.env.empty() ? args.env : m.world->map().name();  // the dataset's name for it
   m.latent = nav::MakeModelsLatent(models, m.env);
   if (!need_graph) return m;
   const std::string graph_path = args.graph.empty() ? args.bundle + "/graph.h5" : args.graph;
@@ -336,7 +336,7 @@ void AddNavigateCommands(CLI::App& app) {
   auto common = [&](CLI::App* c) {
     c->add_option("--bundle", args->bundle, "Model bundle (h, f†, f, p+ for each map)")->required();
     c->add_option("--map", args->maps, "Map(s) to navigate (built-in name or YAML; repeatable)")->required();
-    c->add_option("--env", args->env, "The bundle's environment name for the map (default: the map's name)");
+    c->add_option("--env", args->env, "The bundle's environment name for the map (default: the map's own name)");
     c->add_option("--graph", args->graph, "graph.h5 for sptm/ving (default: BUNDLE/graph.h5)");
     c->add_option("--embeddings", args->embeddings,
                   "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
