@@ -240,6 +240,7 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) 
   j["poses"] = poses;
   j["actions"] = actions;
   j["potentials"] = potentials;
+  j["collided_steps"] = collided;
   return j;
 }
 

@@ -84,6 +84,8 @@ std::vector<EpisodeRecord> ReadEpisodes(const std::string& path) {
       for (const auto& p : j["poses"]) e.poses.push_back({p[0], p[1], p[2]});
     if (j.contains("actions"))
       for (const auto& a : j["actions"]) e.actions.push_back(a);
+    if (j.contains("collided_steps"))
+      for (const auto& c : j["collided_steps"]) e.collided_steps.push_back(c);
     out.push_back(std::move(e));
   }
   return out;
@@ -100,9 +102,13 @@ Image EpisodeFigure(const sim::World& world, const EpisodeRecord& e) {
   for (std::size_t i = 0; i + 1 < best.size(); ++i) in.lines.push_back({best[i], best[i + 1], shortest, 2});
   for (std::size_t i = 0; i + 1 < e.poses.size(); ++i)
     in.lines.push_back({e.poses[i].position(), e.poses[i + 1].position(), path_colour, 2});
+  const viz::Rgb hit{0, 0, 0};
+  for (int k : e.collided_steps)
+    if (k >= 0 && k < static_cast<int>(e.poses.size())) in.dots.push_back({e.poses[k].position(), hit, 4});
   in.dots.push_back({e.start.position(), start, 6});
   in.dots.push_back({e.goal.position(), goal, 6});
-  in.legend = {{"path taken", path_colour}, {"shortest path", shortest}, {"start", start}, {"goal", goal}};
+  in.legend = {{"path taken", path_colour}, {"shortest path", shortest}, {"start", start}, {"goal", goal},
+               {"collision (" + std::to_string(e.collisions) + ")", hit}};
   return viz::RenderMapFigure(in, 700);
 }
 

@@ -22,6 +22,7 @@ struct EpisodeRecord {
   int steps = 0, collisions = 0;
   std::vector<Pose2> poses;
   std::vector<int> actions;
+  std::vector<int> collided_steps;  // indices into poses where FORWARD hit a wall
 };
 std::vector<EpisodeRecord> ReadEpisodes(const std::string& jsonl_path);
 
