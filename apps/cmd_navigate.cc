@@ -229,8 +229,9 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) 
                       {"dtg", Number(r.metrics.dtg)},
                       {"collisions", r.outcome.collisions}};
   nlohmann::json poses = nlohmann::json::array(), actions = nlohmann::json::array(),
-                 potentials = nlohmann::json::array();
+                 potentials = nlohmann::json::array(), collided = nlohmann::json::array();
   for (const auto& t : r.trace) {
+    if (t.collided) collided.push_back(poses.size());
     poses.push_back({t.pose.x, t.pose.y, t.pose.theta});
     actions.push_back(static_cast<int>(t.action));
     nlohmann::json p = nlohmann::json::array();
