@@ -64,7 +64,7 @@ nlohmann::json ReadJson(const std::string& path) {
   return nlohmann::json::parse(in);
 }
 
-// --quick: the same stages on a small dataset with short trainings (≤ 3 minutes here).
+// --quick: the same stages on a small dataset with short trainings (about 30 s here).
 const std::vector<std::string> kQuickSettings = {
     "collect.trajectories=4",     "collect.steps=100",           "train_local.steps=120",
     "train_local.batch_size=64",  "train_local.checkpoint_every=40", "train_fk.steps=100",
@@ -284,7 +284,7 @@ void AddDemoCommand(CLI::App& app) {
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
   cmd->add_option("--seed", args->seed, "Random seed of the collection and the sample views")->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
-  cmd->add_flag("--quick", args->quick, "Smaller everything, same stages (about 3 minutes)");
+  cmd->add_flag("--quick", args->quick, "Smaller everything, same stages (about 30 seconds)");
   cmd->callback([args] { RunDemo(*args); });
 }
 

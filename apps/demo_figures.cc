@@ -93,8 +93,11 @@ std::vector<EpisodeRecord> ReadEpisodes(const std::string& path) {
 
 Image EpisodeFigure(const sim::World& world, const EpisodeRecord& e) {
   viz::MapFigureInput in = MapFigureFor(world, e.method + " on a " + e.bin + " episode: " + e.status);
+  double travelled = 0;
+  for (std::size_t i = 0; i + 1 < e.poses.size(); ++i) travelled += Distance(e.poses[i].position(), e.poses[i + 1].position());
   char note[200];
-  std::snprintf(note, sizeof note, "d0 %.2f m, %d steps, SPL %.2f, %d collisions", e.d0, e.steps, e.spl, e.collisions);
+  std::snprintf(note, sizeof note, "d0 %.2f m, %d steps, %.2f m travelled, SPL %.2f, %d collisions", e.d0, e.steps,
+                travelled, e.spl, e.collisions);
   in.notes = {note};
   const viz::Rgb path_colour{30, 110, 220}, shortest{30, 160, 60}, start{250, 160, 0}, goal{220, 30, 30};
   const auto field = world.oracle().FieldFrom(e.goal.position());
