@@ -37,8 +37,7 @@ struct MapSetup {
   std::string map, env;
   std::unique_ptr<sim::World> world;
   std::shared_ptr<const nav::LatentModel> latent;
-  std::shared_ptr<const ConnectivityGraph> graph;  // the environment's nodes only
-  std::shared_ptr<const std::vector<float>> nodes;
+  std::shared_ptr<const nav::PlanGraph> plan;  // the environment's nodes only; built once for every episode
 };
 
 // The bundle's config, with the nav.* keys of configs/demo.yaml that it lacks (bundles
@@ -111,9 +110,9 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
   }
   if (method == "random") return std::make_unique<nav::RandomPolicy>(seed, 1.0, o.collision);
   if (method == "sptm" || method == "ving") {
-    if (!m.graph)
+    if (!m.plan)
       throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
-    return std::make_unique<nav::GraphPolicy>(m.latent, m.graph, m.nodes, GraphOptions(c, method == "ving"),
+    return std::make_unique<nav::GraphPolicy>(m.latent, m.plan, GraphOptions(c, method == "ving"),
                                               o.collision);
   }
   nav::OraclePolicy::Options oracle;
@@ -145,9 +144,9 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
     if (ed.source >= first && ed.source < last && ed.target >= first && ed.target < last)
       edges.push_back({static_cast<std::int32_t>(ed.source - first),
                        static_cast<std::int32_t>(ed.target - first), ed.weight, ed.action, ed.chain});
-  m.graph = std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges));
-  m.nodes =
-      std::make_shared<std::vector<float>>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim);
+  m.plan = nav::MakePlanGraph(
+      std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
+      std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim));
   return m;
 }
 

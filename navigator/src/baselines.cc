@@ -60,26 +60,35 @@ bool GraphPolicyOptions::IsValid(std::string* why) const {
   return true;
 }
 
-GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const ConnectivityGraph> graph,
-                         std::shared_ptr<const std::vector<float>> nodes, GraphPolicyOptions options,
-                         CollisionChecker::Options collision)
-    : model_(std::move(model)), graph_(std::move(graph)), nodes_(std::move(nodes)), options_(options),
-      collision_(collision) {
+std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
+                                               int dim) {
+  if (graph->num_nodes() == 0) throw InputError("graph", "", "the graph is empty");
+  if (nodes.size() != static_cast<std::size_t>(graph->num_nodes()) * dim)
+    throw InputError("graph", "nodes", "the node embeddings do not match the graph (" + std::to_string(graph->num_nodes()) +
+                                           " nodes of dimension " + std::to_string(dim) + " expected)");
+  auto plan = std::make_shared<PlanGraph>();
+  plan->reversed_hops = graph->Reversed(/*unit_weights=*/true);
+  plan->reversed_weighted = graph->Reversed(/*unit_weights=*/false);
+  plan->graph = std::move(graph);
+  plan->nodes = std::move(nodes);
+  return plan;
+}
+
+GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan,
+                         GraphPolicyOptions options, CollisionChecker::Options collision)
+    : model_(std::move(model)), plan_(std::move(plan)), options_(options), collision_(collision) {
   std::string why;
   if (!options_.IsValid(&why)) throw InputError("graph policy options", "", why);
-  if (nodes_->size() != static_cast<std::size_t>(graph_->num_nodes()) * model_->dim())
-    throw InputError("graph", "nodes", "the node embeddings do not match the graph (" + std::to_string(graph_->num_nodes()) +
-                                           " nodes of dimension " + std::to_string(model_->dim()) + " expected)");
-  if (graph_->num_nodes() == 0) throw InputError("graph", "", "the graph is empty");
-  reverse_ = graph_->Reversed(/*unit_weights=*/!options_.weighted);
+  O4A_CHECK(plan_->nodes.size() == static_cast<std::size_t>(plan_->graph->num_nodes()) * model_->dim(),
+            "plan graph built for another embedding size");
 }
 
 std::int32_t GraphPolicy::Localise(const Embedding& x) const {
   const int dim = model_->dim();
   std::int32_t best = 0;
   double best_d = std::numeric_limits<double>::infinity();
-  for (std::int32_t i = 0; i < graph_->num_nodes(); ++i) {
-    const double d = LatentDistance(x.data(), nodes_->data() + static_cast<std::size_t>(i) * dim, dim);
+  for (std::int32_t i = 0; i < plan_->graph->num_nodes(); ++i) {
+    const double d = LatentDistance(x.data(), plan_->nodes.data() + static_cast<std::size_t>(i) * dim, dim);
     if (d < best_d) best_d = d, best = i;
   }
   return best;
@@ -88,7 +97,8 @@ std::int32_t GraphPolicy::Localise(const Embedding& x) const {
 void GraphPolicy::Reset(const Observation& goal, const EpisodeContext&) {
   goal_ = model_->Embed(goal.front, goal.back);
   const std::int32_t g = Localise(goal_);
-  to_goal_ = reverse_.Dijkstra(g);  // plan costs to the goal's node
+  // Plan costs to the goal's node.
+  to_goal_ = (options_.weighted ? plan_->reversed_weighted : plan_->reversed_hops).Dijkstra(g);
 }
 
 Decision GraphPolicy::Act(const Observation& observation) {
@@ -115,16 +125,16 @@ Decision GraphPolicy::Act(const Observation& observation) {
   for (int hop = 0; hop < options_.waypoint_hops && to_goal_[u] > 0; ++hop) {
     std::int32_t next = u;
     double best = std::numeric_limits<double>::infinity();
-    for (std::int64_t k = graph_->offsets()[u]; k < graph_->offsets()[u + 1]; ++k) {
-      const std::int32_t v = graph_->targets()[k];
-      const double c = (options_.weighted ? graph_->weights()[k] : 1.0) + to_goal_[v];
+    for (std::int64_t k = plan_->graph->offsets()[u]; k < plan_->graph->offsets()[u + 1]; ++k) {
+      const std::int32_t v = plan_->graph->targets()[k];
+      const double c = (options_.weighted ? plan_->graph->weights()[k] : 1.0) + to_goal_[v];
       if (v != u && c < best) best = c, next = v;
     }
     if (next == u) break;
     u = next;
   }
-  const Embedding waypoint(nodes_->data() + static_cast<std::size_t>(u) * dim,
-                           nodes_->data() + static_cast<std::size_t>(u + 1) * dim);
+  const Embedding waypoint(plan_->nodes.data() + static_cast<std::size_t>(u) * dim,
+                           plan_->nodes.data() + static_cast<std::size_t>(u + 1) * dim);
   const auto p = Softmax(model_->IkLogits(x, waypoint));
   d.action = free.front();
   double best = -1;

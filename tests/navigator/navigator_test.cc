@@ -219,11 +219,11 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   EXPECT_EQ(r.steps, 0);
   // A graph along the line y = 5 from x = 1 to x = 9 (0.25 m apart), both directions.
   auto model = std::make_shared<PoseLatent>();
-  auto nodes = std::make_shared<std::vector<float>>();
+  std::vector<float> nodes;
   std::vector<GraphEdge> edges;
   for (int i = 0; i <= 32; ++i) {
     const auto e = model->FromPose({1 + 0.25 * i, 5, 0});
-    nodes->insert(nodes->end(), e.begin(), e.end());
+    nodes.insert(nodes.end(), e.begin(), e.end());
     if (i > 0) {
       edges.push_back({i - 1, i, 0.25f, 1, true});
       edges.push_back({i, i - 1, 0.25f, 1, false});
@@ -232,11 +232,11 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   auto graph = std::make_shared<ConnectivityGraph>(33, edges);
   GraphPolicyOptions options;
   options.weighted = true;
-  GraphPolicy ving(model, graph, nodes, options);
+  GraphPolicy ving(model, MakePlanGraph(graph, nodes, model->dim()), options);
   EXPECT_EQ(ving.name(), "ving");
   ving.Reset(world.Observe(), {});
   EXPECT_EQ(ving.Localise(model->FromPose({3.01, 5.1, 0})), 8);
-  EXPECT_THROW(GraphPolicy(model, graph, std::make_shared<std::vector<float>>(7), options), InputError);
+  EXPECT_THROW(MakePlanGraph(graph, std::vector<float>(7), model->dim()), InputError);
 }
 
 }  // namespace

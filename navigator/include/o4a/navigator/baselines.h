@@ -39,13 +39,23 @@ struct GraphPolicyOptions {
   bool IsValid(std::string* why) const;
 };
 
+// What the graph planners share across episodes: the graph, its node embeddings, and the
+// graph turned around (plans *to* a goal node are one Dijkstra on it), built once.
+struct PlanGraph {
+  std::shared_ptr<const ConnectivityGraph> graph;
+  std::vector<float> nodes;             // num_nodes × dim embeddings
+  ConnectivityGraph reversed_hops;      // SPTM: unit weights
+  ConnectivityGraph reversed_weighted;  // ViNG: d_h weights
+};
+// InputError when the embeddings do not match the graph or the graph is empty.
+std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
+                                               int dim);
+
 // Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a
 // waypoint along the plan with f†'s most likely motion.
 class GraphPolicy : public Policy {
  public:
-  // `nodes` are the embeddings of the graph's nodes (num_nodes × dim), `graph` over them.
-  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const ConnectivityGraph> graph,
-              std::shared_ptr<const std::vector<float>> nodes, GraphPolicyOptions options,
+  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan, GraphPolicyOptions options,
               CollisionChecker::Options collision = {});
   std::string name() const override { return options_.weighted ? "ving" : "sptm"; }
   void Reset(const Observation& goal, const EpisodeContext& context) override;
@@ -54,9 +64,7 @@ class GraphPolicy : public Policy {
 
  private:
   std::shared_ptr<const LatentModel> model_;
-  std::shared_ptr<const ConnectivityGraph> graph_;
-  ConnectivityGraph reverse_;  // SPTM: hop counts; ViNG: d_h weights
-  std::shared_ptr<const std::vector<float>> nodes_;
+  std::shared_ptr<const PlanGraph> plan_;
   GraphPolicyOptions options_;
   CollisionChecker collision_;
   Embedding goal_;
