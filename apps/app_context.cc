@@ -3,8 +3,8 @@
 #include <cstdlib>
 #include <filesystem>
 
+#include "o4a/analysis/topology_check.h"
 #include "o4a/core/errors.h"
-#include "o4a/core/grid_topology.h"
 #include "o4a/sim/map_loader.h"
 
 #ifndef O4A_SOURCE_DIR
@@ -49,18 +49,8 @@ viz::MapFigureInput MapFigureFor(const sim::World& world, const std::string& tit
   in.geometry = g;
   in.title = title;
   in.layer.resize(static_cast<size_t>(g.width) * g.height);
-  // Holes: blocked 4-connected components enclosed by the navigable space.
-  std::vector<std::uint8_t> blocked(space.mask.size());
-  for (size_t i = 0; i < blocked.size(); ++i) blocked[i] = !space.mask[i];
-  const ComponentLabels parts = LabelComponents(blocked, g.width, g.height, 4);
-  std::vector<bool> outside(parts.sizes.size(), false);
-  for (int cy = 0; cy < g.height; ++cy)
-    for (int cx = 0; cx < g.width; ++cx)
-      if (cx == 0 || cy == 0 || cx == g.width - 1 || cy == g.height - 1) {
-        const int l = parts.label[g.Index(cx, cy)];
-        if (l >= 0) outside[l] = true;
-      }
-  const auto min_cells = static_cast<std::int64_t>(sim::kMinHoleAreaM2 / g.CellArea());
+  // Holes: obstacles enclosed by the navigable space (the topology check's definition).
+  const analysis::MapHoles holes = analysis::FindMapHoles(space.mask, space.geometry, sim::kMinHoleAreaM2);
   for (int cy = 0; cy < g.height; ++cy)
     for (int cx = 0; cx < g.width; ++cx) {
       const int i = g.Index(cx, cy);
@@ -69,8 +59,7 @@ viz::MapFigureInput MapFigureFor(const sim::World& world, const std::string& tit
       if (space.mask[i]) {
         l = viz::MapLayer::kNavigable;
       } else {
-        const int part = parts.label[i];
-        const bool hole = part >= 0 && !outside[part] && parts.sizes[part] >= min_cells;
+        const bool hole = holes.label[i] >= 0;
         if (c == sim::Cell::kFree)
           l = space.clearance[i] >= space.agent_radius ? viz::MapLayer::kUnreachable
               : hole                                   ? viz::MapLayer::kHole

@@ -72,9 +72,8 @@ std::string PoseText(const Pose2& p) {
 void RunAuditGraph(const AuditRequest& request) {
   const AuditRequest* args = &request;
   const DatasetReader data = DatasetReader::Open(args->data);
-  const bool graphml = args->graph.size() > 8 && args->graph.substr(args->graph.size() - 8) == ".graphml";
   bool has_chain = true;
-  ConnectivityGraph g = graphml ? ReadGraphML(args->graph, &has_chain) : ReadGraphH5(args->graph);
+  ConnectivityGraph g = ReadGraphFile(args->graph, &has_chain);
   if (g.num_nodes() != data.TotalFrames())
     throw InputError(args->graph, "nodes",
                      "has " + std::to_string(g.num_nodes()) + " nodes but " + args->data + " has " +

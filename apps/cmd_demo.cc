@@ -52,8 +52,7 @@ bool JsonIsValid(const std::string& path) {
   std::ifstream in(path);
   if (!in) return false;
   try {
-    (void)nlohmann::json::parse(in);
-    return true;
+    return !nlohmann::json::parse(in).is_discarded();
   } catch (const nlohmann::json::exception&) {
     return false;
   }

@@ -159,8 +159,7 @@ void RunTopology(const TopologyRequest& request) {
   analysis::NeighborGraph neighbours;
   std::vector<viz::MapLine> graph_lines;  // drawn on the ground-truth panel
   if (!args->graph.empty()) {
-    const bool graphml = args->graph.size() > 8 && args->graph.substr(args->graph.size() - 8) == ".graphml";
-    const ConnectivityGraph g = graphml ? ReadGraphML(args->graph) : ReadGraphH5(args->graph);
+    const ConnectivityGraph g = ReadGraphFile(args->graph);
     if (g.num_nodes() != data.TotalFrames())
       throw InputError(args->graph, "nodes", "does not match the dataset's frame count");
     std::vector<std::int32_t> nodes;

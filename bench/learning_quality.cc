@@ -12,40 +12,11 @@
 #include "o4a/core/connectivity_graph.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/rng.h"
+#include "o4a/core/statistics.h"
 #include "o4a/learn/models.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/sim/simulator.h"
 
-namespace {
-
-std::vector<double> Ranks(const std::vector<double>& v) {
-  std::vector<size_t> idx(v.size());
-  std::iota(idx.begin(), idx.end(), 0);
-  std::sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return v[a] < v[b]; });
-  std::vector<double> r(v.size());
-  for (size_t i = 0; i < idx.size();) {
-    size_t j = i;
-    while (j + 1 < idx.size() && v[idx[j + 1]] == v[idx[i]]) ++j;
-    for (size_t k = i; k <= j; ++k) r[idx[k]] = 0.5 * (i + j);
-    i = j + 1;
-  }
-  return r;
-}
-
-double Spearman(const std::vector<double>& a, const std::vector<double>& b) {
-  const auto ra = Ranks(a), rb = Ranks(b);
-  const double ma = std::accumulate(ra.begin(), ra.end(), 0.0) / ra.size();
-  const double mb = std::accumulate(rb.begin(), rb.end(), 0.0) / rb.size();
-  double sab = 0, saa = 0, sbb = 0;
-  for (size_t i = 0; i < ra.size(); ++i) {
-    sab += (ra[i] - ma) * (rb[i] - mb);
-    saa += (ra[i] - ma) * (ra[i] - ma);
-    sbb += (rb[i] - mb) * (rb[i] - mb);
-  }
-  return sab / std::sqrt(saa * sbb);
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   if (argc < 4) {
@@ -112,7 +83,7 @@ int main(int argc, char** argv) {
       predicted.push_back(p);
       truth.push_back(d);
     }
-    std::printf(",\n  \"geodesic_spearman_%s\": %.4f", info.name.c_str(), Spearman(predicted, truth));
+    std::printf(",\n  \"geodesic_spearman_%s\": %.4f", info.name.c_str(), o4a::SpearmanRho(predicted, truth));
   }
   std::printf("\n}\n");
   return 0;

@@ -172,4 +172,12 @@ ConnectivityGraph ReadGraphML(const std::string& path, bool* has_chain) {
   return ConnectivityGraph(n, std::move(edges));
 }
 
+ConnectivityGraph ReadGraphFile(const std::string& path, bool* has_chain) {
+  const std::string ext = ".graphml";
+  if (path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0)
+    return ReadGraphML(path, has_chain);
+  if (has_chain) *has_chain = true;
+  return ReadGraphH5(path);
+}
+
 }  // namespace o4a

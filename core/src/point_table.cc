@@ -168,17 +168,25 @@ PointTable ReadPointTable(const std::string& spec) {
   return t;
 }
 
-void WritePointTableCsv(const PointTable& table, const std::string& path) {
-  std::ofstream out(path + ".partial");
+// Writes through "<path>.partial", renamed when complete, so a crash leaves no half file.
+template <typename Write>
+void WriteAtomically(const std::string& path, std::ios::openmode mode, const Write& write) {
+  std::ofstream out(path + ".partial", mode);
   if (!out) throw InputError(path, "", "cannot open for writing");
-  out.precision(10);
-  for (std::int64_t i = 0; i < table.rows; ++i) {
-    for (int j = 0; j < table.cols; ++j) out << (j ? "," : "") << table.at(i, j);
-    out << "\n";
-  }
+  write(out);
   out.close();
   if (!out || std::rename((path + ".partial").c_str(), path.c_str()) != 0)
     throw InputError(path, "", "write failed");
+}
+
+void WritePointTableCsv(const PointTable& table, const std::string& path) {
+  WriteAtomically(path, std::ios::out, [&](std::ofstream& out) {
+    out.precision(10);
+    for (std::int64_t i = 0; i < table.rows; ++i) {
+      for (int j = 0; j < table.cols; ++j) out << (j ? "," : "") << table.at(i, j);
+      out << "\n";
+    }
+  });
 }
 
 void WritePointTableNpy(const PointTable& table, const std::string& path) {
@@ -186,18 +194,15 @@ void WritePointTableNpy(const PointTable& table, const std::string& path) {
                        std::to_string(table.rows) + ", " + std::to_string(table.cols) + "), }";
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
-  std::ofstream out(path + ".partial", std::ios::binary);
-  if (!out) throw InputError(path, "", "cannot open for writing");
-  out.write("\x93NUMPY\x01\x00", 8);
-  const unsigned char len[2] = {static_cast<unsigned char>(header.size() & 0xff),
-                                static_cast<unsigned char>(header.size() >> 8)};
-  out.write(reinterpret_cast<const char*>(len), 2);
-  out.write(header.data(), static_cast<std::streamsize>(header.size()));
-  out.write(reinterpret_cast<const char*>(table.values.data()),
-            static_cast<std::streamsize>(table.values.size() * sizeof(double)));
-  out.close();
-  if (!out || std::rename((path + ".partial").c_str(), path.c_str()) != 0)
-    throw InputError(path, "", "write failed");
+  WriteAtomically(path, std::ios::binary, [&](std::ofstream& out) {
+    out.write("\x93NUMPY\x01\x00", 8);
+    const unsigned char len[2] = {static_cast<unsigned char>(header.size() & 0xff),
+                                  static_cast<unsigned char>(header.size() >> 8)};
+    out.write(reinterpret_cast<const char*>(len), 2);
+    out.write(header.data(), static_cast<std::streamsize>(header.size()));
+    out.write(reinterpret_cast<const char*>(table.values.data()),
+              static_cast<std::streamsize>(table.values.size() * sizeof(double)));
+  });
 }
 
 }  // namespace o4a

@@ -63,5 +63,8 @@ void WriteGraphML(const ConnectivityGraph& graph, const std::string& path);
 // undirected graph gives both directions. `has_chain` tells whether edges carried `chain`.
 // InputError for malformed XML, unknown node ids, duplicate or missing frames, NaN weights.
 ConnectivityGraph ReadGraphML(const std::string& path, bool* has_chain = nullptr);
+// graph.h5 or, for a path ending in .graphml, GraphML (`has_chain` as ReadGraphML; always
+// true for graph.h5).
+ConnectivityGraph ReadGraphFile(const std::string& path, bool* has_chain = nullptr);
 
 }  // namespace o4a
