@@ -67,6 +67,7 @@ nlohmann::json ReadJson(const std::string& path) {
 const std::vector<std::string> kQuickSettings = {
     "collect.trajectories=4",     "collect.steps=100",           "train_local.steps=120",
     "train_local.batch_size=64",  "train_local.checkpoint_every=40", "train_fk.steps=100",
+    "train_ik.steps=100",         "train_ik.batch_size=256",
     "train_fk.batch_size=256",    "train_geodesic.steps=150",    "train_geodesic.batch_size=256",
     "train_geodesic.sources=16"};
 

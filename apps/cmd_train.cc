@@ -1,4 +1,4 @@
-// o4a train local | fk | geodesic | all
+// o4a train local | ik | fk | geodesic | all
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
@@ -52,6 +52,16 @@ learn::LocalTrainSummary RunLocal(const TrainArgs& a, const Config& config, cons
   bar.Finish();
   std::cout << "train local: " << summary.BriefReport() << "\n";
   return summary;
+}
+
+void RunIk(const TrainArgs& a, const Config& config, const std::string& bundle, const Embeddings& e,
+           const DatasetReader& data) {
+  auto options = learn::IkRefineOptions::FromConfig(config);
+  options.threads = a.threads;
+  ProgressBar bar("train ik", std::cerr, IsTerminal(std::cerr));
+  const auto s = learn::RefineInverseKinematics(bundle, e, data, options, a.resume, bar.AsCallback());
+  bar.Finish();
+  std::cout << "train " << s.BriefReport() << "\n";
 }
 
 void RunFk(const TrainArgs& a, const Config& config, const std::string& bundle, const Embeddings& e,
@@ -115,8 +125,16 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
     embed_bar.Finish();
     WriteEmbeddings(e, emb_path, config.ToYaml());
   }
+  // f† refined on the embeddings; the graph depends on it, so it is kept only with f†.
+  info = learn::ReadBundleInfo(bundle);
+  const bool refine = learn::IkRefineOptions::FromConfig(config).steps > 0;
+  const bool ik_done = emb_done && (!refine || info.ik_refined);
+  if (!refine) std::cout << "train ik: skipped (train_ik.steps = 0: the paper's jointly trained f†)\n";
+  else if (ik_done) std::cout << "train ik: kept (f† already refined)\n";
+  else RunIk(a, config, bundle, e, data);
+  const auto graph_models = learn::Models::Load(bundle);  // with the refined f†
   ConnectivityGraph g;
-  if (emb_done && Readable([&] { g = ReadGraphH5(graph_path); }) && g.num_nodes() == data.TotalFrames()) {
+  if (ik_done && Readable([&] { g = ReadGraphH5(graph_path); }) && g.num_nodes() == data.TotalFrames()) {
     std::cout << "graph: kept " << graph_path << "\n";
   } else {
     const auto local = learn::LocalTrainOptions::FromConfig(config);
@@ -124,7 +142,7 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
     graph_options.threads = threads;
     ProgressBar graph_bar("graph", std::cerr, IsTerminal(std::cerr));
     learn::GraphBuildSummary gs;
-    g = learn::BuildGraph(*models, e, data, graph_options, local.margin_pos, local.margin_neg, graph_bar.AsCallback(),
+    g = learn::BuildGraph(*graph_models, e, data, graph_options, local.margin_pos, local.margin_neg, graph_bar.AsCallback(),
                           &gs);
     graph_bar.Finish();
     WriteGraphH5(g, graph_path, config.ToYaml());
@@ -140,7 +158,7 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
 }
 
 void AddTrainCommands(CLI::App& app) {
-  auto* train = app.add_subcommand("train", "Train the O4A modules: local (h + f†), fk (f), geodesic (p+), all");
+  auto* train = app.add_subcommand("train", "Train the O4A modules: local (h + f†), ik (refine f†), fk (f), geodesic (p+), all");
   train->require_subcommand(1);
   auto args = std::make_shared<TrainArgs>();
 
@@ -151,6 +169,17 @@ void AddTrainCommands(CLI::App& app) {
   local->callback([args] {
     CheckDevice(args->device);
     RunLocal(*args, LoadConfig(args->config, args->set), DatasetReader::Open(args->data), args->out);
+  });
+
+  auto* ik = train->add_subcommand("ik", "Refine f† on cached embeddings with near pairs labelled from the actions");
+  ik->add_option("--bundle", args->bundle, "Model bundle folder (from train local)")->required();
+  ik->add_option("--embeddings", args->embeddings, "embeddings.h5 from `o4a embed`")->required();
+  ik->add_option("--data", args->data, "The dataset the embeddings come from (its actions label the pairs)")->required();
+  AddCommon(ik, *args);
+  ik->footer("Rewrites the bundle's ik.pt; rebuild the graph afterwards. train_ik.steps = 0 keeps the paper's f†.");
+  ik->callback([args] {
+    CheckDevice(args->device);
+    RunIk(*args, BundleConfig(*args), args->bundle, ReadEmbeddings(args->embeddings), DatasetReader::Open(args->data));
   });
 
   for (const char* name : {"fk", "geodesic"}) {
@@ -173,7 +202,7 @@ void AddTrainCommands(CLI::App& app) {
     });
   }
 
-  auto* all = train->add_subcommand("all", "Every stage: local, embed, graph, fk, geodesic (into --out)");
+  auto* all = train->add_subcommand("all", "Every stage: local, embed, ik, graph, fk, geodesic (into --out)");
   all->add_option("--data", args->data, "Dataset (HDF5)")->required();
   all->add_option("--out", args->out, "Bundle folder; embeddings.h5 and graph.h5 are written inside it")->required();
   AddCommon(all, *args);

@@ -12,7 +12,7 @@
 
 namespace o4a::app {
 
-// o4a train all: local, embed, graph, fk, geodesic into `bundle`. With keep_completed, a
+// o4a train all: local, embed, ik, graph, fk, geodesic into `bundle`. With keep_completed, a
 // stage whose output is in the bundle and reads back is kept, and interrupted stages
 // continue from their checkpoints.
 void RunTrainingStages(const DatasetReader& data, const Config& config, const std::string& bundle, int threads,

@@ -51,6 +51,17 @@ graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
+train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
+  steps: 1000
+  batch_size: 1024
+  learning_rate: 2.0e-4
+  consecutive_fraction: 0.3  # (t, t+1), the recorded action
+  near_fraction: 0.3         # (t, t+k), 2 <= k <= near_max_offset, labelled by dead reckoning
+  reverse_fraction: 0.15     # (t+k, t): the inverse motion (a step forward has none)
+  stop_fraction: 0.05        # (t, t)
+  near_max_offset: 8         # the rest of a batch: random pairs, NOT_CONNECTED
+  checkpoint_every: 250
+  log_every: 20
 train_fk:
   steps: 2000
   batch_size: 512          # paper §IV-A

@@ -51,6 +51,8 @@ graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
+train_ik:
+  steps: 0                 # the paper trains f† only jointly with h (o4a's refinement off)
 train_fk:
   steps: 2000
   batch_size: 512          # paper §IV-A

@@ -27,6 +27,9 @@ train_local:
   validation_fraction: 0.2
 graph:
   radius: 10
+train_ik:
+  steps: 100
+  batch_size: 256
 train_fk:
   steps: 100
   batch_size: 64

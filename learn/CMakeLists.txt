@@ -2,6 +2,7 @@
 # translation units pay torch's compile time.
 add_library(o4a_learn
   src/bundle.cc
+  src/dead_reckoning.cc
   src/frame_store.cc
   src/graph_builder.cc
   src/models.cc
@@ -9,6 +10,7 @@ add_library(o4a_learn
   src/options.cc
   src/torch_runtime.cc
   src/train_heads.cc
+  src/train_ik.cc
   src/train_local.cc
   src/training_log.cc
 )

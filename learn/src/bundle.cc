@@ -39,6 +39,7 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   y << YAML::Key << "environments" << YAML::Value << YAML::Flow << info.environments;
   y << YAML::Key << "modules" << YAML::Value << YAML::BeginMap;
   y << YAML::Key << "local" << YAML::Value << info.has_local;
+  y << YAML::Key << "ik_refined" << YAML::Value << info.ik_refined;
   y << YAML::Key << "fk" << YAML::Value << info.has_fk;
   y << YAML::Key << "geodesic" << YAML::Value << YAML::Flow << info.geodesic_envs;
   y << YAML::EndMap;
@@ -88,6 +89,7 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
     const YAML::Node mod = need(y, "modules");
     info.has_local = need(mod, "local").as<bool>();
     info.has_fk = need(mod, "fk").as<bool>();
+    info.ik_refined = mod["ik_refined"] ? mod["ik_refined"].as<bool>() : false;  // absent in older bundles
     info.geodesic_envs = need(mod, "geodesic").as<std::vector<std::string>>();
     info.config_yaml = y["config"] ? y["config"].as<std::string>() : "";
   } catch (const YAML::Exception& e) {

@@ -1,26 +1,24 @@
 #include "frame_store.h"
 
+#include <cmath>
+#include <cstring>
+
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {
 
-FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
-  FrameStore s;
-  s.width = width;
-  s.height = height;
-  const std::int64_t n = data.TotalFrames();
-  s.images = torch::empty({n, 2, height, width, 3}, torch::kUInt8);
-  const std::int64_t frame = static_cast<std::int64_t>(height) * width * 3;
-  std::vector<std::uint8_t> front, back;
+bool Chains::HeldOut(std::int32_t traj, double validation_fraction) const {
+  const int n_traj = static_cast<int>(traj_begin.size());
+  if (validation_fraction <= 0 || n_traj < 2) return false;
+  const int every = std::max(2, static_cast<int>(std::lround(1.0 / validation_fraction)));
+  return traj % every == every - 1;
+}
+
+Chains LoadChains(const DatasetReader& data) {
+  Chains s;
   std::int64_t offset = 0;
   std::int32_t traj_id = 0;
   for (int e = 0; e < static_cast<int>(data.environments().size()); ++e) {
-    const auto& info = data.environments()[e];
-    if (info.image_width != width || info.image_height != height)
-      throw InputError(data.path(), "/envs/" + info.name,
-                       "images are " + std::to_string(info.image_width) + "x" + std::to_string(info.image_height) +
-                           " but the model expects " + std::to_string(width) + "x" + std::to_string(height) +
-                           " (set sim.image_width/height or collect at that size)");
     s.env_offsets.push_back(offset);
     const std::int64_t count = data.NumFrames(e);
     const auto actions = data.Actions(e);
@@ -32,6 +30,28 @@ FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
       ++traj_id;
     }
     for (std::int64_t t = 0; t < count; ++t) s.env.push_back(e);
+    offset += count;
+  }
+  s.env_offsets.push_back(offset);
+  return s;
+}
+
+FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
+  FrameStore s;
+  static_cast<Chains&>(s) = LoadChains(data);
+  s.width = width;
+  s.height = height;
+  s.images = torch::empty({s.size(), 2, height, width, 3}, torch::kUInt8);
+  const std::int64_t frame = static_cast<std::int64_t>(height) * width * 3;
+  std::vector<std::uint8_t> front, back;
+  for (int e = 0; e < static_cast<int>(data.environments().size()); ++e) {
+    const auto& info = data.environments()[e];
+    if (info.image_width != width || info.image_height != height)
+      throw InputError(data.path(), "/envs/" + info.name,
+                       "images are " + std::to_string(info.image_width) + "x" + std::to_string(info.image_height) +
+                           " but the model expects " + std::to_string(width) + "x" + std::to_string(height) +
+                           " (set sim.image_width/height or collect at that size)");
+    const std::int64_t offset = s.env_offsets[e], count = data.NumFrames(e);
     // Read in blocks to bound the temporary buffers.
     const std::int64_t block = 1024;
     auto* dst = s.images.data_ptr<std::uint8_t>();
@@ -46,9 +66,7 @@ FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
         std::memcpy(out + frame, back.data() + k * frame, static_cast<size_t>(frame));
       }
     }
-    offset += count;
   }
-  s.env_offsets.push_back(offset);
   return s;
 }
 

@@ -74,6 +74,35 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   return Checked(o, c, "train_local");
 }
 
+bool IkRefineOptions::IsValid(std::string* why) const {
+  if (steps < 0 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
+    return Fail(why, "train_ik: steps >= 0, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
+  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction})
+    if (!(f >= 0 && f <= 1)) return Fail(why, "train_ik: fractions in [0, 1]");
+  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction > 1.0 + 1e-9)
+    return Fail(why, "train_ik: the fractions must sum to at most 1 (the rest are random pairs)");
+  if (near_max_offset < 2) return Fail(why, "train_ik.near_max_offset >= 2");
+  if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_ik.validation_fraction in [0, 0.5)");
+  return true;
+}
+
+IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
+  IkRefineOptions o;
+  o.steps = static_cast<int>(c.GetInt("train_ik.steps", o.steps));
+  o.batch_size = static_cast<int>(c.GetInt("train_ik.batch_size", o.batch_size));
+  o.learning_rate = c.GetDouble("train_ik.learning_rate", o.learning_rate);
+  o.consecutive_fraction = c.GetDouble("train_ik.consecutive_fraction", o.consecutive_fraction);
+  o.near_fraction = c.GetDouble("train_ik.near_fraction", o.near_fraction);
+  o.reverse_fraction = c.GetDouble("train_ik.reverse_fraction", o.reverse_fraction);
+  o.stop_fraction = c.GetDouble("train_ik.stop_fraction", o.stop_fraction);
+  o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
+  o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
+  o.checkpoint_every = static_cast<int>(c.GetInt("train_ik.checkpoint_every", o.checkpoint_every));
+  o.log_every = static_cast<int>(c.GetInt("train_ik.log_every", o.log_every));
+  o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
+  return Checked(o, c, "train_ik");
+}
+
 bool FkTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_fk: steps, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");

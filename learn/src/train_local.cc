@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "dead_reckoning.h"
 #include "frame_store.h"
 #include "module_io.h"
 #include "networks.h"
@@ -67,32 +68,6 @@ struct Batch {
   std::vector<std::int64_t> hard_labels;
 };
 
-struct StepSizes {
-  double forward_m = 0.25;
-  double rotate_rad = 0.2617993877991494;
-};
-
-// The IK class of (a, j) on one trajectory from the actions between them alone.
-int OdometryLabel(const FrameStore& s, std::int64_t a, std::int64_t j, const StepSizes& steps) {
-  double x = 0, y = 0, th = 0;
-  for (std::int64_t t = a; t < j; ++t) {
-    switch (s.actions[t]) {
-      case 1: x += steps.forward_m * std::cos(th); y += steps.forward_m * std::sin(th); break;
-      case 2: th += steps.rotate_rad; break;
-      case 3: th -= steps.rotate_rad; break;
-      default: break;
-    }
-  }
-  th = std::remainder(th, 2 * 3.14159265358979323846);
-  const double eps = 1e-3;
-  const bool still = std::hypot(x, y) < eps;
-  if (still && std::abs(th) < eps) return 1;
-  if (std::abs(th) < eps && std::abs(x - steps.forward_m) < eps && std::abs(y) < eps) return 2;
-  if (still && std::abs(th - steps.rotate_rad) < eps) return 3;
-  if (still && std::abs(th + steps.rotate_rad) < eps) return 4;
-  return 0;
-}
-
 torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
   const auto index = torch::from_blob(const_cast<std::int64_t*>(idx.data()), {static_cast<std::int64_t>(idx.size())},
                                       torch::kInt64);
@@ -113,10 +88,9 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
 
   // Held-out trajectories: every k-th; anchors are frames with a recorded next action.
   const int n_traj = static_cast<int>(store.traj_begin.size());
-  const int every = o.validation_fraction > 0 ? std::max(2, static_cast<int>(std::lround(1.0 / o.validation_fraction))) : 0;
   std::vector<std::int64_t> train_anchors, val_anchors;
   for (int t = 0; t < n_traj; ++t) {
-    const bool held_out = every > 0 && n_traj >= 2 && t % every == every - 1;
+    const bool held_out = store.HeldOut(t, o.validation_fraction);
     for (std::int32_t f = store.traj_begin[t]; f + 1 < store.traj_end[t]; ++f)
       if (store.actions[f] >= 0) (held_out ? val_anchors : train_anchors).push_back(f);
   }
@@ -177,7 +151,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       std::int64_t j = a + k;
       int label = 0;
       if (j < store.traj_end[t]) {
-        label = OdometryLabel(store, a, j, steps);
+        label = IkClassOf(IntegrateActions(store.actions, a, j, steps), steps);
       } else {
         j = train_anchors[rng.UniformInt(train_anchors.size())];
       }

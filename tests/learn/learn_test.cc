@@ -17,6 +17,7 @@
 #include "o4a/learn/train_local.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
+#include "../../learn/src/dead_reckoning.h"  // internal: the labels f† is refined on
 
 namespace o4a::learn {
 namespace {
@@ -96,6 +97,10 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_TRUE(FkTrainOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(GeodesicTrainOptions{}.IsValid(&why)) << why;
   EXPECT_TRUE(GraphBuildOptions{}.IsValid(&why)) << why;
+  EXPECT_TRUE(IkRefineOptions{}.IsValid(&why)) << why;
+  IkRefineOptions too_much;
+  too_much.near_fraction = 0.9;
+  EXPECT_FALSE(too_much.IsValid(&why));
   const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).learning_rate, 5e-4);
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
@@ -201,6 +206,65 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
     ASSERT_NEAR(pe[k], pt[k], 1e-4);
     EXPECT_GE(pe[k], 0.0f);  // p+ is non-negative by construction
   }
+}
+
+TEST(DeadReckoning, LabelsFollowTheActionsAndTheirInverse) {
+  const StepSizes steps;
+  // Actions: 1 FORWARD, 2 LEFT, 3 RIGHT.
+  const std::vector<std::int8_t> a{2, 3, 1, 2, 1, 3, 3};
+  EXPECT_EQ(IkClassOf(IntegrateActions(a, 0, 1, steps), steps), 3);            // LEFT
+  EXPECT_EQ(IkClassOf(IntegrateActions(a, 0, 1, steps).Inverse(), steps), 4);  // undone by RIGHT
+  EXPECT_EQ(IkClassOf(IntegrateActions(a, 0, 2, steps), steps), 1);            // LEFT, RIGHT: STOP
+  EXPECT_EQ(IkClassOf(IntegrateActions(a, 0, 3, steps), steps), 2);            // ... FORWARD
+  // No backward action: the inverse of a step forward is not one action.
+  EXPECT_EQ(IkClassOf(IntegrateActions(a, 2, 3, steps).Inverse(), steps), 0);
+  EXPECT_EQ(IkClassOf(IntegrateActions(a, 2, 5, steps), steps), 0);  // two steps forward
+  // Left, forward, right, right: the pose is off to the side; its inverse composes back to zero.
+  const Motion m = IntegrateActions(a, 3, 7, steps), back = m.Inverse();
+  const double c = std::cos(m.theta), s = std::sin(m.theta);
+  EXPECT_NEAR(m.x + c * back.x - s * back.y, 0.0, 1e-12);
+  EXPECT_NEAR(m.y + s * back.x + c * back.y, 0.0, 1e-12);
+  EXPECT_NEAR(m.theta + back.theta, 0.0, 1e-12);
+  EXPECT_NEAR(m.y, 0.25 * std::sin(steps.rotate_rad), 1e-12);
+}
+
+TEST(RefineInverseKinematics, RejectsMoreNearPairsAndResumesExactly) {
+  const auto data = DatasetReader::Open(DataPath());
+  const auto trained = Models::Load(TrainedBundle());
+  const Embeddings e = EmbedDataset(*trained, data, nullptr);
+  const std::string a = Root() + "/refine_a", b = Root() + "/refine_b";
+  for (const auto& d : {a, b}) fs::copy(TrainedBundle(), d, fs::copy_options::recursive);
+  IkRefineOptions o;
+  o.steps = 300;
+  o.batch_size = 256;
+  o.learning_rate = 1e-3;
+  o.checkpoint_every = 100;
+  o.validation_fraction = 0.2;
+  o.threads = 2;
+  const auto s = RefineInverseKinematics(a, e, data, o, false, nullptr);
+  EXPECT_GT(s.val_pairs, 100);
+  EXPECT_LT(s.final_loss, s.first_loss);
+  EXPECT_GT(s.near_rejection_after, s.near_rejection_before) << s.BriefReport();
+  // 1,000 training frames are few for the refinement (on the demo's 20,000 it also raises the
+  // action accuracy, BENCHMARKS.md); here it must at least keep f† far above chance (0.2).
+  EXPECT_GT(s.action_accuracy_after, 0.8 * s.action_accuracy_before) << s.BriefReport();
+  EXPECT_TRUE(ReadBundleInfo(a).ik_refined);
+  EXPECT_FALSE(ReadBundleInfo(b).ik_refined);
+  // Interrupted at step 230, resumed from the checkpoint of step 200: the same f†.
+  EXPECT_THROW(RefineInverseKinematics(b, e, data, o, false,
+                                       [](std::int64_t done, std::int64_t, const std::string&) { return done < 230; }),
+               InputError);
+  EXPECT_EQ(RefineInverseKinematics(b, e, data, o, true, nullptr).resumed_at, 200);
+  std::vector<float> la(5), lb(5);
+  const int i = 3, j = 4;
+  Models::Load(a)->InverseKinematicsLogits(e.row(i), e.row(j), 1, la.data());
+  Models::Load(b)->InverseKinematicsLogits(e.row(i), e.row(j), 1, lb.data());
+  EXPECT_EQ(la, lb);
+  // Embeddings of another dataset size are rejected, naming the dataset.
+  Embeddings fewer = e;
+  fewer.num -= 1;
+  fewer.values.resize(static_cast<size_t>(fewer.num * fewer.dim));
+  EXPECT_THROW(RefineInverseKinematics(a, fewer, data, o, false, nullptr), InputError);
 }
 
 TEST(Bundle, BadBundlesAreRejectedClearly) {

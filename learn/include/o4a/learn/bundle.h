@@ -16,6 +16,7 @@ struct BundleInfo {
   ModelOptions model;
   std::vector<std::string> environments;  // in dataset order
   bool has_local = false;                  // backbone + ik
+  bool ik_refined = false;                 // f† refined on cached embeddings (train ik)
   bool has_fk = false;
   std::vector<std::string> geodesic_envs;
   std::string config_yaml;

@@ -46,6 +46,28 @@ struct LocalTrainOptions {
   static LocalTrainOptions FromConfig(const Config& config);
 };
 
+// f† refined on the cached (un-augmented) embeddings after h is trained: the pairs the graph
+// builder will score are close in latent space, so f† sees many more labelled near pairs
+// than the joint training can afford (o4a's addition; steps = 0 keeps the paper's f†).
+struct IkRefineOptions {
+  int steps = 1000;
+  int batch_size = 1024;
+  double learning_rate = 2e-4;
+  // The batch's mixture; the rest are random pairs labelled NOT_CONNECTED.
+  double consecutive_fraction = 0.3;  // (t, t+1) with the recorded action
+  double near_fraction = 0.3;         // (t, t+k), 2 <= k <= near_max_offset, dead-reckoning label
+  double reverse_fraction = 0.15;     // (t+k, t), 1 <= k <= near_max_offset, label of the inverse motion
+  double stop_fraction = 0.05;        // (t, t): STOP
+  int near_max_offset = 8;
+  double validation_fraction = 0.05;  // the trajectories train_local held out
+  int checkpoint_every = 250;
+  int log_every = 20;
+  std::uint64_t seed = 0;
+  int threads = 0;
+  bool IsValid(std::string* why) const;
+  static IkRefineOptions FromConfig(const Config& config);
+};
+
 struct FkTrainOptions {
   int steps = 2000;
   int batch_size = 512;           // paper §IV-A

@@ -1,10 +1,12 @@
 #pragma once
-// Training of the forward kinematics head f and the geodesic regressors p+ on cached
-// embeddings (never re-running the CNN) and the connectivity graph (paper §III-C).
+// Training of the heads on cached embeddings (never re-running the CNN): f† refined on
+// labelled near pairs, the forward kinematics head f and the geodesic regressors p+ on
+// the connectivity graph (paper §III-C).
 #include <string>
 #include <vector>
 
 #include "o4a/core/connectivity_graph.h"
+#include "o4a/core/dataset.h"
 #include "o4a/core/embeddings_file.h"
 #include "o4a/core/progress.h"
 #include "o4a/learn/options.h"
@@ -22,6 +24,26 @@ struct HeadTrainSummary {
   double seconds = 0.0;
   std::string BriefReport() const;
 };
+
+struct IkRefineSummary {
+  int steps = 0;
+  int resumed_at = 0;
+  double first_loss = 0.0, final_loss = 0.0;
+  // Held-out trajectories, before -> after: f†'s action on consecutive frames, and the
+  // share of near pairs (2..near_max_offset steps, not one action apart) it calls NOT_CONNECTED.
+  double action_accuracy_before = 0.0, action_accuracy_after = 0.0;
+  double near_rejection_before = 0.0, near_rejection_after = 0.0;
+  std::int64_t val_pairs = 0;
+  double seconds = 0.0;
+  std::string BriefReport() const;
+};
+
+// Refines the bundle's f† (ik.pt, in place) on pairs of cached embeddings labelled from the
+// dataset's actions alone: consecutive frames, near pairs and reversed pairs by dead
+// reckoning, STOP, random pairs as NOT_CONNECTED. `data` supplies actions and trajectories.
+IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Embeddings& embeddings,
+                                        const DatasetReader& data, const IkRefineOptions& options, bool resume,
+                                        const ProgressCallback& progress);
 
 // f on every edge of the graph with the action f† assigns to it (co-training): an edge
 // f† calls NOT_CONNECTED keeps its recorded action if it is a chain edge, else is skipped.

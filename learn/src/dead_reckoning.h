@@ -1,0 +1,27 @@
+#pragma once
+// Labels for f† from the recorded actions alone (no pose): the relative motion between two
+// frames of one trajectory, integrated from the actions between them, and the IK class of
+// that motion (NOT_CONNECTED unless it is exactly nothing, one step or one turn).
+#include <cstdint>
+#include <vector>
+
+namespace o4a::learn {
+
+struct StepSizes {
+  double forward_m = 0.25;
+  double rotate_rad = 0.2617993877991494;
+};
+
+// The pose of frame j in frame a's coordinates (x ahead, y left, theta counter-clockwise).
+struct Motion {
+  double x = 0, y = 0, theta = 0;
+  Motion Inverse() const;  // the pose of frame a in frame j's coordinates
+};
+
+// Integrates actions[a .. j-1] (a <= j, the same trajectory).
+Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j, const StepSizes& steps);
+
+// 0 NOT_CONNECTED, 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT (the IK classes).
+int IkClassOf(const Motion& m, const StepSizes& steps);
+
+}  // namespace o4a::learn

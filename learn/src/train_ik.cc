@@ -1,0 +1,209 @@
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "dead_reckoning.h"
+#include "frame_store.h"
+#include "module_io.h"
+#include "networks.h"
+#include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
+#include "o4a/learn/bundle.h"
+#include "o4a/learn/torch_runtime.h"
+#include "o4a/learn/train_heads.h"
+#include "training_log.h"
+
+namespace o4a::learn {
+
+namespace fs = std::filesystem;
+
+std::string IkRefineSummary::BriefReport() const {
+  std::ostringstream s;
+  s.precision(3);
+  s << "ik: " << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "")
+    << ", loss " << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << action_accuracy_before
+    << " -> " << action_accuracy_after << ", near pairs rejected " << near_rejection_before << " -> "
+    << near_rejection_after << " (" << val_pairs << " pairs), " << seconds << " s";
+  return s.str();
+}
+
+namespace {
+
+struct LabelledPairs {
+  std::vector<std::int64_t> from, to, label;
+  void Add(std::int64_t a, std::int64_t b, int c) {
+    from.push_back(a);
+    to.push_back(b);
+    label.push_back(c);
+  }
+};
+
+// Draws the refinement's pairs from trajectories with anchors `anchors` (frames with a
+// recorded next action), labelled from the actions alone.
+class PairSampler {
+ public:
+  PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps)
+      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps) {}
+
+  void Draw(Rng& rng, int count, LabelledPairs* out) const {
+    for (int k = 0; k < count; ++k) {
+      const std::int64_t a = Anchor(rng);
+      const double r = rng.Uniform();
+      double edge = o_.consecutive_fraction;
+      if (r < edge) {
+        out->Add(a, a + 1, c_.actions[a] + 1);
+        continue;
+      }
+      if (r < (edge += o_.near_fraction)) {
+        const std::int64_t j = Along(a, 2 + static_cast<int>(rng.UniformInt(o_.near_max_offset - 1)));
+        if (j >= 0) {
+          out->Add(a, j, IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_));
+          continue;
+        }
+      } else if (r < (edge += o_.reverse_fraction)) {
+        const std::int64_t j = Along(a, 1 + static_cast<int>(rng.UniformInt(o_.near_max_offset)));
+        if (j >= 0) {
+          out->Add(j, a, IkClassOf(IntegrateActions(c_.actions, a, j, steps_).Inverse(), steps_));
+          continue;
+        }
+      } else if (r < (edge += o_.stop_fraction)) {
+        out->Add(a, a, 1);
+        continue;
+      }
+      // Random pairs: different places almost surely (the paper's negatives), but never
+      // a pair of the same trajectory close enough to be labelled above.
+      std::int64_t b = Anchor(rng);
+      while (c_.trajectory[a] == c_.trajectory[b] && std::abs(a - b) <= o_.near_max_offset) b = Anchor(rng);
+      out->Add(a, b, 0);
+    }
+  }
+
+  // Held-out pairs of fixed composition: every consecutive pair, and every near pair that
+  // is NOT_CONNECTED by dead reckoning (sub-sampled to at most `limit` of each).
+  void Validation(size_t limit, LabelledPairs* consecutive, LabelledPairs* near) const {
+    const size_t stride = std::max<size_t>(1, anchors_.size() / limit);
+    for (size_t i = 0; i < anchors_.size(); i += stride) {
+      const std::int64_t a = anchors_[i];
+      consecutive->Add(a, a + 1, c_.actions[a] + 1);
+      for (int k = 2; k <= o_.near_max_offset; k += 3) {
+        const std::int64_t j = Along(a, k);
+        if (j >= 0 && IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_) == 0) near->Add(a, j, 0);
+      }
+    }
+  }
+
+  bool empty() const { return anchors_.empty(); }
+
+ private:
+  std::int64_t Anchor(Rng& rng) const { return anchors_[rng.UniformInt(anchors_.size())]; }
+  // The frame k steps after a on its trajectory, or -1.
+  std::int64_t Along(std::int64_t a, int k) const {
+    const std::int64_t j = a + k;
+    return j < c_.traj_end[c_.trajectory[a]] ? j : -1;
+  }
+
+  const Chains& c_;
+  std::vector<std::int64_t> anchors_;
+  const IkRefineOptions& o_;
+  StepSizes steps_;
+};
+
+torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {
+  const auto all = torch::from_blob(const_cast<float*>(e.values.data()), {e.num, e.dim}, torch::kFloat32);
+  return all.index_select(0, torch::from_blob(const_cast<std::int64_t*>(idx.data()),
+                                              {static_cast<std::int64_t>(idx.size())}, torch::kInt64));
+}
+
+// The share of pairs whose predicted class equals the label.
+double Accuracy(IkNet& ik, const Embeddings& e, const LabelledPairs& p) {
+  if (p.from.empty()) return 0.0;
+  torch::NoGradGuard no_grad;
+  const auto pred = ik->forward(Rows(e, p.from), Rows(e, p.to)).argmax(1);
+  const auto labels = torch::from_blob(const_cast<std::int64_t*>(p.label.data()),
+                                       {static_cast<std::int64_t>(p.label.size())}, torch::kInt64);
+  return pred.eq(labels).to(torch::kFloat32).mean().item<double>();
+}
+
+}  // namespace
+
+IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Embeddings& e, const DatasetReader& data,
+                                        const IkRefineOptions& o, bool resume, const ProgressCallback& progress) {
+  std::string why;
+  O4A_CHECK(o.IsValid(&why), why);
+  const auto started = std::chrono::steady_clock::now();
+  SetTorchThreads(o.threads);
+  TuneAllocatorForTraining();
+  BundleInfo info = ReadBundleInfo(bundle_dir);
+  if (!info.has_local) throw InputError(bundle_dir, "modules", "the bundle has no f† yet (run `o4a train local`)");
+  if (e.dim != info.model.embedding_dim)
+    throw InputError("embeddings", "", "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
+                                           std::to_string(info.model.embedding_dim));
+  const Chains chains = LoadChains(data);
+  if (chains.size() != e.num)
+    throw InputError(data.path(), "", "has " + std::to_string(chains.size()) + " frames but there are " +
+                                          std::to_string(e.num) + " embeddings (embedded from another dataset?)");
+  StepSizes steps;
+  steps.forward_m = data.environments()[0].forward_step_m;
+  steps.rotate_rad = data.environments()[0].rotate_step_deg * 3.14159265358979323846 / 180.0;
+
+  std::vector<std::int64_t> train_anchors, val_anchors;
+  for (std::int32_t t = 0; t < static_cast<std::int32_t>(chains.traj_begin.size()); ++t)
+    for (std::int32_t f = chains.traj_begin[t]; f + 1 < chains.traj_end[t]; ++f)
+      if (chains.actions[f] >= 0) (chains.HeldOut(t, o.validation_fraction) ? val_anchors : train_anchors).push_back(f);
+  if (train_anchors.empty()) throw InputError(data.path(), "action", "no consecutive frame pair to refine f† on");
+  const PairSampler sampler(chains, train_anchors, o, steps), validation(chains, val_anchors, o, steps);
+  LabelledPairs val_consecutive, val_near;
+  validation.Validation(2000, &val_consecutive, &val_near);
+
+  torch::manual_seed(static_cast<std::int64_t>(o.seed));
+  IkNet ik(info.model);
+  LoadModule(ik, InverseKinematicsPath(bundle_dir));
+  IkRefineSummary summary;
+  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size());
+  ik->eval();
+  summary.action_accuracy_before = Accuracy(ik, e, val_consecutive);
+  summary.near_rejection_before = Accuracy(ik, e, val_near);
+
+  torch::optim::Adam optimizer(ik->parameters(), torch::optim::AdamOptions(o.learning_rate));
+  Rng rng = Rng(o.seed).Derive(streams::kTraining ^ 0x1C);
+  const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / "ik_refine.pt").string();
+  const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"ik", ik.get()}};
+  Checkpoint state;
+  if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
+    rng.SetState(state.rng_state);
+    summary.resumed_at = state.step;
+  }
+  CsvLog log((fs::path(bundle_dir) / "logs" / "ik.csv").string(), "step,loss,accuracy", resume ? state.step : -1);
+  std::vector<double> losses;
+  StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir + "/ik");
+  ik->train();
+  for (int step = state.step + 1; step <= o.steps; ++step) {
+    LabelledPairs batch;
+    sampler.Draw(rng, o.batch_size, &batch);
+    const auto logits = ik->forward(Rows(e, batch.from), Rows(e, batch.to));
+    const auto labels = torch::from_blob(batch.label.data(), {o.batch_size}, torch::kInt64);
+    const auto loss = torch::nn::functional::cross_entropy(logits, labels);
+    optimizer.zero_grad();
+    loss.backward();
+    optimizer.step();
+    losses.push_back(loss.item<double>());
+    if (!std::isfinite(losses.back())) throw InputError(bundle_dir, "ik", "refinement diverged (loss is not finite)");
+    if (step % o.log_every == 0 || step == o.steps)
+      log.Row(step, {losses.back(), logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>()});
+    keeper.After(step, rng, losses, progress);
+  }
+  ik->eval();
+  summary.action_accuracy_after = Accuracy(ik, e, val_consecutive);
+  summary.near_rejection_after = Accuracy(ik, e, val_near);
+  SaveModule(ik, InverseKinematicsPath(bundle_dir));
+  info.ik_refined = true;
+  WriteBundleInfo(bundle_dir, info);
+  summary.steps = o.steps;
+  summary.first_loss = HeadMean(losses, 20);
+  summary.final_loss = TailMean(losses, 20);
+  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  return summary;
+}
+
+}  // namespace o4a::learn
