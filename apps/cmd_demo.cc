@@ -17,6 +17,7 @@
 #include "o4a/core/errors.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/models.h"
+#include "o4a/navigator/navigator.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/viz/image_io.h"
@@ -225,7 +226,8 @@ void RunDemo(const DemoArgs& a) {
   if (shown) {
     viz::WritePng(EpisodeStrip(*world, *shown, 8), figures + "/episode_views.png");
     PotentialOptions po;
-    po.repulsor_radius = config.GetDouble("nav.repulsor_radius", 2.5);
+    const auto nav_options = nav::NavigatorOptions::FromConfig(config);
+    po.repulsor_radius = nav_options.repulsor_radius * nav_options.DistanceScale(models->info().step_distance);
     if (a.quick) po.cell_m = 0.5, po.headings = 4;
     viz::WritePng(PotentialFieldsFigure(*world, *models, models->GeodesicIndex(world->map().name()), *shown, po),
                   figures + "/potential_fields.png");

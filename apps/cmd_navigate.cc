@@ -53,6 +53,9 @@ Config NavigationConfig(const NavigateRequest& args, const learn::Models& models
         "nav.repulsor_weight", "nav.blocked_after", "nav.collision_length_m", "nav.collision_half_width_m",
         "nav.graph_waypoint_hops", "nav.graph_stop_probability"})
     if (!base.Has(key) && defaults.Has(key)) base.Override(key, defaults.GetString(key, ""));
+  // Step units need the step distance that bundles record since train ik existed.
+  if (!base.Has("nav.distance_unit"))
+    base.Override("nav.distance_unit", models.info().step_distance > 0 ? defaults.GetString("nav.distance_unit", "margin") : "margin");
   for (const auto& s : args.set) base.Set(s);
   return base;
 }

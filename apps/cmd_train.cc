@@ -125,8 +125,12 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
     embed_bar.Finish();
     WriteEmbeddings(e, emb_path, config.ToYaml());
   }
-  // f† refined on the embeddings; the graph depends on it, so it is kept only with f†.
   info = learn::ReadBundleInfo(bundle);
+  info.step_distance = learn::MedianStepDistance(e, data);
+  learn::WriteBundleInfo(bundle, info);
+  std::cout << "embed: one action is d_h " << info.step_distance << " (median over consecutive frames; m+ = "
+            << learn::LocalTrainOptions::FromConfig(config).margin_pos << ")\n";
+  // f† refined on the embeddings; the graph depends on it, so it is kept only with f†.
   const bool refine = learn::IkRefineOptions::FromConfig(config).steps > 0;
   const bool ik_done = emb_done && (!refine || info.ik_refined);
   if (!refine) std::cout << "train ik: skipped (train_ik.steps = 0: the paper's jointly trained f†)\n";

@@ -71,6 +71,7 @@ nav:
   buffer_size: 500         # |B|, paper §IV-A
   repulsor_radius: 2.5     # m_r, paper §IV-A
   stop_threshold: 3.5      # STOP when d_h(x, x_g) < thresh, paper §IV-A
+  distance_unit: margin    # m_r, thresh as raw d_h (the paper); step: in units of the learned step (demo.yaml)
   buffer: visited          # visited (Algorithm 1) | predicted (the authors' code keeps f(x, a))
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
   attractor: true          # p+ on (off: the "without p+" ablation)

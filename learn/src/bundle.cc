@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -43,6 +44,7 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   y << YAML::Key << "fk" << YAML::Value << info.has_fk;
   y << YAML::Key << "geodesic" << YAML::Value << YAML::Flow << info.geodesic_envs;
   y << YAML::EndMap;
+  if (info.step_distance > 0) y << YAML::Key << "step_distance" << YAML::Value << info.step_distance;
   y << YAML::Key << "config" << YAML::Value << YAML::Literal << info.config_yaml;
   y << YAML::EndMap;
   const fs::path path = fs::path(dir) / "bundle.yaml";
@@ -91,6 +93,9 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
     info.has_fk = need(mod, "fk").as<bool>();
     info.ik_refined = mod["ik_refined"] ? mod["ik_refined"].as<bool>() : false;  // absent in older bundles
     info.geodesic_envs = need(mod, "geodesic").as<std::vector<std::string>>();
+    info.step_distance = y["step_distance"] ? y["step_distance"].as<double>() : 0.0;
+    if (!(info.step_distance >= 0) || !std::isfinite(info.step_distance))
+      throw InputError(path, "step_distance", "must be a finite distance >= 0");
     info.config_yaml = y["config"] ? y["config"].as<std::string>() : "";
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("wrong type in bundle.yaml: ") + e.what());

@@ -56,6 +56,28 @@ Embeddings EmbedDataset(const Models& models, const DatasetReader& data, const P
   return e;
 }
 
+double MedianStepDistance(const Embeddings& e, const DatasetReader& data) {
+  if (e.num != data.TotalFrames())
+    throw InputError(data.path(), "", "has " + std::to_string(data.TotalFrames()) + " frames but there are " +
+                                          std::to_string(e.num) + " embeddings");
+  std::vector<double> d;
+  for (int env = 0; env < static_cast<int>(data.environments().size()); ++env) {
+    const std::int64_t offset = data.GlobalOffset(env);
+    const auto actions = data.Actions(env);
+    for (std::int64_t t = 0; t + 1 < static_cast<std::int64_t>(actions.size()); ++t) {
+      if (actions[t] < 0) continue;
+      const float* a = e.row(offset + t);
+      const float* b = e.row(offset + t + 1);
+      double s = 0;
+      for (std::int64_t k = 0; k < e.dim; ++k) s += (a[k] - b[k]) * (a[k] - b[k]);
+      d.push_back(std::sqrt(s));
+    }
+  }
+  if (d.empty()) throw InputError(data.path(), "action", "no consecutive frames to measure the step distance on");
+  std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
+  return d[d.size() / 2];
+}
+
 namespace {
 
 // nanoflann adaptor over the rows of one environment's embeddings.

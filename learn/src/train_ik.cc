@@ -10,6 +10,7 @@
 #include "o4a/core/errors.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
+#include "o4a/learn/graph_builder.h"
 #include "o4a/learn/torch_runtime.h"
 #include "o4a/learn/train_heads.h"
 #include "training_log.h"
@@ -198,6 +199,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   summary.near_rejection_after = Accuracy(ik, e, val_near);
   SaveModule(ik, InverseKinematicsPath(bundle_dir));
   info.ik_refined = true;
+  info.step_distance = MedianStepDistance(e, data);
   WriteBundleInfo(bundle_dir, info);
   summary.steps = o.steps;
   summary.first_loss = HeadMean(losses, 20);

@@ -28,6 +28,7 @@ class ModelsLatent : public LatentModel {
     models_->InverseKinematicsLogits(x.data(), y.data(), 1, logits.data());
     return logits;
   }
+  double StepDistance() const override { return models_->info().step_distance; }
 
  private:
   std::shared_ptr<const learn::Models> models_;

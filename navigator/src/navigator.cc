@@ -28,7 +28,18 @@ bool NavigatorOptions::IsValid(std::string* why) const {
   if (!(attractor_weight >= 0) || !(repulsor_weight >= 0)) return fail("nav weights must be ≥ 0");
   if (!attractor && !repulsor) return fail("at least one of nav.attractor and nav.repulsor must be on");
   if (blocked_after < 1) return fail("nav.blocked_after must be ≥ 1");
+  if (distance_unit != "margin" && distance_unit != "step") return fail("nav.distance_unit must be margin or step");
+  if (!(margin_pos > 0)) return fail("train_local.margin_pos must be positive");
   return collision.IsValid(why);
+}
+
+double NavigatorOptions::DistanceScale(double step_distance) const {
+  if (distance_unit == "margin") return 1.0;
+  if (!(step_distance > 0) || !std::isfinite(step_distance))
+    throw InputError("bundle", "step_distance",
+                     "nav.distance_unit is step but the model has no recorded step distance (retrain with `o4a train "
+                     "all`, or run `o4a train ik`; or set nav.distance_unit=margin)");
+  return step_distance / margin_pos;
 }
 
 NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
@@ -36,6 +47,8 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
   o.buffer_size = static_cast<int>(c.GetInt("nav.buffer_size", o.buffer_size));
   o.repulsor_radius = c.GetDouble("nav.repulsor_radius", o.repulsor_radius);
   o.stop_threshold = c.GetDouble("nav.stop_threshold", o.stop_threshold);
+  o.distance_unit = c.GetString("nav.distance_unit", o.distance_unit);
+  o.margin_pos = c.GetDouble("train_local.margin_pos", o.margin_pos);
   const std::string buffer = c.GetString("nav.buffer", o.buffer_predicted ? "predicted" : "visited");
   if (buffer != "visited" && buffer != "predicted")
     throw InputError(c.source(), "nav.buffer", "must be visited or predicted, got '" + buffer + "'");
@@ -57,10 +70,13 @@ Navigator::Navigator(std::shared_ptr<const LatentModel> model, NavigatorOptions 
     : model_(std::move(model)), options_(options), name_(std::move(name)), collision_(options.collision) {
   std::string why;
   O4A_CHECK(options_.IsValid(&why), why);
+  const double unit = options_.DistanceScale(model_->StepDistance());
+  repulsor_radius_ = options_.repulsor_radius * unit;
+  stop_threshold_ = options_.stop_threshold * unit;
   terms_.push_back(std::make_unique<CollisionMaskTerm>(true));
   terms_.push_back(std::make_unique<AttractorTerm>(*model_, goal_, options_.attractor_weight, options_.attractor));
   terms_.push_back(
-      std::make_unique<RepulsorTerm>(buffer_, options_.repulsor_radius, options_.repulsor_weight, options_.repulsor));
+      std::make_unique<RepulsorTerm>(buffer_, repulsor_radius_, options_.repulsor_weight, options_.repulsor));
 }
 
 void Navigator::ResetWithGoalEmbedding(const Embedding& goal) {
@@ -97,9 +113,9 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
   Decision d;
   d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
-  bool stop = d.goal_distance < options_.stop_threshold;
+  bool stop = d.goal_distance < stop_threshold_;
   std::ostringstream why;
-  if (stop) why << "d_h to goal " << d.goal_distance << " < " << options_.stop_threshold;
+  if (stop) why << "d_h to goal " << d.goal_distance << " < " << stop_threshold_;
   if (!stop && options_.stop_on_ik_connected) {
     const auto logits = model_->IkLogits(x, goal_);
     if (std::max_element(logits.begin(), logits.end()) != logits.begin()) {

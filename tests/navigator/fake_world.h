@@ -111,8 +111,10 @@ class PoseLatent : public LatentModel {
     const bool near = std::hypot(x[0] - y[0], x[1] - y[1]) < 0.3;
     return {near ? 0.0f : 5.0f, near ? 5.0f : 0.0f, 0.0f, 0.0f, 0.0f};
   }
+  double StepDistance() const override { return step_distance_; }
   bool nan_ = false;
   bool attractor_nan_ = false;
+  double step_distance_ = 0.0;  // unknown unless a test sets it
 
  private:
   double heading_scale_;

@@ -54,6 +54,29 @@ TEST(Navigator, StopsOnlyWithinTheThreshold) {
   EXPECT_NEAR(far.candidates[1].attractor, 1.0, 1e-5);
 }
 
+TEST(Navigator, StepUnitsScaleTheThresholdsByTheLearnedStep) {
+  auto model = std::make_shared<PoseLatent>();
+  NavigatorOptions o;
+  o.distance_unit = "step";
+  o.margin_pos = 1.0;
+  o.stop_threshold = 1.2;  // steps: 0.3 in this model, whose one step forward is 0.25
+  o.repulsor_radius = 2.0;
+  EXPECT_THROW(Navigator(model, o), InputError);  // no recorded step distance
+  model->step_distance_ = 0.25;
+  Navigator nav(model, o);
+  EXPECT_NEAR(nav.stop_threshold(), 0.3, 1e-12);
+  EXPECT_NEAR(nav.repulsor_radius(), 0.5, 1e-12);
+  nav.ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
+  EXPECT_EQ(nav.Decide(model->FromPose({5.2, 5, 0}), false).action, Action::kStop);
+  EXPECT_NE(nav.Decide(model->FromPose({5.4, 5, 0}), false).action, Action::kStop);
+  // Margin units (the paper) take the numbers as d_h whatever the model's step.
+  o.distance_unit = "margin";
+  EXPECT_NEAR(Navigator(model, o).stop_threshold(), 1.2, 1e-12);
+  o.distance_unit = "metres";
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+}
+
 TEST(Navigator, TheIkStopRuleIsAnOption) {
   auto model = std::make_shared<PoseLatent>();
   NavigatorOptions o = MetricOptions();

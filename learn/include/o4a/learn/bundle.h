@@ -19,6 +19,9 @@ struct BundleInfo {
   bool ik_refined = false;                 // f† refined on cached embeddings (train ik)
   bool has_fk = false;
   std::vector<std::string> geodesic_envs;
+  // Median d_h between consecutive training frames: one action in latent units (Eq. 2 aims
+  // at m+; an h trained briefly sits above it). 0 when not measured (older bundles).
+  double step_distance = 0.0;
   std::string config_yaml;
 };
 

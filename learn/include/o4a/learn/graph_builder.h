@@ -18,6 +18,10 @@ class Models;
 // Every frame of the dataset through h, in file order across environments.
 Embeddings EmbedDataset(const Models& models, const DatasetReader& data, const ProgressCallback& progress);
 
+// The median d_h between consecutive frames (those with a recorded action): the length of
+// one action in latent units, recorded in the bundle as step_distance.
+double MedianStepDistance(const Embeddings& embeddings, const DatasetReader& data);
+
 struct GraphBuildSummary {
   std::string candidates;
   double radius = 0.0;             // latent radius used by the radius mode

@@ -28,6 +28,8 @@ class LatentModel {
   virtual void Attractor(const float* xs, int count, const Embedding& goal, float* out) const = 0;
   // f† logits (NOT_CONNECTED, STOP, FORWARD, LEFT, RIGHT) of the pair (x, y).
   virtual std::vector<float> IkLogits(const Embedding& x, const Embedding& y) const = 0;
+  // d_h of one action (the median over consecutive training frames); 0 when unknown.
+  virtual double StepDistance() const { return 0.0; }
 };
 
 // The bundle's models for one environment's geodesic regressor. InputError when the bundle

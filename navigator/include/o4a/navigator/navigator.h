@@ -22,6 +22,11 @@ struct NavigatorOptions {
   int buffer_size = 500;          // |B| (paper §IV-A)
   double repulsor_radius = 2.5;   // m_r (paper §IV-A)
   double stop_threshold = 3.5;    // STOP when d_h(x, x_g) < thresh (paper §IV-A)
+  // The unit of m_r and thresh: "margin" takes them as d_h (the paper, whose h puts one action
+  // at m+); "step" as multiples of the model's step distance over m+, which is the same for a
+  // converged h and follows the scale an h trained briefly actually learned.
+  std::string distance_unit = "margin";
+  double margin_pos = 1.0;        // m+ the bundle was trained with (train_local.margin_pos)
   bool buffer_predicted = false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
   bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
   double attractor_weight = 1.0;
@@ -31,6 +36,9 @@ struct NavigatorOptions {
   int blocked_after = 24;         // FORWARD blocked this many decisions in a row (a full turn): kBlocked
   CollisionChecker::Options collision;
   bool IsValid(std::string* why) const;
+  // What m_r and thresh are multiplied by for a model whose one action is `step_distance`
+  // in d_h: 1 in margin units, step_distance / m+ in step units (InputError when unknown, 0).
+  double DistanceScale(double step_distance) const;
   // nav.* keys of the config (configs/demo.yaml); InputError on bad values.
   static NavigatorOptions FromConfig(const Config& config);
 };
@@ -51,12 +59,16 @@ class Navigator : public Policy {
 
   const std::deque<Embedding>& buffer() const { return buffer_; }
   const NavigatorOptions& options() const { return options_; }
+  // m_r and thresh in d_h, after distance_unit.
+  double repulsor_radius() const { return repulsor_radius_; }
+  double stop_threshold() const { return stop_threshold_; }
 
  private:
   void Remember(const Embedding& x);  // push to B, dropping the oldest beyond |B|
 
   std::shared_ptr<const LatentModel> model_;
   NavigatorOptions options_;
+  double repulsor_radius_ = 0, stop_threshold_ = 0;
   std::string name_;
   CollisionChecker collision_;
   Embedding goal_;
