@@ -69,6 +69,34 @@ int main(int argc, char** argv) {
       ++total;
     }
     std::printf(",\n  \"ik_action_accuracy_%s\": %.4f", info.name.c_str(), total ? double(correct) / total : 0.0);
+    // f: how much nearer f(x_t, a_t) lands to x_{t+1} than x_t itself is (1 = no better than
+    // staying put), and how far apart the LEFT and RIGHT predictions are, per step length.
+    if (models->has_fk()) {
+      const int dim = models->dim();
+      std::vector<double> ratio, spread;
+      std::vector<float> next(dim), left(dim), right(dim);
+      for (std::int64_t t = 0; t + 1 < n; ++t) {
+        if (actions[t] < 1) continue;  // FORWARD, LEFT, RIGHT
+        const float* xt = &x[t * dim];
+        const float* xn = &x[(t + 1) * dim];
+        const std::int8_t a = actions[t], l = 2, r = 3;
+        models->ForwardKinematics(xt, &a, 1, next.data());
+        models->ForwardKinematics(xt, &l, 1, left.data());
+        models->ForwardKinematics(xt, &r, 1, right.data());
+        double e = 0, step = 0, lr = 0;
+        for (int k = 0; k < dim; ++k) {
+          e += (next[k] - xn[k]) * (next[k] - xn[k]);
+          step += (xt[k] - xn[k]) * (xt[k] - xn[k]);
+          lr += (left[k] - right[k]) * (left[k] - right[k]);
+        }
+        if (step > 0) {
+          ratio.push_back(std::sqrt(e / step));
+          spread.push_back(std::sqrt(lr / step));
+        }
+      }
+      std::printf(",\n  \"fk_error_per_step_median_%s\": %.4f,\n  \"fk_left_right_spread_per_step_median_%s\": %.4f",
+                  info.name.c_str(), o4a::Quantile(ratio, 0.5), info.name.c_str(), o4a::Quantile(spread, 0.5));
+    }
     const int g = models->GeodesicIndex(info.name);
     if (g < 0) continue;
     const o4a::sim::World world(o4a::sim::ResolveMap(info.map_spec, maps_dir), o4a::sim::SimulatorOptions{}, info.map_spec);

@@ -24,14 +24,21 @@ Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a,
   return m;
 }
 
-int IkClassOf(const Motion& m, const StepSizes& steps) {
-  const double eps = 1e-3;
-  const bool still = std::hypot(m.x, m.y) < eps;
-  if (still && std::abs(m.theta) < eps) return 1;
-  if (std::abs(m.theta) < eps && std::abs(m.x - steps.forward_m) < eps && std::abs(m.y) < eps) return 2;
-  if (still && std::abs(m.theta - steps.rotate_rad) < eps) return 3;
-  if (still && std::abs(m.theta + steps.rotate_rad) < eps) return 4;
-  return 0;
+int IkClassOf(const Motion& m, const StepSizes& steps, const LabelTolerance& tolerance) {
+  // Exact motions of STOP, FORWARD, LEFT, RIGHT; normalised residuals pick the nearest.
+  const double targets[4][3] = {{0, 0, 0}, {steps.forward_m, 0, 0}, {0, 0, steps.rotate_rad}, {0, 0, -steps.rotate_rad}};
+  int best = 0;
+  double best_score = 1.0;
+  for (int k = 0; k < 4; ++k) {
+    const double dp = std::hypot(m.x - targets[k][0], m.y - targets[k][1]) / tolerance.position_m;
+    const double da = std::abs(std::remainder(m.theta - targets[k][2], 2 * 3.14159265358979323846)) / tolerance.heading_rad;
+    const double score = std::max(dp, da);
+    if (score <= best_score) {
+      best_score = score;
+      best = k + 1;
+    }
+  }
+  return best;
 }
 
 }  // namespace o4a::learn

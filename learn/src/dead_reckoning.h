@@ -21,7 +21,14 @@ struct Motion {
 // Integrates actions[a .. j-1] (a <= j, the same trajectory).
 Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j, const StepSizes& steps);
 
-// 0 NOT_CONNECTED, 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT (the IK classes).
-int IkClassOf(const Motion& m, const StepSizes& steps);
+// How far a motion may be from an action's exact motion and still count as that action.
+struct LabelTolerance {
+  double position_m = 1e-3;
+  double heading_rad = 1e-3;
+};
+
+// 0 NOT_CONNECTED, 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT (the IK classes): the action whose exact
+// motion is nearest, if within the tolerance (the default: exact up to rounding).
+int IkClassOf(const Motion& m, const StepSizes& steps, const LabelTolerance& tolerance = {});
 
 }  // namespace o4a::learn

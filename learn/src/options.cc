@@ -44,6 +44,7 @@ ModelOptions ModelOptions::FromConfig(const Config& c) {
 bool LocalTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 4) return Fail(why, "train_local: steps >= 1, batch_size >= 4");
   if (!(learning_rate > 0)) return Fail(why, "train_local.learning_rate must be positive");
+  if (lr_schedule != "constant" && lr_schedule != "cosine") return Fail(why, "train_local.lr_schedule must be constant or cosine");
   if (!(margin_pos > 0 && margin_neg > margin_pos)) return Fail(why, "train_local: 0 < margin_pos < margin_neg");
   if (!(stop_fraction >= 0 && stop_fraction <= 1 && hard_negative_fraction >= 0 && hard_negative_fraction <= 1))
     return Fail(why, "train_local: fractions in [0, 1]");
@@ -59,6 +60,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.steps = static_cast<int>(c.GetInt("train_local.steps", o.steps));
   o.batch_size = static_cast<int>(c.GetInt("train_local.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_local.learning_rate", o.learning_rate);
+  o.lr_schedule = c.GetString("train_local.lr_schedule", o.lr_schedule);
   o.margin_pos = c.GetDouble("train_local.margin_pos", o.margin_pos);
   o.margin_neg = c.GetDouble("train_local.margin_neg", o.margin_neg);
   o.ce_weight = c.GetDouble("train_local.ce_weight", o.ce_weight);
@@ -82,6 +84,7 @@ bool IkRefineOptions::IsValid(std::string* why) const {
   if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction > 1.0 + 1e-9)
     return Fail(why, "train_ik: the fractions must sum to at most 1 (the rest are random pairs)");
   if (near_max_offset < 2) return Fail(why, "train_ik.near_max_offset >= 2");
+  if (!(label_tolerance_m > 0 && label_tolerance_deg > 0)) return Fail(why, "train_ik: label tolerances must be positive");
   if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_ik.validation_fraction in [0, 0.5)");
   return true;
 }
@@ -96,6 +99,8 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.reverse_fraction = c.GetDouble("train_ik.reverse_fraction", o.reverse_fraction);
   o.stop_fraction = c.GetDouble("train_ik.stop_fraction", o.stop_fraction);
   o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
+  o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
+  o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_ik.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_ik.log_every", o.log_every));

@@ -45,7 +45,10 @@ struct LabelledPairs {
 class PairSampler {
  public:
   PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps)
-      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps) {}
+      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps) {
+    tolerance_.position_m = o.label_tolerance_m;
+    tolerance_.heading_rad = o.label_tolerance_deg * 3.14159265358979323846 / 180.0;
+  }
 
   void Draw(Rng& rng, int count, LabelledPairs* out) const {
     for (int k = 0; k < count; ++k) {
@@ -59,13 +62,13 @@ class PairSampler {
       if (r < (edge += o_.near_fraction)) {
         const std::int64_t j = Along(a, 2 + static_cast<int>(rng.UniformInt(o_.near_max_offset - 1)));
         if (j >= 0) {
-          out->Add(a, j, IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_));
+          out->Add(a, j, IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_, tolerance_));
           continue;
         }
       } else if (r < (edge += o_.reverse_fraction)) {
         const std::int64_t j = Along(a, 1 + static_cast<int>(rng.UniformInt(o_.near_max_offset)));
         if (j >= 0) {
-          out->Add(j, a, IkClassOf(IntegrateActions(c_.actions, a, j, steps_).Inverse(), steps_));
+          out->Add(j, a, IkClassOf(IntegrateActions(c_.actions, a, j, steps_).Inverse(), steps_, tolerance_));
           continue;
         }
       } else if (r < (edge += o_.stop_fraction)) {
@@ -89,7 +92,7 @@ class PairSampler {
       consecutive->Add(a, a + 1, c_.actions[a] + 1);
       for (int k = 2; k <= o_.near_max_offset; k += 3) {
         const std::int64_t j = Along(a, k);
-        if (j >= 0 && IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_) == 0) near->Add(a, j, 0);
+        if (j >= 0 && IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_, tolerance_) == 0) near->Add(a, j, 0);
       }
     }
   }
@@ -108,6 +111,7 @@ class PairSampler {
   std::vector<std::int64_t> anchors_;
   const IkRefineOptions& o_;
   StepSizes steps_;
+  LabelTolerance tolerance_;
 };
 
 torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {

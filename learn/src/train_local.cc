@@ -133,6 +133,12 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   backbone->train();
   ik->train();
   for (int step = state.step + 1; step <= o.steps; ++step) {
+    if (o.lr_schedule == "cosine") {
+      // A function of the step alone, so a resumed run follows the same schedule.
+      const double lr = 0.5 * o.learning_rate * (1.0 + std::cos(3.14159265358979323846 * (step - 1) / o.steps));
+      for (auto& group : optimizer.param_groups())
+        static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    }
     Batch batch;
     for (int i = 0; i < B; ++i) {
       const std::int64_t a = train_anchors[rng.UniformInt(train_anchors.size())];

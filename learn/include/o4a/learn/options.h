@@ -29,6 +29,9 @@ struct LocalTrainOptions {
   int steps = 3000;
   int batch_size = 128;
   double learning_rate = 5e-4;  // paper §IV-A (Adam)
+  // constant (the paper) or cosine: from learning_rate down to 0 over the run, which gets
+  // more out of a short CPU budget.
+  std::string lr_schedule = "constant";
   double margin_pos = 1.0;      // m+ (paper §IV-A)
   double margin_neg = 10.0;     // m- (paper §IV-A)
   double ce_weight = 1.0;
@@ -59,6 +62,9 @@ struct IkRefineOptions {
   double reverse_fraction = 0.15;     // (t+k, t), 1 <= k <= near_max_offset, label of the inverse motion
   double stop_fraction = 0.05;        // (t, t): STOP
   int near_max_offset = 8;
+  // A near pair whose dead-reckoned motion is this close to one action's takes its label.
+  double label_tolerance_m = 0.001;
+  double label_tolerance_deg = 0.1;
   double validation_fraction = 0.05;  // the trajectories train_local held out
   int checkpoint_every = 250;
   int log_every = 20;
