@@ -183,7 +183,14 @@ void AddTrainCommands(CLI::App& app) {
   ik->footer("Rewrites the bundle's ik.pt; rebuild the graph afterwards. train_ik.steps = 0 keeps the paper's f†.");
   ik->callback([args] {
     CheckDevice(args->device);
-    RunIk(*args, BundleConfig(*args), args->bundle, ReadEmbeddings(args->embeddings), DatasetReader::Open(args->data));
+    // Bundles trained before train ik existed take its settings from configs/demo.yaml.
+    TrainArgs a = *args;
+    const std::vector<std::string> set = a.set;
+    a.set.clear();
+    Config config = BundleConfig(a);
+    config.AddMissing(LoadConfig("", {}), "train_ik");
+    for (const auto& s : set) config.Set(s);
+    RunIk(*args, config, args->bundle, ReadEmbeddings(args->embeddings), DatasetReader::Open(args->data));
   });
 
   for (const char* name : {"fk", "geodesic"}) {

@@ -25,7 +25,7 @@ model:
   encoder: small           # small (CPU, 64x64) | resnet18 (paper §IV-A, 96x96)
   embedding_dim: 64        # n (authors' Habitat runs: 256)
   feature_dim: 128
-  encoder_width: 32        # small encoder channels: 32, 64, 64, 64
+  encoder_width: 16        # small encoder channels: 16, 32, 32, 32 (width 32 at half the steps was worse, BENCHMARKS.md)
   ik_hidden: 512           # f†: 512-512-512-5 (authors' code)
   fk_hidden: 512           # f: 4 linear layers (paper §IV-A)
   geo_hidden: 512          # p+: 6 linear layers (paper §IV-A)
@@ -33,9 +33,10 @@ model:
 train:
   seed: 0
 train_local:
-  steps: 1500
+  steps: 3000
   batch_size: 128
-  learning_rate: 5.0e-4    # paper §IV-A (Adam)
+  learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
+  lr_schedule: cosine      # constant (the paper) | cosine (to 0 over the run: more from a short CPU budget)
   margin_pos: 1.0          # m+ (paper §IV-A)
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0
@@ -52,24 +53,28 @@ graph:
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
-  steps: 1000
+  steps: 700
   batch_size: 1024
   learning_rate: 2.0e-4
   consecutive_fraction: 0.3  # (t, t+1), the recorded action
   near_fraction: 0.3         # (t, t+k), 2 <= k <= near_max_offset, labelled by dead reckoning
   reverse_fraction: 0.15     # (t+k, t): the inverse motion (a step forward has none)
   stop_fraction: 0.05        # (t, t)
+  revisit_fraction: 0.2      # (s, t) of one trajectory, > near_max_offset apart, within revisit_radius in d_h
+  revisit_radius: 0          # 0: the graph's candidate radius
   near_max_offset: 8         # the rest of a batch: random pairs, NOT_CONNECTED
+  label_tolerance_m: 0.1     # dead-reckoned motion within this of an action's takes its label
+  label_tolerance_deg: 5
   checkpoint_every: 250
   log_every: 20
 train_fk:
-  steps: 2000
+  steps: 1500
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4
   checkpoint_every: 500
   log_every: 20
 train_geodesic:
-  steps: 3000
+  steps: 2500
   batch_size: 512
   learning_rate: 5.0e-4
   sources: 64
@@ -80,8 +85,8 @@ nav:
   buffer_size: 500         # |B|, paper §IV-A
   repulsor_radius: 2.5     # m_r, paper §IV-A
   stop_threshold: 3.5      # STOP when d_h(x, x_g) < thresh, paper §IV-A
-  distance_unit: step      # m_r, thresh in steps: × the bundle's step_distance / m+ (margin: raw d_h, the paper)
-  buffer: visited          # visited (Algorithm 1) | predicted (the authors' code keeps f(x, a))
+  distance_unit: margin    # margin: m_r, thresh as raw d_h (the paper) | step: × the bundle's step_distance / m+
+  buffer: predicted        # predicted (the authors' code keeps f(x, a); SR 0.13 vs 0.03, BENCHMARKS.md) | visited (Algorithm 1)
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
   attractor: true          # p+ on (off: the "without p+" ablation)
   repulsor: true           # p- on (off: the "without p-" ablation)

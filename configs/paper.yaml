@@ -36,6 +36,7 @@ train_local:
   steps: 30000
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4    # paper §IV-A (Adam)
+  lr_schedule: constant    # the paper
   margin_pos: 1.0          # m+ (paper §IV-A)
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0

@@ -120,6 +120,16 @@ void Config::Override(const std::string& key, const std::string& value) {
   node[parts.back()] = parsed;
 }
 
+void Config::AddMissing(const Config& defaults, const std::string& section) {
+  const YAML::Node from = Find(defaults.impl_->root, section);
+  if (!from.IsDefined() || !from.IsMap()) return;
+  for (const auto& kv : from) {
+    const std::string key = section + "." + kv.first.as<std::string>();
+    if (kv.second.IsMap()) AddMissing(defaults, key);
+    else if (!Has(key)) Override(key, YAML::Dump(kv.second));
+  }
+}
+
 bool Config::Has(const std::string& key) const { return Find(impl_->root, key).IsDefined(); }
 
 double Config::GetDouble(const std::string& key, double fallback) const {

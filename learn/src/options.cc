@@ -2,6 +2,7 @@
 
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
+#include "o4a/learn/graph_builder.h"
 
 namespace o4a::learn {
 
@@ -79,9 +80,9 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
 bool IkRefineOptions::IsValid(std::string* why) const {
   if (steps < 0 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_ik: steps >= 0, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
-  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction})
+  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction, revisit_fraction})
     if (!(f >= 0 && f <= 1)) return Fail(why, "train_ik: fractions in [0, 1]");
-  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction > 1.0 + 1e-9)
+  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction + revisit_fraction > 1.0 + 1e-9)
     return Fail(why, "train_ik: the fractions must sum to at most 1 (the rest are random pairs)");
   if (near_max_offset < 2) return Fail(why, "train_ik.near_max_offset >= 2");
   if (!(label_tolerance_m > 0 && label_tolerance_deg > 0)) return Fail(why, "train_ik: label tolerances must be positive");
@@ -98,6 +99,14 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.near_fraction = c.GetDouble("train_ik.near_fraction", o.near_fraction);
   o.reverse_fraction = c.GetDouble("train_ik.reverse_fraction", o.reverse_fraction);
   o.stop_fraction = c.GetDouble("train_ik.stop_fraction", o.stop_fraction);
+  o.revisit_fraction = c.GetDouble("train_ik.revisit_fraction", o.revisit_fraction);
+  o.revisit_radius = c.GetDouble("train_ik.revisit_radius", o.revisit_radius);
+  if (o.revisit_radius <= 0) {
+    const double graph_radius = c.GetDouble("graph.radius", 0.0);
+    o.revisit_radius = graph_radius > 0 ? graph_radius
+                                        : DefaultCandidateRadius(c.GetDouble("train_local.margin_pos", 1.0),
+                                                                 c.GetDouble("train_local.margin_neg", 10.0));
+  }
   o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);

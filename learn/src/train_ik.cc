@@ -25,7 +25,8 @@ std::string IkRefineSummary::BriefReport() const {
   s << "ik: " << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "")
     << ", loss " << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << action_accuracy_before
     << " -> " << action_accuracy_after << ", near pairs rejected " << near_rejection_before << " -> "
-    << near_rejection_after << " (" << val_pairs << " pairs), " << seconds << " s";
+    << near_rejection_after << ", revisits rejected " << revisit_rejection_before << " -> " << revisit_rejection_after
+    << " (" << val_pairs << " pairs; " << revisit_pairs << " training revisits), " << seconds << " s";
   return s.str();
 }
 
@@ -44,8 +45,9 @@ struct LabelledPairs {
 // recorded next action), labelled from the actions alone.
 class PairSampler {
  public:
-  PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps)
-      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps) {
+  PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps,
+              LabelledPairs revisits)
+      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps), revisits_(std::move(revisits)) {
     tolerance_.position_m = o.label_tolerance_m;
     tolerance_.heading_rad = o.label_tolerance_deg * 3.14159265358979323846 / 180.0;
   }
@@ -73,6 +75,10 @@ class PairSampler {
         }
       } else if (r < (edge += o_.stop_fraction)) {
         out->Add(a, a, 1);
+        continue;
+      } else if (r < (edge += o_.revisit_fraction) && !revisits_.from.empty()) {
+        const size_t k = rng.UniformInt(revisits_.from.size());
+        out->Add(revisits_.from[k], revisits_.to[k], static_cast<int>(revisits_.label[k]));
         continue;
       }
       // Random pairs: different places almost surely (the paper's negatives), but never
@@ -112,7 +118,34 @@ class PairSampler {
   const IkRefineOptions& o_;
   StepSizes steps_;
   LabelTolerance tolerance_;
+  LabelledPairs revisits_;
 };
+
+// Every ordered pair of one trajectory, more than near_max_offset steps apart and within
+// revisit_radius in d_h, with its dead-reckoned label; trajectories where keep(t) holds.
+template <typename Keep>
+LabelledPairs FindRevisits(const Chains& c, const Embeddings& e, const IkRefineOptions& o, const StepSizes& steps,
+                           Keep keep) {
+  LabelledPairs out;
+  LabelTolerance tolerance;
+  tolerance.position_m = o.label_tolerance_m;
+  tolerance.heading_rad = o.label_tolerance_deg * 3.14159265358979323846 / 180.0;
+  const double r2 = o.revisit_radius * o.revisit_radius;
+  for (std::int32_t t = 0; t < static_cast<std::int32_t>(c.traj_begin.size()); ++t) {
+    if (!keep(t)) continue;
+    for (std::int64_t i = c.traj_begin[t]; i < c.traj_end[t]; ++i)
+      for (std::int64_t j = i + o.near_max_offset + 1; j < c.traj_end[t]; ++j) {
+        const float *a = e.row(i), *b = e.row(j);
+        double d2 = 0;
+        for (std::int64_t k = 0; k < e.dim && d2 < r2; ++k) d2 += (a[k] - b[k]) * (a[k] - b[k]);
+        if (d2 >= r2) continue;
+        const Motion m = IntegrateActions(c.actions, i, j, steps);
+        out.Add(i, j, IkClassOf(m, steps, tolerance));
+        out.Add(j, i, IkClassOf(m.Inverse(), steps, tolerance));
+      }
+  }
+  return out;
+}
 
 torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {
   const auto all = torch::from_blob(const_cast<float*>(e.values.data()), {e.num, e.dim}, torch::kFloat32);
@@ -157,7 +190,18 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
     for (std::int32_t f = chains.traj_begin[t]; f + 1 < chains.traj_end[t]; ++f)
       if (chains.actions[f] >= 0) (chains.HeldOut(t, o.validation_fraction) ? val_anchors : train_anchors).push_back(f);
   if (train_anchors.empty()) throw InputError(data.path(), "action", "no consecutive frame pair to refine f† on");
-  const PairSampler sampler(chains, train_anchors, o, steps), validation(chains, val_anchors, o, steps);
+  const auto held_out = [&](std::int32_t t) { return chains.HeldOut(t, o.validation_fraction); };
+  LabelledPairs revisits;
+  if (o.revisit_fraction > 0) revisits = FindRevisits(chains, e, o, steps, [&](std::int32_t t) { return !held_out(t); });
+  LabelledPairs val_revisits;
+  {
+    const LabelledPairs all = FindRevisits(chains, e, o, steps, held_out);
+    for (size_t k = 0; k < all.from.size() && val_revisits.from.size() < 4000; ++k)
+      if (all.label[k] == 0) val_revisits.Add(all.from[k], all.to[k], 0);
+  }
+  const std::int64_t revisit_count = static_cast<std::int64_t>(revisits.from.size());
+  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits)),
+      validation(chains, val_anchors, o, steps, {});
   LabelledPairs val_consecutive, val_near;
   validation.Validation(2000, &val_consecutive, &val_near);
 
@@ -165,10 +209,12 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   IkNet ik(info.model);
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
   IkRefineSummary summary;
-  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size());
+  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() + val_revisits.from.size());
   ik->eval();
   summary.action_accuracy_before = Accuracy(ik, e, val_consecutive);
   summary.near_rejection_before = Accuracy(ik, e, val_near);
+  summary.revisit_rejection_before = Accuracy(ik, e, val_revisits);
+  summary.revisit_pairs = revisit_count;
 
   torch::optim::Adam optimizer(ik->parameters(), torch::optim::AdamOptions(o.learning_rate));
   Rng rng = Rng(o.seed).Derive(streams::kTraining ^ 0x1C);
@@ -201,6 +247,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   ik->eval();
   summary.action_accuracy_after = Accuracy(ik, e, val_consecutive);
   summary.near_rejection_after = Accuracy(ik, e, val_near);
+  summary.revisit_rejection_after = Accuracy(ik, e, val_revisits);
   SaveModule(ik, InverseKinematicsPath(bundle_dir));
   info.ik_refined = true;
   info.step_distance = MedianStepDistance(e, data);

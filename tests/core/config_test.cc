@@ -30,6 +30,18 @@ TEST(Config, SetOverridesExistingKeysAndRejectsTypos) {
   EXPECT_DOUBLE_EQ(c.GetDouble("brand.new", 0), 2.5);
 }
 
+TEST(Config, AddMissingKeepsWhatIsSetAndAddsTheRest) {
+  Config old = Config::FromString("train_ik:\n  steps: 5\nsim:\n  image_width: 32\n", "old");
+  const Config defaults =
+      Config::FromString("train_ik:\n  steps: 1000\n  learning_rate: 2.0e-4\n  nested:\n    k: [1, 2]\nsim:\n  hfov_deg: 90\n", "d");
+  old.AddMissing(defaults, "train_ik");
+  EXPECT_EQ(old.GetInt("train_ik.steps", 0), 5);
+  EXPECT_DOUBLE_EQ(old.GetDouble("train_ik.learning_rate", 0), 2e-4);
+  EXPECT_EQ(old.GetDoubleList("train_ik.nested.k", {}).size(), 2u);
+  EXPECT_FALSE(old.Has("sim.hfov_deg"));  // other sections untouched
+  old.AddMissing(defaults, "no_such_section");
+}
+
 TEST(Config, WrongTypeNamesTheKey) {
   const Config c = Config::FromString("sim:\n  image_width: wide\n", "cfg.yaml");
   try {

@@ -101,9 +101,13 @@ TEST(LearnOptions, DefaultsAreValid) {
   IkRefineOptions too_much;
   too_much.near_fraction = 0.9;
   EXPECT_FALSE(too_much.IsValid(&why));
+  const auto paper = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/paper.yaml");
+  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).learning_rate, 5e-4);
+  EXPECT_EQ(LocalTrainOptions::FromConfig(paper).lr_schedule, "constant");
+  EXPECT_EQ(IkRefineOptions::FromConfig(paper).steps, 0);  // the paper's f† only
   const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
-  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).learning_rate, 5e-4);
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
+  EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius, 3.25);  // the graph's candidate radius
 }
 
 TEST(TrainLocal, LossFallsAndInverseKinematicsBeatsChance) {
@@ -240,11 +244,14 @@ TEST(RefineInverseKinematics, RejectsMoreNearPairsAndResumesExactly) {
   o.learning_rate = 1e-3;
   o.checkpoint_every = 100;
   o.validation_fraction = 0.2;
+  o.revisit_fraction = 0.2;
+  o.revisit_radius = 10.0;  // the tiny h is far from converged: take revisits from a wide radius
   o.threads = 2;
   const auto s = RefineInverseKinematics(a, e, data, o, false, nullptr);
   EXPECT_GT(s.val_pairs, 100);
   EXPECT_LT(s.final_loss, s.first_loss);
   EXPECT_GT(s.near_rejection_after, s.near_rejection_before) << s.BriefReport();
+  EXPECT_GT(s.revisit_pairs, 100) << s.BriefReport();  // ten trajectories of 120 frames wander over one flat
   // 1,000 training frames are few for the refinement (on the demo's 20,000 it also raises the
   // action accuracy, BENCHMARKS.md); here it must at least keep f† far above chance (0.2).
   EXPECT_GT(s.action_accuracy_after, 0.8 * s.action_accuracy_before) << s.BriefReport();

@@ -25,6 +25,9 @@ class Config {
   void Override(const std::string& key, const std::string& value);
 
   bool Has(const std::string& key) const;
+  // Copies the keys of `defaults` under `section` ("train_ik") that this config lacks: a
+  // config saved before a section existed (an older bundle's) gains its defaults.
+  void AddMissing(const Config& defaults, const std::string& section);
   double GetDouble(const std::string& key, double fallback) const;
   long long GetInt(const std::string& key, long long fallback) const;
   bool GetBool(const std::string& key, bool fallback) const;

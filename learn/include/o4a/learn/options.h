@@ -61,6 +61,11 @@ struct IkRefineOptions {
   double near_fraction = 0.3;         // (t, t+k), 2 <= k <= near_max_offset, dead-reckoning label
   double reverse_fraction = 0.15;     // (t+k, t), 1 <= k <= near_max_offset, label of the inverse motion
   double stop_fraction = 0.05;        // (t, t): STOP
+  // Revisits: pairs of one trajectory more than near_max_offset steps apart that h puts within
+  // revisit_radius (the pairs the graph builder will score), labelled by dead reckoning over
+  // the actions between them: places seen twice, and look-alike places, with their true label.
+  double revisit_fraction = 0.0;
+  double revisit_radius = 0.0;        // <= 0: the graph's candidate radius
   int near_max_offset = 8;
   // A near pair whose dead-reckoned motion is this close to one action's takes its label.
   double label_tolerance_m = 0.001;

@@ -33,6 +33,9 @@ struct IkRefineSummary {
   // share of near pairs (2..near_max_offset steps, not one action apart) it calls NOT_CONNECTED.
   double action_accuracy_before = 0.0, action_accuracy_after = 0.0;
   double near_rejection_before = 0.0, near_rejection_after = 0.0;
+  // Held-out revisits (see IkRefineOptions) that are not one action apart, rejected.
+  double revisit_rejection_before = 0.0, revisit_rejection_after = 0.0;
+  std::int64_t revisit_pairs = 0;     // training revisit pairs found
   std::int64_t val_pairs = 0;
   double seconds = 0.0;
   std::string BriefReport() const;
