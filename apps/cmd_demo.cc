@@ -148,7 +148,7 @@ void RunDemo(const DemoArgs& a) {
   const DatasetReader data = DatasetReader::Open(data_path);
   log.End("dataset", std::to_string(data.TotalFrames()) + " frames; " + collect_note);
 
-  log.Begin("train h + f†, embed, graph, train f, train p+");
+  log.Begin("train h + f†, embed, refine f†, graph, train f, train p+");
   RunTrainingStages(data, config, bundle, a.threads, /*keep_completed=*/true);
   const auto models = learn::Models::Load(bundle);
   log.End("training", "bundle " + bundle);

@@ -33,7 +33,7 @@ model:
 train:
   seed: 0
 train_local:
-  steps: 3000
+  steps: 2700             # with the rest of train all: within 15 min here (BENCHMARKS.md)
   batch_size: 128
   learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
   lr_schedule: cosine      # constant (the paper) | cosine (to 0 over the run: more from a short CPU budget)
@@ -53,7 +53,7 @@ graph:
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
-  steps: 700
+  steps: 600
   batch_size: 1024
   learning_rate: 2.0e-4
   consecutive_fraction: 0.3  # (t, t+1), the recorded action
