@@ -103,8 +103,6 @@ class PairSampler {
     }
   }
 
-  bool empty() const { return anchors_.empty(); }
-
  private:
   std::int64_t Anchor(Rng& rng) const { return anchors_[rng.UniformInt(anchors_.size())]; }
   // The frame k steps after a on its trajectory, or -1.
