@@ -46,16 +46,7 @@ Config NavigationConfig(const NavigateRequest& args, const learn::Models& models
   Config base = args.config.empty()
                     ? Config::FromString(models.info().config_yaml, args.bundle + "/bundle.yaml")
                     : LoadConfig(args.config, {});
-  const Config defaults = LoadConfig("", {});
-  for (const std::string key :
-       {"nav.buffer_size", "nav.repulsor_radius", "nav.stop_threshold", "nav.buffer",
-        "nav.stop_on_ik_connected", "nav.attractor", "nav.repulsor", "nav.attractor_weight",
-        "nav.repulsor_weight", "nav.blocked_after", "nav.collision_length_m", "nav.collision_half_width_m",
-        "nav.graph_waypoint_hops", "nav.graph_stop_probability"})
-    if (!base.Has(key) && defaults.Has(key)) base.Override(key, defaults.GetString(key, ""));
-  // Step units need the step distance that bundles record since train ik existed.
-  if (!base.Has("nav.distance_unit"))
-    base.Override("nav.distance_unit", models.info().step_distance > 0 ? defaults.GetString("nav.distance_unit", "margin") : "margin");
+  base.AddMissing(LoadConfig("", {}), "nav");
   for (const auto& s : args.set) base.Set(s);
   return base;
 }

@@ -84,12 +84,26 @@ void RunGeodesic(const TrainArgs& a, const Config& config, const std::string& bu
   for (const auto& s : all) std::cout << "train " << s.BriefReport() << "\n";
 }
 
-// The config a bundle was trained with, unless --config names another.
-Config BundleConfig(const TrainArgs& a) {
+// The config a bundle was trained with, unless --config names another; `sections` that an
+// older bundle's config lacks keys of take them from configs/demo.yaml.
+Config BundleConfig(const TrainArgs& a, const std::vector<std::string>& sections = {}) {
   Config config = a.config.empty() ? Config::FromString(learn::ReadBundleInfo(a.bundle).config_yaml, a.bundle + "/bundle.yaml")
                                    : LoadConfig(a.config, {});
+  if (!sections.empty()) {
+    const Config defaults = LoadConfig("", {});
+    for (const auto& section : sections) config.AddMissing(defaults, section);
+  }
   for (const auto& s : a.set) config.Set(s);
   return config;
+}
+
+// bundle.yaml's step_distance: one action in d_h, measured on the training embeddings.
+void RecordStepDistance(const Config& config, const std::string& bundle, const Embeddings& e, const DatasetReader& data) {
+  auto info = learn::ReadBundleInfo(bundle);
+  info.step_distance = learn::MedianStepDistance(e, data);
+  learn::WriteBundleInfo(bundle, info);
+  std::cout << "embed: one action is d_h " << info.step_distance << " (median over consecutive frames; m+ = "
+            << learn::LocalTrainOptions::FromConfig(config).margin_pos << ")\n";
 }
 bool Readable(const std::function<void()>& read) {
   try {
@@ -125,11 +139,8 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
     embed_bar.Finish();
     WriteEmbeddings(e, emb_path, config.ToYaml());
   }
+  RecordStepDistance(config, bundle, e, data);
   info = learn::ReadBundleInfo(bundle);
-  info.step_distance = learn::MedianStepDistance(e, data);
-  learn::WriteBundleInfo(bundle, info);
-  std::cout << "embed: one action is d_h " << info.step_distance << " (median over consecutive frames; m+ = "
-            << learn::LocalTrainOptions::FromConfig(config).margin_pos << ")\n";
   // f† refined on the embeddings; the graph depends on it, so it is kept only with f†.
   const bool refine = learn::IkRefineOptions::FromConfig(config).steps > 0;
   const bool ik_done = emb_done && (!refine || info.ik_refined);
@@ -184,13 +195,11 @@ void AddTrainCommands(CLI::App& app) {
   ik->callback([args] {
     CheckDevice(args->device);
     // Bundles trained before train ik existed take its settings from configs/demo.yaml.
-    TrainArgs a = *args;
-    const std::vector<std::string> set = a.set;
-    a.set.clear();
-    Config config = BundleConfig(a);
-    config.AddMissing(LoadConfig("", {}), "train_ik");
-    for (const auto& s : set) config.Set(s);
-    RunIk(*args, config, args->bundle, ReadEmbeddings(args->embeddings), DatasetReader::Open(args->data));
+    const Config config = BundleConfig(*args, {"train_ik"});
+    const Embeddings e = ReadEmbeddings(args->embeddings);
+    const auto data = DatasetReader::Open(args->data);
+    RecordStepDistance(config, args->bundle, e, data);
+    RunIk(*args, config, args->bundle, e, data);
   });
 
   for (const char* name : {"fk", "geodesic"}) {

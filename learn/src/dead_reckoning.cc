@@ -2,7 +2,18 @@
 
 #include <cmath>
 
+#include "o4a/core/errors.h"
+#include "o4a/core/pose.h"
+
 namespace o4a::learn {
+
+StepSizes StepSizesOf(const DatasetReader& data) {
+  const auto& first = data.environments()[0];
+  for (const auto& env : data.environments())
+    if (env.forward_step_m != first.forward_step_m || env.rotate_step_deg != first.rotate_step_deg)
+      throw InputError(data.path(), "/envs/" + env.name, "all environments must share the action step sizes");
+  return {first.forward_step_m, DegToRad(first.rotate_step_deg)};
+}
 
 Motion Motion::Inverse() const {
   // p_a in j's frame: R(-theta) * (-(x, y)).
@@ -20,7 +31,7 @@ Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a,
       default: break;
     }
   }
-  m.theta = std::remainder(m.theta, 2 * 3.14159265358979323846);
+  m.theta = WrapAngle(m.theta);
   return m;
 }
 
@@ -31,7 +42,7 @@ int IkClassOf(const Motion& m, const StepSizes& steps, const LabelTolerance& tol
   double best_score = 1.0;
   for (int k = 0; k < 4; ++k) {
     const double dp = std::hypot(m.x - targets[k][0], m.y - targets[k][1]) / tolerance.position_m;
-    const double da = std::abs(std::remainder(m.theta - targets[k][2], 2 * 3.14159265358979323846)) / tolerance.heading_rad;
+    const double da = std::abs(WrapAngle(m.theta - targets[k][2])) / tolerance.heading_rad;
     const double score = std::max(dp, da);
     if (score <= best_score) {
       best_score = score;

@@ -5,12 +5,17 @@
 #include <cstdint>
 #include <vector>
 
+#include "o4a/core/dataset.h"
+
 namespace o4a::learn {
 
 struct StepSizes {
   double forward_m = 0.25;
   double rotate_rad = 0.2617993877991494;
 };
+
+// The action step sizes of a dataset; InputError when its environments differ.
+StepSizes StepSizesOf(const DatasetReader& data);
 
 // The pose of frame j in frame a's coordinates (x ahead, y left, theta counter-clockwise).
 struct Motion {

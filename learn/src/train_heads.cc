@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <sstream>
 
+#include "embedding_rows.h"
 #include "module_io.h"
 #include "networks.h"
 #include "o4a/core/errors.h"
@@ -37,12 +38,6 @@ void CheckInputs(const Embeddings& e, const ConnectivityGraph& g, const BundleIn
   if (g.num_nodes() != e.num)
     throw InputError("graph", "", "has " + std::to_string(g.num_nodes()) + " nodes but there are " +
                                       std::to_string(e.num) + " embeddings");
-}
-
-torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {
-  const auto all = torch::from_blob(const_cast<float*>(e.values.data()), {e.num, e.dim}, torch::kFloat32);
-  return all.index_select(0, torch::from_blob(const_cast<std::int64_t*>(idx.data()),
-                                              {static_cast<std::int64_t>(idx.size())}, torch::kInt64));
 }
 
 }  // namespace
@@ -115,8 +110,8 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
       bd[k] = dst[pick];
       ba[k] = act[pick];
     }
-    const auto pred = fk->forward(Rows(e, bs), torch::from_blob(ba.data(), {o.batch_size}, torch::kInt64));
-    const auto loss = torch::mse_loss(pred, Rows(e, bd));
+    const auto pred = fk->forward(EmbeddingRows(e, bs), torch::from_blob(ba.data(), {o.batch_size}, torch::kInt64));
+    const auto loss = torch::mse_loss(pred, EmbeddingRows(e, bd));
     optimizer.zero_grad();
     loss.backward();
     optimizer.step();
@@ -225,7 +220,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
           }
         }
       }
-      const auto pred = net->forward(Rows(e, bs), Rows(e, bt));
+      const auto pred = net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt));
       // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
       const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
       optimizer.zero_grad();

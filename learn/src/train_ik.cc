@@ -5,12 +5,13 @@
 
 #include "dead_reckoning.h"
 #include "frame_store.h"
+#include "embedding_rows.h"
 #include "module_io.h"
 #include "networks.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
-#include "o4a/learn/graph_builder.h"
 #include "o4a/learn/torch_runtime.h"
 #include "o4a/learn/train_heads.h"
 #include "training_log.h"
@@ -32,6 +33,10 @@ std::string IkRefineSummary::BriefReport() const {
 
 namespace {
 
+LabelTolerance ToleranceOf(const IkRefineOptions& o) {
+  return {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)};
+}
+
 struct LabelledPairs {
   std::vector<std::int64_t> from, to, label;
   void Add(std::int64_t a, std::int64_t b, int c) {
@@ -47,10 +52,8 @@ class PairSampler {
  public:
   PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps,
               LabelledPairs revisits)
-      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps), revisits_(std::move(revisits)) {
-    tolerance_.position_m = o.label_tolerance_m;
-    tolerance_.heading_rad = o.label_tolerance_deg * 3.14159265358979323846 / 180.0;
-  }
+      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps), tolerance_(ToleranceOf(o)),
+        revisits_(std::move(revisits)) {}
 
   void Draw(Rng& rng, int count, LabelledPairs* out) const {
     for (int k = 0; k < count; ++k) {
@@ -125,9 +128,7 @@ template <typename Keep>
 LabelledPairs FindRevisits(const Chains& c, const Embeddings& e, const IkRefineOptions& o, const StepSizes& steps,
                            Keep keep) {
   LabelledPairs out;
-  LabelTolerance tolerance;
-  tolerance.position_m = o.label_tolerance_m;
-  tolerance.heading_rad = o.label_tolerance_deg * 3.14159265358979323846 / 180.0;
+  const LabelTolerance tolerance = ToleranceOf(o);
   const double r2 = o.revisit_radius * o.revisit_radius;
   for (std::int32_t t = 0; t < static_cast<std::int32_t>(c.traj_begin.size()); ++t) {
     if (!keep(t)) continue;
@@ -145,17 +146,11 @@ LabelledPairs FindRevisits(const Chains& c, const Embeddings& e, const IkRefineO
   return out;
 }
 
-torch::Tensor Rows(const Embeddings& e, const std::vector<std::int64_t>& idx) {
-  const auto all = torch::from_blob(const_cast<float*>(e.values.data()), {e.num, e.dim}, torch::kFloat32);
-  return all.index_select(0, torch::from_blob(const_cast<std::int64_t*>(idx.data()),
-                                              {static_cast<std::int64_t>(idx.size())}, torch::kInt64));
-}
-
 // The share of pairs whose predicted class equals the label.
 double Accuracy(IkNet& ik, const Embeddings& e, const LabelledPairs& p) {
   if (p.from.empty()) return 0.0;
   torch::NoGradGuard no_grad;
-  const auto pred = ik->forward(Rows(e, p.from), Rows(e, p.to)).argmax(1);
+  const auto pred = ik->forward(EmbeddingRows(e, p.from), EmbeddingRows(e, p.to)).argmax(1);
   const auto labels = torch::from_blob(const_cast<std::int64_t*>(p.label.data()),
                                        {static_cast<std::int64_t>(p.label.size())}, torch::kInt64);
   return pred.eq(labels).to(torch::kFloat32).mean().item<double>();
@@ -179,9 +174,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   if (chains.size() != e.num)
     throw InputError(data.path(), "", "has " + std::to_string(chains.size()) + " frames but there are " +
                                           std::to_string(e.num) + " embeddings (embedded from another dataset?)");
-  StepSizes steps;
-  steps.forward_m = data.environments()[0].forward_step_m;
-  steps.rotate_rad = data.environments()[0].rotate_step_deg * 3.14159265358979323846 / 180.0;
+  const StepSizes steps = StepSizesOf(data);
 
   std::vector<std::int64_t> train_anchors, val_anchors;
   for (std::int32_t t = 0; t < static_cast<std::int32_t>(chains.traj_begin.size()); ++t)
@@ -230,7 +223,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   for (int step = state.step + 1; step <= o.steps; ++step) {
     LabelledPairs batch;
     sampler.Draw(rng, o.batch_size, &batch);
-    const auto logits = ik->forward(Rows(e, batch.from), Rows(e, batch.to));
+    const auto logits = ik->forward(EmbeddingRows(e, batch.from), EmbeddingRows(e, batch.to));
     const auto labels = torch::from_blob(batch.label.data(), {o.batch_size}, torch::kInt64);
     const auto loss = torch::nn::functional::cross_entropy(logits, labels);
     optimizer.zero_grad();
@@ -248,7 +241,6 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   summary.revisit_rejection_after = Accuracy(ik, e, val_revisits);
   SaveModule(ik, InverseKinematicsPath(bundle_dir));
   info.ik_refined = true;
-  info.step_distance = MedianStepDistance(e, data);
   WriteBundleInfo(bundle_dir, info);
   summary.steps = o.steps;
   summary.first_loss = HeadMean(losses, 20);

@@ -10,6 +10,7 @@
 #include "module_io.h"
 #include "networks.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
 #include "o4a/learn/torch_runtime.h"
@@ -118,12 +119,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   CsvLog log((fs::path(bundle_dir) / "logs" / "local.csv").string(), "step,loss,contrastive,cross_entropy,action_accuracy",
              resume ? state.step : -1);
 
-  StepSizes steps;
-  steps.forward_m = data.environments()[0].forward_step_m;
-  steps.rotate_rad = data.environments()[0].rotate_step_deg * 3.14159265358979323846 / 180.0;
-  for (const auto& env : data.environments())
-    if (env.forward_step_m != steps.forward_m || env.rotate_step_deg != data.environments()[0].rotate_step_deg)
-      throw InputError(data.path(), "/envs/" + env.name, "all environments must share the action step sizes");
+  const StepSizes steps = StepSizesOf(data);
   const int B = o.batch_size;
   const int n_hard = static_cast<int>(std::lround(o.hard_negative_fraction * B));
   const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
@@ -135,7 +131,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   for (int step = state.step + 1; step <= o.steps; ++step) {
     if (o.lr_schedule == "cosine") {
       // A function of the step alone, so a resumed run follows the same schedule.
-      const double lr = 0.5 * o.learning_rate * (1.0 + std::cos(3.14159265358979323846 * (step - 1) / o.steps));
+      const double lr = 0.5 * o.learning_rate * (1.0 + std::cos(kPi * (step - 1) / o.steps));
       for (auto& group : optimizer.param_groups())
         static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
     }
