@@ -44,6 +44,10 @@ train_local:
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
   hard_negative_min_offset: 2
   hard_negative_max_offset: 8
+  revisit_fraction: 0.25     # mined revisits through h (o4a's addition, 0 = the paper): pairs of one trajectory
+                             # > hard_negative_max_offset apart within train_ik.revisit_radius, dead-reckoned labels
+  revisit_far_m: 1.0         # mined pairs further apart than this are pushed beyond m- (look-alike places)
+  mine_every: 900            # steps between minings (all frames re-embedded, ~10 s)
   augment: true
   validation_fraction: 0.05
   checkpoint_every: 100

@@ -44,6 +44,9 @@ train_local:
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
   hard_negative_min_offset: 2
   hard_negative_max_offset: 8
+  revisit_fraction: 0.0      # o4a's mined revisits through h: off (the paper)
+  revisit_far_m: 1.0
+  mine_every: 900
   augment: true
   validation_fraction: 0.05
   checkpoint_every: 100

@@ -2,12 +2,14 @@
 # translation units pay torch's compile time.
 add_library(o4a_learn
   src/bundle.cc
+  src/chains.cc
   src/dead_reckoning.cc
   src/frame_store.cc
   src/graph_builder.cc
   src/models.cc
   src/networks.cc
   src/options.cc
+  src/revisits.cc
   src/torch_runtime.cc
   src/train_heads.cc
   src/train_ik.cc

@@ -3,32 +3,15 @@
 // with the actions and trajectory boundaries: images and actions only — no pose.
 #include <torch/torch.h>
 
-#include <cstdint>
-#include <vector>
-
-#include "o4a/core/dataset.h"
+#include "chains.h"
 
 namespace o4a::learn {
-
-// The trajectories of a dataset, frames numbered in file order across environments.
-struct Chains {
-  std::vector<std::int8_t> actions;     // per frame, kNoAction at trajectory ends
-  std::vector<std::int32_t> trajectory; // trajectory id per frame (global)
-  std::vector<std::int32_t> traj_begin, traj_end;  // per trajectory id, [begin, end)
-  std::vector<std::int32_t> env;        // environment index per frame
-  std::vector<std::int64_t> env_offsets;  // first frame per environment, plus N
-  std::int64_t size() const { return static_cast<std::int64_t>(actions.size()); }
-  // Every k-th trajectory is held out for validation (k = 1 / fraction), the same ones
-  // for every trainer.
-  bool HeldOut(std::int32_t traj, double validation_fraction) const;
-};
 
 struct FrameStore : Chains {
   torch::Tensor images;                 // uint8 [N, 2, H, W, 3]
   int height = 0, width = 0;
 };
 
-Chains LoadChains(const DatasetReader& data);
 // Reads a dataset whose image size matches (width, height); InputError otherwise.
 FrameStore LoadFrames(const DatasetReader& data, int width, int height);
 

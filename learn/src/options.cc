@@ -17,6 +17,16 @@ T Checked(T options, const Config& c, const char* section) {
   if (!options.IsValid(&why)) throw InputError(c.source(), section, why);
   return options;
 }
+// train_ik.revisit_radius; when <= 0 the graph's candidate radius (graph.radius, or its default
+// from the margins): revisits are the pairs the graph builder will score.
+double RevisitRadiusOf(const Config& c) {
+  const double r = c.GetDouble("train_ik.revisit_radius", 0.0);
+  if (r > 0) return r;
+  const double graph_radius = c.GetDouble("graph.radius", 0.0);
+  return graph_radius > 0 ? graph_radius
+                          : DefaultCandidateRadius(c.GetDouble("train_local.margin_pos", 1.0),
+                                                   c.GetDouble("train_local.margin_neg", 10.0));
+}
 }  // namespace
 
 bool ModelOptions::IsValid(std::string* why) const {
@@ -51,6 +61,9 @@ bool LocalTrainOptions::IsValid(std::string* why) const {
     return Fail(why, "train_local: fractions in [0, 1]");
   if (hard_negative_min_offset < 2 || hard_negative_max_offset < hard_negative_min_offset)
     return Fail(why, "train_local: 2 <= hard_negative_min_offset <= hard_negative_max_offset");
+  if (!(revisit_fraction >= 0 && revisit_fraction <= 1)) return Fail(why, "train_local.revisit_fraction in [0, 1]");
+  if (!(revisit_far_m > 0 && revisit_radius > 0 && label_tolerance_m > 0 && label_tolerance_deg > 0) || mine_every < 1)
+    return Fail(why, "train_local: revisit_far_m, mine_every, the revisit radius and label tolerances must be positive");
   if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_local.validation_fraction in [0, 0.5)");
   if (checkpoint_every < 1 || log_every < 1) return Fail(why, "train_local: checkpoint_every, log_every >= 1");
   return true;
@@ -69,6 +82,12 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.hard_negative_fraction = c.GetDouble("train_local.hard_negative_fraction", o.hard_negative_fraction);
   o.hard_negative_min_offset = static_cast<int>(c.GetInt("train_local.hard_negative_min_offset", o.hard_negative_min_offset));
   o.hard_negative_max_offset = static_cast<int>(c.GetInt("train_local.hard_negative_max_offset", o.hard_negative_max_offset));
+  o.revisit_fraction = c.GetDouble("train_local.revisit_fraction", o.revisit_fraction);
+  o.revisit_far_m = c.GetDouble("train_local.revisit_far_m", o.revisit_far_m);
+  o.mine_every = static_cast<int>(c.GetInt("train_local.mine_every", o.mine_every));
+  o.revisit_radius = RevisitRadiusOf(c);
+  o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
+  o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.augment = c.GetBool("train_local.augment", o.augment);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
@@ -100,13 +119,7 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.reverse_fraction = c.GetDouble("train_ik.reverse_fraction", o.reverse_fraction);
   o.stop_fraction = c.GetDouble("train_ik.stop_fraction", o.stop_fraction);
   o.revisit_fraction = c.GetDouble("train_ik.revisit_fraction", o.revisit_fraction);
-  o.revisit_radius = c.GetDouble("train_ik.revisit_radius", o.revisit_radius);
-  if (o.revisit_radius <= 0) {
-    const double graph_radius = c.GetDouble("graph.radius", 0.0);
-    o.revisit_radius = graph_radius > 0 ? graph_radius
-                                        : DefaultCandidateRadius(c.GetDouble("train_local.margin_pos", 1.0),
-                                                                 c.GetDouble("train_local.margin_neg", 10.0));
-  }
+  o.revisit_radius = RevisitRadiusOf(c);
   o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);

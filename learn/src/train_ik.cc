@@ -8,6 +8,7 @@
 #include "embedding_rows.h"
 #include "module_io.h"
 #include "networks.h"
+#include "revisits.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
@@ -36,15 +37,6 @@ namespace {
 LabelTolerance ToleranceOf(const IkRefineOptions& o) {
   return {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)};
 }
-
-struct LabelledPairs {
-  std::vector<std::int64_t> from, to, label;
-  void Add(std::int64_t a, std::int64_t b, int c) {
-    from.push_back(a);
-    to.push_back(b);
-    label.push_back(c);
-  }
-};
 
 // Draws the refinement's pairs from trajectories with anchors `anchors` (frames with a
 // recorded next action), labelled from the actions alone.
@@ -122,28 +114,8 @@ class PairSampler {
   LabelledPairs revisits_;
 };
 
-// Every ordered pair of one trajectory, more than near_max_offset steps apart and within
-// revisit_radius in d_h, with its dead-reckoned label; trajectories where keep(t) holds.
-template <typename Keep>
-LabelledPairs FindRevisits(const Chains& c, const Embeddings& e, const IkRefineOptions& o, const StepSizes& steps,
-                           Keep keep) {
-  LabelledPairs out;
-  const LabelTolerance tolerance = ToleranceOf(o);
-  const double r2 = o.revisit_radius * o.revisit_radius;
-  for (std::int32_t t = 0; t < static_cast<std::int32_t>(c.traj_begin.size()); ++t) {
-    if (!keep(t)) continue;
-    for (std::int64_t i = c.traj_begin[t]; i < c.traj_end[t]; ++i)
-      for (std::int64_t j = i + o.near_max_offset + 1; j < c.traj_end[t]; ++j) {
-        const float *a = e.row(i), *b = e.row(j);
-        double d2 = 0;
-        for (std::int64_t k = 0; k < e.dim && d2 < r2; ++k) d2 += (a[k] - b[k]) * (a[k] - b[k]);
-        if (d2 >= r2) continue;
-        const Motion m = IntegrateActions(c.actions, i, j, steps);
-        out.Add(i, j, IkClassOf(m, steps, tolerance));
-        out.Add(j, i, IkClassOf(m.Inverse(), steps, tolerance));
-      }
-  }
-  return out;
+RevisitSearch SearchOf(const IkRefineOptions& o, StepSizes steps) {
+  return {o.near_max_offset, o.revisit_radius, steps, ToleranceOf(o)};
 }
 
 // The share of pairs whose predicted class equals the label.
@@ -183,10 +155,10 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   if (train_anchors.empty()) throw InputError(data.path(), "action", "no consecutive frame pair to refine f† on");
   const auto held_out = [&](std::int32_t t) { return chains.HeldOut(t, o.validation_fraction); };
   LabelledPairs revisits;
-  if (o.revisit_fraction > 0) revisits = FindRevisits(chains, e, o, steps, [&](std::int32_t t) { return !held_out(t); });
+  if (o.revisit_fraction > 0) revisits = FindRevisits(chains, e, SearchOf(o, steps), [&](std::int32_t t) { return !held_out(t); });
   LabelledPairs val_revisits;
   {
-    const LabelledPairs all = FindRevisits(chains, e, o, steps, held_out);
+    const LabelledPairs all = FindRevisits(chains, e, SearchOf(o, steps), held_out);
     for (size_t k = 0; k < all.from.size() && val_revisits.from.size() < 4000; ++k)
       if (all.label[k] == 0) val_revisits.Add(all.from[k], all.to[k], 0);
   }

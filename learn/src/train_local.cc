@@ -9,6 +9,7 @@
 #include "frame_store.h"
 #include "module_io.h"
 #include "networks.h"
+#include "revisits.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
@@ -26,7 +27,11 @@ std::string LocalTrainSummary::BriefReport() const {
   s << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "") << ", loss "
     << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << val_action_accuracy
     << ", connected recall " << val_connected_recall << ", negatives rejected " << val_negative_accuracy << " ("
-    << val_pairs << " pairs), " << seconds << " s";
+    << val_pairs << " pairs)";
+  if (mined_connected + mined_not_connected > 0)
+    s << "; mined revisits: " << mined_connected << " connected, " << mined_not_connected << " not (" << mined_far
+      << " far)";
+  s << ", " << seconds << " s";
   return s.str();
 }
 
@@ -67,6 +72,8 @@ struct Batch {
   std::vector<std::int64_t> anchors, positives, hard, stop;
   std::vector<std::int64_t> labels;  // IK class of (anchor, positive)
   std::vector<std::int64_t> hard_labels;
+  std::vector<std::int64_t> mined_from, mined_to, mined_labels;
+  std::vector<float> mined_far;
 };
 
 torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
@@ -74,6 +81,57 @@ torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, 
                                       torch::kInt64);
   return ImagesToTensor(s.images.index_select(0, index).select(1, camera));
 }
+
+// The mined revisits as a buffer, so that a checkpoint holds them with the weights and a
+// resumed run trains on the same pairs as an uninterrupted one. Rows: from, to, IK label,
+// far (1 when dead reckoning puts them more than revisit_far_m apart).
+struct MinedRevisitsImpl : torch::nn::Module {
+  MinedRevisitsImpl() { rows = register_buffer("rows", torch::zeros({0, 4}, torch::kInt64)); }
+  torch::Tensor rows;
+};
+TORCH_MODULE(MinedRevisits);
+
+// Every frame through h (no augmentation, eval mode), then the revisits of the training
+// trajectories.
+torch::Tensor MineRevisits(BackboneNet& backbone, const FrameStore& store, const RevisitSearch& search, double far_m,
+                           const std::function<bool(std::int32_t)>& keep) {
+  torch::NoGradGuard no_grad;
+  backbone->eval();
+  Embeddings e;
+  e.num = store.size();
+  e.dim = 0;
+  constexpr std::int64_t kChunk = 512;
+  for (std::int64_t begin = 0; begin < e.num; begin += kChunk) {
+    std::vector<std::int64_t> idx;
+    for (std::int64_t i = begin; i < std::min(e.num, begin + kChunk); ++i) idx.push_back(i);
+    const auto x = backbone->forward(Gather(store, idx, 0), Gather(store, idx, 1)).contiguous();
+    if (e.dim == 0) {
+      e.dim = x.size(1);
+      e.values.resize(static_cast<size_t>(e.num * e.dim));
+    }
+    std::copy_n(x.data_ptr<float>(), x.numel(), e.values.data() + begin * e.dim);
+  }
+  backbone->train();
+  const LabelledPairs pairs = FindRevisits(store, e, search, keep);
+  auto rows = torch::empty({static_cast<std::int64_t>(pairs.size()), 4}, torch::kInt64);
+  auto r = rows.accessor<std::int64_t, 2>();
+  for (size_t k = 0; k < pairs.size(); ++k) {
+    r[k][0] = pairs.from[k];
+    r[k][1] = pairs.to[k];
+    r[k][2] = pairs.label[k];
+    r[k][3] = pairs.label[k] == 0 && pairs.distance_m[k] > far_m ? 1 : 0;
+  }
+  return rows;
+}
+
+// Row indices of the connected and of the NOT_CONNECTED mined pairs, to draw half of each.
+struct MinedIndex {
+  std::vector<std::int64_t> connected, not_connected;
+  explicit MinedIndex(const torch::Tensor& rows) {
+    const auto r = rows.accessor<std::int64_t, 2>();
+    for (std::int64_t k = 0; k < rows.size(0); ++k) (r[k][2] != 0 ? connected : not_connected).push_back(k);
+  }
+};
 
 }  // namespace
 
@@ -109,7 +167,9 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   Rng rng = Rng(o.seed).Derive(streams::kTraining);
 
   const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / "local.pt").string();
-  const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"backbone", backbone.get()}, {"ik", ik.get()}};
+  MinedRevisits mined;
+  std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"backbone", backbone.get()}, {"ik", ik.get()}};
+  if (o.revisit_fraction > 0) modules.emplace_back("mined", mined.get());
   Checkpoint state;
   LocalTrainSummary summary;
   if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
@@ -123,7 +183,20 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   const int B = o.batch_size;
   const int n_hard = static_cast<int>(std::lround(o.hard_negative_fraction * B));
   const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
+  const int n_mined = static_cast<int>(std::lround(o.revisit_fraction * B));
   const float m_pos = static_cast<float>(o.margin_pos), m_neg = static_cast<float>(o.margin_neg);
+  const RevisitSearch search{o.hard_negative_max_offset, o.revisit_radius, steps,
+                             {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)}};
+  const auto trains_on = [&](std::int32_t t) { return !store.HeldOut(t, o.validation_fraction); };
+  if (mined->rows.numel() > 0 && mined->rows.slice(1, 0, 2).max().item<std::int64_t>() >= store.size())
+    throw InputError(ckpt, "mined", "revisits of another dataset (resume with the dataset it was trained on)");
+  MinedIndex mined_index(mined->rows);
+  const auto count_mined = [&] {
+    summary.mined_connected = static_cast<std::int64_t>(mined_index.connected.size());
+    summary.mined_not_connected = static_cast<std::int64_t>(mined_index.not_connected.size());
+    summary.mined_far = mined->rows.numel() ? mined->rows.select(1, 3).sum().item<std::int64_t>() : 0;
+  };
+  count_mined();
   std::vector<double> losses;
   StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir);
   backbone->train();
@@ -134,6 +207,12 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       const double lr = 0.5 * o.learning_rate * (1.0 + std::cos(kPi * (step - 1) / o.steps));
       for (auto& group : optimizer.param_groups())
         static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+    }
+    if (n_mined > 0 && step > 1 && (step - 1) % o.mine_every == 0) {
+      // set_, not assignment: the checkpoint saves the registered buffer, this very tensor.
+      mined->rows.set_(MineRevisits(backbone, store, search, o.revisit_far_m, trains_on));
+      mined_index = MinedIndex(mined->rows);
+      count_mined();
     }
     Batch batch;
     for (int i = 0; i < B; ++i) {
@@ -161,11 +240,27 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       batch.hard_labels.push_back(label);
     }
     for (int i = 0; i < n_stop; ++i) batch.stop.push_back(batch.anchors[i]);
+    if (!mined_index.connected.empty() || !mined_index.not_connected.empty()) {
+      const auto rows = mined->rows.accessor<std::int64_t, 2>();
+      for (int i = 0; i < n_mined; ++i) {
+        const auto& pool = (i % 2 == 0 && !mined_index.connected.empty()) || mined_index.not_connected.empty()
+                               ? mined_index.connected
+                               : mined_index.not_connected;
+        const std::int64_t k = pool[rng.UniformInt(pool.size())];
+        batch.mined_from.push_back(rows[k][0]);
+        batch.mined_to.push_back(rows[k][1]);
+        batch.mined_labels.push_back(rows[k][2]);
+        batch.mined_far.push_back(static_cast<float>(rows[k][3]));
+      }
+    }
+    const int M = static_cast<int>(batch.mined_from.size());
 
     std::vector<std::int64_t> all = batch.anchors;
     all.insert(all.end(), batch.positives.begin(), batch.positives.end());
     all.insert(all.end(), batch.hard.begin(), batch.hard.end());
     all.insert(all.end(), batch.stop.begin(), batch.stop.end());
+    all.insert(all.end(), batch.mined_from.begin(), batch.mined_from.end());
+    all.insert(all.end(), batch.mined_to.begin(), batch.mined_to.end());
     auto front = Gather(store, all, 0), back = Gather(store, all, 1);
     if (o.augment) {
       front = augment.Apply(front, rng);
@@ -174,6 +269,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     const auto x = backbone->forward(front, back);
     const auto xa = x.slice(0, 0, B), xp = x.slice(0, B, 2 * B);
     const auto xh = x.slice(0, 2 * B, 2 * B + n_hard), xs = x.slice(0, 2 * B + n_hard, 2 * B + n_hard + n_stop);
+    const std::int64_t mined_at = 2 * B + n_hard + n_stop;
+    const auto xm_from = x.slice(0, mined_at, mined_at + M), xm_to = x.slice(0, mined_at + M, mined_at + 2 * M);
 
     // Eq. 2: positives at distance m+, negatives (other pairs of the batch, and the
     // hard ones) pushed beyond m-. Pairs of the same trajectory within 2 steps are not
@@ -190,18 +287,29 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     // The hard pairs stay out of this term: frames k steps apart are within k·m+ by the
     // triangle inequality, so pushing them to m- would fight the positives.
     const auto neg_term = (torch::relu(m_neg - dist).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
-    const auto contrastive = pos_term + neg_term;
+    auto contrastive = pos_term + neg_term;
+    if (M > 0) {
+      // Mined revisits: connected ones within m+ (closer is fine), far look-alikes beyond m-;
+      // the ones in between only through f†'s label.
+      const auto d = (xm_from - xm_to).norm(2, 1);
+      const auto far = torch::from_blob(batch.mined_far.data(), {M}).clone();
+      const auto labels_m = torch::from_blob(batch.mined_labels.data(), {M}, torch::kInt64).clone();
+      const auto connected = labels_m.ne(0).to(torch::kFloat32);
+      contrastive = contrastive + (connected * torch::relu(d - m_pos).pow(2) + far * torch::relu(m_neg - d).pow(2)).mean();
+    }
 
     // f†: actions for consecutive pairs, NOT_CONNECTED for negatives, STOP for (x, x').
     const auto labels = torch::from_blob(batch.labels.data(), {B}, torch::kInt64).clone();
     const auto shifted = torch::roll(xp, {1}, {0});
     auto logits = torch::cat({ik->forward(xa, xp), ik->forward(xa, shifted), ik->forward(xa.slice(0, 0, n_hard), xh),
-                              ik->forward(xa.slice(0, 0, n_stop), xs)},
+                              ik->forward(xa.slice(0, 0, n_stop), xs), ik->forward(xm_from, xm_to)},
                              0);
     const auto hard_labels = torch::from_blob(batch.hard_labels.data(), {n_hard}, torch::kInt64).clone();
-    auto targets = torch::cat({labels, torch::zeros({B}, torch::kInt64), hard_labels, torch::ones({n_stop}, torch::kInt64)});
+    const auto mined_labels = torch::from_blob(batch.mined_labels.data(), {M}, torch::kInt64).clone();
+    auto targets = torch::cat(
+        {labels, torch::zeros({B}, torch::kInt64), hard_labels, torch::ones({n_stop}, torch::kInt64), mined_labels});
     // The shifted pair may be a true neighbour: leave those out of the loss.
-    std::vector<float> weights(static_cast<size_t>(2 * B + n_hard + n_stop), 1.0f);
+    std::vector<float> weights(static_cast<size_t>(2 * B + n_hard + n_stop + M), 1.0f);
     for (int i = 0; i < B; ++i) {
       const auto fi = batch.anchors[i], fj = batch.positives[(i + B - 1) % B];
       if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) weights[B + i] = 0.0f;

@@ -18,6 +18,7 @@
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
 #include "../../learn/src/dead_reckoning.h"  // internal: the labels f† is refined on
+#include "../../learn/src/revisits.h"       // internal: the revisits h and f† learn from
 
 namespace o4a::learn {
 namespace {
@@ -230,6 +231,80 @@ TEST(DeadReckoning, LabelsFollowTheActionsAndTheirInverse) {
   EXPECT_NEAR(m.y + s * back.x + c * back.y, 0.0, 1e-12);
   EXPECT_NEAR(m.theta + back.theta, 0.0, 1e-12);
   EXPECT_NEAR(m.y, 0.25 * std::sin(steps.rotate_rad), 1e-12);
+}
+
+TEST(Revisits, PairsOfOneLoopAreLabelledByDeadReckoning) {
+  // One trajectory around a 1 m square: 4 steps forward, 6 left turns (90°), four times, so
+  // frame 40 is frame 0's pose again. Every embedding equal: every pair is within the radius.
+  Chains c;
+  for (int side = 0; side < 4; ++side) {
+    for (int k = 0; k < 4; ++k) c.actions.push_back(1);
+    for (int k = 0; k < 6; ++k) c.actions.push_back(2);
+  }
+  c.actions.push_back(kNoAction);
+  const std::int32_t n = static_cast<std::int32_t>(c.actions.size());
+  c.trajectory.assign(n, 0);
+  c.traj_begin = {0};
+  c.traj_end = {n};
+  Embeddings e;
+  e.num = n;
+  e.dim = 2;
+  e.values.assign(static_cast<size_t>(2 * n), 0.0f);
+  RevisitSearch search;
+  search.min_offset = 8;
+  search.radius = 1.0;
+  const LabelledPairs pairs = FindRevisits(c, e, search, [](std::int32_t) { return true; });
+  // Ordered pairs more than 8 apart among 41 frames, both directions: 2 · (32 + 31 + ... + 1).
+  EXPECT_EQ(pairs.size(), static_cast<size_t>(32 * 33));
+  auto find = [&](std::int64_t a, std::int64_t b) {
+    for (size_t k = 0; k < pairs.size(); ++k)
+      if (pairs.from[k] == a && pairs.to[k] == b) return static_cast<std::int64_t>(k);
+    return std::int64_t{-1};
+  };
+  const auto loop = find(0, 40), back = find(40, 0);
+  ASSERT_GE(loop, 0);
+  ASSERT_GE(back, 0);
+  EXPECT_EQ(pairs.label[loop], 1);  // the same pose: STOP
+  EXPECT_EQ(pairs.label[back], 1);
+  EXPECT_NEAR(pairs.distance_m[loop], 0.0, 1e-9);
+  // Frame 10 is the first corner (1 m ahead, turned left): not one action, 1 m away.
+  const auto corner = find(0, 10);
+  ASSERT_GE(corner, 0);
+  EXPECT_EQ(pairs.label[corner], 0);
+  EXPECT_NEAR(pairs.distance_m[corner], 1.0, 1e-6);
+  // Frame 39 is frame 0 turned right by 15°: frame 39 → 0 is one LEFT, frame 0 → 39 one RIGHT.
+  EXPECT_EQ(pairs.label[find(39, 0)], 3);
+  EXPECT_EQ(pairs.label[find(0, 39)], 4);
+  // Embeddings apart by more than the radius: no pair.
+  for (std::int32_t i = 0; i < n; ++i) e.values[2 * i] = static_cast<float>(2 * i);
+  EXPECT_EQ(FindRevisits(c, e, search, [](std::int32_t) { return true; }).size(), 0u);
+}
+
+TEST(TrainLocal, MinedRevisitsTrainAndResumeExactly) {
+  const auto data = DatasetReader::Open(DataPath());
+  const std::string a = Root() + "/mined_a", b = Root() + "/mined_b";
+  LocalTrainOptions o = TinyLocal(40);
+  o.revisit_fraction = 0.25;
+  o.mine_every = 15;       // mined before steps 16 and 31
+  o.revisit_radius = 20.0;  // an h of 15 steps is far from converged: a wide radius
+  // Ten trajectories of 120 steps seldom come back to within 0.1 m and 5° of a pose.
+  o.label_tolerance_m = 0.2;
+  o.label_tolerance_deg = 10.0;
+  const auto s = TrainLocal(data, TinyModel(), o, a, "", false, nullptr);
+  EXPECT_GT(s.mined_connected, 10) << s.BriefReport();
+  EXPECT_GT(s.mined_not_connected, s.mined_connected) << s.BriefReport();
+  EXPECT_GT(s.mined_far, 0) << s.BriefReport();
+  EXPECT_LE(s.mined_far, s.mined_not_connected);
+  // Interrupted at step 23: the checkpoint of step 20 must carry the pairs mined at step 16.
+  EXPECT_THROW(TrainLocal(data, TinyModel(), o, b, "", false,
+                          [](std::int64_t done, std::int64_t, const std::string&) { return done < 23; }),
+               InputError);
+  const auto resumed = TrainLocal(data, TinyModel(), o, b, "", true, nullptr);
+  EXPECT_EQ(resumed.resumed_at, 20);
+  EXPECT_EQ(resumed.mined_connected, s.mined_connected);
+  const auto ma = Models::Load(a), mb = Models::Load(b);
+  const Image f = data.ReadImage(0, 5, false), k = data.ReadImage(0, 5, true);
+  EXPECT_EQ(ma->Embed(f, k), mb->Embed(f, k));
 }
 
 TEST(RefineInverseKinematics, RejectsMoreNearPairsAndResumesExactly) {

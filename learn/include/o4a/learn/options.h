@@ -39,6 +39,18 @@ struct LocalTrainOptions {
   double hard_negative_fraction = 0.5;   // same-trajectory pairs a few steps apart, for f†
   int hard_negative_min_offset = 2;
   int hard_negative_max_offset = 8;
+  // Mined revisits (o4a's addition; 0 = the paper): every mine_every steps all frames are
+  // embedded and the pairs of one trajectory more than hard_negative_max_offset steps apart
+  // that h puts within revisit_radius are labelled by dead reckoning. This share of the batch
+  // (half connected, half not) then trains h and f† on them: connected pairs pulled within m+,
+  // pairs more than revisit_far_m apart pushed beyond m- (look-alike places), all with f†'s
+  // label.
+  double revisit_fraction = 0.0;
+  double revisit_far_m = 1.0;
+  int mine_every = 900;
+  double revisit_radius = 3.25;          // FromConfig: train_ik's (the graph's candidate radius)
+  double label_tolerance_m = 0.1;        // FromConfig: train_ik's
+  double label_tolerance_deg = 5.0;
   bool augment = true;                   // brightness/contrast, noise, small shifts
   double validation_fraction = 0.05;     // every k-th trajectory is held out
   int checkpoint_every = 200;
