@@ -158,6 +158,7 @@ void RunAuditGraph(const AuditRequest& request) {
   j["distortion"] = {{"pairs", a.distortion_pairs},
                      {"unreachable_pairs", a.unreachable_pairs},
                      {"spearman", Number(a.spearman)},
+                     {"spearman_without_false_edges", Number(a.spearman_without_false_edges)},
                      {"fit_slope", Number(a.fit_slope)},
                      {"fit_intercept", Number(a.fit_intercept)},
                      {"fit_rms_residual", Number(a.fit_rms)}};
@@ -211,7 +212,10 @@ void RunAuditGraph(const AuditRequest& request) {
      << " sampled pairs with a directed path (" << a.unreachable_pairs
      << " sampled pairs had none): Spearman ρ = **" << Fmt(a.spearman, 3) << "**; best affine fit d_G ≈ "
      << Fmt(a.fit_slope, 3) << " · d + " << Fmt(a.fit_intercept, 3) << ", RMS residual " << Fmt(a.fit_rms, 3)
-     << ".\n\n![distortion](distortion.png)\n\n"
+     << ". Without its " << a.class_counts[static_cast<int>(analysis::EdgeClass::kSpurious)] +
+                                a.class_counts[static_cast<int>(analysis::EdgeClass::kWormhole)]
+     << " spurious and wormhole edges the graph would reach Spearman ρ = "
+     << Fmt(a.spearman_without_false_edges, 3) << " on the same pairs.\n\n![distortion](distortion.png)\n\n"
      << "| source | target | d_G | true d | residual |\n|---:|---:|---:|---:|---:|\n";
   for (const auto& p : a.worst_pairs)
     md << "| " << p.source << " | " << p.target << " | " << Fmt(p.graph_distance, 4) << " | "

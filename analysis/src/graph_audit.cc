@@ -245,33 +245,47 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
   out.out_degree = Describe(out_deg);
   out.in_degree = Describe(in_deg);
 
-  // Shortest-path distortion: d_G from sampled sources against the true distance.
-  std::mt19937_64 rng(options.seed);
-  std::uniform_int_distribution<std::int32_t> pick(0, n - 1);
-  std::vector<DistortionPair> pairs;
-  for (int s = 0; s < options.distortion_sources; ++s) {
-    const std::int32_t src = pick(rng);
-    const std::vector<float> dist = graph.Dijkstra(src);
-    for (int p = 0; p < options.distortion_pairs_per_source; ++p) {
-      const std::int32_t dst = pick(rng);
-      if (dst == src || truth.env[dst] != truth.env[src]) continue;
-      if (!std::isfinite(dist[dst])) {
-        ++out.unreachable_pairs;
-        continue;
+  // Shortest-path distortion: d_G from sampled sources against the true distance, for the
+  // graph and for the graph without its spurious and wormhole edges (the same sampled pairs):
+  // the difference is what the false edges cost.
+  auto sample_distortion = [&](const ConnectivityGraph& g, std::int64_t* unreachable) {
+    std::mt19937_64 rng(options.seed);
+    std::uniform_int_distribution<std::int32_t> pick(0, n - 1);
+    std::vector<DistortionPair> pairs;
+    for (int s = 0; s < options.distortion_sources; ++s) {
+      const std::int32_t src = pick(rng);
+      const std::vector<float> dist = g.Dijkstra(src);
+      for (int p = 0; p < options.distortion_pairs_per_source; ++p) {
+        const std::int32_t dst = pick(rng);
+        if (dst == src || truth.env[dst] != truth.env[src]) continue;
+        if (!std::isfinite(dist[dst])) {
+          ++*unreachable;
+          continue;
+        }
+        const double t = true_distance(dst, src, kNoBound);  // the field from src serves every dst
+        if (!std::isfinite(t)) continue;
+        pairs.push_back({src, dst, dist[dst], t, 0.0});
       }
-      const double t = true_distance(dst, src, kNoBound);  // the field from src serves every dst
-      if (!std::isfinite(t)) continue;
-      pairs.push_back({src, dst, dist[dst], t, 0.0});
     }
-  }
-  out.distortion_pairs = static_cast<std::int64_t>(pairs.size());
-  if (pairs.size() >= 3) {
+    return pairs;
+  };
+  auto spearman_of = [](const std::vector<DistortionPair>& pairs) {
     std::vector<double> g, t;
     for (const auto& p : pairs) {
       g.push_back(p.graph_distance);
       t.push_back(p.true_distance);
     }
-    out.spearman = SpearmanRho(g, t);
+    return SpearmanRho(g, t);
+  };
+  std::vector<DistortionPair> pairs = sample_distortion(graph, &out.unreachable_pairs);
+  out.distortion_pairs = static_cast<std::int64_t>(pairs.size());
+  if (pairs.size() >= 3) {
+    std::vector<double> t, g;
+    for (const auto& p : pairs) {
+      t.push_back(p.true_distance);
+      g.push_back(p.graph_distance);
+    }
+    out.spearman = spearman_of(pairs);
     const AffineFit fit = FitAffine(t, g);
     out.fit_slope = fit.slope;
     out.fit_intercept = fit.intercept;
@@ -281,6 +295,15 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
               [](const DistortionPair& a, const DistortionPair& b) { return std::abs(a.residual) > std::abs(b.residual); });
     pairs.resize(std::min<std::size_t>(pairs.size(), static_cast<std::size_t>(options.worst_listed)));
     out.worst_pairs = pairs;
+  }
+  {
+    std::vector<GraphEdge> kept;
+    const auto all = graph.Edges();
+    for (size_t k = 0; k < all.size(); ++k)
+      if (out.edges[k].cls != EdgeClass::kSpurious && out.edges[k].cls != EdgeClass::kWormhole) kept.push_back(all[k]);
+    std::int64_t unreachable = 0;
+    const auto clean = sample_distortion(ConnectivityGraph(n, std::move(kept)), &unreachable);
+    if (clean.size() >= 3) out.spearman_without_false_edges = spearman_of(clean);
   }
 
   // The worst edges: wormholes, then other spurious edges, farthest first (straight-line

@@ -84,6 +84,9 @@ TEST(GraphAudit, ShortestPathDistortionSeesTheWormhole) {
   EXPECT_GT(clean.spearman, 0.95);
   EXPECT_LT(broken.spearman, clean.spearman - 0.1);
   EXPECT_GT(broken.fit_rms, clean.fit_rms);
+  // Without its wormhole edges the broken graph is the clean one: the same ρ on the same pairs.
+  EXPECT_DOUBLE_EQ(broken.spearman_without_false_edges, clean.spearman);
+  EXPECT_DOUBLE_EQ(clean.spearman_without_false_edges, clean.spearman);
 }
 
 TEST(GraphAudit, StructureOfAGraphWithTwoCyclesAndAnIsolatedNode) {

@@ -85,6 +85,8 @@ struct GraphAudit {
   std::int64_t distortion_pairs = 0;
   std::int64_t unreachable_pairs = 0;  // sampled pairs with no directed path
   double spearman = 0.0;
+  // The same with the spurious and wormhole edges removed (by ground truth): what they cost.
+  double spearman_without_false_edges = 0.0;
   double fit_slope = 0.0, fit_intercept = 0.0, fit_rms = 0.0;
   std::vector<DistortionPair> worst_pairs;   // largest |residual| first
   std::vector<AuditedEdge> worst_edges;      // wormholes then spurious, farthest first
