@@ -46,6 +46,7 @@ train_local:
   hard_negative_max_offset: 8
   revisit_fraction: 0.0      # o4a's mined revisits through h: off (the paper)
   revisit_far_m: 1.0
+  revisit_label_weight: 1.0
   mine_every: 900
   augment: true
   validation_fraction: 0.05

@@ -62,6 +62,7 @@ bool LocalTrainOptions::IsValid(std::string* why) const {
   if (hard_negative_min_offset < 2 || hard_negative_max_offset < hard_negative_min_offset)
     return Fail(why, "train_local: 2 <= hard_negative_min_offset <= hard_negative_max_offset");
   if (!(revisit_fraction >= 0 && revisit_fraction <= 1)) return Fail(why, "train_local.revisit_fraction in [0, 1]");
+  if (!(revisit_label_weight >= 0)) return Fail(why, "train_local.revisit_label_weight >= 0");
   if (!(revisit_far_m > 0 && revisit_radius > 0 && label_tolerance_m > 0 && label_tolerance_deg > 0) || mine_every < 1)
     return Fail(why, "train_local: revisit_far_m, mine_every, the revisit radius and label tolerances must be positive");
   if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_local.validation_fraction in [0, 0.5)");
@@ -84,6 +85,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.hard_negative_max_offset = static_cast<int>(c.GetInt("train_local.hard_negative_max_offset", o.hard_negative_max_offset));
   o.revisit_fraction = c.GetDouble("train_local.revisit_fraction", o.revisit_fraction);
   o.revisit_far_m = c.GetDouble("train_local.revisit_far_m", o.revisit_far_m);
+  o.revisit_label_weight = c.GetDouble("train_local.revisit_label_weight", o.revisit_label_weight);
   o.mine_every = static_cast<int>(c.GetInt("train_local.mine_every", o.mine_every));
   o.revisit_radius = RevisitRadiusOf(c);
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);

@@ -310,6 +310,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
         {labels, torch::zeros({B}, torch::kInt64), hard_labels, torch::ones({n_stop}, torch::kInt64), mined_labels});
     // The shifted pair may be a true neighbour: leave those out of the loss.
     std::vector<float> weights(static_cast<size_t>(2 * B + n_hard + n_stop + M), 1.0f);
+    std::fill(weights.end() - M, weights.end(), static_cast<float>(o.revisit_label_weight));
     for (int i = 0; i < B; ++i) {
       const auto fi = batch.anchors[i], fj = batch.positives[(i + B - 1) % B];
       if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) weights[B + i] = 0.0f;

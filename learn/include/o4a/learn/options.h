@@ -47,6 +47,7 @@ struct LocalTrainOptions {
   // label.
   double revisit_fraction = 0.0;
   double revisit_far_m = 1.0;
+  double revisit_label_weight = 1.0;     // their weight in f†'s cross-entropy (0: they train h only)
   int mine_every = 900;
   double revisit_radius = 3.25;          // FromConfig: train_ik's (the graph's candidate radius)
   double label_tolerance_m = 0.1;        // FromConfig: train_ik's
