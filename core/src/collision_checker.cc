@@ -23,11 +23,12 @@ bool CollisionChecker::IsBlocked(const LaserScan& scan, Action action) const {
   return action == Action::kForward && ForwardBlocked(scan);
 }
 
-bool CollisionChecker::ForwardBlocked(const LaserScan& scan) const {
+bool CollisionChecker::ForwardBlockedAfterTurn(const LaserScan& scan, double turn_rad) const {
   for (size_t k = 0; k < scan.ranges.size(); ++k) {
     const double r = scan.ranges[k];
     if (!(r < scan.range_max)) continue;  // no return on this beam
-    const double a = scan.angle_min + static_cast<double>(k) * scan.angle_increment;
+    // The beam's angle in the frame of the turned robot.
+    const double a = scan.angle_min + static_cast<double>(k) * scan.angle_increment - turn_rad;
     const double x = r * std::cos(a);
     const double y = r * std::sin(a);
     if (x > 0.0 && x < options_.length_m && std::abs(y) < options_.half_width_m) return true;
