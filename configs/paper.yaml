@@ -84,7 +84,6 @@ nav:
   attractor_weight: 1.0
   repulsor_weight: 1.0
   blocked_after: 24        # FORWARD blocked this many decisions in a row: report "blocked"
-  lookahead_turns: 0       # 0: Algorithm 1; k: score turns by FORWARD after 1..k of them (o4a's addition)
   collision_length_m: 0.5  # scan box in front, 0 < x < length (authors' code)
   collision_half_width_m: 0.2  # |y| < half width: authors' 0.17, widened to cover our 0.18 m agent disc
   graph_waypoint_hops: 3   # SPTM/ViNG: steer to the node this many hops along the plan

@@ -23,12 +23,11 @@ bool CollisionChecker::IsBlocked(const LaserScan& scan, Action action) const {
   return action == Action::kForward && ForwardBlocked(scan);
 }
 
-bool CollisionChecker::ForwardBlockedAfterTurn(const LaserScan& scan, double turn_rad) const {
+bool CollisionChecker::ForwardBlocked(const LaserScan& scan) const {
   for (size_t k = 0; k < scan.ranges.size(); ++k) {
     const double r = scan.ranges[k];
     if (!(r < scan.range_max)) continue;  // no return on this beam
-    // The beam's angle in the frame of the turned robot.
-    const double a = scan.angle_min + static_cast<double>(k) * scan.angle_increment - turn_rad;
+    const double a = scan.angle_min + static_cast<double>(k) * scan.angle_increment;
     const double x = r * std::cos(a);
     const double y = r * std::sin(a);
     if (x > 0.0 && x < options_.length_m && std::abs(y) < options_.half_width_m) return true;

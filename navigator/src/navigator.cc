@@ -28,8 +28,6 @@ bool NavigatorOptions::IsValid(std::string* why) const {
   if (!(attractor_weight >= 0) || !(repulsor_weight >= 0)) return fail("nav weights must be ≥ 0");
   if (!attractor && !repulsor) return fail("at least one of nav.attractor and nav.repulsor must be on");
   if (blocked_after < 1) return fail("nav.blocked_after must be ≥ 1");
-  if (lookahead_turns < 0 || lookahead_turns > 12) return fail("nav.lookahead_turns must be in 0…12");
-  if (!(rotate_step_deg > 0)) return fail("sim.rotate_step_deg must be positive");
   if (distance_unit != "margin" && distance_unit != "step") return fail("nav.distance_unit must be margin or step");
   if (!(margin_pos > 0)) return fail("train_local.margin_pos must be positive");
   return collision.IsValid(why);
@@ -61,8 +59,6 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
   o.attractor = c.GetBool("nav.attractor", o.attractor);
   o.repulsor = c.GetBool("nav.repulsor", o.repulsor);
   o.blocked_after = static_cast<int>(c.GetInt("nav.blocked_after", o.blocked_after));
-  o.lookahead_turns = static_cast<int>(c.GetInt("nav.lookahead_turns", o.lookahead_turns));
-  o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
   o.collision.half_width_m = c.GetDouble("nav.collision_half_width_m", o.collision.half_width_m);
   o.collision.length_m = c.GetDouble("nav.collision_length_m", o.collision.length_m);
   std::string why;
@@ -100,52 +96,7 @@ void Navigator::Reset(const Observation& goal, const EpisodeContext&) { Reset(go
 Decision Navigator::Act(const Observation& observation) { return Act(observation.front, observation.back, observation.scan); }
 
 Decision Navigator::Act(const Image& front, const Image& back, const LaserScan& scan) {
-  ForwardBlocking blocked{collision_.ForwardBlocked(scan), {}, {}};
-  const double turn = DegToRad(options_.rotate_step_deg);
-  for (int j = 1; j <= options_.lookahead_turns; ++j) {
-    blocked.after_left.push_back(collision_.ForwardBlockedAfterTurn(scan, j * turn));
-    blocked.after_right.push_back(collision_.ForwardBlockedAfterTurn(scan, -j * turn));
-  }
-  return Decide(model_->Embed(front, back), blocked);
-}
-
-CandidateBatch Navigator::Candidates(const Embedding& x, const ForwardBlocking& blocked, std::vector<int>* turns,
-                                     std::vector<float>* first_steps) const {
-  const int dim = model_->dim();
-  CandidateBatch batch;
-  batch.dim = dim;
-  const auto id = [](Action a) { return static_cast<std::int8_t>(a); };
-  if (options_.lookahead_turns == 0) {
-    batch.actions = {Action::kForward, Action::kRotateLeft, Action::kRotateRight};
-    batch.collides = {blocked.now, false, false};
-    model_->Forward(x, {id(Action::kForward), id(Action::kRotateLeft), id(Action::kRotateRight)}, &batch.next);
-    *turns = {0, 0, 0};
-    *first_steps = batch.next;
-    return batch;
-  }
-  // FORWARD now, and FORWARD after j turns to each side, f rolled out along the way.
-  model_->Forward(x, {id(Action::kForward)}, &batch.next);
-  batch.actions = {Action::kForward};
-  batch.collides = {blocked.now};
-  *turns = {0};
-  *first_steps = batch.next;
-  std::vector<float> step;
-  for (const Action side : {Action::kRotateLeft, Action::kRotateRight}) {
-    const auto& side_blocked = side == Action::kRotateLeft ? blocked.after_left : blocked.after_right;
-    Embedding s = x, first;
-    for (int j = 1; j <= options_.lookahead_turns; ++j) {
-      model_->Forward(s, {id(side)}, &step);
-      s.assign(step.begin(), step.end());
-      if (j == 1) first = s;
-      first_steps->insert(first_steps->end(), first.begin(), first.end());
-      model_->Forward(s, {id(Action::kForward)}, &step);
-      batch.next.insert(batch.next.end(), step.begin(), step.end());
-      batch.actions.push_back(side);
-      batch.collides.push_back(j <= static_cast<int>(side_blocked.size()) && side_blocked[j - 1]);
-      turns->push_back(j);
-    }
-  }
-  return batch;
+  return Decide(model_->Embed(front, back), collision_.ForwardBlocked(scan));
 }
 
 void Navigator::Remember(const Embedding& x) {
@@ -154,7 +105,7 @@ void Navigator::Remember(const Embedding& x) {
   while (static_cast<int>(buffer_.size()) > options_.buffer_size) buffer_.pop_front();
 }
 
-Decision Navigator::Decide(const Embedding& x, const ForwardBlocking& blocked) {
+Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   O4A_CHECK(!goal_.empty(), "Navigator::Decide before Reset");
   const int dim = model_->dim();
   O4A_CHECK(static_cast<int>(x.size()) == dim, "embedding size");
@@ -180,15 +131,18 @@ Decision Navigator::Decide(const Embedding& x, const ForwardBlocking& blocked) {
   }
   // Algorithm 1 keeps the current state in B while scoring (B starts as {x_0}).
   if (!options_.buffer_predicted) Remember(x);
-  std::vector<int> turns;
-  std::vector<float> first_steps;  // f(x, first action) per candidate: what a predicted B keeps
-  const CandidateBatch batch = Candidates(x, blocked, &turns, &first_steps);
+  CandidateBatch batch;
+  batch.actions = {Action::kForward, Action::kRotateLeft, Action::kRotateRight};
+  batch.collides = {forward_blocked, false, false};
+  batch.dim = dim;
+  std::vector<std::int8_t> ids;
+  for (auto a : batch.actions) ids.push_back(static_cast<std::int8_t>(a));
+  model_->Forward(x, ids, &batch.next);
   for (float v : batch.next)
     if (!std::isfinite(v)) throw NumericalError("f(x, a) has NaN/Inf: the forward kinematics model is broken");
   d.candidates.resize(batch.actions.size());
   for (std::size_t k = 0; k < batch.actions.size(); ++k) {
     d.candidates[k].action = batch.actions[k];
-    d.candidates[k].turns = turns[k];
     d.candidates[k].collides = batch.collides[k];
   }
   std::vector<double> scores;
@@ -211,7 +165,7 @@ Decision Navigator::Decide(const Embedding& x, const ForwardBlocking& blocked) {
       best = k;
   // Walled in: FORWARD has been blocked for a full turn (or nothing is free at all). Keep
   // rotating, and say so.
-  blocked_streak_ = blocked.now ? blocked_streak_ + 1 : 0;
+  blocked_streak_ = forward_blocked ? blocked_streak_ + 1 : 0;
   if (best == batch.actions.size()) {
     d.action = Action::kRotateLeft;
     d.status = NavStatus::kBlocked;
@@ -219,15 +173,12 @@ Decision Navigator::Decide(const Embedding& x, const ForwardBlocking& blocked) {
     return d;
   }
   d.action = batch.actions[best];
-  d.why = std::string(ActionName(d.action)) +
-          (turns[best] > 0 ? " (" + std::to_string(turns[best]) + " turns, then FORWARD)" : std::string()) +
-          ": potential " + std::to_string(d.candidates[best].total);
+  d.why = std::string(ActionName(d.action)) + ": potential " + std::to_string(d.candidates[best].total);
   if (blocked_streak_ >= options_.blocked_after) {
     d.status = NavStatus::kBlocked;
     d.why = "FORWARD blocked for " + std::to_string(blocked_streak_) + " decisions: rotating in place";
   }
-  if (options_.buffer_predicted)
-    Remember(Embedding(first_steps.begin() + best * dim, first_steps.begin() + (best + 1) * dim));
+  if (options_.buffer_predicted) Remember(Embedding(batch.row(best), batch.row(best) + dim));
   return d;
 }
 

@@ -143,67 +143,6 @@ TEST(Navigator, CollisionMaskNeverDrivesIntoAWall) {
   EXPECT_NE(nav.Act(obs.front, obs.back, obs.scan).action, Action::kForward);
 }
 
-TEST(Navigator, LookAheadTurnsTowardsAStepAndNeverIntoAWall) {
-  // The goal is behind the agent: one turn moves no closer, so Algorithm 1 sees LEFT and
-  // RIGHT alike; scored where they lead, turns that end in a free step forward win.
-  auto model = std::make_shared<PoseLatent>();
-  NavigatorOptions o = MetricOptions();
-  o.lookahead_turns = 12;
-  o.repulsor = false;  // p+ alone: turning in place piles repulsors on one spot
-  Navigator nav(model, o);
-  nav.ResetWithGoalEmbedding(model->FromPose({3, 5.5, 0}));
-  Navigator::ForwardBlocking blocked;
-  blocked.now = true;
-  const Decision d = nav.Decide(model->FromPose({5, 5, 0}), blocked);
-  ASSERT_EQ(d.candidates.size(), 25u);  // FORWARD, then 12 turns to each side
-  EXPECT_TRUE(std::isinf(d.candidates[0].total));
-  // LEFT 11 times then FORWARD ends nearest the goal (165°: towards (3, 5.5)), so LEFT.
-  EXPECT_EQ(d.action, Action::kRotateLeft);
-  std::size_t best = 0;
-  for (std::size_t k = 1; k < d.candidates.size(); ++k)
-    if (d.candidates[k].total < d.candidates[best].total) best = k;
-  EXPECT_EQ(d.candidates[best].turns, 11);
-  EXPECT_NEAR(d.candidates[best].attractor,
-              std::hypot(5 + 0.25 * std::cos(DegToRad(165)) - 3, 5 + 0.25 * std::sin(DegToRad(165)) - 5.5), 1e-5);
-  // The laser says a step after turning left 9–12 times collides: RIGHT, round through 180°.
-  blocked.after_left.assign(12, false);
-  for (int j = 8; j < 12; ++j) blocked.after_left[j] = true;
-  blocked.after_right.assign(12, false);
-  nav.ResetWithGoalEmbedding(model->FromPose({3, 5.5, 0}));
-  EXPECT_EQ(nav.Decide(model->FromPose({5, 5, 0}), blocked).action, Action::kRotateRight);
-  // Through the robot API in the fake room: facing the east wall 0.3 m away, the goal west.
-  FakeWorld world;
-  world.Teleport({9.7, 5, 0});
-  nav.Reset(test::EncodePose({7, 5, kPi}), test::EncodePose({7, 5, kPi}));
-  int forward = 0;
-  for (int step = 0; step < 40 && forward < 4; ++step) {
-    const Decision a = nav.Act(world.Observe());
-    if (a.action == Action::kStop) break;
-    EXPECT_FALSE(world.Step(a.action).collided);
-    forward += a.action == Action::kForward;
-  }
-  EXPECT_EQ(forward, 4);  // it turned round and drove off the wall
-  EXPECT_LT(world.TruePose().x, 9.7);
-}
-
-TEST(CollisionChecker, TheTurnedBoxSeesWhatATurnWouldFace) {
-  LaserScan scan;
-  scan.angle_min = -kPi / 2;
-  scan.angle_increment = kPi / 180;
-  scan.range_max = 4.0;
-  scan.ranges.assign(181, 4.0f);
-  scan.ranges[90 + 45] = 0.3f;  // an obstacle 0.3 m away at 45° to the left
-  CollisionChecker::Options box;
-  box.half_width_m = 0.2;
-  box.length_m = 0.5;
-  const CollisionChecker c(box);
-  EXPECT_FALSE(c.ForwardBlocked(scan));
-  EXPECT_TRUE(c.ForwardBlockedAfterTurn(scan, DegToRad(45)));
-  EXPECT_TRUE(c.ForwardBlockedAfterTurn(scan, DegToRad(30)));   // 15° off: y = 0.3 · sin 15° = 0.08 m
-  EXPECT_FALSE(c.ForwardBlockedAfterTurn(scan, DegToRad(-45)));
-  EXPECT_FALSE(c.ForwardBlockedAfterTurn(scan, DegToRad(90)));   // 45° off: y = 0.21 m, outside the box
-}
-
 TEST(Navigator, ReportsBlockedAfterAFullTurnAgainstWalls) {
   auto model = std::make_shared<PoseLatent>();
   Navigator nav(model, MetricOptions());

@@ -21,10 +21,7 @@ class CollisionChecker {
   explicit CollisionChecker(Options options);
 
   bool IsBlocked(const LaserScan& scan, Action action) const;
-  bool ForwardBlocked(const LaserScan& scan) const { return ForwardBlockedAfterTurn(scan, 0.0); }
-  // The same box after turning in place by `turn_rad` (counter-clockwise positive): whether a
-  // step forward would then collide, as far as the scan sees.
-  bool ForwardBlockedAfterTurn(const LaserScan& scan, double turn_rad) const;
+  bool ForwardBlocked(const LaserScan& scan) const;
 
  private:
   Options options_;

@@ -34,11 +34,6 @@ struct NavigatorOptions {
   bool attractor = true;          // off: the "without p+" ablation
   bool repulsor = true;           // off: the "without p−" ablation
   int blocked_after = 24;         // FORWARD blocked this many decisions in a row (a full turn): kBlocked
-  // 0: Algorithm 1's candidates f(x, a). k > 0 (o4a's addition): the rotations are scored
-  // where they lead — FORWARD after 1…k turns to either side, f rolled out, each masked by the
-  // laser box turned that far — so a turn is only taken towards a step it makes possible.
-  int lookahead_turns = 0;
-  double rotate_step_deg = 15.0;  // one turn (sim.rotate_step_deg), for the turned laser box
   CollisionChecker::Options collision;
   bool IsValid(std::string* why) const;
   // What m_r and thresh are multiplied by for a model whose one action is `step_distance`
@@ -58,14 +53,8 @@ class Navigator : public Policy {
   void Reset(const Image& goal_front, const Image& goal_back);
   Decision Act(const Observation& observation) override;
   Decision Act(const Image& front, const Image& back, const LaserScan& scan);
-  // Whether FORWARD collides now and after j = 1… turns left / right (missing: free).
-  struct ForwardBlocking {
-    bool now = false;
-    std::vector<bool> after_left, after_right;
-  };
   // One decision from an embedding (benchmarks and tests skip the backbone this way).
-  Decision Decide(const Embedding& x, const ForwardBlocking& blocked);
-  Decision Decide(const Embedding& x, bool forward_blocked) { return Decide(x, ForwardBlocking{forward_blocked, {}, {}}); }
+  Decision Decide(const Embedding& x, bool forward_blocked);
   void ResetWithGoalEmbedding(const Embedding& goal);
 
   const std::deque<Embedding>& buffer() const { return buffer_; }
@@ -76,9 +65,6 @@ class Navigator : public Policy {
 
  private:
   void Remember(const Embedding& x);  // push to B, dropping the oldest beyond |B|
-  // The candidates of one decision: f(x, a) per action, or the look-ahead roll-outs.
-  CandidateBatch Candidates(const Embedding& x, const ForwardBlocking& blocked, std::vector<int>* turns,
-                            std::vector<float>* first_steps) const;
 
   std::shared_ptr<const LatentModel> model_;
   NavigatorOptions options_;

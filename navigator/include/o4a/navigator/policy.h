@@ -22,7 +22,6 @@ const char* NavStatusName(NavStatus s);
 
 struct CandidateScore {
   Action action = Action::kForward;
-  int turns = 0;           // with look-ahead: `action` this many times, then FORWARD
   bool collides = false;
   double attractor = 0.0;  // p+(f(x, a), x_g)
   double repulsor = 0.0;   // Σ max(0, m_r − d_h(f(x, a), b))
