@@ -288,13 +288,13 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     // triangle inequality, so pushing them to m- would fight the positives.
     const auto neg_term = (torch::relu(m_neg - dist).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
     auto contrastive = pos_term + neg_term;
+    const auto mined_targets = torch::from_blob(batch.mined_labels.data(), {M}, torch::kInt64).clone();
     if (M > 0) {
       // Mined revisits: connected ones within m+ (closer is fine), far look-alikes beyond m-;
       // the ones in between only through f†'s label.
       const auto d = (xm_from - xm_to).norm(2, 1);
       const auto far = torch::from_blob(batch.mined_far.data(), {M}).clone();
-      const auto labels_m = torch::from_blob(batch.mined_labels.data(), {M}, torch::kInt64).clone();
-      const auto connected = labels_m.ne(0).to(torch::kFloat32);
+      const auto connected = mined_targets.ne(0).to(torch::kFloat32);
       contrastive = contrastive + (connected * torch::relu(d - m_pos).pow(2) + far * torch::relu(m_neg - d).pow(2)).mean();
     }
 
@@ -305,9 +305,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                               ik->forward(xa.slice(0, 0, n_stop), xs), ik->forward(xm_from, xm_to)},
                              0);
     const auto hard_labels = torch::from_blob(batch.hard_labels.data(), {n_hard}, torch::kInt64).clone();
-    const auto mined_labels = torch::from_blob(batch.mined_labels.data(), {M}, torch::kInt64).clone();
     auto targets = torch::cat(
-        {labels, torch::zeros({B}, torch::kInt64), hard_labels, torch::ones({n_stop}, torch::kInt64), mined_labels});
+        {labels, torch::zeros({B}, torch::kInt64), hard_labels, torch::ones({n_stop}, torch::kInt64), mined_targets});
     // The shifted pair may be a true neighbour: leave those out of the loss.
     std::vector<float> weights(static_cast<size_t>(2 * B + n_hard + n_stop + M), 1.0f);
     std::fill(weights.end() - M, weights.end(), static_cast<float>(o.revisit_label_weight));
