@@ -45,8 +45,9 @@ train_local:
   hard_negative_min_offset: 2
   hard_negative_max_offset: 8
   revisit_fraction: 0.25     # mined revisits through h (o4a's addition, 0 = the paper): pairs of one trajectory
-                             # > hard_negative_max_offset apart within train_ik.revisit_radius, dead-reckoned labels
+                             # > hard_negative_max_offset apart within revisit_radius, dead-reckoned labels
   revisit_far_m: 1.0         # mined pairs further apart than this are pushed beyond m- (look-alike places)
+  revisit_radius: 0          # mined within this d_h; 0: train_ik.revisit_radius (the graph's candidate radius)
   revisit_label_weight: 1.0  # their weight in f†'s cross-entropy (0: they train h only)
   mine_every: 900            # steps between minings (all frames re-embedded, ~10 s)
   augment: true

@@ -46,6 +46,7 @@ train_local:
   hard_negative_max_offset: 8
   revisit_fraction: 0.0      # o4a's mined revisits through h: off (the paper)
   revisit_far_m: 1.0
+  revisit_radius: 0          # mined within this d_h; 0: train_ik.revisit_radius (the graph's candidate radius)
   revisit_label_weight: 1.0
   mine_every: 900
   augment: true

@@ -87,7 +87,8 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.revisit_far_m = c.GetDouble("train_local.revisit_far_m", o.revisit_far_m);
   o.revisit_label_weight = c.GetDouble("train_local.revisit_label_weight", o.revisit_label_weight);
   o.mine_every = static_cast<int>(c.GetInt("train_local.mine_every", o.mine_every));
-  o.revisit_radius = RevisitRadiusOf(c);
+  o.revisit_radius = c.GetDouble("train_local.revisit_radius", 0.0);
+  if (o.revisit_radius <= 0) o.revisit_radius = RevisitRadiusOf(c);
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.augment = c.GetBool("train_local.augment", o.augment);

@@ -109,6 +109,8 @@ TEST(LearnOptions, DefaultsAreValid) {
   const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
   EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius, 3.25);  // the graph's candidate radius
+  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).revisit_radius, 3.25);  // 0 in demo.yaml: train_ik's
+  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).revisit_fraction, 0.0);  // no mining in the paper
 }
 
 TEST(TrainLocal, LossFallsAndInverseKinematicsBeatsChance) {

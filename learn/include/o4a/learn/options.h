@@ -49,7 +49,7 @@ struct LocalTrainOptions {
   double revisit_far_m = 1.0;
   double revisit_label_weight = 1.0;     // their weight in f†'s cross-entropy (0: they train h only)
   int mine_every = 900;
-  double revisit_radius = 3.25;          // FromConfig: train_ik's (the graph's candidate radius)
+  double revisit_radius = 3.25;          // FromConfig: train_local.revisit_radius, when <= 0 train_ik's
   double label_tolerance_m = 0.1;        // FromConfig: train_ik's
   double label_tolerance_deg = 5.0;
   bool augment = true;                   // brightness/contrast, noise, small shifts
