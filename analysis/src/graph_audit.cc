@@ -269,23 +269,18 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
     }
     return pairs;
   };
-  auto spearman_of = [](const std::vector<DistortionPair>& pairs) {
-    std::vector<double> g, t;
+  auto columns = [](const std::vector<DistortionPair>& pairs, std::vector<double>* t, std::vector<double>* g) {
     for (const auto& p : pairs) {
-      g.push_back(p.graph_distance);
-      t.push_back(p.true_distance);
+      t->push_back(p.true_distance);
+      g->push_back(p.graph_distance);
     }
-    return SpearmanRho(g, t);
   };
   std::vector<DistortionPair> pairs = sample_distortion(graph, &out.unreachable_pairs);
   out.distortion_pairs = static_cast<std::int64_t>(pairs.size());
   if (pairs.size() >= 3) {
     std::vector<double> t, g;
-    for (const auto& p : pairs) {
-      t.push_back(p.true_distance);
-      g.push_back(p.graph_distance);
-    }
-    out.spearman = spearman_of(pairs);
+    columns(pairs, &t, &g);
+    out.spearman = SpearmanRho(g, t);
     const AffineFit fit = FitAffine(t, g);
     out.fit_slope = fit.slope;
     out.fit_intercept = fit.intercept;
@@ -303,7 +298,11 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
       if (out.edges[k].cls != EdgeClass::kSpurious && out.edges[k].cls != EdgeClass::kWormhole) kept.push_back(all[k]);
     std::int64_t unreachable = 0;
     const auto clean = sample_distortion(ConnectivityGraph(n, std::move(kept)), &unreachable);
-    if (clean.size() >= 3) out.spearman_without_false_edges = spearman_of(clean);
+    if (clean.size() >= 3) {
+      std::vector<double> t, g;
+      columns(clean, &t, &g);
+      out.spearman_without_false_edges = SpearmanRho(g, t);
+    }
   }
 
   // The worst edges: wormholes, then other spurious edges, farthest first (straight-line
