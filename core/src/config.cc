@@ -24,13 +24,21 @@ std::vector<std::string> SplitKey(const std::string& key) {
 
 // Returns an invalid node when any part of the path is missing. yaml-cpp's operator[]
 // on a non-const node inserts, so lookups walk with clones of const nodes.
+// A map key may itself hold dots (tuned.yaml: `o4a: {nav.stop_threshold: …}`): when a part is
+// missing, the rest of the path is tried as one literal key.
 YAML::Node Find(const YAML::Node& root, const std::string& key) {
   YAML::Node node = YAML::Clone(root);
-  for (const auto& part : SplitKey(key)) {
+  const auto parts = SplitKey(key);
+  for (size_t i = 0; i < parts.size(); ++i) {
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& const_node = node;
-    YAML::Node child = const_node[part];
-    if (!child.IsDefined()) return YAML::Node(YAML::NodeType::Undefined);
+    YAML::Node child = const_node[parts[i]];
+    if (!child.IsDefined()) {
+      std::string rest = parts[i];
+      for (size_t j = i + 1; j < parts.size(); ++j) rest += "." + parts[j];
+      const YAML::Node literal = const_node[rest];
+      return i + 1 < parts.size() && literal.IsDefined() ? literal : YAML::Node(YAML::NodeType::Undefined);
+    }
     node.reset(child);  // yaml-cpp: operator= would assign the value, not rebind
   }
   return node;

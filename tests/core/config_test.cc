@@ -20,6 +20,17 @@ TEST(Config, ReadsDottedKeysWithFallbacks) {
   EXPECT_TRUE(c.Has("sim.image_width"));
 }
 
+TEST(Config, KeysThatHoldDotsAreFound) {
+  // tuned.yaml's shape: method → config key → value.
+  const Config c = Config::FromString("o4a:\n  nav.stop_threshold: 5.7\n  nav.repulsor_radius: 2.4\n", "tuned");
+  EXPECT_TRUE(c.Has("o4a.nav.stop_threshold"));
+  EXPECT_DOUBLE_EQ(c.GetDouble("o4a.nav.stop_threshold", 0), 5.7);
+  EXPECT_DOUBLE_EQ(c.GetDouble("o4a.nav.repulsor_radius", 0), 2.4);
+  EXPECT_FALSE(c.Has("o4a.nav.missing"));
+  EXPECT_FALSE(c.Has("o4a.nav"));  // a prefix of a dotted key is not a key
+  EXPECT_FALSE(c.Has("sptm.nav.stop_threshold"));
+}
+
 TEST(Config, SetOverridesExistingKeysAndRejectsTypos) {
   Config c = Config::FromString("sim:\n  image_width: 64\n", "t");
   c.Set("sim.image_width=128");
