@@ -160,6 +160,21 @@ grep -q "nav.stop_threshold" "$OUT/tuned.yaml" || fail "calibrate wrote no thres
 "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods o4a \
   --tuned "$OUT/tuned.yaml" --out "$OUT/nav_tuned" >/dev/null 2>&1
 grep -q "tuned.yaml" "$OUT/nav_tuned/navigation_report.md" || fail "eval did not say it used the tuned thresholds"
+# The tuned values are applied: a stop threshold nobody can miss stops every episode at once,
+# one nobody can meet (0) lets every episode run to the step limit.
+for T in 1000000 0; do
+  printf 'o4a:\n  nav.stop_threshold: %s\n' "$T" > "$OUT/stop_$T.yaml"
+  "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods o4a \
+    --tuned "$OUT/stop_$T.yaml" --out "$OUT/nav_stop_$T" >/dev/null 2>&1
+done
+/usr/bin/python3 - "$OUT/nav_stop_1000000/episodes.jsonl" "$OUT/nav_stop_0/episodes.jsonl" <<'PY' \
+  || fail "eval --tuned did not apply the tuned stop threshold"
+import json, sys
+now, never = ([json.loads(l) for l in open(p)] for p in sys.argv[1:3])
+assert now and all(len(e["actions"]) <= 1 and e["status"] == "reached" for e in now), \
+    [(len(e["actions"]), e["status"]) for e in now]
+assert never and all(e["status"] != "reached" for e in never), [e["status"] for e in never]
+PY
 if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods o4a,teleport --out "$OUT/x" 2> "$OUT/m.txt"; then
   fail "an unknown method was accepted"
 fi
