@@ -67,13 +67,16 @@ std::vector<std::string> SplitMethods(const std::string& text) {
   return out;
 }
 
+// The keys `o4a navigate calibrate` tunes (for some method) and tuned.yaml may hold.
+const char* const kTunedKeys[] = {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
+                                  "nav.graph_waypoint_hops"};
+
 // The config of one method: the base config plus its tuned keys (tuned.yaml: method → key → value).
 Config MethodConfig(const Config& base, const std::string& tuned_path, const std::string& method) {
   Config c = base;
   if (tuned_path.empty()) return c;
   const Config tuned = Config::Load(tuned_path);
-  for (const std::string key : {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
-                                "nav.graph_waypoint_hops"}) {
+  for (const std::string key : kTunedKeys) {
     const std::string full = method + "." + key;
     if (tuned.Has(full)) c.Override(key, std::to_string(tuned.GetDouble(full, 0.0)));
   }
@@ -420,8 +423,7 @@ void AddNavigateCommands(CLI::App& app) {
     if (std::ifstream(args->out).good()) {
       const Config old = Config::Load(args->out);
       for (const auto& m : kAllMethods)
-        for (const std::string key : {"nav.stop_threshold", "nav.repulsor_radius",
-                                      "nav.graph_stop_probability", "nav.graph_waypoint_hops"})
+        for (const std::string key : kTunedKeys)
           if (old.Has(m + "." + key)) tuned[m][key] = old.GetDouble(m + "." + key, 0.0);
     }
     for (std::size_t i = 0; i < params.size(); ++i) tuned[method][params[i].key] = result.best[i];
