@@ -68,6 +68,10 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
   stop_fraction: 0.05        # (t, t)
   revisit_fraction: 0.2      # (s, t) of one trajectory, > near_max_offset apart, within revisit_radius in d_h
   revisit_radius: 0          # 0: the graph's candidate radius
+  registered_fraction: 0.0   # pairs of two trajectories within revisit_radius that the trajectories' registration
+                             # through f†'s closures (docs/LEARNING.md) puts > registered_far_m apart: NOT_CONNECTED
+  registered_far_m: 0.75
+  registration_support: 20   # closures that must agree on where one trajectory started in the other's frame
   near_max_offset: 8         # the rest of a batch: random pairs, NOT_CONNECTED
   label_tolerance_m: 0.1     # dead-reckoned motion within this of an action's takes its label
   label_tolerance_deg: 5

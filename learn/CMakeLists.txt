@@ -9,6 +9,8 @@ add_library(o4a_learn
   src/models.cc
   src/networks.cc
   src/options.cc
+  src/latent_neighbours.cc
+  src/registration.cc
   src/revisits.cc
   src/torch_runtime.cc
   src/train_heads.cc

@@ -21,6 +21,20 @@ Motion Motion::Inverse() const {
   return {-(c * x + s * y), -(-s * x + c * y), -theta};
 }
 
+Motion Motion::Then(const Motion& next) const {
+  const double c = std::cos(theta), s = std::sin(theta);
+  return {x + c * next.x - s * next.y, y + s * next.x + c * next.y, WrapAngle(theta + next.theta)};
+}
+
+Motion MotionOfClass(int ik_class, const StepSizes& steps) {
+  switch (ik_class) {
+    case 2: return {steps.forward_m, 0, 0};
+    case 3: return {0, 0, steps.rotate_rad};
+    case 4: return {0, 0, -steps.rotate_rad};
+    default: return {};
+  }
+}
+
 Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j, const StepSizes& steps) {
   Motion m;
   for (std::int64_t t = a; t < j; ++t) {

@@ -21,7 +21,12 @@ StepSizes StepSizesOf(const DatasetReader& data);
 struct Motion {
   double x = 0, y = 0, theta = 0;
   Motion Inverse() const;  // the pose of frame a in frame j's coordinates
+  // The pose of frame k in frame a's coordinates, `next` being k's pose in j's.
+  Motion Then(const Motion& next) const;
 };
+
+// The exact motion of an IK class (1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT).
+Motion MotionOfClass(int ik_class, const StepSizes& steps);
 
 // Integrates actions[a .. j-1] (a <= j, the same trajectory).
 Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j, const StepSizes& steps);

@@ -4,9 +4,9 @@
 #include <chrono>
 #include <cstring>
 #include <cmath>
-#include <nanoflann.hpp>
 #include <sstream>
 
+#include "latent_neighbours.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
@@ -77,22 +77,6 @@ double MedianStepDistance(const Embeddings& e, const DatasetReader& data) {
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2];
 }
-
-namespace {
-
-// nanoflann adaptor over the rows of one environment's embeddings.
-struct EmbeddingCloud {
-  const Embeddings& e;
-  std::int64_t begin, count;
-  size_t kdtree_get_point_count() const { return static_cast<size_t>(count); }
-  float kdtree_get_pt(size_t i, size_t d) const { return e.row(begin + static_cast<std::int64_t>(i))[d]; }
-  template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
-};
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, EmbeddingCloud>, EmbeddingCloud, -1,
-                                                   std::uint32_t>;
-
-}  // namespace
 
 ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const DatasetReader& data,
                              const GraphBuildOptions& o, double margin_pos, double margin_neg,
@@ -166,20 +150,9 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
         if (progress) progress(++work_done, work_total, "");
       }
     } else {
-      EmbeddingCloud cloud{e, begin, end - begin};
-      KdTree tree(static_cast<int>(e.dim), cloud, nanoflann::KDTreeSingleIndexAdaptorParams(20));
-      tree.buildIndex();
-      std::vector<std::pair<std::uint32_t, float>> found;
-      const float r2 = static_cast<float>(s.radius * s.radius);
-      for (std::int64_t i = begin; i < end; ++i) {
-        found.clear();
-        tree.radiusSearch(e.row(i), r2, found, nanoflann::SearchParams(32, 0.0f, false));
-        for (const auto& f : found) {
-          const std::int64_t j = begin + f.first;
-          if (j != i) add(i, j);
-        }
+      ForEachPairWithin(e, begin, end, s.radius, add, [&](std::int64_t) {
         if (progress) progress(++work_done, work_total, "");
-      }
+      });
     }
   }
   flush();

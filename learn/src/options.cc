@@ -102,11 +102,14 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
 bool IkRefineOptions::IsValid(std::string* why) const {
   if (steps < 0 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_ik: steps >= 0, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
-  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction, revisit_fraction})
+  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction, revisit_fraction, registered_fraction})
     if (!(f >= 0 && f <= 1)) return Fail(why, "train_ik: fractions in [0, 1]");
-  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction + revisit_fraction > 1.0 + 1e-9)
+  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction + revisit_fraction + registered_fraction >
+      1.0 + 1e-9)
     return Fail(why, "train_ik: the fractions must sum to at most 1 (the rest are random pairs)");
   if (near_max_offset < 2) return Fail(why, "train_ik.near_max_offset >= 2");
+  if (!(registered_far_m > 0) || registration_support < 2)
+    return Fail(why, "train_ik: registered_far_m > 0 and registration_support >= 2");
   if (!(label_tolerance_m > 0 && label_tolerance_deg > 0)) return Fail(why, "train_ik: label tolerances must be positive");
   if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_ik.validation_fraction in [0, 0.5)");
   return true;
@@ -123,6 +126,9 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.stop_fraction = c.GetDouble("train_ik.stop_fraction", o.stop_fraction);
   o.revisit_fraction = c.GetDouble("train_ik.revisit_fraction", o.revisit_fraction);
   o.revisit_radius = RevisitRadiusOf(c);
+  o.registered_fraction = c.GetDouble("train_ik.registered_fraction", o.registered_fraction);
+  o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
+  o.registration_support = static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
   o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);

@@ -4,10 +4,12 @@
 #include <sstream>
 
 #include "dead_reckoning.h"
-#include "frame_store.h"
 #include "embedding_rows.h"
+#include "frame_store.h"
+#include "latent_neighbours.h"
 #include "module_io.h"
 #include "networks.h"
+#include "registration.h"
 #include "revisits.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
@@ -28,7 +30,11 @@ std::string IkRefineSummary::BriefReport() const {
     << ", loss " << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << action_accuracy_before
     << " -> " << action_accuracy_after << ", near pairs rejected " << near_rejection_before << " -> "
     << near_rejection_after << ", revisits rejected " << revisit_rejection_before << " -> " << revisit_rejection_after
-    << " (" << val_pairs << " pairs; " << revisit_pairs << " training revisits), " << seconds << " s";
+    << " (" << val_pairs << " pairs; " << revisit_pairs << " training revisits)";
+  if (registered_trajectory_pairs > 0)
+    s << ", far registered pairs rejected " << registered_rejection_before << " -> " << registered_rejection_after << " ("
+      << registered_pairs << " training pairs, " << registered_trajectory_pairs << " trajectory pairs registered)";
+  s << ", " << seconds << " s";
   return s.str();
 }
 
@@ -43,9 +49,9 @@ LabelTolerance ToleranceOf(const IkRefineOptions& o) {
 class PairSampler {
  public:
   PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps,
-              LabelledPairs revisits)
+              LabelledPairs revisits, LabelledPairs registered)
       : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps), tolerance_(ToleranceOf(o)),
-        revisits_(std::move(revisits)) {}
+        revisits_(std::move(revisits)), registered_(std::move(registered)) {}
 
   void Draw(Rng& rng, int count, LabelledPairs* out) const {
     for (int k = 0; k < count; ++k) {
@@ -74,6 +80,10 @@ class PairSampler {
       } else if (r < (edge += o_.revisit_fraction) && !revisits_.from.empty()) {
         const size_t k = rng.UniformInt(revisits_.from.size());
         out->Add(revisits_.from[k], revisits_.to[k], static_cast<int>(revisits_.label[k]));
+        continue;
+      } else if (r < (edge += o_.registered_fraction) && !registered_.from.empty()) {
+        const size_t k = rng.UniformInt(registered_.from.size());
+        out->Add(registered_.from[k], registered_.to[k], 0);
         continue;
       }
       // Random pairs: different places almost surely (the paper's negatives), but never
@@ -111,11 +121,59 @@ class PairSampler {
   const IkRefineOptions& o_;
   StepSizes steps_;
   LabelTolerance tolerance_;
-  LabelledPairs revisits_;
+  LabelledPairs revisits_, registered_;
 };
 
 RevisitSearch SearchOf(const IkRefineOptions& o, StepSizes steps) {
   return {o.near_max_offset, o.revisit_radius, steps, ToleranceOf(o)};
+}
+
+struct RegisteredPairs {
+  LabelledPairs train, validation;  // validation: pairs with a held-out trajectory (at most 4,000)
+  std::int64_t trajectory_pairs = 0;
+};
+
+// Pairs of two trajectories within the revisit radius that the registration through f†'s own
+// closures among them puts more than far_m apart, as NOT_CONNECTED.
+RegisteredPairs FindRegisteredPairs(IkNet& ik, const Chains& chains, const Embeddings& e, const IkRefineOptions& o,
+                                    StepSizes steps, const std::function<bool(std::int32_t)>& held_out) {
+  std::vector<std::int64_t> from, to;
+  for (size_t env = 0; env + 1 < chains.env_offsets.size(); ++env)
+    ForEachPairWithin(e, chains.env_offsets[env], chains.env_offsets[env + 1], o.revisit_radius,
+                      [&](std::int64_t i, std::int64_t j) {
+                        if (chains.trajectory[i] == chains.trajectory[j]) return;
+                        from.push_back(i);
+                        to.push_back(j);
+                      });
+  std::vector<Closure> closures;
+  {
+    torch::NoGradGuard no_grad;
+    ik->eval();
+    constexpr size_t kBatch = 65536;
+    for (size_t b = 0; b < from.size(); b += kBatch) {
+      const size_t n = std::min(kBatch, from.size() - b);
+      const std::vector<std::int64_t> f(from.begin() + b, from.begin() + b + n), t(to.begin() + b, to.begin() + b + n);
+      const auto pred = ik->forward(EmbeddingRows(e, f), EmbeddingRows(e, t)).argmax(1).contiguous();
+      const auto p = pred.accessor<std::int64_t, 1>();
+      for (size_t k = 0; k < n; ++k)
+        if (p[k] != 0) closures.push_back({f[k], t[k], static_cast<int>(p[k])});
+    }
+  }
+  const TrajectoryRegistration registration(chains, steps, closures, {o.registration_support});
+  RegisteredPairs out;
+  out.trajectory_pairs = registration.registered_pairs();
+  for (size_t k = 0; k < from.size(); ++k) {
+    const auto m = registration.Relative(from[k], to[k]);
+    if (!m) continue;
+    const float d = static_cast<float>(std::hypot(m->x, m->y));
+    if (d <= o.registered_far_m) continue;
+    const bool val = held_out(chains.trajectory[from[k]]) || held_out(chains.trajectory[to[k]]);
+    if (!val)
+      out.train.Add(from[k], to[k], 0, d);
+    else if (out.validation.size() < 4000)
+      out.validation.Add(from[k], to[k], 0, d);
+  }
+  return out;
 }
 
 // The share of pairs whose predicted class equals the label.
@@ -163,17 +221,24 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
       if (all.label[k] == 0) val_revisits.Add(all.from[k], all.to[k], 0);
   }
   const std::int64_t revisit_count = static_cast<std::int64_t>(revisits.from.size());
-  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits)),
-      validation(chains, val_anchors, o, steps, {});
-  LabelledPairs val_consecutive, val_near;
-  validation.Validation(2000, &val_consecutive, &val_near);
 
   torch::manual_seed(static_cast<std::int64_t>(o.seed));
   IkNet ik(info.model);
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
+  RegisteredPairs registered;
+  if (o.registered_fraction > 0) registered = FindRegisteredPairs(ik, chains, e, o, steps, held_out);
+  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits), registered.train),
+      validation(chains, val_anchors, o, steps, {}, {});
+  LabelledPairs val_consecutive, val_near;
+  validation.Validation(2000, &val_consecutive, &val_near);
+
   IkRefineSummary summary;
-  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() + val_revisits.from.size());
+  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() + val_revisits.from.size() +
+                                                registered.validation.size());
+  summary.registered_trajectory_pairs = registered.trajectory_pairs;
+  summary.registered_pairs = static_cast<std::int64_t>(registered.train.size());
   ik->eval();
+  summary.registered_rejection_before = Accuracy(ik, e, registered.validation);
   summary.action_accuracy_before = Accuracy(ik, e, val_consecutive);
   summary.near_rejection_before = Accuracy(ik, e, val_near);
   summary.revisit_rejection_before = Accuracy(ik, e, val_revisits);
@@ -211,6 +276,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   summary.action_accuracy_after = Accuracy(ik, e, val_consecutive);
   summary.near_rejection_after = Accuracy(ik, e, val_near);
   summary.revisit_rejection_after = Accuracy(ik, e, val_revisits);
+  summary.registered_rejection_after = Accuracy(ik, e, registered.validation);
   SaveModule(ik, InverseKinematicsPath(bundle_dir));
   info.ik_refined = true;
   WriteBundleInfo(bundle_dir, info);

@@ -18,6 +18,7 @@
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
 #include "../../learn/src/dead_reckoning.h"  // internal: the labels f† is refined on
+#include "../../learn/src/registration.h"   // internal: trajectories registered through closures
 #include "../../learn/src/revisits.h"       // internal: the revisits h and f† learn from
 
 namespace o4a::learn {
@@ -281,6 +282,68 @@ TEST(Revisits, PairsOfOneLoopAreLabelledByDeadReckoning) {
   for (std::int32_t i = 0; i < n; ++i) e.values[2 * i] = static_cast<float>(2 * i);
   EXPECT_EQ(FindRevisits(c, e, search, [](std::int32_t) { return true; }).size(), 0u);
 }
+
+TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
+  // Trajectory A: 20 steps forward from the world origin. Trajectory B: starts at A's frame 4
+  // (1 m ahead), turns left twice (30°) and back, then drives on along A's line. B's start in
+  // A's frame is (1 m, 0, 0), which only the closures can tell.
+  Chains c;
+  for (int k = 0; k < 20; ++k) c.actions.push_back(1);
+  c.actions.push_back(kNoAction);
+  c.actions.insert(c.actions.end(), {2, 2, 3, 3});
+  for (int k = 0; k < 12; ++k) c.actions.push_back(1);
+  c.actions.push_back(kNoAction);
+  const std::int32_t n = static_cast<std::int32_t>(c.actions.size()), b0 = 21;
+  c.trajectory.assign(n, 0);
+  std::fill(c.trajectory.begin() + b0, c.trajectory.end(), 1);
+  c.traj_begin = {0, b0};
+  c.traj_end = {b0, n};
+  const StepSizes steps;
+  // True closures: B's frame b0 + 4 + k is A's frame 4 + k (STOP), one FORWARD ahead of A's
+  // 3 + k; and a few look-alike pairs that agree with nothing.
+  std::vector<Closure> closures;
+  for (int k = 0; k <= 12; ++k) {
+    closures.push_back({4 + k, b0 + 4 + k, 1});
+    closures.push_back({3 + k, b0 + 4 + k, 2});
+  }
+  for (int k = 0; k < 5; ++k) closures.push_back({k, b0 + 16 - k, 1});
+  RegistrationOptions o;
+  o.min_support = 10;
+  const TrajectoryRegistration reg(c, steps, closures, o);
+  EXPECT_EQ(reg.registered_pairs(), 1);
+  // B's first frame is A's frame 4: the same pose.
+  const auto same = reg.Relative(4, b0);
+  ASSERT_TRUE(same.has_value());
+  EXPECT_NEAR(std::hypot(same->x, same->y), 0.0, 1e-9);
+  EXPECT_NEAR(same->theta, 0.0, 1e-9);
+  // B's frame b0 + 1 is turned 15° left at A's frame 4: one LEFT from it, a RIGHT back.
+  const auto left = reg.Relative(4, b0 + 1);
+  ASSERT_TRUE(left.has_value());
+  EXPECT_EQ(IkClassOf(*left, steps), 3);
+  EXPECT_EQ(IkClassOf(*reg.Relative(b0 + 1, 4), steps), 4);
+  // A look-alike pair among the outliers: A's frame 0 and B's frame b0 + 16 (A's 16), 4 m apart.
+  const auto far = reg.Relative(0, b0 + 16);
+  ASSERT_TRUE(far.has_value());
+  EXPECT_NEAR(far->x, 4.0, 1e-9);
+  EXPECT_NEAR(far->y, 0.0, 1e-9);
+  // One trajectory: plain dead reckoning.
+  EXPECT_NEAR(reg.Relative(2, 7)->x, 1.25, 1e-9);
+
+  // Too few agreeing closures: not registered, nothing said across the two.
+  o.min_support = 40;
+  const TrajectoryRegistration weak(c, steps, closures, o);
+  EXPECT_EQ(weak.registered_pairs(), 0);
+  EXPECT_FALSE(weak.Relative(4, b0).has_value());
+  // More outliers than before, scattered: the mode still follows the agreeing ones.
+  std::vector<Closure> noisy = closures;
+  for (int k = 0; k < 8; ++k) noisy.push_back({19 - k, b0 + 5 + (2 * k) % 7, 1 + k % 4});
+  o.min_support = 10;
+  const TrajectoryRegistration robust(c, steps, noisy, o);
+  const auto start = robust.Relative(4, b0);
+  ASSERT_TRUE(start.has_value());
+  EXPECT_NEAR(std::hypot(start->x, start->y), 0.0, 1e-9);
+}
+
 
 TEST(TrainLocal, MinedRevisitsTrainAndResumeExactly) {
   const auto data = DatasetReader::Open(DataPath());

@@ -79,6 +79,12 @@ struct IkRefineOptions {
   // the actions between them: places seen twice, and look-alike places, with their true label.
   double revisit_fraction = 0.0;
   double revisit_radius = 0.0;        // <= 0: the graph's candidate radius
+  // Registered pairs: pairs of two trajectories within revisit_radius that the registration of
+  // the trajectories through f†'s own closures (learn/src/registration.h) puts more than
+  // registered_far_m apart — look-alike places across trajectories — as NOT_CONNECTED.
+  double registered_fraction = 0.0;
+  double registered_far_m = 0.75;
+  int registration_support = 20;      // closures that must agree to register two trajectories
   int near_max_offset = 8;
   // A near pair whose dead-reckoned motion is this close to one action's takes its label.
   double label_tolerance_m = 0.001;

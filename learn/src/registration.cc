@@ -1,0 +1,75 @@
+#include "registration.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "o4a/core/pose.h"
+
+namespace o4a::learn {
+
+namespace {
+
+bool Agree(const Motion& a, const Motion& b, const RegistrationOptions& o) {
+  return std::hypot(a.x - b.x, a.y - b.y) < o.tolerance_m && std::abs(WrapAngle(a.theta - b.theta)) < o.tolerance_rad;
+}
+
+// The implied start that most others agree with (up to 256 tried), refined as the mean of
+// those that agree with it; nullopt when fewer than min_support do.
+std::optional<Motion> Mode(const std::vector<Motion>& starts, const RegistrationOptions& o) {
+  if (static_cast<int>(starts.size()) < o.min_support) return std::nullopt;
+  const size_t stride = std::max<size_t>(1, starts.size() / 256);
+  size_t best = 0;
+  int best_support = -1;
+  for (size_t c = 0; c < starts.size(); c += stride) {
+    int support = 0;
+    for (const auto& s : starts) support += Agree(starts[c], s, o);
+    if (support > best_support) {
+      best_support = support;
+      best = c;
+    }
+  }
+  if (best_support < o.min_support) return std::nullopt;
+  double x = 0, y = 0, cs = 0, sn = 0;
+  for (const auto& s : starts)
+    if (Agree(starts[best], s, o)) {
+      x += s.x;
+      y += s.y;
+      cs += std::cos(s.theta);
+      sn += std::sin(s.theta);
+    }
+  return Motion{x / best_support, y / best_support, std::atan2(sn, cs)};
+}
+
+}  // namespace
+
+TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepSizes& steps,
+                                               const std::vector<Closure>& closures, const RegistrationOptions& o)
+    : chains_(chains), from_start_(static_cast<size_t>(chains.size())) {
+  for (size_t t = 0; t < chains.traj_begin.size(); ++t)
+    for (std::int64_t f = chains.traj_begin[t]; f + 1 < chains.traj_end[t]; ++f)
+      from_start_[f + 1] = from_start_[f].Then(IntegrateActions(chains.actions, f, f + 1, steps));
+  std::map<std::pair<int, int>, std::vector<Motion>> implied;
+  for (const auto& c : closures) {
+    const int a = chains.trajectory[c.from], b = chains.trajectory[c.to];
+    if (a == b) continue;
+    // P_to = P_from · M(class): B's start in A's frame is R_from · M · R_to⁻¹.
+    const Motion start = from_start_[c.from].Then(MotionOfClass(c.ik_class, steps)).Then(from_start_[c.to].Inverse());
+    if (a < b)
+      implied[{a, b}].push_back(start);
+    else
+      implied[{b, a}].push_back(start.Inverse());
+  }
+  for (const auto& [pair, starts] : implied)
+    if (const auto mode = Mode(starts, o)) start_of_[pair] = *mode;
+}
+
+std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int64_t j) const {
+  const int a = chains_.trajectory[i], b = chains_.trajectory[j];
+  if (a == b) return from_start_[i].Inverse().Then(from_start_[j]);
+  const auto found = start_of_.find({std::min(a, b), std::max(a, b)});
+  if (found == start_of_.end()) return std::nullopt;
+  const Motion b_in_a = a < b ? found->second : found->second.Inverse();
+  return from_start_[i].Inverse().Then(b_in_a).Then(from_start_[j]);
+}
+
+}  // namespace o4a::learn

@@ -1,0 +1,49 @@
+#pragma once
+// Trajectories placed relative to one another through f†'s loop closures, from the actions
+// alone (no pose). Dead reckoning gives every frame's pose in its trajectory's first frame, so
+// a closure (i, j) with f†'s action between trajectories A and B implies where B started in
+// A's frame. True closures agree on it; look-alike places scatter. The mode of the implied
+// starts, when enough closures support it, registers the pair — the classic consistency test
+// of loop closures against odometry — and dead reckoning then tells how far apart any frame of
+// A is from any frame of B: the cross-trajectory labels f† cannot get from one trajectory.
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <utility>
+#include <vector>
+
+#include "chains.h"
+#include "dead_reckoning.h"
+
+namespace o4a::learn {
+
+struct Closure {
+  std::int64_t from = 0, to = 0;
+  int ik_class = 1;  // f†'s class for (from, to): 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT
+};
+
+struct RegistrationOptions {
+  int min_support = 20;        // closures that must agree on a pair's transform
+  double tolerance_m = 0.3;    // "agree": implied starts within about one action of each other
+  double tolerance_rad = 0.17453292519943295;  // 10°
+};
+
+class TrajectoryRegistration {
+ public:
+  // Closures within one trajectory are ignored (dead reckoning already relates its frames).
+  TrajectoryRegistration(const Chains& chains, const StepSizes& steps, const std::vector<Closure>& closures,
+                         const RegistrationOptions& options);
+
+  // The pose of frame j in frame i's coordinates: by dead reckoning on one trajectory, through
+  // the registration across two; nullopt when their trajectories are not registered.
+  std::optional<Motion> Relative(std::int64_t i, std::int64_t j) const;
+
+  std::int64_t registered_pairs() const { return static_cast<std::int64_t>(start_of_.size()); }
+
+ private:
+  const Chains& chains_;
+  std::vector<Motion> from_start_;                    // each frame's pose in its trajectory's first frame
+  std::map<std::pair<int, int>, Motion> start_of_;    // (A < B) -> B's first frame in A's first frame
+};
+
+}  // namespace o4a::learn
