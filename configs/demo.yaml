@@ -50,6 +50,8 @@ train_local:
   revisit_radius: 0          # mined within this d_h; 0: train_ik.revisit_radius (the graph's candidate radius)
   revisit_label_weight: 1.0  # their weight in f†'s cross-entropy (0: they train h only)
   mine_every: 900            # steps between minings (all frames re-embedded, ~10 s)
+  mine_registered: false     # each mining also adds cross-trajectory look-alikes: pairs the registration of the
+                             # trajectories through f†'s closures puts > train_ik.registered_far_m apart
   augment: true
   validation_fraction: 0.05
   checkpoint_every: 100
@@ -89,6 +91,7 @@ train_geodesic:
   learning_rate: 5.0e-4
   sources: 64
   resample_every: 250
+  predicted_fraction: 0.0  # pairs whose first node is f's prediction of it (what the navigator scores); 0: the paper
   checkpoint_every: 500
   log_every: 20
 nav:

@@ -49,6 +49,7 @@ train_local:
   revisit_radius: 0          # mined within this d_h; 0: train_ik.revisit_radius (the graph's candidate radius)
   revisit_label_weight: 1.0
   mine_every: 900
+  mine_registered: false
   augment: true
   validation_fraction: 0.05
   checkpoint_every: 100

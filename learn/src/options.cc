@@ -91,6 +91,9 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   if (o.revisit_radius <= 0) o.revisit_radius = RevisitRadiusOf(c);
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
+  o.mine_registered = c.GetBool("train_local.mine_registered", o.mine_registered);
+  o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
+  o.registration_support = static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
   o.augment = c.GetBool("train_local.augment", o.augment);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
@@ -160,6 +163,7 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || sources < 1 || resample_every < 1 ||
       checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
+  if (!(predicted_fraction >= 0 && predicted_fraction <= 1)) return Fail(why, "train_geodesic.predicted_fraction in [0, 1]");
   return true;
 }
 
@@ -170,6 +174,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.learning_rate = c.GetDouble("train_geodesic.learning_rate", o.learning_rate);
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
+  o.predicted_fraction = c.GetDouble("train_geodesic.predicted_fraction", o.predicted_fraction);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_geodesic.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_geodesic.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "latent_neighbours.h"
 #include "o4a/core/pose.h"
 
 namespace o4a::learn {
@@ -70,6 +71,37 @@ std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int6
   if (found == start_of_.end()) return std::nullopt;
   const Motion b_in_a = a < b ? found->second : found->second.Inverse();
   return from_start_[i].Inverse().Then(b_in_a).Then(from_start_[j]);
+}
+
+RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, const StepSizes& steps,
+                                    const RegisteredSearch& search, const PairClassifier& classify,
+                                    const std::function<bool(std::int32_t)>& held_out) {
+  std::vector<std::int64_t> from, to;
+  for (size_t env = 0; env + 1 < chains.env_offsets.size(); ++env)
+    ForEachPairWithin(e, chains.env_offsets[env], chains.env_offsets[env + 1], search.radius,
+                      [&](std::int64_t i, std::int64_t j) {
+                        if (chains.trajectory[i] == chains.trajectory[j]) return;
+                        from.push_back(i);
+                        to.push_back(j);
+                      });
+  const std::vector<int> classes = classify(from, to);
+  std::vector<Closure> closures;
+  for (size_t k = 0; k < from.size(); ++k)
+    if (classes[k] != 0) closures.push_back({from[k], to[k], classes[k]});
+  const TrajectoryRegistration registration(chains, steps, closures, {search.min_support});
+  RegisteredPairs out;
+  out.trajectory_pairs = registration.registered_pairs();
+  for (size_t k = 0; k < from.size(); ++k) {
+    const auto m = registration.Relative(from[k], to[k]);
+    if (!m) continue;
+    const float d = static_cast<float>(std::hypot(m->x, m->y));
+    if (d <= search.far_m) continue;
+    if (!held_out(chains.trajectory[from[k]]) && !held_out(chains.trajectory[to[k]]))
+      out.train.Add(from[k], to[k], 0, d);
+    else if (out.validation.size() < 4000)
+      out.validation.Add(from[k], to[k], 0, d);
+  }
+  return out;
 }
 
 }  // namespace o4a::learn

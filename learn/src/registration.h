@@ -7,6 +7,7 @@
 // of loop closures against odometry — and dead reckoning then tells how far apart any frame of
 // A is from any frame of B: the cross-trajectory labels f† cannot get from one trajectory.
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <utility>
@@ -14,6 +15,7 @@
 
 #include "chains.h"
 #include "dead_reckoning.h"
+#include "revisits.h"
 
 namespace o4a::learn {
 
@@ -45,5 +47,28 @@ class TrajectoryRegistration {
   std::vector<Motion> from_start_;                    // each frame's pose in its trajectory's first frame
   std::map<std::pair<int, int>, Motion> start_of_;    // (A < B) -> B's first frame in A's first frame
 };
+
+// f†'s classes (0 NOT_CONNECTED … 4 RIGHT) for the pairs (from[k], to[k]).
+using PairClassifier =
+    std::function<std::vector<int>(const std::vector<std::int64_t>& from, const std::vector<std::int64_t>& to)>;
+
+struct RegisteredSearch {
+  double radius = 3.25;  // candidate pairs within this d_h
+  double far_m = 0.75;   // registered further apart than this: NOT_CONNECTED
+  int min_support = 20;
+};
+
+struct RegisteredPairs {
+  LabelledPairs train;       // pairs of two kept trajectories
+  LabelledPairs validation;  // pairs with a held-out trajectory (at most 4,000)
+  std::int64_t trajectory_pairs = 0;  // pairs of trajectories registered
+};
+
+// Every pair of two trajectories within the radius is classified; the closures among them
+// register the trajectories; the pairs the registration puts more than far_m apart are
+// returned as NOT_CONNECTED, with their distance.
+RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, const StepSizes& steps,
+                                    const RegisteredSearch& search, const PairClassifier& classify,
+                                    const std::function<bool(std::int32_t)>& held_out);
 
 }  // namespace o4a::learn

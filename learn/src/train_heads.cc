@@ -139,6 +139,20 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   CheckInputs(e, g, info);
   std::int32_t n_components = 0;
   const auto component = g.WeakComponents(&n_components);
+  // f and each node's chain predecessor (with its recorded action), for predicted_fraction.
+  FkNet fk(info.model);
+  std::vector<std::int32_t> predecessor(static_cast<size_t>(g.num_nodes()), -1);
+  std::vector<std::int64_t> predecessor_action(predecessor.size(), 0);
+  if (o.predicted_fraction > 0) {
+    if (!info.has_fk) throw InputError(bundle_dir, "fk", "train_geodesic.predicted_fraction needs f (run `o4a train fk` first)");
+    LoadModule(fk, ForwardKinematicsPath(bundle_dir));
+    fk->eval();
+    for (const auto& edge : g.Edges())
+      if (edge.chain && edge.action >= 0) {
+        predecessor[edge.target] = edge.source;
+        predecessor_action[edge.target] = edge.action;
+      }
+  }
   std::vector<HeadTrainSummary> out;
   const int n_env = static_cast<int>(e.env_names.size());
   for (int env = 0; env < n_env; ++env) {
@@ -162,7 +176,11 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
     const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"geodesic", net.get()}};
     Checkpoint state;
     // Sources are re-drawn every resample_every steps from a stream of their own keyed
-    // by the round, so a resumed run rebuilds exactly the sources it had.
+    // by the round, so a resumed run rebuilds exactly the sources it had. Every other one is
+    // a goal: Dijkstra on the reversed graph gives every node's distance *to* it, so the
+    // first argument — the candidate waypoint when navigating — sees every node, not only the
+    // few sources of a round.
+    const ConnectivityGraph reversed = g.Reversed();
     std::vector<std::int64_t> sources;
     std::vector<std::vector<float>> dist;
     int round = -1;
@@ -172,7 +190,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       dist.clear();
       for (int s = 0; s < o.sources; ++s) {
         const std::int64_t src = begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
-        const auto d = g.Dijkstra(static_cast<std::int32_t>(src));
+        const auto d = (s % 2 ? reversed : g).Dijkstra(static_cast<std::int32_t>(src));
         sources.push_back(src);
         dist.emplace_back(d.begin() + begin, d.begin() + end);
       }
@@ -212,15 +230,33 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
           const size_t s = rng.UniformInt(sources.size());
           const std::int64_t t = static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(end - begin)));
           if (std::isfinite(dist[s][t]) || attempt == 31) {
-            bs[k] = sources[s];
-            bt[k] = begin + t;
+            // Odd sources are goals (see resample): the pair is (node, goal).
+            const std::int64_t node = std::isfinite(dist[s][t]) ? begin + t : sources[s];  // else the trivial pair
+            bs[k] = s % 2 ? node : sources[s];
+            bt[k] = s % 2 ? sources[s] : node;
             target[k] = std::isfinite(dist[s][t]) ? dist[s][t] : 0.0f;
-            if (!std::isfinite(dist[s][t])) bt[k] = sources[s];  // fall back to the trivial pair
             break;
           }
         }
       }
-      const auto pred = net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt));
+      auto xs = EmbeddingRows(e, bs);
+      if (o.predicted_fraction > 0) {
+        // Where the navigator evaluates p+: f's prediction of the node from the frame before it.
+        std::vector<std::int64_t> rows, from, actions;
+        for (int k = 0; k < o.batch_size; ++k)
+          if (predecessor[bs[k]] >= 0 && rng.Uniform() < o.predicted_fraction) {
+            rows.push_back(k);
+            from.push_back(predecessor[bs[k]]);
+            actions.push_back(predecessor_action[bs[k]]);
+          }
+        if (!rows.empty()) {
+          torch::NoGradGuard no_grad;
+          const auto n = static_cast<std::int64_t>(rows.size());
+          xs.index_copy_(0, torch::from_blob(rows.data(), {n}, torch::kInt64),
+                         fk->forward(EmbeddingRows(e, from), torch::from_blob(actions.data(), {n}, torch::kInt64)));
+        }
+      }
+      const auto pred = net->forward(xs, EmbeddingRows(e, bt));
       // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
       const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
       optimizer.zero_grad();

@@ -6,7 +6,7 @@
 #include "dead_reckoning.h"
 #include "embedding_rows.h"
 #include "frame_store.h"
-#include "latent_neighbours.h"
+#include "ik_classes.h"
 #include "module_io.h"
 #include "networks.h"
 #include "registration.h"
@@ -124,56 +124,12 @@ class PairSampler {
   LabelledPairs revisits_, registered_;
 };
 
-RevisitSearch SearchOf(const IkRefineOptions& o, StepSizes steps) {
-  return {o.near_max_offset, o.revisit_radius, steps, ToleranceOf(o)};
+RegisteredSearch RegisteredSearchOf(const IkRefineOptions& o) {
+  return {o.revisit_radius, o.registered_far_m, o.registration_support};
 }
 
-struct RegisteredPairs {
-  LabelledPairs train, validation;  // validation: pairs with a held-out trajectory (at most 4,000)
-  std::int64_t trajectory_pairs = 0;
-};
-
-// Pairs of two trajectories within the revisit radius that the registration through f†'s own
-// closures among them puts more than far_m apart, as NOT_CONNECTED.
-RegisteredPairs FindRegisteredPairs(IkNet& ik, const Chains& chains, const Embeddings& e, const IkRefineOptions& o,
-                                    StepSizes steps, const std::function<bool(std::int32_t)>& held_out) {
-  std::vector<std::int64_t> from, to;
-  for (size_t env = 0; env + 1 < chains.env_offsets.size(); ++env)
-    ForEachPairWithin(e, chains.env_offsets[env], chains.env_offsets[env + 1], o.revisit_radius,
-                      [&](std::int64_t i, std::int64_t j) {
-                        if (chains.trajectory[i] == chains.trajectory[j]) return;
-                        from.push_back(i);
-                        to.push_back(j);
-                      });
-  std::vector<Closure> closures;
-  {
-    torch::NoGradGuard no_grad;
-    ik->eval();
-    constexpr size_t kBatch = 65536;
-    for (size_t b = 0; b < from.size(); b += kBatch) {
-      const size_t n = std::min(kBatch, from.size() - b);
-      const std::vector<std::int64_t> f(from.begin() + b, from.begin() + b + n), t(to.begin() + b, to.begin() + b + n);
-      const auto pred = ik->forward(EmbeddingRows(e, f), EmbeddingRows(e, t)).argmax(1).contiguous();
-      const auto p = pred.accessor<std::int64_t, 1>();
-      for (size_t k = 0; k < n; ++k)
-        if (p[k] != 0) closures.push_back({f[k], t[k], static_cast<int>(p[k])});
-    }
-  }
-  const TrajectoryRegistration registration(chains, steps, closures, {o.registration_support});
-  RegisteredPairs out;
-  out.trajectory_pairs = registration.registered_pairs();
-  for (size_t k = 0; k < from.size(); ++k) {
-    const auto m = registration.Relative(from[k], to[k]);
-    if (!m) continue;
-    const float d = static_cast<float>(std::hypot(m->x, m->y));
-    if (d <= o.registered_far_m) continue;
-    const bool val = held_out(chains.trajectory[from[k]]) || held_out(chains.trajectory[to[k]]);
-    if (!val)
-      out.train.Add(from[k], to[k], 0, d);
-    else if (out.validation.size() < 4000)
-      out.validation.Add(from[k], to[k], 0, d);
-  }
-  return out;
+RevisitSearch SearchOf(const IkRefineOptions& o, StepSizes steps) {
+  return {o.near_max_offset, o.revisit_radius, steps, ToleranceOf(o)};
 }
 
 // The share of pairs whose predicted class equals the label.
@@ -226,7 +182,9 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   IkNet ik(info.model);
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
   RegisteredPairs registered;
-  if (o.registered_fraction > 0) registered = FindRegisteredPairs(ik, chains, e, o, steps, held_out);
+  if (o.registered_fraction > 0)
+    registered = FindRegisteredPairs(chains, e, steps, RegisteredSearchOf(o), 
+                                     [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); }, held_out);
   const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits), registered.train),
       validation(chains, val_anchors, o, steps, {}, {});
   LabelledPairs val_consecutive, val_near;

@@ -9,6 +9,8 @@
 #include "frame_store.h"
 #include "module_io.h"
 #include "networks.h"
+#include "ik_classes.h"
+#include "registration.h"
 #include "revisits.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
@@ -30,7 +32,7 @@ std::string LocalTrainSummary::BriefReport() const {
     << val_pairs << " pairs)";
   if (mined_connected + mined_not_connected > 0)
     s << "; mined revisits: " << mined_connected << " connected, " << mined_not_connected << " not (" << mined_far
-      << " far)";
+      << " far, " << mined_registered << " of them registered pairs of two trajectories)";
   s << ", " << seconds << " s";
   return s.str();
 }
@@ -84,7 +86,8 @@ torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, 
 
 // The mined revisits as a buffer, so that a checkpoint holds them with the weights and a
 // resumed run trains on the same pairs as an uninterrupted one. Rows: from, to, IK label,
-// far (1 when dead reckoning puts them more than revisit_far_m apart).
+// far (1 when dead reckoning puts them more than revisit_far_m apart, 2 for registered pairs
+// of two trajectories).
 struct MinedRevisitsImpl : torch::nn::Module {
   MinedRevisitsImpl() { rows = register_buffer("rows", torch::zeros({0, 4}, torch::kInt64)); }
   torch::Tensor rows;
@@ -92,8 +95,9 @@ struct MinedRevisitsImpl : torch::nn::Module {
 TORCH_MODULE(MinedRevisits);
 
 // Every frame through h (no augmentation, eval mode), then the revisits of the training
-// trajectories.
-torch::Tensor MineRevisits(BackboneNet& backbone, const FrameStore& store, const RevisitSearch& search, double far_m,
+// trajectories and, when `registered` is given, the far registered pairs between them.
+torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store, const RevisitSearch& search,
+                           double far_m, const RegisteredSearch* registered,
                            const std::function<bool(std::int32_t)>& keep) {
   torch::NoGradGuard no_grad;
   backbone->eval();
@@ -113,13 +117,26 @@ torch::Tensor MineRevisits(BackboneNet& backbone, const FrameStore& store, const
   }
   backbone->train();
   const LabelledPairs pairs = FindRevisits(store, e, search, keep);
-  auto rows = torch::empty({static_cast<std::int64_t>(pairs.size()), 4}, torch::kInt64);
+  LabelledPairs across;
+  if (registered)
+    across = FindRegisteredPairs(store, e, search.steps, *registered,
+                                 [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); },
+                                 [&](std::int32_t t) { return !keep(t); })
+                 .train;
+  auto rows = torch::empty({static_cast<std::int64_t>(pairs.size() + across.size()), 4}, torch::kInt64);
   auto r = rows.accessor<std::int64_t, 2>();
   for (size_t k = 0; k < pairs.size(); ++k) {
     r[k][0] = pairs.from[k];
     r[k][1] = pairs.to[k];
     r[k][2] = pairs.label[k];
     r[k][3] = pairs.label[k] == 0 && pairs.distance_m[k] > far_m ? 1 : 0;
+  }
+  for (size_t k = 0; k < across.size(); ++k) {
+    const auto row = static_cast<std::int64_t>(pairs.size() + k);
+    r[row][0] = across.from[k];
+    r[row][1] = across.to[k];
+    r[row][2] = 0;
+    r[row][3] = 2;
   }
   return rows;
 }
@@ -194,7 +211,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   const auto count_mined = [&] {
     summary.mined_connected = static_cast<std::int64_t>(mined_index.connected.size());
     summary.mined_not_connected = static_cast<std::int64_t>(mined_index.not_connected.size());
-    summary.mined_far = mined->rows.numel() ? mined->rows.select(1, 3).sum().item<std::int64_t>() : 0;
+    summary.mined_far = mined->rows.numel() ? mined->rows.select(1, 3).ne(0).sum().item<std::int64_t>() : 0;
+    summary.mined_registered = mined->rows.numel() ? mined->rows.select(1, 3).eq(2).sum().item<std::int64_t>() : 0;
   };
   count_mined();
   std::vector<double> losses;
@@ -210,7 +228,9 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     }
     if (n_mined > 0 && step > 1 && (step - 1) % o.mine_every == 0) {
       // set_, not assignment: the checkpoint saves the registered buffer, this very tensor.
-      mined->rows.set_(MineRevisits(backbone, store, search, o.revisit_far_m, trains_on));
+      const RegisteredSearch registered{o.revisit_radius, o.registered_far_m, o.registration_support};
+      mined->rows.set_(MineRevisits(backbone, ik, store, search, o.revisit_far_m, o.mine_registered ? &registered : nullptr,
+                                    trains_on));
       mined_index = MinedIndex(mined->rows);
       count_mined();
     }
@@ -250,7 +270,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
         batch.mined_from.push_back(rows[k][0]);
         batch.mined_to.push_back(rows[k][1]);
         batch.mined_labels.push_back(rows[k][2]);
-        batch.mined_far.push_back(static_cast<float>(rows[k][3]));
+        batch.mined_far.push_back(rows[k][3] != 0 ? 1.0f : 0.0f);
       }
     }
     const int M = static_cast<int>(batch.mined_from.size());

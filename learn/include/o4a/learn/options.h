@@ -52,6 +52,12 @@ struct LocalTrainOptions {
   double revisit_radius = 3.25;          // FromConfig: train_local.revisit_radius, when <= 0 train_ik's
   double label_tolerance_m = 0.1;        // FromConfig: train_ik's
   double label_tolerance_deg = 5.0;
+  // Each mining also registers the trajectories through f†'s closures (see IkRefineOptions'
+  // registered pairs) and adds the cross-trajectory pairs within revisit_radius that the
+  // registration puts more than registered_far_m apart, pushed beyond m- as far look-alikes.
+  bool mine_registered = false;
+  double registered_far_m = 0.75;        // FromConfig: train_ik's
+  int registration_support = 20;         // FromConfig: train_ik's
   bool augment = true;                   // brightness/contrast, noise, small shifts
   double validation_fraction = 0.05;     // every k-th trajectory is held out
   int checkpoint_every = 200;
@@ -116,6 +122,9 @@ struct GeodesicTrainOptions {
   double learning_rate = 5e-4;
   int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
   int resample_every = 250;  // steps between fresh sources
+  // The share of pairs whose first node is replaced by f's prediction of it from its chain
+  // predecessor: the navigator scores p+ on f(x, a), not on observed embeddings (needs f).
+  double predicted_fraction = 0.0;
   int checkpoint_every = 500;
   int log_every = 20;
   std::uint64_t seed = 0;

@@ -24,6 +24,7 @@ struct LocalTrainSummary {
   // The last mining of revisits (train_local.revisit_fraction > 0): pairs f† connects by dead
   // reckoning, the others, and the far look-alikes among those.
   std::int64_t mined_connected = 0, mined_not_connected = 0, mined_far = 0;
+  std::int64_t mined_registered = 0;  // of the far ones, pairs of two registered trajectories
   double seconds = 0.0;
   std::string BriefReport() const;
 };
