@@ -345,6 +345,68 @@ TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
 }
 
 
+TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
+  // The two trajectories of the test above, every frame at the same embedding (every pair is a
+  // candidate), and an f† that is right: STOP for one pose, FORWARD one step ahead.
+  Chains c;
+  for (int k = 0; k < 20; ++k) c.actions.push_back(1);
+  c.actions.push_back(kNoAction);
+  c.actions.insert(c.actions.end(), {2, 2, 3, 3});
+  for (int k = 0; k < 12; ++k) c.actions.push_back(1);
+  c.actions.push_back(kNoAction);
+  const std::int32_t n = static_cast<std::int32_t>(c.actions.size()), b0 = 21;
+  c.trajectory.assign(n, 0);
+  std::fill(c.trajectory.begin() + b0, c.trajectory.end(), 1);
+  c.traj_begin = {0, b0};
+  c.traj_end = {b0, n};
+  c.env.assign(n, 0);
+  c.env_offsets = {0, n};
+  // World poses: A's frame f at x = 0.25 f; B turns on the spot at x = 1, then drives on.
+  std::vector<double> x(n), theta(n, 0.0);
+  for (int f = 0; f < b0; ++f) x[f] = 0.25 * f;
+  const double turns[5] = {0, 15, 30, 15, 0};
+  for (int k = 0; k < 5; ++k) {
+    x[b0 + k] = 1.0;
+    theta[b0 + k] = DegToRad(turns[k]);
+  }
+  for (int k = 1; k <= 12; ++k) x[b0 + 4 + k] = 1.0 + 0.25 * k;
+  Embeddings e;
+  e.num = n;
+  e.dim = 1;
+  e.values.assign(static_cast<size_t>(n), 0.0f);
+  const auto classify = [&](const std::vector<std::int64_t>& from, const std::vector<std::int64_t>& to) {
+    std::vector<int> classes(from.size(), 0);
+    for (size_t k = 0; k < from.size(); ++k) {
+      const double dx = x[to[k]] - x[from[k]];
+      const bool same_heading = std::abs(theta[to[k]] - theta[from[k]]) < 1e-9 && theta[from[k]] == 0.0;
+      if (same_heading && std::abs(dx) < 1e-9) classes[k] = 1;
+      if (same_heading && std::abs(dx - 0.25) < 1e-9) classes[k] = 2;
+    }
+    return classes;
+  };
+  RegisteredSearch search;
+  search.radius = 1.0;
+  search.far_m = 0.75;
+  search.min_support = 10;
+  const auto pairs = FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t) { return false; });
+  EXPECT_EQ(pairs.trajectory_pairs, 1);
+  EXPECT_TRUE(pairs.validation.from.empty());
+  // Exactly the ordered cross pairs more than 0.75 m apart, with their distances.
+  size_t expected = 0;
+  for (std::int32_t i = 0; i < n; ++i)
+    for (std::int32_t j = 0; j < n; ++j)
+      if (c.trajectory[i] != c.trajectory[j] && std::abs(x[i] - x[j]) > 0.75 + 1e-9) ++expected;
+  ASSERT_EQ(pairs.train.size(), expected);
+  for (size_t k = 0; k < pairs.train.size(); ++k) {
+    EXPECT_EQ(pairs.train.label[k], 0);
+    EXPECT_NEAR(pairs.train.distance_m[k], std::abs(x[pairs.train.from[k]] - x[pairs.train.to[k]]), 1e-5);
+  }
+  // With B held out, its pairs are validation pairs.
+  const auto held = FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t t) { return t == 1; });
+  EXPECT_TRUE(held.train.from.empty());
+  EXPECT_EQ(held.validation.size(), expected);
+}
+
 TEST(TrainLocal, MinedRevisitsTrainAndResumeExactly) {
   const auto data = DatasetReader::Open(DataPath());
   const std::string a = Root() + "/mined_a", b = Root() + "/mined_b";
