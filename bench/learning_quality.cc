@@ -60,15 +60,19 @@ int main(int argc, char** argv) {
     }
     const auto hp = held.GroundTruthPoses(env);
     const auto actions = held.Actions(env);
-    std::int64_t correct = 0, total = 0;
+    std::int64_t correct = 0, rejected = 0, total = 0;
     for (std::int64_t t = 0; t + 1 < n; ++t) {
       if (actions[t] < 0) continue;
       float logits[5];
       models->InverseKinematicsLogits(&x[t * models->dim()], &x[(t + 1) * models->dim()], 1, logits);
-      correct += static_cast<int>(std::max_element(logits, logits + 5) - logits) == actions[t] + 1;
+      const int best = static_cast<int>(std::max_element(logits, logits + 5) - logits);
+      correct += best == actions[t] + 1;
+      rejected += best == 0;
       ++total;
     }
     std::printf(",\n  \"ik_action_accuracy_%s\": %.4f", info.name.c_str(), total ? double(correct) / total : 0.0);
+    // Of the errors, those where f† calls consecutive frames NOT_CONNECTED (the rest: a wrong action).
+    std::printf(",\n  \"ik_consecutive_rejected_%s\": %.4f", info.name.c_str(), total ? double(rejected) / total : 0.0);
     // f: how much nearer f(x_t, a_t) lands to x_{t+1} than x_t itself is (1 = no better than
     // staying put), and how far apart the LEFT and RIGHT predictions are, per step length.
     if (models->has_fk()) {
@@ -112,6 +116,32 @@ int main(int argc, char** argv) {
       truth.push_back(d);
     }
     std::printf(",\n  \"geodesic_spearman_%s\": %.4f", info.name.c_str(), o4a::SpearmanRho(predicted, truth));
+    // What greedy navigation needs: after a step forward that brings the robot clearly nearer
+    // to (or further from) a goal frame, does p+ fall (or rise)? On the observed next frame and
+    // on f's prediction of it; 0.5 is a coin.
+    int agree = 0, agree_f = 0, steps = 0;
+    const int dim = models->dim();
+    std::vector<float> next(dim);
+    for (int k = 0; k < 20000 && steps < 2000; ++k) {
+      const std::int64_t t = static_cast<std::int64_t>(rng.UniformInt(n - 1)), goal = static_cast<std::int64_t>(rng.UniformInt(n));
+      if (actions[t] != 1) continue;
+      const double before = world.oracle().Distance(hp[t].position(), hp[goal].position());
+      const double after = world.oracle().Distance(hp[t + 1].position(), hp[goal].position());
+      if (!std::isfinite(before) || !std::isfinite(after) || std::abs(after - before) < 0.15) continue;
+      const std::int8_t forward = 1;
+      if (models->has_fk()) models->ForwardKinematics(&x[t * dim], &forward, 1, next.data());
+      float p_now = 0, p_next = 0, p_f = 0;
+      models->Geodesic(g, &x[t * dim], &x[goal * dim], 1, &p_now);
+      models->Geodesic(g, &x[(t + 1) * dim], &x[goal * dim], 1, &p_next);
+      models->Geodesic(g, next.data(), &x[goal * dim], 1, &p_f);
+      agree += (p_next < p_now) == (after < before);
+      agree_f += (p_f < p_now) == (after < before);
+      ++steps;
+    }
+    std::printf(",\n  \"geodesic_step_agreement_%s\": %.4f", info.name.c_str(), steps ? double(agree) / steps : 0.0);
+    if (models->has_fk())
+      std::printf(",\n  \"geodesic_step_agreement_through_f_%s\": %.4f", info.name.c_str(),
+                  steps ? double(agree_f) / steps : 0.0);
   }
   std::printf("\n}\n");
   return 0;

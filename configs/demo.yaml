@@ -64,13 +64,13 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
   steps: 600
   batch_size: 1024
   learning_rate: 2.0e-4
-  consecutive_fraction: 0.3  # (t, t+1), the recorded action
-  near_fraction: 0.3         # (t, t+k), 2 <= k <= near_max_offset, labelled by dead reckoning
-  reverse_fraction: 0.15     # (t+k, t): the inverse motion (a step forward has none)
+  consecutive_fraction: 0.4  # (t, t+1), the recorded action (mixture: BENCHMARKS.md, registered pairs)
+  near_fraction: 0.15        # (t, t+k), 2 <= k <= near_max_offset, labelled by dead reckoning
+  reverse_fraction: 0.1      # (t+k, t): the inverse motion (a step forward has none)
   stop_fraction: 0.05        # (t, t)
-  revisit_fraction: 0.2      # (s, t) of one trajectory, > near_max_offset apart, within revisit_radius in d_h
+  revisit_fraction: 0.05     # (s, t) of one trajectory, > near_max_offset apart, within revisit_radius in d_h
   revisit_radius: 0          # 0: the graph's candidate radius
-  registered_fraction: 0.0   # pairs of two trajectories within revisit_radius that the trajectories' registration
+  registered_fraction: 0.25  # pairs of two trajectories within revisit_radius that the trajectories' registration
                              # through f†'s closures (docs/LEARNING.md) puts > registered_far_m apart: NOT_CONNECTED
   registered_far_m: 0.75
   registration_support: 20   # closures that must agree on where one trajectory started in the other's frame
@@ -92,6 +92,7 @@ train_geodesic:
   sources: 64
   resample_every: 250
   predicted_fraction: 0.0  # pairs whose first node is f's prediction of it (what the navigator scores); 0: the paper
+  step_weight: 0.0         # loss on p+'s differences between chain neighbours, per action (what greedy descent follows)
   checkpoint_every: 500
   log_every: 20
 nav:

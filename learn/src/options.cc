@@ -164,6 +164,7 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
       checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
   if (!(predicted_fraction >= 0 && predicted_fraction <= 1)) return Fail(why, "train_geodesic.predicted_fraction in [0, 1]");
+  if (!(step_weight >= 0)) return Fail(why, "train_geodesic.step_weight >= 0");
   return true;
 }
 
@@ -175,6 +176,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
   o.predicted_fraction = c.GetDouble("train_geodesic.predicted_fraction", o.predicted_fraction);
+  o.step_weight = c.GetDouble("train_geodesic.step_weight", o.step_weight);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_geodesic.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_geodesic.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
