@@ -80,7 +80,7 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
   checkpoint_every: 250
   log_every: 20
 train_fk:
-  steps: 1500
+  steps: 1200             # within issue 3's 15 min for train all, beside train ik's registration (BENCHMARKS.md)
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4
   checkpoint_every: 500

@@ -76,11 +76,13 @@ std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int6
 RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, const StepSizes& steps,
                                     const RegisteredSearch& search, const PairClassifier& classify,
                                     const std::function<bool(std::int32_t)>& held_out) {
+  // One direction of each pair is scored (half the cost; its closures register as well), and
+  // a far pair is labelled both ways.
   std::vector<std::int64_t> from, to;
   for (size_t env = 0; env + 1 < chains.env_offsets.size(); ++env)
     ForEachPairWithin(e, chains.env_offsets[env], chains.env_offsets[env + 1], search.radius,
                       [&](std::int64_t i, std::int64_t j) {
-                        if (chains.trajectory[i] == chains.trajectory[j]) return;
+                        if (j < i || chains.trajectory[i] == chains.trajectory[j]) return;
                         from.push_back(i);
                         to.push_back(j);
                       });
@@ -96,10 +98,13 @@ RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, c
     if (!m) continue;
     const float d = static_cast<float>(std::hypot(m->x, m->y));
     if (d <= search.far_m) continue;
-    if (!held_out(chains.trajectory[from[k]]) && !held_out(chains.trajectory[to[k]]))
+    if (!held_out(chains.trajectory[from[k]]) && !held_out(chains.trajectory[to[k]])) {
       out.train.Add(from[k], to[k], 0, d);
-    else if (out.validation.size() < 4000)
+      out.train.Add(to[k], from[k], 0, d);
+    } else if (out.validation.size() < 4000) {
       out.validation.Add(from[k], to[k], 0, d);
+      out.validation.Add(to[k], from[k], 0, d);
+    }
   }
   return out;
 }

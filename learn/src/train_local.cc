@@ -32,7 +32,8 @@ std::string LocalTrainSummary::BriefReport() const {
     << val_pairs << " pairs)";
   if (mined_connected + mined_not_connected > 0)
     s << "; mined revisits: " << mined_connected << " connected, " << mined_not_connected << " not (" << mined_far
-      << " far, " << mined_registered << " of them registered pairs of two trajectories)";
+      << " far" << (mined_registered ? ", " + std::to_string(mined_registered) + " of them registered pairs of two trajectories" : "")
+      << ")";
   s << ", " << seconds << " s";
   return s.str();
 }

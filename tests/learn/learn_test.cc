@@ -290,21 +290,30 @@ TEST(Revisits, PairsOfOneLoopAreLabelledByDeadReckoning) {
   EXPECT_EQ(FindRevisits(c, e, search, [](std::int32_t) { return true; }).size(), 0u);
 }
 
-TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
-  // Trajectory A: 20 steps forward from the world origin. Trajectory B: starts at A's frame 4
-  // (1 m ahead), turns left twice (30°) and back, then drives on along A's line. B's start in
-  // A's frame is (1 m, 0, 0), which only the closures can tell.
+// Trajectory A: 20 steps forward from the world origin (frames 0..20). Trajectory B (from frame
+// 21): starts at A's frame 4 (1 m ahead), turns left twice (30°) and back, then drives on along
+// A's line. B's start in A's frame is (1 m, 0, 0), which only closures can tell.
+constexpr std::int32_t kSecondStart = 21;
+Chains TwoTrajectoriesOnALine() {
   Chains c;
   for (int k = 0; k < 20; ++k) c.actions.push_back(1);
   c.actions.push_back(kNoAction);
   c.actions.insert(c.actions.end(), {2, 2, 3, 3});
   for (int k = 0; k < 12; ++k) c.actions.push_back(1);
   c.actions.push_back(kNoAction);
-  const std::int32_t n = static_cast<std::int32_t>(c.actions.size()), b0 = 21;
+  const std::int32_t n = static_cast<std::int32_t>(c.actions.size());
   c.trajectory.assign(n, 0);
-  std::fill(c.trajectory.begin() + b0, c.trajectory.end(), 1);
-  c.traj_begin = {0, b0};
-  c.traj_end = {b0, n};
+  std::fill(c.trajectory.begin() + kSecondStart, c.trajectory.end(), 1);
+  c.traj_begin = {0, kSecondStart};
+  c.traj_end = {kSecondStart, n};
+  c.env.assign(n, 0);
+  c.env_offsets = {0, n};
+  return c;
+}
+
+TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
+  const Chains c = TwoTrajectoriesOnALine();
+  const std::int32_t b0 = kSecondStart;
   const StepSizes steps;
   // True closures: B's frame b0 + 4 + k is A's frame 4 + k (STOP), one FORWARD ahead of A's
   // 3 + k; and a few look-alike pairs that agree with nothing.
@@ -351,23 +360,11 @@ TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
   EXPECT_NEAR(std::hypot(start->x, start->y), 0.0, 1e-9);
 }
 
-
 TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
-  // The two trajectories of the test above, every frame at the same embedding (every pair is a
-  // candidate), and an f† that is right: STOP for one pose, FORWARD one step ahead.
-  Chains c;
-  for (int k = 0; k < 20; ++k) c.actions.push_back(1);
-  c.actions.push_back(kNoAction);
-  c.actions.insert(c.actions.end(), {2, 2, 3, 3});
-  for (int k = 0; k < 12; ++k) c.actions.push_back(1);
-  c.actions.push_back(kNoAction);
-  const std::int32_t n = static_cast<std::int32_t>(c.actions.size()), b0 = 21;
-  c.trajectory.assign(n, 0);
-  std::fill(c.trajectory.begin() + b0, c.trajectory.end(), 1);
-  c.traj_begin = {0, b0};
-  c.traj_end = {b0, n};
-  c.env.assign(n, 0);
-  c.env_offsets = {0, n};
+  // The two trajectories above, every frame at the same embedding (every pair is a candidate),
+  // and an f† that is right: STOP for one pose, FORWARD one step ahead.
+  const Chains c = TwoTrajectoriesOnALine();
+  const std::int32_t n = static_cast<std::int32_t>(c.size()), b0 = kSecondStart;
   // World poses: A's frame f at x = 0.25 f; B turns on the spot at x = 1, then drives on.
   std::vector<double> x(n), theta(n, 0.0);
   for (int f = 0; f < b0; ++f) x[f] = 0.25 * f;
