@@ -128,14 +128,17 @@ int main(int argc, char** argv) {
       const double before = world.oracle().Distance(hp[t].position(), hp[goal].position());
       const double after = world.oracle().Distance(hp[t + 1].position(), hp[goal].position());
       if (!std::isfinite(before) || !std::isfinite(after) || std::abs(after - before) < 0.15) continue;
-      const std::int8_t forward = 1;
-      if (models->has_fk()) models->ForwardKinematics(&x[t * dim], &forward, 1, next.data());
-      float p_now = 0, p_next = 0, p_f = 0;
+      float p_now = 0, p_next = 0;
       models->Geodesic(g, &x[t * dim], &x[goal * dim], 1, &p_now);
       models->Geodesic(g, &x[(t + 1) * dim], &x[goal * dim], 1, &p_next);
-      models->Geodesic(g, next.data(), &x[goal * dim], 1, &p_f);
       agree += (p_next < p_now) == (after < before);
-      agree_f += (p_f < p_now) == (after < before);
+      if (models->has_fk()) {
+        const std::int8_t forward = 1;
+        float p_f = 0;
+        models->ForwardKinematics(&x[t * dim], &forward, 1, next.data());
+        models->Geodesic(g, next.data(), &x[goal * dim], 1, &p_f);
+        agree_f += (p_f < p_now) == (after < before);
+      }
       ++steps;
     }
     std::printf(",\n  \"geodesic_step_agreement_%s\": %.4f", info.name.c_str(), steps ? double(agree) / steps : 0.0);

@@ -91,8 +91,6 @@ train_geodesic:
   learning_rate: 5.0e-4
   sources: 64
   resample_every: 250
-  predicted_fraction: 0.0  # pairs whose first node is f's prediction of it (what the navigator scores); 0: the paper
-  step_weight: 0.0         # loss on p+'s differences between chain neighbours, per action (what greedy descent follows)
   checkpoint_every: 500
   log_every: 20
 nav:

@@ -67,6 +67,8 @@ bool LocalTrainOptions::IsValid(std::string* why) const {
     return Fail(why, "train_local: revisit_far_m, mine_every, the revisit radius and label tolerances must be positive");
   if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_local.validation_fraction in [0, 0.5)");
   if (checkpoint_every < 1 || log_every < 1) return Fail(why, "train_local: checkpoint_every, log_every >= 1");
+  if (mine_registered && (!(registered_far_m > 0) || registration_support < 2))
+    return Fail(why, "train_local.mine_registered needs train_ik.registered_far_m > 0 and registration_support >= 2");
   return true;
 }
 
@@ -163,8 +165,6 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || sources < 1 || resample_every < 1 ||
       checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
-  if (!(predicted_fraction >= 0 && predicted_fraction <= 1)) return Fail(why, "train_geodesic.predicted_fraction in [0, 1]");
-  if (!(step_weight >= 0)) return Fail(why, "train_geodesic.step_weight >= 0");
   return true;
 }
 
@@ -175,8 +175,6 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.learning_rate = c.GetDouble("train_geodesic.learning_rate", o.learning_rate);
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
-  o.predicted_fraction = c.GetDouble("train_geodesic.predicted_fraction", o.predicted_fraction);
-  o.step_weight = c.GetDouble("train_geodesic.step_weight", o.step_weight);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_geodesic.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_geodesic.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));

@@ -10,7 +10,6 @@
 #include "networks.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/rng.h"
-#include "o4a/core/statistics.h"
 #include "o4a/learn/bundle.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
@@ -140,29 +139,6 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   CheckInputs(e, g, info);
   std::int32_t n_components = 0;
   const auto component = g.WeakComponents(&n_components);
-  // Each node's chain neighbours: its predecessor (with the recorded action) for
-  // predicted_fraction, its successor for step_weight; and f.
-  FkNet fk(info.model);
-  std::vector<std::int32_t> predecessor(static_cast<size_t>(g.num_nodes()), -1), successor(predecessor);
-  std::vector<std::int64_t> predecessor_action(predecessor.size(), 0);
-  std::vector<double> chain_weights;
-  for (const auto& edge : g.Edges())
-    if (edge.chain) {
-      successor[edge.source] = edge.target;
-      chain_weights.push_back(edge.weight);
-    }
-  // The step loss is measured in units of the median chain edge: one action.
-  const float step_unit = chain_weights.empty() ? 1.0f : std::max(1e-6f, static_cast<float>(Quantile(chain_weights, 0.5)));
-  if (o.predicted_fraction > 0) {
-    if (!info.has_fk) throw InputError(bundle_dir, "fk", "train_geodesic.predicted_fraction needs f (run `o4a train fk` first)");
-    LoadModule(fk, ForwardKinematicsPath(bundle_dir));
-    fk->eval();
-    for (const auto& edge : g.Edges())
-      if (edge.chain && edge.action >= 0) {
-        predecessor[edge.target] = edge.source;
-        predecessor_action[edge.target] = edge.action;
-      }
-  }
   std::vector<HeadTrainSummary> out;
   const int n_env = static_cast<int>(e.env_names.size());
   for (int env = 0; env < n_env; ++env) {
@@ -229,7 +205,6 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
                resume ? state.step : -1);
     std::vector<double> losses;
     std::vector<std::int64_t> bs(o.batch_size), bt(o.batch_size);
-    std::vector<int> goal_source(o.batch_size, -1);  // the batch's goal source index, -1 for a source pair
     std::vector<float> target(o.batch_size);
     const float scale = net->scale.item<float>();
     StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, name, bundle_dir + "/" + summary.module);
@@ -246,55 +221,13 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
             bs[k] = s % 2 ? node : sources[s];
             bt[k] = s % 2 ? sources[s] : node;
             target[k] = std::isfinite(dist[s][t]) ? dist[s][t] : 0.0f;
-            goal_source[k] = s % 2 && std::isfinite(dist[s][t]) ? static_cast<int>(s) : -1;
             break;
           }
         }
       }
-      auto xs = EmbeddingRows(e, bs);
-      if (o.predicted_fraction > 0) {
-        // Where the navigator evaluates p+: f's prediction of the node from the frame before it.
-        std::vector<std::int64_t> rows, from, actions;
-        for (int k = 0; k < o.batch_size; ++k)
-          if (predecessor[bs[k]] >= 0 && rng.Uniform() < o.predicted_fraction) {
-            rows.push_back(k);
-            from.push_back(predecessor[bs[k]]);
-            actions.push_back(predecessor_action[bs[k]]);
-          }
-        if (!rows.empty()) {
-          torch::NoGradGuard no_grad;
-          const auto n = static_cast<std::int64_t>(rows.size());
-          xs.index_copy_(0, torch::from_blob(rows.data(), {n}, torch::kInt64),
-                         fk->forward(EmbeddingRows(e, from), torch::from_blob(actions.data(), {n}, torch::kInt64)));
-        }
-      }
-      const auto pred = net->forward(xs, EmbeddingRows(e, bt));
+      const auto pred = net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt));
       // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
-      auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
-      if (o.step_weight > 0) {
-        // Greedy navigation follows p+'s differences between neighbouring states, which are a
-        // few hundredths of the scale: fit them too, for a node and its chain successor to
-        // the same goal, in units of one action.
-        std::vector<std::int64_t> rows, next, goals;
-        std::vector<float> delta;
-        for (int k = 0; k < o.batch_size; ++k) {
-          const int src = goal_source[k];
-          if (src < 0 || successor[bs[k]] < 0) continue;
-          const float d_next = dist[src][successor[bs[k]] - begin];
-          if (!std::isfinite(d_next)) continue;
-          rows.push_back(k);
-          next.push_back(successor[bs[k]]);
-          goals.push_back(bt[k]);
-          delta.push_back(d_next - target[k]);
-        }
-        if (!rows.empty()) {
-          const auto n = static_cast<std::int64_t>(rows.size());
-          const auto d_pred = net->forward(EmbeddingRows(e, next), EmbeddingRows(e, goals)) -
-                              pred.index_select(0, torch::from_blob(rows.data(), {n}, torch::kInt64).clone());  // kept for backward
-          loss = loss + static_cast<float>(o.step_weight) *
-                            torch::mse_loss(d_pred / step_unit, torch::from_blob(delta.data(), {n}).clone() / step_unit);
-        }
-      }
+      const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();

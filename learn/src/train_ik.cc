@@ -182,10 +182,12 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   IkNet ik(info.model);
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
   RegisteredPairs registered;
+  std::int64_t registered_count = 0;
   if (o.registered_fraction > 0)
-    registered = FindRegisteredPairs(chains, e, steps, RegisteredSearchOf(o), 
+    registered = FindRegisteredPairs(chains, e, steps, RegisteredSearchOf(o),
                                      [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); }, held_out);
-  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits), registered.train),
+  registered_count = static_cast<std::int64_t>(registered.train.size());
+  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits), std::move(registered.train)),
       validation(chains, val_anchors, o, steps, {}, {});
   LabelledPairs val_consecutive, val_near;
   validation.Validation(2000, &val_consecutive, &val_near);
@@ -194,7 +196,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() + val_revisits.from.size() +
                                                 registered.validation.size());
   summary.registered_trajectory_pairs = registered.trajectory_pairs;
-  summary.registered_pairs = static_cast<std::int64_t>(registered.train.size());
+  summary.registered_pairs = registered_count;
   ik->eval();
   summary.registered_rejection_before = Accuracy(ik, e, registered.validation);
   summary.action_accuracy_before = Accuracy(ik, e, val_consecutive);

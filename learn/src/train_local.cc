@@ -216,6 +216,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     summary.mined_registered = mined->rows.numel() ? mined->rows.select(1, 3).eq(2).sum().item<std::int64_t>() : 0;
   };
   count_mined();
+  const RegisteredSearch registered{o.revisit_radius, o.registered_far_m, o.registration_support};
   std::vector<double> losses;
   StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir);
   backbone->train();
@@ -229,7 +230,6 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     }
     if (n_mined > 0 && step > 1 && (step - 1) % o.mine_every == 0) {
       // set_, not assignment: the checkpoint saves the registered buffer, this very tensor.
-      const RegisteredSearch registered{o.revisit_radius, o.registered_far_m, o.registration_support};
       mined->rows.set_(MineRevisits(backbone, ik, store, search, o.revisit_far_m, o.mine_registered ? &registered : nullptr,
                                     trains_on));
       mined_index = MinedIndex(mined->rows);

@@ -196,13 +196,6 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   const auto gs = TrainGeodesic(dir, e, g, gopt, false, nullptr);
   ASSERT_EQ(gs.size(), 1u);
   EXPECT_LT(gs[0].final_loss, 0.5 * gs[0].first_loss);
-  // With the differences between chain neighbours in the loss, and half of the first nodes
-  // replaced by f's predictions of them, the loss falls too (less: the differences are small).
-  gopt.step_weight = 0.05;
-  gopt.predicted_fraction = 0.5;
-  const auto gd = TrainGeodesic(dir, e, g, gopt, false, nullptr);
-  ASSERT_EQ(gd.size(), 1u);
-  EXPECT_LT(gd[0].final_loss, 0.8 * gd[0].first_loss);
 
   // The bundle now holds every module; Eigen and libtorch heads agree.
   const auto full = Models::Load(dir);

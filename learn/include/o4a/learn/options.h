@@ -122,12 +122,6 @@ struct GeodesicTrainOptions {
   double learning_rate = 5e-4;
   int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
   int resample_every = 250;  // steps between fresh sources
-  // The share of pairs whose first node is replaced by f's prediction of it from its chain
-  // predecessor: the navigator scores p+ on f(x, a), not on observed embeddings (needs f).
-  double predicted_fraction = 0.0;
-  // Weight of a second loss on p+'s difference between a node and its chain successor (to the
-  // same goal), in units of one action: what greedy descent follows (0: the paper's Eq. 3 only).
-  double step_weight = 0.0;
   int checkpoint_every = 500;
   int log_every = 20;
   std::uint64_t seed = 0;
