@@ -19,3 +19,7 @@ target_include_directories(o4a_make_floorplan PRIVATE ${O4A_SOURCE_DIR}/tests/an
 add_executable(o4a_navigator_bench navigator_bench.cc)
 target_link_libraries(o4a_navigator_bench PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_navigator_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
+
+add_executable(o4a_navigation_decisions navigation_decisions.cc)
+target_link_libraries(o4a_navigation_decisions PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core)
+target_compile_definitions(o4a_navigation_decisions PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")

@@ -1,9 +1,15 @@
 #!/usr/bin/python3
-"""The graph a perfect f† would build: a graph.h5's chain edges plus every ordered pair of frames
-within 0.25 m and 15 degrees by the dataset's ground-truth poses, 2.0 per edge (one learned step).
-`o4a audit graph` on it gives the ceiling of the shortest-path Spearman for that dataset.
+"""The graph a perfect f† would build: a graph.h5's chain edges plus ground-truth closures by the
+dataset's poses, 2.0 per edge (one learned step). `o4a audit graph` on it gives the ceiling of the
+shortest-path Spearman for that dataset.
 
-usage: ground_truth_graph.py LEARNED_GRAPH.h5 DATA.h5 OUT.h5   (one environment)
+Closures are, by default, every ordered pair of frames within 0.25 m and 15 degrees (the audit's
+connectivity, which also joins frames side by side or behind one another); with --actions, only
+the pairs (i, j) that one action takes i to: j 0.25 m ahead of i along i's heading, or turned
+15 degrees in place (within 0.1 m and 5 degrees) — a directed graph whose shortest paths count
+actions, heading included.
+
+usage: ground_truth_graph.py LEARNED_GRAPH.h5 DATA.h5 OUT.h5 [--actions]   (one environment)
 """
 import sys
 
@@ -11,7 +17,10 @@ import h5py
 import numpy as np
 from scipy.spatial import cKDTree
 
+FORWARD_M, TURN = 0.25, np.radians(15)
+
 learned, data, out = sys.argv[1:4]
+actions_only = "--actions" in sys.argv[4:]
 with h5py.File(learned, "r") as g:
     chain = g["chain"][:].astype(bool)
     chain_edges, chain_actions = g["edges"][:][chain], g["action"][:][chain]
@@ -22,15 +31,35 @@ with h5py.File(data, "r") as d:
         sys.exit(f"{data}: {len(envs)} environments, this script handles one")
     pose = d["envs"][envs[0]]["gt/pose"][:]
 
-pairs = cKDTree(pose[:, :2]).query_pairs(0.25, output_type="ndarray")
-turn = np.abs((pose[pairs[:, 0], 2] - pose[pairs[:, 1], 2] + np.pi) % (2 * np.pi) - np.pi)
-pairs = pairs[turn <= np.radians(15)]
-closures = np.concatenate([pairs, pairs[:, ::-1]])
+
+def wrap(a):
+    return (a + np.pi) % (2 * np.pi) - np.pi
+
+
+if actions_only:
+    pairs = cKDTree(pose[:, :2]).query_pairs(FORWARD_M + 0.1, output_type="ndarray")
+    pairs = np.concatenate([pairs, pairs[:, ::-1]])
+    i, j = pairs[:, 0], pairs[:, 1]
+    dx, dy = pose[j, 0] - pose[i, 0], pose[j, 1] - pose[i, 1]
+    c, s = np.cos(pose[i, 2]), np.sin(pose[i, 2])
+    ahead, left, turn = c * dx + s * dy, -s * dx + c * dy, wrap(pose[j, 2] - pose[i, 2])
+    moved = np.hypot(ahead - FORWARD_M, left) <= 0.1
+    still = np.hypot(ahead, left) <= 0.1
+    label = np.zeros(len(pairs), np.int8)  # IK classes: 2 FORWARD, 3 LEFT, 4 RIGHT
+    label[moved & (np.abs(turn) <= np.radians(5))] = 2
+    label[still & (np.abs(turn - TURN) <= np.radians(5))] = 3
+    label[still & (np.abs(turn + TURN) <= np.radians(5))] = 4
+    closures, closure_actions = pairs[label > 0], label[label > 0] - 1
+else:
+    pairs = cKDTree(pose[:, :2]).query_pairs(0.25, output_type="ndarray")
+    pairs = pairs[np.abs(wrap(pose[pairs[:, 0], 2] - pose[pairs[:, 1], 2])) <= TURN]
+    closures = np.concatenate([pairs, pairs[:, ::-1]])
+    closure_actions = np.zeros(len(closures), np.int8)
 with h5py.File(out, "w") as o:
     for k, v in attrs.items():
         o.attrs[k] = v
     o["edges"] = np.concatenate([chain_edges, closures]).astype(np.int32)
     o["chain"] = np.concatenate([np.ones(len(chain_edges)), np.zeros(len(closures))]).astype(np.int8)
-    o["action"] = np.concatenate([chain_actions, np.zeros(len(closures))]).astype(np.int8)
+    o["action"] = np.concatenate([chain_actions, closure_actions]).astype(np.int8)
     o["weight"] = np.full(len(chain_edges) + len(closures), 2.0, np.float32)
 print(f"{len(chain_edges)} chain edges, {len(closures)} ground-truth closures -> {out}")
