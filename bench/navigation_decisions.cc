@@ -126,17 +126,19 @@ int ArgMin(const double* v, const bool* free, int n) {
   return best;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc < 3) {
+int Run(int argc, char** argv) {
+  if (argc < 4) {
     std::fprintf(stderr, "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true] [p=oracle|position] [key=value ...]\n",
                  argv[0]);
     return 2;
   }
   const std::string source = O4A_SOURCE_DIR;
   const std::shared_ptr<const o4a::learn::Models> models = o4a::learn::Models::Load(argv[1]);
-  const int per_bin = argc > 3 ? std::atoi(argv[3]) : 10;
+  const int per_bin = std::atoi(argv[3]);
+  if (per_bin < 1) {
+    std::fprintf(stderr, "EPISODES_PER_BIN must be a positive integer, got '%s'\n", argv[3]);
+    return 2;
+  }
   o4a::Config config = o4a::Config::FromString(models->info().config_yaml, std::string(argv[1]) + "/bundle.yaml");
   config.AddMissing(o4a::Config::Load(source + "/configs/demo.yaml"), "nav");
   std::unique_ptr<o4a::ConnectivityGraph> reversed;
@@ -245,4 +247,15 @@ int main(int argc, char** argv) {
   }
   row("overall", all);
   return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
 }
