@@ -83,6 +83,7 @@ train_fk:
   steps: 1200             # within issue 3's 15 min for train all, beside train ik's registration (BENCHMARKS.md)
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4
+  edges: chain             # chain: recorded actions on the chain edges | graph: every edge, f†'s action (paper); BENCHMARKS.md
   checkpoint_every: 500
   log_every: 20
 train_geodesic:

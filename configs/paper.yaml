@@ -64,6 +64,7 @@ train_fk:
   steps: 2000
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4
+  edges: graph             # every edge of the graph with the action f† names (paper §III-C)
   checkpoint_every: 500
   log_every: 20
 train_geodesic:

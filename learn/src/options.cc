@@ -147,6 +147,7 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
 bool FkTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_fk: steps, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
+  if (edges != "graph" && edges != "chain") return Fail(why, "train_fk.edges must be graph or chain, got '" + edges + "'");
   return true;
 }
 
@@ -155,6 +156,7 @@ FkTrainOptions FkTrainOptions::FromConfig(const Config& c) {
   o.steps = static_cast<int>(c.GetInt("train_fk.steps", o.steps));
   o.batch_size = static_cast<int>(c.GetInt("train_fk.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_fk.learning_rate", o.learning_rate);
+  o.edges = c.GetString("train_fk.edges", o.edges);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_fk.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_fk.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));

@@ -51,15 +51,26 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
   BundleInfo info = models->info();
   CheckInputs(e, g, info);
 
-  // Co-training labels: f† names the action of every edge.
+  // Co-training labels: f† names the action of every edge (or the chain's recorded actions).
   const auto edges = g.Edges();
-  std::vector<float> half_a(static_cast<size_t>(e.num) * models->ik_hidden()), half_b(half_a.size());
-  models->InverseKinematicsHalves(e.values.data(), static_cast<int>(e.num), half_a.data(), half_b.data());
   std::vector<std::int64_t> src, dst, act;
+  if (o.edges == "chain")
+    for (const auto& ed : edges)
+      if (ed.chain && ed.action >= 0) {
+        src.push_back(ed.source);
+        dst.push_back(ed.target);
+        act.push_back(ed.action);
+      }
+  std::vector<float> half_a, half_b;
+  if (o.edges == "graph") {
+    half_a.resize(static_cast<size_t>(e.num) * models->ik_hidden());
+    half_b.resize(half_a.size());
+    models->InverseKinematicsHalves(e.values.data(), static_cast<int>(e.num), half_a.data(), half_b.data());
+  }
   const size_t block = 65536;
   std::vector<std::int32_t> bi, bj;
   std::vector<float> logits;
-  for (size_t start = 0; start < edges.size(); start += block) {
+  for (size_t start = 0; o.edges == "graph" && start < edges.size(); start += block) {
     const size_t end = std::min(edges.size(), start + block);
     bi.clear();
     bj.clear();

@@ -188,6 +188,17 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   fo.log_every = 10;
   const auto fs_ = TrainForwardKinematics(dir, e, g, fo, false, nullptr);
   EXPECT_LT(fs_.final_loss, fs_.first_loss);
+  EXPECT_GT(fs_.samples, radius_summary.chain_edges);  // f† names the closures' actions too
+  // train_fk.edges = chain: the chain edges with their recorded actions, nothing else.
+  fo.edges = "chain";
+  const auto chain_only = TrainForwardKinematics(dir, e, g, fo, false, nullptr);
+  EXPECT_EQ(chain_only.samples, radius_summary.chain_edges);
+  EXPECT_LT(chain_only.final_loss, chain_only.first_loss);
+  fo.edges = "closures";
+  std::string why;
+  EXPECT_FALSE(fo.IsValid(&why));
+  EXPECT_NE(why.find("train_fk.edges"), std::string::npos);
+  fo.edges = "graph";
   GeodesicTrainOptions gopt;
   gopt.steps = 150;
   gopt.batch_size = 64;

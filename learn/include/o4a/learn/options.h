@@ -108,6 +108,9 @@ struct FkTrainOptions {
   int steps = 2000;
   int batch_size = 512;           // paper §IV-A
   double learning_rate = 5e-4;
+  // graph: every edge with the action f† names (the paper's co-training); chain: the chain
+  // edges with their recorded actions only — no f† label, none of the closures' wrong ones.
+  std::string edges = "graph";
   int checkpoint_every = 500;
   int log_every = 20;
   std::uint64_t seed = 0;
