@@ -80,7 +80,7 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
   checkpoint_every: 250
   log_every: 20
 train_fk:
-  steps: 1200             # within issue 3's 15 min for train all, beside train ik's registration (BENCHMARKS.md)
+  steps: 800              # chain edges converge sooner (error 0.65 of a step at 800, 0.62 at 1,200); keeps train all within 15 min (BENCHMARKS.md)
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4
   edges: chain             # chain: recorded actions on the chain edges | graph: every edge, f†'s action (paper); BENCHMARKS.md

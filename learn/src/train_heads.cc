@@ -1,8 +1,10 @@
 #include "o4a/learn/train_heads.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <sstream>
 
 #include "embedding_rows.h"
@@ -40,6 +42,35 @@ void CheckInputs(const Embeddings& e, const ConnectivityGraph& g, const BundleIn
                                       std::to_string(e.num) + " embeddings");
 }
 
+// Calls keep(edge, action) for every edge with the action f† names for it; an edge f† calls
+// NOT_CONNECTED keeps its recorded action if it is a chain edge and is skipped otherwise.
+void ForEachIkAction(const Models& models, const Embeddings& e, const std::vector<GraphEdge>& edges,
+                     const std::function<void(const GraphEdge&, int)>& keep) {
+  std::vector<float> half_a(static_cast<size_t>(e.num) * models.ik_hidden()), half_b(half_a.size());
+  models.InverseKinematicsHalves(e.values.data(), static_cast<int>(e.num), half_a.data(), half_b.data());
+  const size_t block = 65536;
+  std::vector<std::int32_t> bi, bj;
+  std::vector<float> logits;
+  for (size_t start = 0; start < edges.size(); start += block) {
+    const size_t end = std::min(edges.size(), start + block);
+    bi.clear();
+    bj.clear();
+    for (size_t k = start; k < end; ++k) {
+      bi.push_back(edges[k].source);
+      bj.push_back(edges[k].target);
+    }
+    logits.resize(bi.size() * 5);
+    models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), bi.data(), bj.data(),
+                                             static_cast<int>(bi.size()), logits.data());
+    for (size_t k = start; k < end; ++k) {
+      const float* l = &logits[(k - start) * 5];
+      const int best = static_cast<int>(std::max_element(l, l + 5) - l);
+      if (best != 0) keep(edges[k], best - 1);
+      else if (edges[k].chain && edges[k].action >= 0) keep(edges[k], edges[k].action);
+    }
+  }
+}
+
 }  // namespace
 
 HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Embeddings& e, const ConnectivityGraph& g,
@@ -51,48 +82,19 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
   BundleInfo info = models->info();
   CheckInputs(e, g, info);
 
-  // Co-training labels: f† names the action of every edge (or the chain's recorded actions).
-  const auto edges = g.Edges();
+  // f's training motions: (from, to, action) of every graph edge with f†'s action (co-training),
+  // or of the chain edges with their recorded actions.
   std::vector<std::int64_t> src, dst, act;
-  if (o.edges == "chain")
-    for (const auto& ed : edges)
-      if (ed.chain && ed.action >= 0) {
-        src.push_back(ed.source);
-        dst.push_back(ed.target);
-        act.push_back(ed.action);
-      }
-  std::vector<float> half_a, half_b;
-  if (o.edges == "graph") {
-    half_a.resize(static_cast<size_t>(e.num) * models->ik_hidden());
-    half_b.resize(half_a.size());
-    models->InverseKinematicsHalves(e.values.data(), static_cast<int>(e.num), half_a.data(), half_b.data());
-  }
-  const size_t block = 65536;
-  std::vector<std::int32_t> bi, bj;
-  std::vector<float> logits;
-  for (size_t start = 0; o.edges == "graph" && start < edges.size(); start += block) {
-    const size_t end = std::min(edges.size(), start + block);
-    bi.clear();
-    bj.clear();
-    for (size_t k = start; k < end; ++k) {
-      bi.push_back(edges[k].source);
-      bj.push_back(edges[k].target);
-    }
-    logits.resize(bi.size() * 5);
-    models->InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), bi.data(), bj.data(),
-                                              static_cast<int>(bi.size()), logits.data());
-    for (size_t k = start; k < end; ++k) {
-      const float* l = &logits[(k - start) * 5];
-      const int best = static_cast<int>(std::max_element(l, l + 5) - l);
-      int action = best - 1;
-      if (best == 0) {
-        if (!edges[k].chain || edges[k].action < 0) continue;
-        action = edges[k].action;
-      }
-      src.push_back(edges[k].source);
-      dst.push_back(edges[k].target);
-      act.push_back(action);
-    }
+  const auto keep = [&](const GraphEdge& ed, int action) {
+    src.push_back(ed.source);
+    dst.push_back(ed.target);
+    act.push_back(action);
+  };
+  if (o.edges == "chain") {
+    for (const auto& ed : g.Edges())
+      if (ed.chain && ed.action >= 0) keep(ed, ed.action);
+  } else {
+    ForEachIkAction(*models, e, g.Edges(), keep);
   }
   if (src.empty()) throw InputError("graph", "", "no edge to train the forward kinematics on");
 
