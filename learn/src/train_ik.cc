@@ -182,11 +182,10 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   IkNet ik(info.model);
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
   RegisteredPairs registered;
-  std::int64_t registered_count = 0;
   if (o.registered_fraction > 0)
     registered = FindRegisteredPairs(chains, e, steps, RegisteredSearchOf(o),
                                      [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); }, held_out);
-  registered_count = static_cast<std::int64_t>(registered.train.size());
+  const auto registered_count = static_cast<std::int64_t>(registered.train.size());  // before the move below
   const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits), std::move(registered.train)),
       validation(chains, val_anchors, o, steps, {}, {});
   LabelledPairs val_consecutive, val_near;
