@@ -60,6 +60,10 @@ graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
+  odometry_check_m: 0.75     # o4a's addition (0 = the paper): drop closures the trajectories' registration
+  odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
+  registration_support: 20   # closures that must agree to register two trajectories
+  keep_unregistered: false   # closures between trajectories that do not register: left out (true: kept unchecked)
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
   steps: 600
   batch_size: 1024

@@ -58,6 +58,10 @@ graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
+  odometry_check_m: 0        # o4a's addition (0 = the paper): drop closures the trajectories' registration
+  odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
+  registration_support: 20   # closures that must agree to register two trajectories
+  keep_unregistered: true    # closures between trajectories that do not register: kept unchecked
 train_ik:
   steps: 0                 # the paper trains f† only jointly with h (o4a's refinement off)
 train_fk:

@@ -3,6 +3,7 @@
 add_library(o4a_learn
   src/bundle.cc
   src/chains.cc
+  src/closure_verification.cc
   src/dead_reckoning.cc
   src/frame_store.cc
   src/graph_builder.cc

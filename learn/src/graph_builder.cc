@@ -6,7 +6,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "closure_verification.h"
 #include "latent_neighbours.h"
+#include "o4a/core/pose.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
@@ -18,7 +20,11 @@ std::string GraphBuildSummary::BriefReport() const {
   s << candidates << " candidates";
   if (candidates == "radius") s << " (radius " << radius << ")";
   s << ": " << pairs_scored << " pairs scored, " << chain_edges << " chain + " << closure_edges
-    << " loop-closure edges, " << components << " weak component(s), " << seconds << " s";
+    << " loop-closure edges";
+  if (inconsistent_closures)
+    s << "; left out: " << inconsistent_closures << " against the odometry (" << registered_trajectory_pairs
+      << " trajectory pairs registered, " << unverified_closures << " closures of the others" << (kept_unregistered ? " kept" : " left out") << ")";
+  s << ", " << components << " weak component(s), " << seconds << " s";
   return s.str();
 }
 
@@ -156,6 +162,19 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     }
   }
   flush();
+  if (o.odometry_check_m > 0) {
+    const Chains chains = LoadChains(data);
+    const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
+    const auto found = static_cast<std::int64_t>(closures.size());
+    const auto checked = KeepOdometryConsistentClosures(
+        closures, chains, StepSizesOf(data), {o.odometry_check_m, DegToRad(o.odometry_check_deg), o.registration_support, o.keep_unregistered});
+    s.inconsistent_closures = found - static_cast<std::int64_t>(checked.kept.size());
+    s.unverified_closures = checked.unverified;
+    s.kept_unregistered = o.keep_unregistered;
+    s.registered_trajectory_pairs = checked.registered_pairs;
+    edges.resize(static_cast<size_t>(s.chain_edges));
+    edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
+  }
   ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));
   s.closure_edges = graph.num_edges() - graph.num_chain_edges();
   graph.WeakComponents(&s.components);

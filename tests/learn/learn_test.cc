@@ -17,6 +17,7 @@
 #include "o4a/learn/train_local.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
+#include "../../learn/src/closure_verification.h"  // internal: f†'s closures checked against the actions
 #include "../../learn/src/dead_reckoning.h"  // internal: the labels f† is refined on
 #include "../../learn/src/registration.h"   // internal: trajectories registered through closures
 #include "../../learn/src/revisits.h"       // internal: the revisits h and f† learn from
@@ -362,6 +363,50 @@ TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
   const auto start = robust.Relative(4, b0);
   ASSERT_TRUE(start.has_value());
   EXPECT_NEAR(std::hypot(start->x, start->y), 0.0, 1e-9);
+}
+
+// Closures as graph edges (action = IK class - 1).
+std::vector<GraphEdge> AsEdges(const std::vector<Closure>& closures) {
+  std::vector<GraphEdge> edges;
+  for (const auto& c : closures)
+    edges.push_back({static_cast<std::int32_t>(c.from), static_cast<std::int32_t>(c.to), 1.0f,
+                     static_cast<std::int8_t>(c.ik_class - 1), false});
+  return edges;
+}
+
+bool Keeps(const std::vector<GraphEdge>& edges, std::int32_t from, std::int32_t to) {
+  return std::any_of(edges.begin(), edges.end(), [&](const GraphEdge& e) { return e.source == from && e.target == to; });
+}
+
+TEST(ClosureVerification, OdometryDropsClosuresTheRegistrationPutsFarApart) {
+  const Chains c = TwoTrajectoriesOnALine();
+  const std::int32_t b0 = kSecondStart;
+  std::vector<Closure> closures;
+  for (int k = 0; k <= 12; ++k) closures.push_back({4 + k, b0 + 4 + k, 1});  // true: the same pose
+  closures.push_back({0, b0 + 16, 1});                                       // look-alike 4 m apart
+  closures.push_back({2, 7, 2});                                             // one trajectory, 1.25 m apart
+  closures.push_back({6, 7, 2});                                             // one trajectory, one step: true
+  OdometryCheck check{0.5, DegToRad(30), 10};
+  const auto out = KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, check);
+  EXPECT_EQ(out.registered_pairs, 1);
+  EXPECT_EQ(out.unverified, 0);
+  EXPECT_EQ(out.kept.size(), 14u);
+  EXPECT_TRUE(Keeps(out.kept, 4, b0 + 4));
+  EXPECT_TRUE(Keeps(out.kept, 6, 7));
+  EXPECT_FALSE(Keeps(out.kept, 0, b0 + 16));
+  EXPECT_FALSE(Keeps(out.kept, 2, 7));
+  // The same closures without enough support to register: across the two trajectories they
+  // cannot be checked, kept or left out as asked; within one they still are.
+  check.registration_support = 40;
+  const auto unregistered = KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, check);
+  EXPECT_EQ(unregistered.unverified, 14);
+  EXPECT_EQ(unregistered.kept.size(), 15u);
+  check.keep_unregistered = false;
+  const auto strict = KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, check);
+  ASSERT_EQ(strict.kept.size(), 1u);
+  EXPECT_TRUE(Keeps(strict.kept, 6, 7));
+  // Off: every closure, untouched.
+  EXPECT_EQ(KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, {}).kept.size(), closures.size());
 }
 
 TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {

@@ -1,7 +1,8 @@
 #pragma once
 // Embedding a dataset with h, and building the connectivity graph (paper §III-C):
 // chain edges E_o between consecutive frames plus loop closures E_p wherever f† does
-// not say NOT_CONNECTED, directed, weighted by d_h = ‖x_i − x_j‖, no pruning.
+// not say NOT_CONNECTED, directed, weighted by d_h = ‖x_i − x_j‖; no pruning unless
+// graph.odometry_check_m asks to verify closures against the actions (closure_verification.h).
 #include <cstdint>
 #include <string>
 
@@ -28,6 +29,10 @@ struct GraphBuildSummary {
   std::int64_t pairs_scored = 0;   // pairs f† was evaluated on
   std::int64_t chain_edges = 0;
   std::int64_t closure_edges = 0;  // E_p minus the chain
+  std::int64_t inconsistent_closures = 0;  // f†'s closures left out by graph.odometry_check_*
+  std::int64_t unverified_closures = 0;    // … between trajectories that did not register
+  bool kept_unregistered = true;           // … and kept unchecked
+  std::int64_t registered_trajectory_pairs = 0;
   int components = 0;              // weakly connected
   double seconds = 0.0;
   std::string BriefReport() const;

@@ -138,6 +138,13 @@ struct GraphBuildOptions {
   // Latent radius for candidate pairs; <= 0 means m+ + (m- − m+) / 4 (see docs/LEARNING.md).
   double radius = 0.0;
   int batch_pairs = 65536;
+  // Verifying f†'s closures against the actions (o4a's addition, docs/LEARNING.md; 0 keeps
+  // every closure, the paper): drop closures that the trajectories' registration through the
+  // closures (registration_support agreeing) puts more than odometry_check_m / _deg apart.
+  double odometry_check_m = 0.0;
+  double odometry_check_deg = 30.0;
+  int registration_support = 20;
+  bool keep_unregistered = true;  // closures of two trajectories that did not register
   int threads = 0;
   bool IsValid(std::string* why) const;
   static GraphBuildOptions FromConfig(const Config& config);

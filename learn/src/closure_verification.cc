@@ -1,0 +1,36 @@
+#include "closure_verification.h"
+
+#include <cmath>
+
+#include "o4a/core/pose.h"
+#include "registration.h"
+
+namespace o4a::learn {
+
+OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>& closures, const Chains& chains,
+                                                   const StepSizes& steps, const OdometryCheck& check) {
+  OdometryCheckResult out;
+  if (check.max_m <= 0) {
+    out.kept = closures;
+    return out;
+  }
+  std::vector<Closure> as_classes;
+  as_classes.reserve(closures.size());
+  for (const auto& c : closures) as_classes.push_back({c.source, c.target, c.action + 1});
+  RegistrationOptions options;
+  options.min_support = check.registration_support;
+  const TrajectoryRegistration registration(chains, steps, as_classes, options);
+  out.registered_pairs = registration.registered_pairs();
+  for (const auto& c : closures) {
+    const auto m = registration.Relative(c.source, c.target);
+    if (!m) {
+      ++out.unverified;
+      if (check.keep_unregistered) out.kept.push_back(c);
+    } else if (std::hypot(m->x, m->y) <= check.max_m && std::abs(WrapAngle(m->theta)) <= check.max_rad) {
+      out.kept.push_back(c);
+    }
+  }
+  return out;
+}
+
+}  // namespace o4a::learn

@@ -1,0 +1,35 @@
+#pragma once
+// f†'s loop closures checked against the recorded actions (o4a's addition, off in the paper's
+// config; docs/LEARNING.md "Verifying loop closures"): the trajectories registered to one
+// another through the closures themselves (registration.h) say where each closure's two frames
+// are relative to one another; a closure the registration puts far apart joins two look-alike
+// places — the classic consistency test of loop closures against odometry.
+#include <cstdint>
+#include <vector>
+
+#include "chains.h"
+#include "dead_reckoning.h"
+#include "o4a/core/connectivity_graph.h"
+
+namespace o4a::learn {
+
+struct OdometryCheck {
+  double max_m = 0.0;    // closures registered further apart than this are dropped; 0: no check
+  double max_rad = 0.0;  // … or turned further than this
+  int registration_support = 20;  // closures that must agree to register two trajectories
+  bool keep_unregistered = true;   // closures between trajectories that did not register
+};
+
+struct OdometryCheckResult {
+  std::vector<GraphEdge> kept;
+  std::int64_t unverified = 0;  // closures between trajectories that did not register
+  std::int64_t registered_pairs = 0;
+};
+
+// Closures within one trajectory are checked by dead reckoning, across two through the
+// registration of their trajectories; closures of unregistered pairs are kept unchecked
+// when check.keep_unregistered.
+OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>& closures, const Chains& chains,
+                                                   const StepSizes& steps, const OdometryCheck& check);
+
+}  // namespace o4a::learn
