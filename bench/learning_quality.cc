@@ -18,7 +18,7 @@
 #include "o4a/sim/simulator.h"
 
 
-int main(int argc, char** argv) {
+int Run(int argc, char** argv) {
   if (argc < 4) {
     std::fprintf(stderr, "usage: %s DATA.h5 BUNDLE GRAPH.h5 [HELDOUT.h5]\n", argv[0]);
     return 2;
@@ -148,4 +148,13 @@ int main(int argc, char** argv) {
   }
   std::printf("\n}\n");
   return 0;
+}
+
+int main(int argc, char** argv) {
+  try {
+    return Run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "error: %s\n", e.what());
+    return 1;
+  }
 }

@@ -63,6 +63,8 @@ graph:
   odometry_check_m: 0.75     # o4a's addition (0 = the paper): drop closures the trajectories' registration
   odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
   registration_support: 20   # closures that must agree to register two trajectories
+  weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
+                             # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: false   # closures between trajectories that do not register: left out (true: kept unchecked)
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
   steps: 600

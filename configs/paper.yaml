@@ -61,6 +61,8 @@ graph:
   odometry_check_m: 0        # o4a's addition (0 = the paper): drop closures the trajectories' registration
   odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
   registration_support: 20   # closures that must agree to register two trajectories
+  weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
+                             # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: true    # closures between trajectories that do not register: kept unchecked
 train_ik:
   steps: 0                 # the paper trains f† only jointly with h (o4a's refinement off)

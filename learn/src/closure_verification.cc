@@ -12,6 +12,7 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
   OdometryCheckResult out;
   if (check.max_m <= 0) {
     out.kept = closures;
+    out.motion.assign(closures.size(), std::nullopt);
     return out;
   }
   std::vector<Closure> as_classes;
@@ -25,9 +26,13 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
     const auto m = registration.Relative(c.source, c.target);
     if (!m) {
       ++out.unverified;
-      if (check.keep_unregistered) out.kept.push_back(c);
+      if (check.keep_unregistered) {
+        out.kept.push_back(c);
+        out.motion.push_back(std::nullopt);
+      }
     } else if (std::hypot(m->x, m->y) <= check.max_m && std::abs(WrapAngle(m->theta)) <= check.max_rad) {
       out.kept.push_back(c);
+      out.motion.push_back(m);
     }
   }
   return out;

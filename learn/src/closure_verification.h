@@ -5,6 +5,7 @@
 // are relative to one another; a closure the registration puts far apart joins two look-alike
 // places — the classic consistency test of loop closures against odometry.
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "chains.h"
@@ -22,6 +23,7 @@ struct OdometryCheck {
 
 struct OdometryCheckResult {
   std::vector<GraphEdge> kept;
+  std::vector<std::optional<Motion>> motion;  // per kept closure: its registered motion, if any
   std::int64_t unverified = 0;  // closures between trajectories that did not register
   std::int64_t registered_pairs = 0;
 };

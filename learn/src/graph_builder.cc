@@ -23,7 +23,7 @@ std::string GraphBuildSummary::BriefReport() const {
     << " loop-closure edges";
   if (inconsistent_closures)
     s << "; left out: " << inconsistent_closures << " against the odometry (" << registered_trajectory_pairs
-      << " trajectory pairs registered, " << unverified_closures << " closures of the others" << (kept_unregistered ? " kept" : " left out") << ")";
+      << " trajectory pairs registered, " << unverified_closures << " closures of the others" << (kept_unregistered ? " kept unchecked" : " left out too") << ")";
   s << ", " << components << " weak component(s), " << seconds << " s";
   return s.str();
 }
@@ -168,12 +168,24 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     const auto found = static_cast<std::int64_t>(closures.size());
     const auto checked = KeepOdometryConsistentClosures(
         closures, chains, StepSizesOf(data), {o.odometry_check_m, DegToRad(o.odometry_check_deg), o.registration_support, o.keep_unregistered});
-    s.inconsistent_closures = found - static_cast<std::int64_t>(checked.kept.size());
+    s.inconsistent_closures = found - static_cast<std::int64_t>(checked.kept.size()) -
+                              (o.keep_unregistered ? 0 : checked.unverified);
     s.unverified_closures = checked.unverified;
     s.kept_unregistered = o.keep_unregistered;
     s.registered_trajectory_pairs = checked.registered_pairs;
     edges.resize(static_cast<size_t>(s.chain_edges));
     edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
+    if (o.weights == "metric") {
+      // Metres travelled, one step forward counting as the median d_h of one action (so p+ and
+      // the navigator's thresholds keep the paper's scale): the chain's steps (turns on the spot
+      // are free), a closure's registered displacement.
+      const double step = MedianStepDistance(e, data), forward_m = StepSizesOf(data).forward_m;
+      for (std::int64_t k = 0; k < s.chain_edges; ++k)
+        edges[k].weight = edges[k].action == static_cast<std::int8_t>(Action::kForward) ? static_cast<float>(step) : 0.0f;
+      for (size_t k = 0; k < checked.kept.size(); ++k)
+        if (const auto& m = checked.motion[k])
+          edges[s.chain_edges + k].weight = static_cast<float>(step * std::hypot(m->x, m->y) / forward_m);
+    }
   }
   ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));
   s.closure_edges = graph.num_edges() - graph.num_chain_edges();

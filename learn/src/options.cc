@@ -187,6 +187,8 @@ bool GraphBuildOptions::IsValid(std::string* why) const {
   if (candidates != "radius" && candidates != "exhaustive") return Fail(why, "graph.candidates must be radius or exhaustive");
   if (batch_pairs < 1) return Fail(why, "graph.batch_pairs >= 1");
   if (odometry_check_m < 0 || odometry_check_deg <= 0) return Fail(why, "graph.odometry_check_m >= 0 and graph.odometry_check_deg > 0");
+  if (weights != "latent" && weights != "metric") return Fail(why, "graph.weights must be latent or metric");
+  if (weights == "metric" && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
   if (registration_support < 1) return Fail(why, "graph.registration_support >= 1");
   return true;
 }
@@ -199,6 +201,7 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.odometry_check_m = c.GetDouble("graph.odometry_check_m", o.odometry_check_m);
   o.odometry_check_deg = c.GetDouble("graph.odometry_check_deg", o.odometry_check_deg);
   o.registration_support = static_cast<int>(c.GetInt("graph.registration_support", o.registration_support));
+  o.weights = c.GetString("graph.weights", o.weights);
   o.keep_unregistered = c.GetBool("graph.keep_unregistered", o.keep_unregistered);
   return Checked(o, c, "graph");
 }

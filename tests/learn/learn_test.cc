@@ -113,6 +113,12 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius, 3.25);  // the graph's candidate radius
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).revisit_radius, 3.25);  // 0 in demo.yaml: train_ik's
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).revisit_fraction, 0.0);  // no mining in the paper
+  EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(paper).odometry_check_m, 0.0);  // every closure, the paper
+  EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).odometry_check_m, IkRefineOptions::FromConfig(demo).registered_far_m);
+  GraphBuildOptions bad;
+  bad.odometry_check_m = -1;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("graph.odometry_check_m"), std::string::npos);
 }
 
 TEST(TrainLocal, LossFallsAndInverseKinematicsBeatsChance) {
@@ -182,6 +188,52 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
       ++true_closures;
   }
   EXPECT_GT(true_closures, 0);
+  // Checked against the odometry: what is left out is reported, and no closure within one
+  // trajectory joins frames that dead reckoning (exact in the simulator) puts further apart.
+  GraphBuildOptions checked_options;
+  checked_options.radius = 10.0;
+  checked_options.odometry_check_m = 0.75;
+  checked_options.registration_support = 3;
+  GraphBuildSummary checked_summary;
+  const auto checked = BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, &checked_summary);
+  EXPECT_GT(checked_summary.inconsistent_closures, 0);
+  EXPECT_EQ(checked_summary.closure_edges + checked_summary.inconsistent_closures, radius_summary.closure_edges);
+  const auto traj = data.Trajectories(0);
+  const auto trajectory_of = [&](std::int32_t f) {
+    int t = 0;
+    while (f >= traj[t].begin + traj[t].length) ++t;
+    return t;
+  };
+  int far_within_one = 0, far_before = 0, far_after = 0;
+  for (const auto& ed : g.Edges())
+    if (!ed.chain) far_before += Distance(poses[ed.source].position(), poses[ed.target].position()) > 1.0;
+  for (const auto& ed : checked.Edges()) {
+    if (ed.chain) continue;
+    const double d = Distance(poses[ed.source].position(), poses[ed.target].position());
+    far_after += d > 1.0;
+    if (trajectory_of(ed.source) == trajectory_of(ed.target)) far_within_one += d > 0.75 + 1e-6;
+  }
+  EXPECT_EQ(far_within_one, 0);
+  EXPECT_LT(far_after, far_before);
+  checked_options.keep_unregistered = false;
+  GraphBuildSummary strict_summary;
+  BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, &strict_summary);
+  EXPECT_EQ(strict_summary.closure_edges, checked_summary.closure_edges - checked_summary.unverified_closures);
+  // Metric weights: a step forward weighs one action's median d_h, a turn nothing, a closure
+  // within one trajectory its dead-reckoned (here: true) displacement in steps.
+  checked_options.weights = "metric";
+  const auto metric = BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, nullptr);
+  const double step = MedianStepDistance(e, data);
+  int checked_weights = 0;
+  for (const auto& ed : metric.Edges()) {
+    if (ed.chain) {
+      EXPECT_FLOAT_EQ(ed.weight, ed.action == static_cast<std::int8_t>(Action::kForward) ? step : 0.0);
+    } else if (trajectory_of(ed.source) == trajectory_of(ed.target)) {
+      EXPECT_NEAR(ed.weight, step * Distance(poses[ed.source].position(), poses[ed.target].position()) / 0.25, 1e-3);
+      ++checked_weights;
+    }
+  }
+  EXPECT_GT(checked_weights, 0);
 
   FkTrainOptions fo;
   fo.steps = 60;

@@ -145,6 +145,9 @@ struct GraphBuildOptions {
   double odometry_check_deg = 30.0;
   int registration_support = 20;
   bool keep_unregistered = true;  // closures of two trajectories that did not register
+  // Edge weights: "latent" d_h (the paper), or "metric" (needs the odometry check): metres
+  // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
+  std::string weights = "latent";
   int threads = 0;
   bool IsValid(std::string* why) const;
   static GraphBuildOptions FromConfig(const Config& config);
