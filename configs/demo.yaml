@@ -114,5 +114,5 @@ nav:
   blocked_after: 24        # FORWARD blocked this many decisions in a row: report "blocked"
   collision_length_m: 0.5  # scan box in front, 0 < x < length (authors' code)
   collision_half_width_m: 0.2  # |y| < half width: authors' 0.17, widened to cover our 0.18 m agent disc
-  graph_waypoint_hops: 3   # SPTM/ViNG: steer to the node this many hops along the plan
+  graph_waypoint_hops: 3   # SPTM/ViNG: steer to the furthest node within this many hops along the plan that f† calls reachable
   graph_stop_probability: 0.9  # SPTM/ViNG: STOP when f† says the goal is reachable this surely

@@ -122,6 +122,14 @@ Decision GraphPolicy::Act(const Observation& observation) {
     d.why = "no plan from node " + std::to_string(u) + ": random motion";
     return d;
   }
+  // SPTM's waypoint: the furthest node along the plan, within waypoint_hops, that f† calls
+  // reachable from here (argmax not NOT_CONNECTED); the next node when none is.
+  const auto node = [&](std::int32_t v) {
+    return Embedding(plan_->nodes.data() + static_cast<std::size_t>(v) * dim,
+                     plan_->nodes.data() + static_cast<std::size_t>(v + 1) * dim);
+  };
+  std::int32_t waypoint = -1;
+  std::vector<double> p;
   for (int hop = 0; hop < options_.waypoint_hops && to_goal_[u] > 0; ++hop) {
     std::int32_t next = u;
     double best = std::numeric_limits<double>::infinity();
@@ -132,10 +140,14 @@ Decision GraphPolicy::Act(const Observation& observation) {
     }
     if (next == u) break;
     u = next;
+    auto q = Softmax(model_->IkLogits(x, node(u)));
+    if (hop == 0 || std::max_element(q.begin(), q.end()) != q.begin()) waypoint = u, p = std::move(q);
   }
-  const Embedding waypoint(plan_->nodes.data() + static_cast<std::size_t>(u) * dim,
-                           plan_->nodes.data() + static_cast<std::size_t>(u + 1) * dim);
-  const auto p = Softmax(model_->IkLogits(x, waypoint));
+  if (waypoint < 0) {  // at the goal's node already
+    waypoint = u;
+    p = Softmax(model_->IkLogits(x, node(u)));
+  }
+  u = waypoint;
   d.action = free.front();
   double best = -1;
   for (Action a : free) {

@@ -259,6 +259,13 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   EXPECT_EQ(ving.name(), "ving");
   ving.Reset(world.Observe(), {});
   EXPECT_EQ(ving.Localise(model->FromPose({3.01, 5.1, 0})), 8);
+  // The waypoint (SPTM): the furthest node along the plan, within the hops, that f† calls
+  // reachable — this fake f† connects poses within 0.3 m, so from node 8 (x = 3) towards the
+  // goal at x = 9 that is node 9, not node 8 + 3.
+  world.Teleport({9, 5, 0});
+  ving.Reset(world.Observe(), {});
+  world.Teleport({3, 5, 0});
+  EXPECT_EQ(ving.Act(world.Observe()).why, "towards node 9");
   EXPECT_THROW(MakePlanGraph(graph, std::vector<float>(7), model->dim()), InputError);
 }
 

@@ -34,7 +34,7 @@ class RandomPolicy : public Policy {
 
 struct GraphPolicyOptions {
   bool weighted = false;       // false: SPTM (hop counts); true: ViNG (d_h weights)
-  int waypoint_hops = 3;       // steer towards the node this many hops along the plan
+  int waypoint_hops = 3;       // steer to the furthest node within this many hops along the plan f† calls reachable
   double stop_probability = 0.9;  // STOP when f†(x, x_g) says "connected" with this probability
   bool IsValid(std::string* why) const;
 };
@@ -52,7 +52,7 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
                                                int dim);
 
 // Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a
-// waypoint along the plan with f†'s most likely motion.
+// waypoint along the plan (the furthest f† calls reachable, as SPTM) with f†'s most likely motion.
 class GraphPolicy : public Policy {
  public:
   GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan, GraphPolicyOptions options,
