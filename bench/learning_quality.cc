@@ -16,6 +16,7 @@
 #include "o4a/learn/models.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/sim/simulator.h"
+#include "run_reporting_errors.h"
 
 
 int Run(int argc, char** argv) {
@@ -150,11 +151,4 @@ int Run(int argc, char** argv) {
   return 0;
 }
 
-int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return o4a::bench::RunReportingErrors(Run, argc, argv); }

@@ -33,6 +33,7 @@
 #include "o4a/sim/episode_sampler.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/sim/simulator.h"
+#include "run_reporting_errors.h"
 
 namespace {
 
@@ -251,11 +252,4 @@ int Run(int argc, char** argv) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  try {
-    return Run(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "error: %s\n", e.what());
-    return 1;
-  }
-}
+int main(int argc, char** argv) { return o4a::bench::RunReportingErrors(Run, argc, argv); }
