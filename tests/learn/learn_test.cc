@@ -114,7 +114,8 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).revisit_radius, 3.25);  // 0 in demo.yaml: train_ik's
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).revisit_fraction, 0.0);  // no mining in the paper
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(paper).odometry_check_m, 0.0);  // every closure, the paper
-  EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).odometry_check_m, IkRefineOptions::FromConfig(demo).registered_far_m);
+  EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).odometry_check_m,
+                   IkRefineOptions::FromConfig(demo).registered_far_m);  // what f† was taught to reject
   GraphBuildOptions bad;
   bad.odometry_check_m = -1;
   EXPECT_FALSE(bad.IsValid(&why));

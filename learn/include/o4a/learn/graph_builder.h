@@ -29,7 +29,8 @@ struct GraphBuildSummary {
   std::int64_t pairs_scored = 0;   // pairs f† was evaluated on
   std::int64_t chain_edges = 0;
   std::int64_t closure_edges = 0;  // E_p minus the chain
-  std::int64_t inconsistent_closures = 0;  // f†'s closures left out by graph.odometry_check_*
+  bool odometry_checked = false;           // graph.odometry_check_m > 0
+  std::int64_t inconsistent_closures = 0;  // f†'s closures the check left out
   std::int64_t unverified_closures = 0;    // … between trajectories that did not register
   bool kept_unregistered = true;           // … and kept unchecked
   std::int64_t registered_trajectory_pairs = 0;
