@@ -1,10 +1,13 @@
 #!/usr/bin/python3
 """A graph.h5 with its loop closures changed, to train p+ on (`o4a train geodesic --graph OUT`):
 --floor W raises every closure's weight to at least W; --scale K multiplies closure weights by K;
---keep A[,A...] keeps only the closures whose action id (0 STOP, 1 FORWARD, 2 LEFT, 3 RIGHT) is listed.
+--keep A[,A...] keeps only the closures whose action id (0 STOP, 1 FORWARD, 2 LEFT, 3 RIGHT) is listed;
+--support K,T keeps a closure (i, j) only when closures join i + d to j + d + e (same direction of travel) or to
+j - d + e (opposite), |e| <= 1, for at least T of the offsets d in +-1..K, both frames staying in their
+trajectories (sequence consistency, SeqSLAM-like; trajectories are the runs of chain edges).
 Chain edges are kept as they are.
 
-usage: closure_variants.py GRAPH.h5 OUT.h5 (--floor W | --scale K | --keep A[,A...])
+usage: closure_variants.py GRAPH.h5 OUT.h5 (--floor W | --scale K | --keep A[,A...] | --support K,T)
 """
 import sys
 
@@ -23,8 +26,31 @@ with h5py.File(src, "r") as g, h5py.File(out, "w") as o:
         weight[~chain] *= float(value)
     elif mode == "--keep":
         keep = chain | np.isin(action, [int(a) for a in value.split(",")])
+    elif mode == "--support":
+        window, needed = (int(v) for v in value.split(","))
+        edges = g["edges"][:].astype(np.int64)
+        n = int(edges.max()) + 1
+        starts = np.ones(n, bool)  # a frame with no chain edge into it starts a trajectory
+        starts[edges[chain, 1]] = False
+        trajectory = np.cumsum(starts)
+        closures = edges[~chain]
+        keys = np.sort(closures[:, 0] * n + closures[:, 1])
+
+        def joined(a, b, i, j):
+            ok = (a >= 0) & (a < n) & (b >= 0) & (b < n)
+            a, b = np.where(ok, a, 0), np.where(ok, b, 0)
+            ok &= (trajectory[a] == trajectory[i]) & (trajectory[b] == trajectory[j])
+            at = np.clip(np.searchsorted(keys, a * n + b), 0, len(keys) - 1)
+            return ok & (keys[at] == a * n + b)
+
+        i, j = closures[:, 0], closures[:, 1]
+        same, opposite = np.zeros(len(i), int), np.zeros(len(i), int)
+        for d in [s * k for k in range(1, window + 1) for s in (1, -1)]:
+            same += np.logical_or.reduce([joined(i + d, j + d + e, i, j) for e in (-1, 0, 1)])
+            opposite += np.logical_or.reduce([joined(i + d, j - d + e, i, j) for e in (-1, 0, 1)])
+        keep[~chain] = np.maximum(same, opposite) >= needed
     else:
-        sys.exit(f"unknown option {mode}: --floor, --scale or --keep")
+        sys.exit(f"unknown option {mode}: --floor, --scale, --keep or --support")
     for k in g.keys():
         o[k] = (weight if k == "weight" else g[k][:])[keep]
     print(f"{keep.sum()} of {len(keep)} edges ({(keep & ~chain).sum()} closures) -> {out}")

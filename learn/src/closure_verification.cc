@@ -10,11 +10,6 @@ namespace o4a::learn {
 OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>& closures, const Chains& chains,
                                                    const StepSizes& steps, const OdometryCheck& check) {
   OdometryCheckResult out;
-  if (check.max_m <= 0) {
-    out.kept = closures;
-    out.motion.assign(closures.size(), std::nullopt);
-    return out;
-  }
   std::vector<Closure> as_classes;
   as_classes.reserve(closures.size());
   for (const auto& c : closures) as_classes.push_back({c.source, c.target, c.action + 1});
@@ -24,13 +19,11 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
   out.registered_pairs = registration.registered_pairs();
   for (const auto& c : closures) {
     const auto m = registration.Relative(c.source, c.target);
-    if (!m) {
-      ++out.unverified;
-      if (check.keep_unregistered) {
-        out.kept.push_back(c);
-        out.motion.push_back(std::nullopt);
-      }
-    } else if (std::hypot(m->x, m->y) <= check.max_m && std::abs(WrapAngle(m->theta)) <= check.max_rad) {
+    if (!m) ++out.unregistered;
+    const bool keep = m ? std::hypot(m->x, m->y) <= check.max_m && std::abs(WrapAngle(m->theta)) <= check.max_rad
+                        : check.keep_unregistered;
+    if (m && !keep) ++out.inconsistent;
+    if (keep) {
       out.kept.push_back(c);
       out.motion.push_back(m);
     }

@@ -15,8 +15,8 @@
 namespace o4a::learn {
 
 struct OdometryCheck {
-  double max_m = 0.0;    // closures registered further apart than this are dropped; 0: no check
-  double max_rad = 0.0;  // … or turned further than this
+  double max_m = 0.75;   // closures registered further apart than this are dropped (> 0)
+  double max_rad = 0.5235987755982988;  // … or turned further than this (30°)
   int registration_support = 20;  // closures that must agree to register two trajectories
   bool keep_unregistered = true;   // closures between trajectories that did not register
 };
@@ -24,7 +24,8 @@ struct OdometryCheck {
 struct OdometryCheckResult {
   std::vector<GraphEdge> kept;
   std::vector<std::optional<Motion>> motion;  // per kept closure: its registered motion, if any
-  std::int64_t unverified = 0;  // closures between trajectories that did not register
+  std::int64_t inconsistent = 0;  // dropped: registered (or dead-reckoned) too far apart
+  std::int64_t unregistered = 0;  // between trajectories that did not register (kept or dropped)
   std::int64_t registered_pairs = 0;
 };
 

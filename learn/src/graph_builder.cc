@@ -22,9 +22,9 @@ std::string GraphBuildSummary::BriefReport() const {
   s << ": " << pairs_scored << " pairs scored, " << chain_edges << " chain + " << closure_edges
     << " loop-closure edges";
   if (odometry_checked)
-    s << "; left out: " << inconsistent_closures << " against the odometry (" << registered_trajectory_pairs
-      << " trajectory pairs registered; " << unverified_closures << " closures of the others "
-      << (kept_unregistered ? "kept unchecked" : "left out too") << ")";
+    s << " (" << registered_trajectory_pairs << " trajectory pairs registered; left out: " << inconsistent_closures
+      << " against the odometry, " << unregistered_left_out << " between unregistered trajectories; kept unchecked: "
+      << unregistered_kept << ")";
   s << ", " << components << " weak component(s), " << seconds << " s";
   return s.str();
 }
@@ -164,17 +164,14 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   }
   flush();
   if (o.odometry_check_m > 0) {
-    const Chains chains = LoadChains(data);
+    const StepSizes sizes = StepSizesOf(data);
     const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
-    const auto found = static_cast<std::int64_t>(closures.size());
     const OdometryCheck check{o.odometry_check_m, DegToRad(o.odometry_check_deg), o.registration_support,
                               o.keep_unregistered};
-    const auto checked = KeepOdometryConsistentClosures(closures, chains, StepSizesOf(data), check);
-    s.inconsistent_closures = found - static_cast<std::int64_t>(checked.kept.size()) -
-                              (o.keep_unregistered ? 0 : checked.unverified);
-    s.unverified_closures = checked.unverified;
+    const auto checked = KeepOdometryConsistentClosures(closures, LoadChains(data), sizes, check);
     s.odometry_checked = true;
-    s.kept_unregistered = o.keep_unregistered;
+    s.inconsistent_closures = checked.inconsistent;
+    (o.keep_unregistered ? s.unregistered_kept : s.unregistered_left_out) = checked.unregistered;
     s.registered_trajectory_pairs = checked.registered_pairs;
     edges.resize(static_cast<size_t>(s.chain_edges));
     edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
@@ -182,13 +179,13 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
       // Metres travelled, one step forward counting as the median d_h of one action (so p+ and
       // the navigator's thresholds keep the paper's scale): the chain's steps (turns on the spot
       // are free), a closure's registered displacement (unregistered ones kept keep d_h).
-      const double step = MedianStepDistance(e, data), forward_m = StepSizesOf(data).forward_m;
+      const double step = MedianStepDistance(e, data);
       const auto forward = static_cast<std::int8_t>(Action::kForward);
       for (std::int64_t k = 0; k < s.chain_edges; ++k)
         edges[k].weight = edges[k].action == forward ? static_cast<float>(step) : 0.0f;
       for (size_t k = 0; k < checked.kept.size(); ++k)
         if (const auto& m = checked.motion[k])
-          edges[s.chain_edges + k].weight = static_cast<float>(step * std::hypot(m->x, m->y) / forward_m);
+          edges[s.chain_edges + k].weight = static_cast<float>(step * std::hypot(m->x, m->y) / sizes.forward_m);
     }
   }
   ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));

@@ -198,6 +198,7 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   GraphBuildSummary checked_summary;
   const auto checked = BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, &checked_summary);
   EXPECT_GT(checked_summary.inconsistent_closures, 0);
+  EXPECT_EQ(checked_summary.unregistered_left_out, 0);  // keep_unregistered: true by default
   EXPECT_EQ(checked_summary.closure_edges + checked_summary.inconsistent_closures, radius_summary.closure_edges);
   const auto traj = data.Trajectories(0);
   const auto trajectory_of = [&](std::int32_t f) {
@@ -219,7 +220,8 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   checked_options.keep_unregistered = false;
   GraphBuildSummary strict_summary;
   BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, &strict_summary);
-  EXPECT_EQ(strict_summary.closure_edges, checked_summary.closure_edges - checked_summary.unverified_closures);
+  EXPECT_EQ(strict_summary.unregistered_left_out, checked_summary.unregistered_kept);
+  EXPECT_EQ(strict_summary.closure_edges, checked_summary.closure_edges - checked_summary.unregistered_kept);
   // Metric weights: a step forward weighs one action's median d_h, a turn nothing, a closure
   // within one trajectory its dead-reckoned (here: true) displacement in steps.
   checked_options.weights = "metric";
@@ -442,7 +444,8 @@ TEST(ClosureVerification, OdometryDropsClosuresTheRegistrationPutsFarApart) {
   OdometryCheck check{0.5, DegToRad(30), 10};
   const auto out = KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, check);
   EXPECT_EQ(out.registered_pairs, 1);
-  EXPECT_EQ(out.unverified, 0);
+  EXPECT_EQ(out.unregistered, 0);
+  EXPECT_EQ(out.inconsistent, 2);
   EXPECT_EQ(out.kept.size(), 14u);
   EXPECT_TRUE(Keeps(out.kept, 4, b0 + 4));
   EXPECT_TRUE(Keeps(out.kept, 6, 7));
@@ -452,14 +455,13 @@ TEST(ClosureVerification, OdometryDropsClosuresTheRegistrationPutsFarApart) {
   // cannot be checked, kept or left out as asked; within one they still are.
   check.registration_support = 40;
   const auto unregistered = KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, check);
-  EXPECT_EQ(unregistered.unverified, 14);
+  EXPECT_EQ(unregistered.unregistered, 14);
+  EXPECT_EQ(unregistered.inconsistent, 1);  // (2, 7), by dead reckoning
   EXPECT_EQ(unregistered.kept.size(), 15u);
   check.keep_unregistered = false;
   const auto strict = KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, check);
   ASSERT_EQ(strict.kept.size(), 1u);
   EXPECT_TRUE(Keeps(strict.kept, 6, 7));
-  // Off: every closure, untouched.
-  EXPECT_EQ(KeepOdometryConsistentClosures(AsEdges(closures), c, StepSizes{}, {}).kept.size(), closures.size());
 }
 
 TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {

@@ -29,10 +29,10 @@ struct GraphBuildSummary {
   std::int64_t pairs_scored = 0;   // pairs f† was evaluated on
   std::int64_t chain_edges = 0;
   std::int64_t closure_edges = 0;  // E_p minus the chain
-  bool odometry_checked = false;           // graph.odometry_check_m > 0
-  std::int64_t inconsistent_closures = 0;  // f†'s closures the check left out
-  std::int64_t unverified_closures = 0;    // … between trajectories that did not register
-  bool kept_unregistered = true;           // … and kept unchecked
+  bool odometry_checked = false;              // graph.odometry_check_m > 0
+  std::int64_t inconsistent_closures = 0;     // f†'s closures left out: against the odometry
+  std::int64_t unregistered_left_out = 0;     // … between trajectories that did not register
+  std::int64_t unregistered_kept = 0;         // … the same, kept unchecked (graph.keep_unregistered)
   std::int64_t registered_trajectory_pairs = 0;
   int components = 0;              // weakly connected
   double seconds = 0.0;
