@@ -69,7 +69,7 @@ std::vector<std::string> SplitMethods(const std::string& text) {
 
 // The keys `o4a navigate calibrate` tunes (for some method) and tuned.yaml may hold.
 const char* const kTunedKeys[] = {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
-                                  "nav.graph_waypoint_hops"};
+                                  "nav.graph_reach_probability", "nav.graph_waypoint_hops"};
 
 // The config of one method: the base config plus its tuned keys (tuned.yaml: method → key → value).
 Config MethodConfig(const Config& base, const std::string& tuned_path, const std::string& method) {
@@ -88,6 +88,7 @@ nav::GraphPolicyOptions GraphOptions(const Config& c, bool weighted) {
   o.weighted = weighted;
   o.waypoint_hops = static_cast<int>(std::lround(c.GetDouble("nav.graph_waypoint_hops", o.waypoint_hops)));
   o.stop_probability = c.GetDouble("nav.graph_stop_probability", o.stop_probability);
+  o.reach_probability = c.GetDouble("nav.graph_reach_probability", o.reach_probability);
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "nav.graph_*", why);
   return o;
@@ -381,7 +382,10 @@ void AddNavigateCommands(CLI::App& app) {
     const std::string& method = args->method;
     std::vector<nav::TunedParameter> params;
     if (method == "sptm" || method == "ving") {
-      params = {{"nav.graph_stop_probability", 0.3, 0.99, 0.9}, {"nav.graph_waypoint_hops", 1, 8, 3}};
+      const auto o = GraphOptions(base, method == "ving");
+      params = {{"nav.graph_stop_probability", 0.1, 0.99, o.stop_probability},
+                {"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability},
+                {"nav.graph_waypoint_hops", 1, 8, static_cast<double>(o.waypoint_hops)}};
     } else if (method == "o4a" || method == "no_repulsor" || method == "no_attractor") {
       const auto o = nav::NavigatorOptions::FromConfig(base);
       params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},

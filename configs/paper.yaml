@@ -96,4 +96,5 @@ nav:
   collision_length_m: 0.5  # scan box in front, 0 < x < length (authors' code)
   collision_half_width_m: 0.2  # |y| < half width: authors' 0.17, widened to cover our 0.18 m agent disc
   graph_waypoint_hops: 3   # SPTM/ViNG: steer to the furthest node within this many hops along the plan that f† calls reachable
-  graph_stop_probability: 0.9  # SPTM/ViNG: STOP when f† says the goal is reachable this surely
+  graph_stop_probability: 0.5  # SPTM/ViNG: STOP when f† says the goal is reachable this surely
+  graph_reach_probability: 0.95  # SPTM/ViNG: a node is reachable (localised to, steered to) when f† says so this surely; none: lost, random motion

@@ -53,8 +53,9 @@ Decision RandomPolicy::Act(const Observation& observation) {
 }
 
 bool GraphPolicyOptions::IsValid(std::string* why) const {
-  if (waypoint_hops < 1 || !(stop_probability > 0 && stop_probability <= 1)) {
-    if (why) *why = "waypoint_hops must be ≥ 1 and stop_probability in (0, 1]";
+  if (waypoint_hops < 1 || !(stop_probability > 0 && stop_probability <= 1) ||
+      !(reach_probability > 0 && reach_probability <= 1)) {
+    if (why) *why = "waypoint_hops must be ≥ 1, stop_probability and reach_probability in (0, 1]";
     return false;
   }
   return true;
@@ -123,13 +124,15 @@ Decision GraphPolicy::Act(const Observation& observation) {
     return d;
   }
   // SPTM's waypoint: the furthest node along the plan, within waypoint_hops, that f† calls
-  // reachable from here (argmax not NOT_CONNECTED); the next node when none is.
+  // reachable from here (P(connected) ≥ reach_probability), starting with the node the view localised to.
   const auto node = [&](std::int32_t v) {
     return Embedding(plan_->nodes.data() + static_cast<std::size_t>(v) * dim,
                      plan_->nodes.data() + static_cast<std::size_t>(v + 1) * dim);
   };
+  const auto reachable = [&](const std::vector<double>& q) { return 1.0 - q[0] >= options_.reach_probability; };
   std::int32_t waypoint = -1;
-  std::vector<double> p;
+  std::vector<double> p = Softmax(model_->IkLogits(x, node(u)));
+  if (reachable(p)) waypoint = u;
   for (int hop = 0; hop < options_.waypoint_hops && to_goal_[u] > 0; ++hop) {
     std::int32_t next = u;
     double best = std::numeric_limits<double>::infinity();
@@ -141,11 +144,15 @@ Decision GraphPolicy::Act(const Observation& observation) {
     if (next == u) break;
     u = next;
     auto q = Softmax(model_->IkLogits(x, node(u)));
-    if (hop == 0 || std::max_element(q.begin(), q.end()) != q.begin()) waypoint = u, p = std::move(q);
+    if (reachable(q)) waypoint = u, p = std::move(q);
   }
-  if (waypoint < 0) {  // at the goal's node already
-    waypoint = u;
-    p = Softmax(model_->IkLogits(x, node(u)));
+  if (waypoint < 0) {
+    // f† connects the view to none of the plan's first nodes: the agent is lost (a view unlike
+    // the data's, whose nearest node is elsewhere); steering towards that node thrashes between
+    // two such look-alikes, so explore until a view is recognised.
+    d.action = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng_)];
+    d.why = "not localised (f† connects no plan node): random motion";
+    return d;
   }
   u = waypoint;
   d.action = free.front();

@@ -266,6 +266,12 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   ving.Reset(world.Observe(), {});
   world.Teleport({3, 5, 0});
   EXPECT_EQ(ving.Act(world.Observe()).why, "towards node 9");
+  // Off the graph (1 m from the line), the nearest node is not one f† connects: the agent is
+  // lost and explores instead of steering towards a node it cannot reach.
+  world.Teleport({3, 6, 0});
+  const Decision lost = ving.Act(world.Observe());
+  EXPECT_EQ(lost.why.rfind("not localised", 0), 0u) << lost.why;
+  EXPECT_NE(lost.action, Action::kStop);
   EXPECT_THROW(MakePlanGraph(graph, std::vector<float>(7), model->dim()), InputError);
 }
 

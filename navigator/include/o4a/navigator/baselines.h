@@ -35,7 +35,10 @@ class RandomPolicy : public Policy {
 struct GraphPolicyOptions {
   bool weighted = false;       // false: SPTM (hop counts); true: ViNG (d_h weights)
   int waypoint_hops = 3;       // steer to the furthest node within this many hops along the plan f† calls reachable
-  double stop_probability = 0.9;  // STOP when f†(x, x_g) says "connected" with this probability
+  double stop_probability = 0.5;  // STOP when f†(x, x_g) says "connected" with this probability
+  // A node counts as reachable (localised to, steered to) when f† says "connected" this surely;
+  // with none reachable the agent is lost and moves at random.
+  double reach_probability = 0.95;
   bool IsValid(std::string* why) const;
 };
 
