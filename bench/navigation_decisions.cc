@@ -11,10 +11,12 @@
 // f=true makes the candidates the true next views (the simulator peeks at each action), and
 // p=oracle makes p+ the true steps to go of the training frame nearest in d_h (times the
 // model's step distance, so the repulsor's m_r keeps its meaning); p=position drops the turns from
-// it (a potential blind to heading, as a graph that joins frames side by side teaches p+).
+// it (a potential blind to heading, as a graph that joins frames side by side teaches p+);
+// p=graph makes p+ the graph's own d_G from the nearest node to the goal's nearest node — a p+
+// that fitted its graph perfectly (needs graph=).
 //
 // usage: o4a_navigation_decisions BUNDLE MAP EPISODES_PER_BIN [graph=GRAPH.h5] [data=DATA.h5]
-//        [f=true] [p=oracle|position] [key=value ...]   (the nodes: BUNDLE/embeddings.h5; one environment)
+//        [f=true] [p=oracle|position|graph] [key=value ...]   (the nodes: BUNDLE/embeddings.h5; one environment)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -84,6 +86,13 @@ class ProbedModel : public o4a::nav::LatentModel {
       : base_(std::move(base)), env_(env), peek_(env->world()), true_f_(true_f), nodes_(nodes), poses_(node_poses),
         turns_(turns) {}
   void SetGoal(const o4a::Point2& goal) { goal_ = goal; }
+  // p=graph: every node's d_G to the goal's node (unreachable nodes cost twice the furthest).
+  void SetGraphDistances(const std::vector<float>* to_goal) {
+    to_goal_ = to_goal;
+    unreachable_ = 0;
+    for (float v : *to_goal)
+      if (std::isfinite(v)) unreachable_ = std::max(unreachable_, 2 * v);
+  }
   int dim() const override { return base_->dim(); }
   o4a::nav::Embedding Embed(const o4a::Image& f, const o4a::Image& b) const override { return base_->Embed(f, b); }
   void Forward(const o4a::nav::Embedding& x, const std::vector<std::int8_t>& actions,
@@ -99,6 +108,13 @@ class ProbedModel : public o4a::nav::LatentModel {
     }
   }
   void Attractor(const float* xs, int count, const o4a::nav::Embedding& goal, float* out) const override {
+    if (to_goal_) {
+      for (int k = 0; k < count; ++k) {
+        const float d = (*to_goal_)[Nearest(*nodes_, dim(), xs + k * dim())];
+        out[k] = std::isfinite(d) ? d : unreachable_;
+      }
+      return;
+    }
     if (!poses_) return base_->Attractor(xs, count, goal, out);
     for (int k = 0; k < count; ++k)
       out[k] = static_cast<float>(StepsToGo(peek_, (*poses_)[Nearest(*nodes_, dim(), xs + k * dim())], goal_, turns_) *
@@ -118,6 +134,8 @@ class ProbedModel : public o4a::nav::LatentModel {
   const std::vector<o4a::Pose2>* poses_;
   bool turns_;
   o4a::Point2 goal_;
+  const std::vector<float>* to_goal_ = nullptr;
+  float unreachable_ = 0;
 };
 
 int ArgMin(const double* v, const bool* free, int n) {
@@ -129,7 +147,7 @@ int ArgMin(const double* v, const bool* free, int n) {
 
 int Run(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true] [p=oracle|position] [key=value ...]\n",
+    std::fprintf(stderr, "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true] [p=oracle|position|graph] [key=value ...]\n",
                  argv[0]);
     return 2;
   }
@@ -144,17 +162,22 @@ int Run(int argc, char** argv) {
   config.AddMissing(o4a::Config::Load(source + "/configs/demo.yaml"), "nav");
   std::unique_ptr<o4a::ConnectivityGraph> reversed;
   std::vector<o4a::Pose2> node_poses;
-  bool true_f = false, oracle_p = false, turns = true;
+  bool true_f = false, oracle_p = false, turns = true, graph_p = false;
   for (int i = 4; i < argc; ++i) {
     const std::string a = argv[i];
     if (a.rfind("graph=", 0) == 0) reversed = std::make_unique<o4a::ConnectivityGraph>(o4a::ReadGraphH5(a.substr(6)).Reversed());
     else if (a.rfind("data=", 0) == 0) node_poses = o4a::DatasetReader::Open(a.substr(5)).GroundTruthPoses(0);
     else if (a == "f=true") true_f = true;
+    else if (a == "p=graph") graph_p = true;
     else if (a == "p=oracle" || a == "p=position") oracle_p = true, turns = a == "p=oracle";
     else config.Set(a);
   }
   if (oracle_p && node_poses.empty()) {
     std::fprintf(stderr, "p=oracle needs data=DATA.h5 (the poses of the bundle's training frames)\n");
+    return 2;
+  }
+  if (graph_p && !reversed) {
+    std::fprintf(stderr, "p=graph needs graph=GRAPH.h5\n");
     return 2;
   }
   const std::vector<float> nodes =
@@ -182,6 +205,7 @@ int Run(int argc, char** argv) {
     env.Teleport(episode.start);
     const std::vector<float> to_goal =
         reversed ? reversed->Dijkstra(Nearest(nodes, latent->dim(), goal.data())) : std::vector<float>();
+    if (graph_p) probed->SetGraphDistances(&to_goal);
     bool success = false;
     for (int step = 0; step < 500; ++step) {
       const o4a::Observation obs = env.Observe();

@@ -55,7 +55,8 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
                                                int dim);
 
 // Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a
-// waypoint along the plan (the furthest f† calls reachable, as SPTM) with f†'s most likely motion.
+// waypoint along the plan (the furthest f† calls reachable, as SPTM) with f†'s most likely motion;
+// when f† reaches none of the plan's first nodes (a view unlike the data's), move at random.
 class GraphPolicy : public Policy {
  public:
   GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan, GraphPolicyOptions options,
