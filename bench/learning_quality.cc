@@ -62,6 +62,7 @@ int Run(int argc, char** argv) {
     const auto hp = held.GroundTruthPoses(env);
     const auto actions = held.Actions(env);
     std::int64_t correct = 0, rejected = 0, total = 0;
+    std::int64_t confusion[5][5] = {};  // [recorded class][f†'s class]
     for (std::int64_t t = 0; t + 1 < n; ++t) {
       if (actions[t] < 0) continue;
       float logits[5];
@@ -69,8 +70,17 @@ int Run(int argc, char** argv) {
       const int best = static_cast<int>(std::max_element(logits, logits + 5) - logits);
       correct += best == actions[t] + 1;
       rejected += best == 0;
+      ++confusion[actions[t] + 1][best];
       ++total;
     }
+    // Rows: the recorded action (FORWARD, LEFT, RIGHT); columns: f†'s class (NC, STOP, F, L, R).
+    std::printf(",\n  \"ik_confusion_%s\": [", info.name.c_str());
+    for (int r = 2; r < 5; ++r) {
+      std::printf("%s[", r > 2 ? ", " : "");
+      for (int c = 0; c < 5; ++c) std::printf("%s%lld", c ? ", " : "", static_cast<long long>(confusion[r][c]));
+      std::printf("]");
+    }
+    std::printf("]");
     std::printf(",\n  \"ik_action_accuracy_%s\": %.4f", info.name.c_str(), total ? double(correct) / total : 0.0);
     // Of the errors, those where f† calls consecutive frames NOT_CONNECTED (the rest: a wrong action).
     std::printf(",\n  \"ik_consecutive_rejected_%s\": %.4f", info.name.c_str(), total ? double(rejected) / total : 0.0);

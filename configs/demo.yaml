@@ -60,25 +60,25 @@ graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
-  odometry_check_m: 0.75     # o4a's addition (0 = the paper): drop closures the trajectories' registration
+  odometry_check_m: 0.5      # o4a's addition (0 = the paper): drop closures the trajectories' registration
   odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
   registration_support: 20   # closures that must agree to register two trajectories
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
                              # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: false   # closures between trajectories that do not register: left out (true: kept unchecked)
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
-  steps: 600
+  steps: 1000
   batch_size: 1024
-  learning_rate: 2.0e-4
-  consecutive_fraction: 0.4  # (t, t+1), the recorded action (mixture: BENCHMARKS.md, registered pairs)
+  learning_rate: 1.0e-3
+  consecutive_fraction: 0.55 # (t, t+1), the recorded action (mixture: BENCHMARKS.md, registered pairs)
   near_fraction: 0.15        # (t, t+k), 2 <= k <= near_max_offset, labelled by dead reckoning
   reverse_fraction: 0.1      # (t+k, t): the inverse motion (a step forward has none)
   stop_fraction: 0.05        # (t, t)
   revisit_fraction: 0.05     # (s, t) of one trajectory, > near_max_offset apart, within revisit_radius in d_h
   revisit_radius: 0          # 0: the graph's candidate radius
-  registered_fraction: 0.25  # pairs of two trajectories within revisit_radius that the trajectories' registration
+  registered_fraction: 0.1   # pairs of two trajectories within revisit_radius that the trajectories' registration
                              # through f†'s closures (docs/LEARNING.md) puts > registered_far_m apart: NOT_CONNECTED
-  registered_far_m: 0.75
+  registered_far_m: 0.5
   registration_support: 20   # closures that must agree on where one trajectory started in the other's frame
   near_max_offset: 8         # the rest of a batch: random pairs, NOT_CONNECTED
   label_tolerance_m: 0.1     # dead-reckoned motion within this of an action's takes its label
