@@ -13,10 +13,12 @@
 // model's step distance, so the repulsor's m_r keeps its meaning); p=position drops the turns from
 // it (a potential blind to heading, as a graph that joins frames side by side teaches p+);
 // p=graph makes p+ the graph's own d_G from the nearest node to the goal's nearest node — a p+
-// that fitted its graph perfectly (needs graph=).
+// that fitted its graph perfectly (needs graph=); p=graph_turns adds the turns that face the point
+// of that node's graph path 0.5 m on, by the nodes' true poses (needs graph= and data=): what
+// heading-aware labels would add.
 //
 // usage: o4a_navigation_decisions BUNDLE MAP EPISODES_PER_BIN [graph=GRAPH.h5] [data=DATA.h5]
-//        [f=true] [p=oracle|position|graph] [key=value ...]   (the nodes: BUNDLE/embeddings.h5; one environment)
+//        [f=true] [p=oracle|position|graph|graph_turns] [key=value ...]   (the nodes: BUNDLE/embeddings.h5; one environment)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -87,8 +89,9 @@ class ProbedModel : public o4a::nav::LatentModel {
         turns_(turns) {}
   void SetGoal(const o4a::Point2& goal) { goal_ = goal; }
   // p=graph: every node's d_G to the goal's node (unreachable nodes cost twice the furthest).
-  void SetGraphDistances(const std::vector<float>* to_goal) {
+  void SetGraphDistances(const std::vector<float>* to_goal, const o4a::ConnectivityGraph* forward = nullptr) {
     to_goal_ = to_goal;
+    forward_ = forward;
     unreachable_ = 0;
     for (float v : *to_goal)
       if (std::isfinite(v)) unreachable_ = std::max(unreachable_, 2 * v);
@@ -110,8 +113,10 @@ class ProbedModel : public o4a::nav::LatentModel {
   void Attractor(const float* xs, int count, const o4a::nav::Embedding& goal, float* out) const override {
     if (to_goal_) {
       for (int k = 0; k < count; ++k) {
-        const float d = (*to_goal_)[Nearest(*nodes_, dim(), xs + k * dim())];
+        const std::int32_t u = Nearest(*nodes_, dim(), xs + k * dim());
+        const float d = (*to_goal_)[u];
         out[k] = std::isfinite(d) ? d : unreachable_;
+        if (forward_ && std::isfinite(d)) out[k] += static_cast<float>(TurnsToFacePath(u) * base_->StepDistance());
       }
       return;
     }
@@ -134,6 +139,30 @@ class ProbedModel : public o4a::nav::LatentModel {
   const std::vector<o4a::Pose2>* poses_;
   bool turns_;
   o4a::Point2 goal_;
+  // p=graph_turns: the turns (by the node poses) that face the graph path's point 0.5 m on.
+  double TurnsToFacePath(std::int32_t u) const {
+    const auto& g = *forward_;
+    const o4a::Pose2& a = (*poses_)[u];
+    std::int32_t w = u;
+    for (int hop = 0; hop < 30; ++hop) {
+      std::int32_t next = w;  // the next node of w's shortest path to the goal
+      double best = std::numeric_limits<double>::infinity();
+      for (std::int64_t k = g.offsets()[w]; k < g.offsets()[w + 1]; ++k) {
+        const std::int32_t v = g.targets()[k];
+        const double c = g.weights()[k] + (*to_goal_)[v];
+        if (v != w && c < best) best = c, next = v;
+      }
+      if (next == w || !((*to_goal_)[next] < (*to_goal_)[w])) break;
+      w = next;
+      const o4a::Pose2& b = (*poses_)[w];
+      if (o4a::Distance(a.position(), b.position()) >= 0.5) {
+        const double bearing = std::atan2(b.y - a.y, b.x - a.x);
+        return std::abs(o4a::WrapAngle(bearing - a.theta)) / o4a::DegToRad(15.0);
+      }
+    }
+    return 0.0;
+  }
+  const o4a::ConnectivityGraph* forward_ = nullptr;
   const std::vector<float>* to_goal_ = nullptr;
   float unreachable_ = 0;
 };
@@ -147,7 +176,7 @@ int ArgMin(const double* v, const bool* free, int n) {
 
 int Run(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true] [p=oracle|position|graph] [key=value ...]\n",
+    std::fprintf(stderr, "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true] [p=oracle|position|graph|graph_turns] [key=value ...]\n",
                  argv[0]);
     return 2;
   }
@@ -162,22 +191,27 @@ int Run(int argc, char** argv) {
   config.AddMissing(o4a::Config::Load(source + "/configs/demo.yaml"), "nav");
   std::unique_ptr<o4a::ConnectivityGraph> reversed;
   std::vector<o4a::Pose2> node_poses;
-  bool true_f = false, oracle_p = false, turns = true, graph_p = false;
+  bool true_f = false, oracle_p = false, turns = true, graph_p = false, graph_turns = false;
+  std::unique_ptr<o4a::ConnectivityGraph> forward;
   for (int i = 4; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a.rfind("graph=", 0) == 0) reversed = std::make_unique<o4a::ConnectivityGraph>(o4a::ReadGraphH5(a.substr(6)).Reversed());
+    if (a.rfind("graph=", 0) == 0) {
+      forward = std::make_unique<o4a::ConnectivityGraph>(o4a::ReadGraphH5(a.substr(6)));
+      reversed = std::make_unique<o4a::ConnectivityGraph>(forward->Reversed());
+    }
     else if (a.rfind("data=", 0) == 0) node_poses = o4a::DatasetReader::Open(a.substr(5)).GroundTruthPoses(0);
     else if (a == "f=true") true_f = true;
     else if (a == "p=graph") graph_p = true;
+    else if (a == "p=graph_turns") graph_p = graph_turns = true;
     else if (a == "p=oracle" || a == "p=position") oracle_p = true, turns = a == "p=oracle";
     else config.Set(a);
   }
-  if (oracle_p && node_poses.empty()) {
-    std::fprintf(stderr, "p=oracle needs data=DATA.h5 (the poses of the bundle's training frames)\n");
+  if ((oracle_p || graph_turns) && node_poses.empty()) {
+    std::fprintf(stderr, "p=oracle, p=position and p=graph_turns need data=DATA.h5 (the poses of the bundle's training frames)\n");
     return 2;
   }
   if (graph_p && !reversed) {
-    std::fprintf(stderr, "p=graph needs graph=GRAPH.h5\n");
+    std::fprintf(stderr, "p=graph and p=graph_turns need graph=GRAPH.h5\n");
     return 2;
   }
   const std::vector<float> nodes =
@@ -186,7 +220,7 @@ int Run(int argc, char** argv) {
                               o4a::sim::SimulatorOptions::FromConfig(config), argv[2]);
   o4a::sim::Simulator env(world), peek(world);
   const auto probed = std::make_shared<ProbedModel>(o4a::nav::MakeModelsLatent(models, world.map().name()), &env,
-                                                    true_f, &nodes, oracle_p ? &node_poses : nullptr, turns);
+                                                    true_f, &nodes, oracle_p || graph_turns ? &node_poses : nullptr, turns);
   std::shared_ptr<const o4a::nav::LatentModel> latent = probed;
   const auto options = o4a::nav::NavigatorOptions::FromConfig(config);
   o4a::sim::EpisodeSamplerOptions so;
@@ -205,7 +239,7 @@ int Run(int argc, char** argv) {
     env.Teleport(episode.start);
     const std::vector<float> to_goal =
         reversed ? reversed->Dijkstra(Nearest(nodes, latent->dim(), goal.data())) : std::vector<float>();
-    if (graph_p) probed->SetGraphDistances(&to_goal);
+    if (graph_p) probed->SetGraphDistances(&to_goal, graph_turns ? forward.get() : nullptr);
     bool success = false;
     for (int step = 0; step < 500; ++step) {
       const o4a::Observation obs = env.Observe();

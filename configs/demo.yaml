@@ -93,7 +93,7 @@ train_fk:
   checkpoint_every: 500
   log_every: 20
 train_geodesic:
-  steps: 2500
+  steps: 2000
   batch_size: 512
   learning_rate: 5.0e-4
   sources: 64
