@@ -77,7 +77,8 @@ int Run(int argc, char** argv) {
     std::printf(",\n  \"ik_confusion_%s\": [", info.name.c_str());
     for (int r = 2; r < 5; ++r) {
       std::printf("%s[", r > 2 ? ", " : "");
-      for (int c = 0; c < 5; ++c) std::printf("%s%lld", c ? ", " : "", static_cast<long long>(confusion[r][c]));
+      for (int c = 0; c < 5; ++c)
+        std::printf("%s%lld", c ? ", " : "", static_cast<long long>(confusion[r][c]));
       std::printf("]");
     }
     std::printf("]");

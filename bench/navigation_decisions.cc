@@ -18,7 +18,8 @@
 // heading-aware labels would add.
 //
 // usage: o4a_navigation_decisions BUNDLE MAP EPISODES_PER_BIN [graph=GRAPH.h5] [data=DATA.h5]
-//        [f=true] [p=oracle|position|graph|graph_turns] [key=value ...]   (the nodes: BUNDLE/embeddings.h5; one environment)
+//        [f=true] [p=oracle|position|graph|graph_turns] [key=value ...]
+//        (the nodes: BUNDLE/embeddings.h5; one environment)
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -89,7 +90,8 @@ class ProbedModel : public o4a::nav::LatentModel {
         turns_(turns) {}
   void SetGoal(const o4a::Point2& goal) { goal_ = goal; }
   // p=graph: every node's d_G to the goal's node (unreachable nodes cost twice the furthest).
-  void SetGraphDistances(const std::vector<float>* to_goal, const o4a::ConnectivityGraph* forward = nullptr) {
+  void SetGraphDistances(const std::vector<float>* to_goal,
+                         const o4a::ConnectivityGraph* forward = nullptr) {
     to_goal_ = to_goal;
     forward_ = forward;
     unreachable_ = 0;
@@ -116,7 +118,8 @@ class ProbedModel : public o4a::nav::LatentModel {
         const std::int32_t u = Nearest(*nodes_, dim(), xs + k * dim());
         const float d = (*to_goal_)[u];
         out[k] = std::isfinite(d) ? d : unreachable_;
-        if (forward_ && std::isfinite(d)) out[k] += static_cast<float>(TurnsToFacePath(u) * base_->StepDistance());
+        if (forward_ && std::isfinite(d))
+          out[k] += static_cast<float>(TurnsToFacePath(u) * base_->StepDistance());
       }
       return;
     }
@@ -157,7 +160,8 @@ class ProbedModel : public o4a::nav::LatentModel {
       const o4a::Pose2& b = (*poses_)[w];
       if (o4a::Distance(a.position(), b.position()) >= 0.5) {
         const double bearing = std::atan2(b.y - a.y, b.x - a.x);
-        return std::abs(o4a::WrapAngle(bearing - a.theta)) / o4a::DegToRad(15.0);
+        const double turn = o4a::DegToRad(peek_.world().options().rotate_step_deg);
+        return std::abs(o4a::WrapAngle(bearing - a.theta)) / turn;
       }
     }
     return 0.0;
@@ -176,7 +180,9 @@ int ArgMin(const double* v, const bool* free, int n) {
 
 int Run(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true] [p=oracle|position|graph|graph_turns] [key=value ...]\n",
+    std::fprintf(stderr,
+                 "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true]\n"
+                 "       [p=oracle|position|graph|graph_turns] [key=value ...]\n",
                  argv[0]);
     return 2;
   }
@@ -207,7 +213,9 @@ int Run(int argc, char** argv) {
     else config.Set(a);
   }
   if ((oracle_p || graph_turns) && node_poses.empty()) {
-    std::fprintf(stderr, "p=oracle, p=position and p=graph_turns need data=DATA.h5 (the poses of the bundle's training frames)\n");
+    std::fprintf(stderr,
+                 "p=oracle, p=position and p=graph_turns need data=DATA.h5 (the poses of the bundle's "
+                 "training frames)\n");
     return 2;
   }
   if (graph_p && !reversed) {
@@ -220,7 +228,8 @@ int Run(int argc, char** argv) {
                               o4a::sim::SimulatorOptions::FromConfig(config), argv[2]);
   o4a::sim::Simulator env(world), peek(world);
   const auto probed = std::make_shared<ProbedModel>(o4a::nav::MakeModelsLatent(models, world.map().name()), &env,
-                                                    true_f, &nodes, oracle_p || graph_turns ? &node_poses : nullptr, turns);
+                                                    true_f, &nodes, oracle_p || graph_turns ? &node_poses : nullptr,
+                                                    turns);
   std::shared_ptr<const o4a::nav::LatentModel> latent = probed;
   const auto options = o4a::nav::NavigatorOptions::FromConfig(config);
   o4a::sim::EpisodeSamplerOptions so;

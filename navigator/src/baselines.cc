@@ -129,7 +129,9 @@ Decision GraphPolicy::Act(const Observation& observation) {
     return Embedding(plan_->nodes.data() + static_cast<std::size_t>(v) * dim,
                      plan_->nodes.data() + static_cast<std::size_t>(v + 1) * dim);
   };
-  const auto reachable = [&](const std::vector<double>& q) { return 1.0 - q[0] >= options_.reach_probability; };
+  const auto reachable = [&](const std::vector<double>& q) {
+    return 1.0 - q[0] >= options_.reach_probability;  // q[0]: NOT_CONNECTED
+  };
   std::int32_t waypoint = -1;
   std::vector<double> p = Softmax(model_->IkLogits(x, node(u)));
   if (reachable(p)) waypoint = u;
