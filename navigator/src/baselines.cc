@@ -18,6 +18,10 @@ std::vector<Action> FreeMotions(const CollisionChecker& c, const LaserScan& scan
   return out;
 }
 
+Action RandomOf(const std::vector<Action>& free, std::mt19937_64& rng) {
+  return free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+}
+
 std::vector<double> Softmax(const std::vector<float>& logits) {
   const float m = *std::max_element(logits.begin(), logits.end());
   std::vector<double> p(logits.size());
@@ -47,7 +51,7 @@ Decision RandomPolicy::Act(const Observation& observation) {
     return d;
   }
   const auto free = FreeMotions(collision_, observation.scan);
-  d.action = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng_)];
+  d.action = RandomOf(free, rng_);
   d.why = "random";
   return d;
 }
@@ -119,7 +123,7 @@ Decision GraphPolicy::Act(const Observation& observation) {
   const auto free = FreeMotions(collision_, observation.scan);
   std::int32_t u = Localise(x);
   if (!std::isfinite(to_goal_[u])) {
-    d.action = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng_)];
+    d.action = RandomOf(free, rng_);
     d.why = "no plan from node " + std::to_string(u) + ": random motion";
     return d;
   }
@@ -152,7 +156,7 @@ Decision GraphPolicy::Act(const Observation& observation) {
     // f† connects the view to none of the plan's first nodes: the agent is lost (a view unlike
     // the data's, whose nearest node is elsewhere); steering towards that node thrashes between
     // two such look-alikes, so explore until a view is recognised.
-    d.action = free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng_)];
+    d.action = RandomOf(free, rng_);
     d.why = "not localised (f† connects no plan node): random motion";
     return d;
   }

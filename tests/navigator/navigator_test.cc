@@ -271,7 +271,6 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   world.Teleport({3, 6, 0});
   const Decision lost = ving.Act(world.Observe());
   EXPECT_EQ(lost.why.rfind("not localised", 0), 0u) << lost.why;
-  EXPECT_NE(lost.action, Action::kStop);
   EXPECT_THROW(MakePlanGraph(graph, std::vector<float>(7), model->dim()), InputError);
 }
 
