@@ -98,6 +98,9 @@ train_geodesic:
   learning_rate: 5.0e-4
   sources: 64
   resample_every: 250
+  turn_weight: 0           # heading-aware labels (o4a's addition, 0 = d_G, the paper): + this many steps of d_h per
+                           # rotation step that faces the shortest path's point turn_lookahead_m on (docs/LEARNING.md)
+  turn_lookahead_m: 0.5
   checkpoint_every: 500
   log_every: 20
 nav:

@@ -7,6 +7,7 @@ add_library(o4a_learn
   src/dead_reckoning.cc
   src/frame_store.cc
   src/graph_builder.cc
+  src/heading_labels.cc
   src/models.cc
   src/networks.cc
   src/options.cc

@@ -167,6 +167,8 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || sources < 1 || resample_every < 1 ||
       checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
+  if (!(turn_weight >= 0) || !(turn_lookahead_m > 0) || !(forward_step_m > 0) || !(rotate_step_deg > 0))
+    return Fail(why, "train_geodesic: turn_weight >= 0, turn_lookahead_m > 0, sim's action sizes > 0");
   return true;
 }
 
@@ -177,6 +179,10 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.learning_rate = c.GetDouble("train_geodesic.learning_rate", o.learning_rate);
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
+  o.turn_weight = c.GetDouble("train_geodesic.turn_weight", o.turn_weight);
+  o.turn_lookahead_m = c.GetDouble("train_geodesic.turn_lookahead_m", o.turn_lookahead_m);
+  o.forward_step_m = c.GetDouble("sim.forward_step_m", o.forward_step_m);
+  o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_geodesic.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_geodesic.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));

@@ -8,9 +8,11 @@
 #include <sstream>
 
 #include "embedding_rows.h"
+#include "heading_labels.h"
 #include "module_io.h"
 #include "networks.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
 #include "o4a/learn/models.h"
@@ -152,6 +154,13 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   CheckInputs(e, g, info);
   std::int32_t n_components = 0;
   const auto component = g.WeakComponents(&n_components);
+  HeadingLabelOptions heading;
+  heading.turn_cost = o.turn_weight * info.step_distance;
+  heading.lookahead_m = o.turn_lookahead_m;
+  heading.steps = {o.forward_step_m, DegToRad(o.rotate_step_deg)};
+  if (o.turn_weight > 0 && !(info.step_distance > 0))
+    throw InputError(bundle_dir + "/bundle.yaml", "step_distance",
+                     "is missing: train_geodesic.turn_weight counts turns in steps of d_h (run o4a train ik first)");
   std::vector<HeadTrainSummary> out;
   const int n_env = static_cast<int>(e.env_names.size());
   for (int env = 0; env < n_env; ++env) {
@@ -189,7 +198,9 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       dist.clear();
       for (int s = 0; s < o.sources; ++s) {
         const std::int64_t src = begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
-        const auto d = (s % 2 ? reversed : g).Dijkstra(static_cast<std::int32_t>(src));
+        auto d = (s % 2 ? reversed : g).Dijkstra(static_cast<std::int32_t>(src));
+        if (s % 2) AddTurnsTowardsGoal(g, heading, &d);
+        else AddTurnsFromSource(reversed, static_cast<std::int32_t>(src), heading, &d);
         sources.push_back(src);
         dist.emplace_back(d.begin() + begin, d.begin() + end);
       }

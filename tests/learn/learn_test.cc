@@ -19,6 +19,7 @@
 #include "o4a/sim/map_loader.h"
 #include "../../learn/src/closure_verification.h"  // internal: f†'s closures checked against the actions
 #include "../../learn/src/dead_reckoning.h"  // internal: the labels f† is refined on
+#include "../../learn/src/heading_labels.h"  // internal: p+'s heading-aware labels
 #include "../../learn/src/registration.h"   // internal: trajectories registered through closures
 #include "../../learn/src/revisits.h"       // internal: the revisits h and f† learn from
 
@@ -301,6 +302,37 @@ TEST(DeadReckoning, LabelsFollowTheActionsAndTheirInverse) {
   EXPECT_NEAR(m.y + s * back.x + c * back.y, 0.0, 1e-12);
   EXPECT_NEAR(m.theta + back.theta, 0.0, 1e-12);
   EXPECT_NEAR(m.y, 0.25 * std::sin(steps.rotate_rad), 1e-12);
+}
+
+TEST(HeadingLabels, TurnsThatFaceThePathAreAddedFromTheEdgeActions) {
+  // 0 -F-> 1 -F-> 2 -F-> 3, and two frames beside 0 turned either way: 4 -LEFT-> 0, 5 -RIGHT-> 0.
+  const std::int8_t f = 1, left = 2, right = 3;
+  const ConnectivityGraph g(6, {{0, 1, 1.0f, f, true},
+                                {1, 2, 1.0f, f, true},
+                                {2, 3, 1.0f, f, true},
+                                {4, 0, 1.0f, left, false},
+                                {5, 0, 1.0f, right, false}});
+  const ConnectivityGraph reversed = g.Reversed();
+  HeadingLabelOptions o;
+  o.turn_cost = 2.0;  // per 15° turn; the path's point 0.5 m (two steps) on
+  // Towards goal 3: 0 and 1 face their paths; 2 is one step away (no point 0.5 m on: no turn);
+  // 4 and 5 are one turn away from facing theirs (the path bears ±15° from them).
+  auto to_goal = reversed.Dijkstra(3);
+  AddTurnsTowardsGoal(g, o, &to_goal);
+  const std::vector<float> expected_to_goal{3, 2, 1, 0, 4 + 2, 4 + 2};
+  for (int u = 0; u < 6; ++u) EXPECT_NEAR(to_goal[u], expected_to_goal[u], 1e-5) << "node " << u;
+  // From source 4: the turn is the source's, to face the first node of the path 0.5 m away
+  // (node 2); nodes nearer than that (0, 1) get none; 5 is unreachable and stays so.
+  auto from4 = g.Dijkstra(4);
+  AddTurnsFromSource(reversed, 4, o, &from4);
+  const std::vector<float> expected_from4{1, 2, 3 + 2, 4 + 2, 0};
+  for (int t = 0; t < 5; ++t) EXPECT_NEAR(from4[t], expected_from4[t], 1e-5) << "node " << t;
+  EXPECT_FALSE(std::isfinite(from4[5]));
+  // Off (the paper's labels): d_G unchanged.
+  o.turn_cost = 0;
+  auto plain = reversed.Dijkstra(3);
+  AddTurnsTowardsGoal(g, o, &plain);
+  EXPECT_FLOAT_EQ(plain[4], 4.0f);
 }
 
 TEST(Revisits, PairsOfOneLoopAreLabelledByDeadReckoning) {

@@ -125,6 +125,12 @@ struct GeodesicTrainOptions {
   double learning_rate = 5e-4;
   int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
   int resample_every = 250;  // steps between fresh sources
+  // Heading-aware labels (o4a's addition; 0 = d_G, the paper): each rotation step that faces
+  // the shortest path's point turn_lookahead_m on costs turn_weight × the bundle's step_distance.
+  double turn_weight = 0.0;
+  double turn_lookahead_m = 0.5;
+  double forward_step_m = 0.25;  // the robot's action sizes (sim.*), to follow a path by its actions
+  double rotate_step_deg = 15.0;
   int checkpoint_every = 500;
   int log_every = 20;
   std::uint64_t seed = 0;
