@@ -15,10 +15,11 @@
 // p=graph makes p+ the graph's own d_G from the nearest node to the goal's nearest node — a p+
 // that fitted its graph perfectly (needs graph=); p=graph_turns adds the turns that face the point
 // of that node's graph path 0.5 m on, by the nodes' true poses (needs graph= and data=): what
-// heading-aware labels would add.
+// heading-aware labels would add; p=graph_headings adds instead the turns p+'s heading-aware labels
+// count (train_geodesic.turn_weight = 1: the path followed by its edges' actions, no pose).
 //
 // usage: o4a_navigation_decisions BUNDLE MAP EPISODES_PER_BIN [graph=GRAPH.h5] [data=DATA.h5]
-//        [f=true] [p=oracle|position|graph|graph_turns] [key=value ...]
+//        [f=true] [p=oracle|position|graph|graph_turns|graph_headings] [key=value ...]
 //        (the nodes: BUNDLE/embeddings.h5; one environment)
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,7 @@
 #include "o4a/sim/episode_sampler.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/sim/simulator.h"
+#include "../learn/src/heading_labels.h"  // internal: p+'s heading-aware labels
 #include "run_reporting_errors.h"
 
 namespace {
@@ -182,7 +184,7 @@ int Run(int argc, char** argv) {
   if (argc < 4) {
     std::fprintf(stderr,
                  "usage: %s BUNDLE MAP EPISODES_PER_BIN [graph=G.h5] [data=D.h5] [f=true]\n"
-                 "       [p=oracle|position|graph|graph_turns] [key=value ...]\n",
+                 "       [p=oracle|position|graph|graph_turns|graph_headings] [key=value ...]\n",
                  argv[0]);
     return 2;
   }
@@ -197,7 +199,7 @@ int Run(int argc, char** argv) {
   config.AddMissing(o4a::Config::Load(source + "/configs/demo.yaml"), "nav");
   std::unique_ptr<o4a::ConnectivityGraph> reversed;
   std::vector<o4a::Pose2> node_poses;
-  bool true_f = false, oracle_p = false, turns = true, graph_p = false, graph_turns = false;
+  bool true_f = false, oracle_p = false, turns = true, graph_p = false, graph_turns = false, headings = false;
   std::unique_ptr<o4a::ConnectivityGraph> forward;
   for (int i = 4; i < argc; ++i) {
     const std::string a = argv[i];
@@ -209,6 +211,7 @@ int Run(int argc, char** argv) {
     else if (a == "f=true") true_f = true;
     else if (a == "p=graph") graph_p = true;
     else if (a == "p=graph_turns") graph_p = graph_turns = true;
+    else if (a == "p=graph_headings") graph_p = headings = true;
     else if (a == "p=oracle" || a == "p=position") oracle_p = true, turns = a == "p=oracle";
     else config.Set(a);
   }
@@ -219,7 +222,7 @@ int Run(int argc, char** argv) {
     return 2;
   }
   if (graph_p && !reversed) {
-    std::fprintf(stderr, "p=graph and p=graph_turns need graph=GRAPH.h5\n");
+    std::fprintf(stderr, "p=graph, p=graph_turns and p=graph_headings need graph=GRAPH.h5\n");
     return 2;
   }
   const std::vector<float> nodes =
@@ -246,8 +249,14 @@ int Run(int argc, char** argv) {
     const o4a::nav::Embedding goal = latent->Embed(goal_view.front, goal_view.back);
     navigator.Reset(goal_view.front, goal_view.back);
     env.Teleport(episode.start);
-    const std::vector<float> to_goal =
+    std::vector<float> to_goal =
         reversed ? reversed->Dijkstra(Nearest(nodes, latent->dim(), goal.data())) : std::vector<float>();
+    if (headings) {
+      o4a::learn::HeadingLabelOptions ho;
+      ho.turn_cost = latent->StepDistance();
+      ho.steps = {world.options().forward_step_m, o4a::DegToRad(world.options().rotate_step_deg)};
+      o4a::learn::AddTurnsTowardsGoal(*forward, ho, &to_goal);
+    }
     if (graph_p) probed->SetGraphDistances(&to_goal, graph_turns ? forward.get() : nullptr);
     bool success = false;
     for (int step = 0; step < 500; ++step) {
