@@ -1,13 +1,14 @@
 #!/usr/bin/python3
 """A graph.h5 with its loop closures changed, to train p+ on (`o4a train geodesic --graph OUT`):
 --floor W raises every closure's weight to at least W; --scale K multiplies closure weights by K;
+--scale-motion K multiplies only the weights of closures f† names a motion for (FORWARD, LEFT, RIGHT) by K;
 --keep A[,A...] keeps only the closures whose action id (0 STOP, 1 FORWARD, 2 LEFT, 3 RIGHT) is listed;
 --support K,T keeps a closure (i, j) only when closures join i + d to j + d + e (same direction of travel) or to
 j - d + e (opposite), |e| <= 1, for at least T of the offsets d in +-1..K, both frames staying in their
 trajectories (sequence consistency, SeqSLAM-like; trajectories are the runs of chain edges).
 Chain edges are kept as they are.
 
-usage: closure_variants.py GRAPH.h5 OUT.h5 (--floor W | --scale K | --keep A[,A...] | --support K,T)
+usage: closure_variants.py GRAPH.h5 OUT.h5 (--floor W | --scale K | --scale-motion K | --keep A[,A...] | --support K,T)
 """
 import sys
 
@@ -24,6 +25,8 @@ with h5py.File(src, "r") as g, h5py.File(out, "w") as o:
         weight[~chain] = np.maximum(weight[~chain], float(value))
     elif mode == "--scale":
         weight[~chain] *= float(value)
+    elif mode == "--scale-motion":
+        weight[~chain & (action != 0)] *= float(value)
     elif mode == "--keep":
         keep = chain | np.isin(action, [int(a) for a in value.split(",")])
     elif mode == "--support":
@@ -50,7 +53,7 @@ with h5py.File(src, "r") as g, h5py.File(out, "w") as o:
             opposite += np.logical_or.reduce([joined(i + d, j - d + e, i, j) for e in (-1, 0, 1)])
         keep[~chain] = np.maximum(same, opposite) >= needed
     else:
-        sys.exit(f"unknown option {mode}: --floor, --scale, --keep or --support")
+        sys.exit(f"unknown option {mode}: --floor, --scale, --scale-motion, --keep or --support")
     for k in g.keys():
         o[k] = (weight if k == "weight" else g[k][:])[keep]
     print(f"{keep.sum()} of {len(keep)} edges ({(keep & ~chain).sum()} closures) -> {out}")

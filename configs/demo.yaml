@@ -66,8 +66,6 @@ graph:
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
                              # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: false   # closures between trajectories that do not register: left out (true: kept unchecked)
-  motion_closure_factor: 1   # closures f† names a motion for weigh this many times their d_h; STOP closures and the
-                             # chain keep theirs (o4a's addition, 1 = the paper): half the motion ones are near misses
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
   steps: 1000
   batch_size: 1024

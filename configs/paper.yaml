@@ -64,7 +64,6 @@ graph:
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
                              # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: true    # closures between trajectories that do not register: kept unchecked
-  motion_closure_factor: 1   # o4a's addition (demo.yaml): 1 = the paper's d_h weights on every closure
 train_ik:
   steps: 0                 # the paper trains f† only jointly with h (o4a's refinement off)
 train_fk:

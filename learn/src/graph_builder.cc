@@ -188,11 +188,6 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
           edges[s.chain_edges + k].weight = static_cast<float>(step * std::hypot(m->x, m->y) / sizes.forward_m);
     }
   }
-  // Half of f†'s motion closures are near misses, its STOP closures nearly all right
-  // (BENCHMARKS.md): shortest paths then keep to the chain and the STOP closures where they can.
-  const auto stop = static_cast<std::int8_t>(Action::kStop);
-  for (size_t k = static_cast<size_t>(s.chain_edges); k < edges.size(); ++k)
-    if (edges[k].action != stop) edges[k].weight *= static_cast<float>(o.motion_closure_factor);
   ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));
   s.closure_edges = graph.num_edges() - graph.num_chain_edges();
   graph.WeakComponents(&s.components);

@@ -196,7 +196,6 @@ bool GraphBuildOptions::IsValid(std::string* why) const {
   if (weights != "latent" && weights != "metric") return Fail(why, "graph.weights must be latent or metric");
   if (weights == "metric" && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
   if (registration_support < 1) return Fail(why, "graph.registration_support >= 1");
-  if (!(motion_closure_factor >= 1)) return Fail(why, "graph.motion_closure_factor >= 1");
   return true;
 }
 
@@ -210,7 +209,6 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.registration_support = static_cast<int>(c.GetInt("graph.registration_support", o.registration_support));
   o.weights = c.GetString("graph.weights", o.weights);
   o.keep_unregistered = c.GetBool("graph.keep_unregistered", o.keep_unregistered);
-  o.motion_closure_factor = c.GetDouble("graph.motion_closure_factor", o.motion_closure_factor);
   return Checked(o, c, "graph");
 }
 

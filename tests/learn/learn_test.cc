@@ -238,24 +238,6 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
     }
   }
   EXPECT_GT(checked_weights, 0);
-  // motion_closure_factor: closures f† names a motion for weigh that many times their d_h; STOP
-  // closures and the chain keep d_h; the edges are the same.
-  GraphBuildOptions factor_options = go;
-  factor_options.candidates = "radius";
-  factor_options.motion_closure_factor = 3.0;
-  const auto weighted = BuildGraph(*models, e, data, factor_options, 1.0, 10.0, nullptr, nullptr);
-  ASSERT_EQ(weighted.num_edges(), g.num_edges());
-  int motion_closures = 0;
-  for (std::int32_t u = 0; u < g.num_nodes(); ++u)
-    for (std::int64_t k = g.offsets()[u]; k < g.offsets()[u + 1]; ++k) {
-      ASSERT_EQ(weighted.targets()[k], g.targets()[k]);
-      const bool motion = !g.chain()[k] && g.actions()[k] != static_cast<std::int8_t>(Action::kStop);
-      EXPECT_FLOAT_EQ(weighted.weights()[k], (motion ? 3.0f : 1.0f) * g.weights()[k]);
-      motion_closures += motion;
-    }
-  EXPECT_GT(motion_closures, 0);
-  factor_options.motion_closure_factor = 0.5;
-  EXPECT_FALSE(factor_options.IsValid(nullptr));
 
   FkTrainOptions fo;
   fo.steps = 60;

@@ -154,9 +154,6 @@ struct GraphBuildOptions {
   // Edge weights: "latent" d_h (the paper), or "metric" (needs the odometry check): metres
   // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
   std::string weights = "latent";
-  // A closure f† names a motion for (FORWARD, LEFT, RIGHT) weighs this many times its weight;
-  // STOP closures and the chain keep theirs (o4a's addition, 1 = the paper; docs/LEARNING.md).
-  double motion_closure_factor = 1.0;
   int threads = 0;
   bool IsValid(std::string* why) const;
   static GraphBuildOptions FromConfig(const Config& config);
