@@ -19,6 +19,7 @@
 #include "o4a/navigator/baselines.h"
 #include "o4a/navigator/calibration.h"
 #include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/episode_sampler.h"
 #include "report_files.h"
@@ -28,8 +29,10 @@ namespace o4a::app {
 
 namespace {
 
-const std::vector<std::string> kAllMethods = {"o4a",         "random",       "sptm",  "ving",
-                                              "no_repulsor", "no_attractor", "oracle"};
+const std::vector<std::string> kAllMethods = {"o4a",         "random",       "sptm",   "ving",
+                                              "no_repulsor", "no_attractor", "oracle", "o4a_graph"};
+// The methods that read the connectivity graph at run time.
+bool NeedsGraph(const std::string& method) { return method == "sptm" || method == "ving" || method == "o4a_graph"; }
 const std::vector<std::string> kBinNames = {"easy", "medium", "hard", "very_hard"};
 
 // Everything the methods of one map share.
@@ -38,6 +41,7 @@ struct MapSetup {
   std::unique_ptr<sim::World> world;
   std::shared_ptr<const nav::LatentModel> latent;
   std::shared_ptr<const nav::PlanGraph> plan;  // the environment's nodes only; built once for every episode
+  std::shared_ptr<const nav::AttractorGraph> attractor_graph;  // o4a_graph's
 };
 
 // The bundle's config, with the nav.* keys of configs/demo.yaml that it lacks (bundles
@@ -60,7 +64,7 @@ std::vector<std::string> SplitMethods(const std::string& text) {
       if (std::find(kAllMethods.begin(), kAllMethods.end(), m) == kAllMethods.end())
         throw InputError(
             "--methods", m,
-            "unknown method (known: o4a, random, sptm, ving, no_repulsor, no_attractor, oracle)");
+            "unknown method (known: o4a, random, sptm, ving, no_repulsor, no_attractor, oracle, o4a_graph)");
       out.push_back(m);
     }
   if (out.empty()) throw InputError("--methods", "", "no method given");
@@ -98,6 +102,11 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
                                         std::uint64_t seed) {
   nav::NavigatorOptions o = nav::NavigatorOptions::FromConfig(c);
   if (method == "o4a") return std::make_unique<nav::Navigator>(m.latent, o, "o4a");
+  if (method == "o4a_graph") {
+    if (!m.attractor_graph) throw InputError("--graph", "", "o4a_graph needs the connectivity graph and the embeddings");
+    return std::make_unique<nav::Navigator>(std::make_shared<nav::GraphAttractorModel>(m.latent, m.attractor_graph), o,
+                                            "o4a_graph");
+  }
   if (method == "no_repulsor") {
     o.repulsor = false;
     return std::make_unique<nav::Navigator>(m.latent, o, "no_repulsor");
@@ -145,6 +154,8 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
   m.plan = nav::MakePlanGraph(
       std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
       std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim));
+  m.attractor_graph =
+      nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0));
   return m;
 }
 
@@ -279,8 +290,7 @@ void RunNavigateEval(const NavigateRequest& request) {
   const Config base = NavigationConfig(*args, *models);
   const int threads =
       args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
-  const bool need_graph = std::find(methods.begin(), methods.end(), "sptm") != methods.end() ||
-                          std::find(methods.begin(), methods.end(), "ving") != methods.end();
+  const bool need_graph = std::any_of(methods.begin(), methods.end(), NeedsGraph);
   nav::EpisodeOptions eo;
   eo.max_steps = args->max_steps;
   eo.keep_trace = !args->no_trace;
@@ -336,7 +346,7 @@ void AddNavigateCommands(CLI::App& app) {
     c->add_option("--bundle", args->bundle, "Model bundle (h, f†, f, p+ for each map)")->required();
     c->add_option("--map", args->maps, "Map(s) to navigate (built-in name or YAML; repeatable)")->required();
     c->add_option("--env", args->env, "The bundle's environment name for the map (default: the map's own name)");
-    c->add_option("--graph", args->graph, "graph.h5 for sptm/ving (default: BUNDLE/graph.h5)");
+    c->add_option("--graph", args->graph, "graph.h5 for sptm, ving and o4a_graph (default: BUNDLE/graph.h5)");
     c->add_option("--embeddings", args->embeddings,
                   "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
     c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
@@ -351,7 +361,8 @@ void AddNavigateCommands(CLI::App& app) {
       "eval", "Table I: SR, SSR, SPL, soft-SPL, DTG, collisions, CFT per method and bin");
   common(eval);
   eval->add_option("--methods", args->methods,
-                   "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle")
+                   "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph (O4A with "
+                   "the attractor read off the graph: o4a's variant, not the paper's graph-free O4A)")
       ->capture_default_str();
   eval->add_option("--seed", args->seed, "Episode seed (keep it apart from calibration's)")
       ->capture_default_str();
@@ -365,7 +376,7 @@ void AddNavigateCommands(CLI::App& app) {
       "calibrate",
       "Tune a method's thresholds on validation episodes with NLopt (BOBYQA), maximising mean SPL");
   common(cal);
-  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, sptm or ving")
+  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, o4a_graph, sptm or ving")
       ->capture_default_str();
   cal->add_option("--budget", args->budget,
                   "Evaluations of the objective (each one runs every validation episode)")
@@ -386,7 +397,7 @@ void AddNavigateCommands(CLI::App& app) {
       params = {{"nav.graph_stop_probability", 0.1, 0.99, o.stop_probability},
                 {"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability},
                 {"nav.graph_waypoint_hops", 1, 8, static_cast<double>(o.waypoint_hops)}};
-    } else if (method == "o4a" || method == "no_repulsor" || method == "no_attractor") {
+    } else if (method == "o4a" || method == "no_repulsor" || method == "no_attractor" || method == "o4a_graph") {
       const auto o = nav::NavigatorOptions::FromConfig(base);
       params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},
                 {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
@@ -398,7 +409,7 @@ void AddNavigateCommands(CLI::App& app) {
     std::vector<MapSetup> setups;
     std::vector<std::vector<nav::EpisodeSpec>> episodes;
     for (const auto& map : args->maps) {
-      setups.push_back(Setup(map, *args, models, base, method == "sptm" || method == "ving"));
+      setups.push_back(Setup(map, *args, models, base, NeedsGraph(method)));
       episodes.push_back(Episodes(*setups.back().world, args->episodes_per_bin, args->seed));
     }
     nav::EpisodeOptions eo;

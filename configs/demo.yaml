@@ -120,3 +120,5 @@ nav:
   graph_waypoint_hops: 3   # SPTM/ViNG: steer to the furthest node within this many hops along the plan that f† calls reachable
   graph_stop_probability: 0.5  # SPTM/ViNG: STOP when f† says the goal is reachable this surely
   graph_reach_probability: 0.95  # SPTM/ViNG: a node is reachable (localised to, steered to) when f† says so this surely; none: lost, random motion
+  graph_attractor_motion_factor: 8  # o4a_graph (O4A, attractor d_G read off the graph; o4a's variant): closures f† names a
+                                    # motion for weigh 8 × d_h (half are near misses; STOP closures nearly all right)

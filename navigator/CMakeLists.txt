@@ -3,11 +3,12 @@ add_library(o4a_navigator
   src/calibration.cc
   src/dependencies.cc
   src/evaluation.cc
+  src/graph_attractor.cc
   src/metrics.cc
   src/models_latent.cc
   src/navigator.cc
   src/potential.cc
 )
 target_include_directories(o4a_navigator PUBLIC include)
-target_link_libraries(o4a_navigator PUBLIC o4a_core o4a_learn PRIVATE NLopt::nlopt_cxx)
+target_link_libraries(o4a_navigator PUBLIC o4a_core o4a_learn PRIVATE NLopt::nlopt_cxx Eigen3::Eigen)
 o4a_set_warnings(o4a_navigator)

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Core>
+
 #include "o4a/core/errors.h"
 #include "o4a/navigator/potential.h"
 
@@ -16,6 +18,10 @@ std::vector<Action> FreeMotions(const CollisionChecker& c, const LaserScan& scan
   out.push_back(Action::kRotateLeft);
   out.push_back(Action::kRotateRight);
   return out;
+}
+
+Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> NodeMatrix(const PlanGraph& p) {
+  return {p.nodes.data(), p.graph->num_nodes(), p.dim};
 }
 
 Action RandomOf(const std::vector<Action>& free, std::mt19937_64& rng) {
@@ -76,7 +82,20 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
   plan->reversed_weighted = graph->Reversed(/*unit_weights=*/false);
   plan->graph = std::move(graph);
   plan->nodes = std::move(nodes);
+  plan->dim = dim;
+  plan->squared_norms.resize(static_cast<std::size_t>(plan->graph->num_nodes()));
+  Eigen::Map<Eigen::VectorXf>(plan->squared_norms.data(), plan->graph->num_nodes()) =
+      NodeMatrix(*plan).rowwise().squaredNorm();
   return plan;
+}
+
+std::int32_t PlanGraph::NearestNode(const float* x) const {
+  // ‖n − x‖² = ‖n‖² − 2 n·x + ‖x‖²: one matrix-vector product over the nodes.
+  const Eigen::Map<const Eigen::VectorXf> v(x, dim), norms(squared_norms.data(), graph->num_nodes());
+  const Eigen::VectorXf d = norms - 2.0f * (NodeMatrix(*this) * v);
+  Eigen::Index best = 0;
+  d.minCoeff(&best);
+  return static_cast<std::int32_t>(best);
 }
 
 GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan,
@@ -88,16 +107,7 @@ GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_p
             "plan graph built for another embedding size");
 }
 
-std::int32_t GraphPolicy::Localise(const Embedding& x) const {
-  const int dim = model_->dim();
-  std::int32_t best = 0;
-  double best_d = std::numeric_limits<double>::infinity();
-  for (std::int32_t i = 0; i < plan_->graph->num_nodes(); ++i) {
-    const double d = LatentDistance(x.data(), plan_->nodes.data() + static_cast<std::size_t>(i) * dim, dim);
-    if (d < best_d) best_d = d, best = i;
-  }
-  return best;
-}
+std::int32_t GraphPolicy::Localise(const Embedding& x) const { return plan_->NearestNode(x.data()); }
 
 void GraphPolicy::Reset(const Observation& goal, const EpisodeContext&) {
   goal_ = model_->Embed(goal.front, goal.back);

@@ -9,6 +9,7 @@
 #include "o4a/navigator/baselines.h"
 #include "o4a/navigator/calibration.h"
 #include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/metrics.h"
 #include "o4a/navigator/navigator.h"
 
@@ -272,6 +273,43 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   const Decision lost = ving.Act(world.Observe());
   EXPECT_EQ(lost.why.rfind("not localised", 0), 0u) << lost.why;
   EXPECT_THROW(MakePlanGraph(graph, std::vector<float>(7), model->dim()), InputError);
+}
+
+TEST(GraphAttractor, ReadsDgOffTheGraphAndWeighsMotionClosures) {
+  // A chain along y = 5 from x = 1 to x = 9 (nodes 0..32, 0.25 m apart) towards the goal at
+  // node 32; a FORWARD closure from node 0 and a STOP closure from node 24 straight to it (d_h
+  // 0.5 each); node 33 (off the line) reaches nothing.
+  auto model = std::make_shared<PoseLatent>();
+  std::vector<float> nodes;
+  std::vector<GraphEdge> edges;
+  for (int i = 0; i <= 32; ++i) {
+    const auto e = model->FromPose({1 + 0.25 * i, 5, 0});
+    nodes.insert(nodes.end(), e.begin(), e.end());
+    if (i > 0) edges.push_back({i - 1, i, 0.25f, 1, true});
+  }
+  const auto off = model->FromPose({1, 8, 0});
+  nodes.insert(nodes.end(), off.begin(), off.end());
+  edges.push_back({0, 32, 0.5f, 1, false});
+  edges.push_back({24, 32, 0.5f, 0, false});
+  const auto plan = MakePlanGraph(std::make_shared<ConnectivityGraph>(34, edges), nodes, model->dim());
+  const Embedding goal = model->FromPose({9, 5, 0});
+  const auto attractor_at = [&](double factor, const Pose2& p) {
+    GraphAttractorModel m(model, MakeAttractorGraph(plan, factor));
+    const Embedding x = model->FromPose(p);
+    float out = 0;
+    m.Attractor(x.data(), 1, goal, &out);
+    return out;
+  };
+  EXPECT_FLOAT_EQ(attractor_at(1, {8.02, 5.05, 0}), 0.25f * 4);  // node 28: along the chain
+  EXPECT_FLOAT_EQ(attractor_at(1, {1, 5, 0}), 0.5f);             // node 0: the closure
+  EXPECT_FLOAT_EQ(attractor_at(8, {1, 5, 0}), 4.0f);             // … weighed 8 × d_h
+  EXPECT_FLOAT_EQ(attractor_at(8, {6, 5, 0}), 1.5f);             // node 20: the chain, then a STOP closure at d_h
+  EXPECT_FLOAT_EQ(attractor_at(8, {1, 8, 0}), 2 * 6.25f + 1);    // unreachable: 2 × the largest d_G (node 1) + 1
+  // The rest of the model is the base's.
+  GraphAttractorModel m(model, MakeAttractorGraph(plan, 8));
+  EXPECT_EQ(m.dim(), model->dim());
+  EXPECT_EQ(m.IkLogits(goal, goal), model->IkLogits(goal, goal));
+  EXPECT_THROW(MakeAttractorGraph(plan, 0.5), InputError);
 }
 
 }  // namespace

@@ -47,8 +47,11 @@ struct GraphPolicyOptions {
 struct PlanGraph {
   std::shared_ptr<const ConnectivityGraph> graph;
   std::vector<float> nodes;             // num_nodes × dim embeddings
+  int dim = 0;
+  std::vector<float> squared_norms;     // ‖node‖², for NearestNode
   ConnectivityGraph reversed_hops;      // SPTM: unit weights
   ConnectivityGraph reversed_weighted;  // ViNG: d_h weights
+  std::int32_t NearestNode(const float* x) const;  // by d_h
 };
 // InputError when the embeddings do not match the graph or the graph is empty.
 std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,

@@ -1,0 +1,48 @@
+#include "o4a/navigator/graph_attractor.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "o4a/core/errors.h"
+
+namespace o4a::nav {
+
+std::shared_ptr<const AttractorGraph> MakeAttractorGraph(std::shared_ptr<const PlanGraph> plan,
+                                                         double motion_closure_factor) {
+  if (!(motion_closure_factor >= 1))
+    throw InputError("nav.graph_attractor_motion_factor", std::to_string(motion_closure_factor), "must be >= 1");
+  std::vector<GraphEdge> edges = plan->graph->Edges();
+  for (auto& e : edges) {
+    if (!e.chain && e.action != static_cast<std::int8_t>(Action::kStop))
+      e.weight *= static_cast<float>(motion_closure_factor);
+    std::swap(e.source, e.target);
+  }
+  auto out = std::make_shared<AttractorGraph>();
+  out->reversed = ConnectivityGraph(plan->graph->num_nodes(), std::move(edges));
+  out->plan = std::move(plan);
+  return out;
+}
+
+GraphAttractorModel::GraphAttractorModel(std::shared_ptr<const LatentModel> base,
+                                         std::shared_ptr<const AttractorGraph> graph)
+    : base_(std::move(base)), graph_(std::move(graph)) {
+  if (graph_->plan->dim != base_->dim())
+    throw InputError("graph", "nodes", "the node embeddings have dimension " + std::to_string(graph_->plan->dim) +
+                                           ", the model " + std::to_string(base_->dim()));
+}
+
+void GraphAttractorModel::Attractor(const float* xs, int count, const Embedding& goal, float* out) const {
+  if (goal != goal_) {
+    goal_ = goal;
+    to_goal_ = graph_->reversed.Dijkstra(graph_->plan->NearestNode(goal.data()));
+    unreachable_ = 0;
+    for (float v : to_goal_)
+      if (std::isfinite(v)) unreachable_ = std::max(unreachable_, 2 * v + 1);
+  }
+  for (int k = 0; k < count; ++k) {
+    const float d = to_goal_[graph_->plan->NearestNode(xs + static_cast<std::ptrdiff_t>(k) * dim())];
+    out[k] = std::isfinite(d) ? d : unreachable_;
+  }
+}
+
+}  // namespace o4a::nav
