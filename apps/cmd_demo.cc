@@ -198,7 +198,8 @@ void RunDemo(const DemoArgs& a) {
     RunNavigateEval(r);
   }
   const auto nav = ReadJson(out + "/navigation/navigation_report.json");
-  log.End("navigation", "SR overall: O4A " + Fmt(J(nav, {"o4a", "overall", "sr"}), 3) + ", ViNG " +
+  log.End("navigation", "SR overall: O4A " + Fmt(J(nav, {"o4a", "overall", "sr"}), 3) + ", O4A with the graph's attractor " +
+                            Fmt(J(nav, {"o4a_graph", "overall", "sr"}), 3) + ", ViNG " +
                             Fmt(J(nav, {"ving", "overall", "sr"}), 3) + ", random " +
                             Fmt(J(nav, {"random", "overall", "sr"}), 3) + ", oracle " +
                             Fmt(J(nav, {"oracle", "overall", "sr"}), 3));
@@ -235,7 +236,8 @@ void RunDemo(const DemoArgs& a) {
   log.End("figures", "learning curves, episodes, views along an episode, potential fields");
 
   log.Begin("index.md");
-  const double o4a_sr = J(nav, {"o4a", "overall", "sr"}), ving_sr = J(nav, {"ving", "overall", "sr"}),
+  const double o4a_sr = J(nav, {"o4a", "overall", "sr"}), o4a_graph_sr = J(nav, {"o4a_graph", "overall", "sr"}),
+               ving_sr = J(nav, {"ving", "overall", "sr"}),
                random_sr = J(nav, {"random", "overall", "sr"}), oracle_spl = J(nav, {"oracle", "overall", "spl"});
   std::ostringstream md;
   md << "# o4a demo on `" << map << "`" << (a.quick ? " (--quick)" : "") << "\n\n"
@@ -249,7 +251,9 @@ void RunDemo(const DemoArgs& a) {
      << " holes (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
      << " % for the ViNG-like graph planner and " << Fmt(100 * random_sr, 3) << " % for a random walk with an oracle "
-     << "stop; the shortest-path oracle's SPL is " << Fmt(oracle_spl, 2) << ". "
+     << "stop; O4A's potential with its attractor read off the graph instead of p+ (`o4a_graph`, o4a's variant, which "
+     << "needs the graph at run time) in " << Fmt(100 * o4a_graph_sr, 3) << " %; the shortest-path oracle's SPL is "
+     << Fmt(oracle_spl, 2) << ". "
      << (o4a_sr >= 0.85 ? "This reproduces the paper's story." :
                           "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "
                           "and BENCHMARKS.md), not the harness: in the same episodes the shortest-path oracle reaches "

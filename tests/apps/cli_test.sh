@@ -136,12 +136,12 @@ echo "cli training end-to-end ok"
 # Navigation on the tiny bundle: every method runs, the JSON has every number keyed
 # method -> bin -> metric, the oracle succeeds, and calibration writes a usable tuned.yaml.
 "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 2 --max-steps 120 \
-  --methods o4a,random,sptm,ving,no_repulsor,no_attractor,oracle --out "$OUT/nav" > "$OUT/nav.txt" 2>/dev/null
+  --methods o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph --out "$OUT/nav" > "$OUT/nav.txt" 2>/dev/null
 grep -q "| oracle |" "$OUT/nav.txt" || fail "navigate eval printed no table"
 /usr/bin/python3 - "$OUT/nav/navigation_report.json" "$OUT/nav/episodes.jsonl" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
-methods = ["o4a", "random", "sptm", "ving", "no_repulsor", "no_attractor", "oracle"]
+methods = ["o4a", "random", "sptm", "ving", "no_repulsor", "no_attractor", "oracle", "o4a_graph"]
 for m in methods:
     for b in ["easy", "medium", "hard", "very_hard", "overall"]:
         for k in ["sr", "ssr", "spl", "soft_spl", "dtg", "collisions", "cft"]:
@@ -150,7 +150,7 @@ for m in methods:
 assert r["oracle"]["overall"]["sr"] == 1.0, r["oracle"]["overall"]
 assert r["oracle"]["overall"]["spl"] > 0.9, r["oracle"]["overall"]
 episodes = [json.loads(l) for l in open(sys.argv[2])]
-assert len(episodes) == 7 * 8
+assert len(episodes) == 8 * 8
 o4a = [e for e in episodes if e["method"] == "o4a"][0]
 assert len(o4a["poses"]) == len(o4a["actions"]) == len(o4a["potentials"]) and len(o4a["potentials"][0]) in (0, 3)
 PY
