@@ -235,6 +235,17 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   EXPECT_DOUBLE_EQ(w.metrics.success, 0.0);
 }
 
+// Nodes along y = 5 from x = 1 to x = 9, 0.25 m apart (33), and the chain edges i -> i + 1.
+std::vector<GraphEdge> LineGraph(const PoseLatent& model, std::vector<float>* nodes) {
+  std::vector<GraphEdge> edges;
+  for (int i = 0; i <= 32; ++i) {
+    const auto e = model.FromPose({1 + 0.25 * i, 5, 0});
+    nodes->insert(nodes->end(), e.begin(), e.end());
+    if (i > 0) edges.push_back({i - 1, i, 0.25f, 1, true});
+  }
+  return edges;
+}
+
 TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   FakeWorld world;
   RandomPolicy random(3);
@@ -244,15 +255,8 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   // A graph along the line y = 5 from x = 1 to x = 9 (0.25 m apart), both directions.
   auto model = std::make_shared<PoseLatent>();
   std::vector<float> nodes;
-  std::vector<GraphEdge> edges;
-  for (int i = 0; i <= 32; ++i) {
-    const auto e = model->FromPose({1 + 0.25 * i, 5, 0});
-    nodes.insert(nodes.end(), e.begin(), e.end());
-    if (i > 0) {
-      edges.push_back({i - 1, i, 0.25f, 1, true});
-      edges.push_back({i, i - 1, 0.25f, 1, false});
-    }
-  }
+  std::vector<GraphEdge> edges = LineGraph(*model, &nodes);
+  for (int i = 1; i <= 32; ++i) edges.push_back({i, i - 1, 0.25f, 1, false});
   auto graph = std::make_shared<ConnectivityGraph>(33, edges);
   GraphPolicyOptions options;
   options.weighted = true;
@@ -281,12 +285,7 @@ TEST(GraphAttractor, ReadsDgOffTheGraphAndWeighsMotionClosures) {
   // 0.5 each); node 33 (off the line) reaches nothing.
   auto model = std::make_shared<PoseLatent>();
   std::vector<float> nodes;
-  std::vector<GraphEdge> edges;
-  for (int i = 0; i <= 32; ++i) {
-    const auto e = model->FromPose({1 + 0.25 * i, 5, 0});
-    nodes.insert(nodes.end(), e.begin(), e.end());
-    if (i > 0) edges.push_back({i - 1, i, 0.25f, 1, true});
-  }
+  std::vector<GraphEdge> edges = LineGraph(*model, &nodes);
   const auto off = model->FromPose({1, 8, 0});
   nodes.insert(nodes.end(), off.begin(), off.end());
   edges.push_back({0, 32, 0.5f, 1, false});
