@@ -54,6 +54,7 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
     throw InputError(c.source(), "nav.buffer", "must be visited or predicted, got '" + buffer + "'");
   o.buffer_predicted = buffer == "predicted";
   o.stop_on_ik_connected = c.GetBool("nav.stop_on_ik_connected", o.stop_on_ik_connected);
+  o.stop_on_reversed_goal = c.GetBool("nav.stop_on_reversed_goal", o.stop_on_reversed_goal);
   o.attractor_weight = c.GetDouble("nav.attractor_weight", o.attractor_weight);
   o.repulsor_weight = c.GetDouble("nav.repulsor_weight", o.repulsor_weight);
   o.attractor = c.GetBool("nav.attractor", o.attractor);
@@ -83,12 +84,16 @@ void Navigator::ResetWithGoalEmbedding(const Embedding& goal) {
   for (float v : goal)
     if (!std::isfinite(v)) throw NumericalError("the goal embedding has NaN/Inf: the backbone is broken");
   goal_ = goal;
+  reversed_goal_.clear();
   buffer_.clear();
   blocked_streak_ = 0;
 }
 
 void Navigator::Reset(const Image& goal_front, const Image& goal_back) {
   ResetWithGoalEmbedding(model_->Embed(goal_front, goal_back));
+  if (options_.stop_on_reversed_goal) reversed_goal_ = model_->Embed(goal_back, goal_front);
+  for (float v : reversed_goal_)
+    if (!std::isfinite(v)) throw NumericalError("the reversed goal embedding has NaN/Inf: the backbone is broken");
 }
 
 void Navigator::Reset(const Observation& goal, const EpisodeContext&) { Reset(goal.front, goal.back); }
@@ -116,6 +121,11 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   bool stop = d.goal_distance < stop_threshold_;
   std::ostringstream why;
   if (stop) why << "d_h to goal " << d.goal_distance << " < " << stop_threshold_;
+  if (!stop && !reversed_goal_.empty()) {
+    const double reversed = LatentDistance(x.data(), reversed_goal_.data(), dim);
+    stop = reversed < stop_threshold_;
+    if (stop) why << "d_h to the goal seen the other way round " << reversed << " < " << stop_threshold_;
+  }
   if (!stop && options_.stop_on_ik_connected) {
     const auto logits = model_->IkLogits(x, goal_);
     if (std::max_element(logits.begin(), logits.end()) != logits.begin()) {

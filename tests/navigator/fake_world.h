@@ -31,7 +31,7 @@ class FakeWorld : public Environment {
   Observation Observe() const override {
     Observation o;
     o.front = EncodePose(pose_);
-    o.back = o.front;
+    o.back = EncodePose({pose_.x, pose_.y, pose_.theta + kPi});  // the camera looking back
     o.scan.angle_min = 0;
     o.scan.angle_increment = 0;
     o.scan.range_max = 4.0;

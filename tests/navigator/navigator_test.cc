@@ -91,6 +91,27 @@ TEST(Navigator, TheIkStopRuleIsAnOption) {
   EXPECT_EQ(with_ik.Decide(x, false).action, Action::kStop);
 }
 
+TEST(Navigator, StopsAtTheGoalSeenTheOtherWayRoundWhenAsked) {
+  auto model = std::make_shared<PoseLatent>(/*heading_scale=*/1.0);
+  FakeWorld world;
+  world.Teleport({5, 5, 0});
+  const Observation goal = world.Observe();
+  NavigatorOptions o = MetricOptions();
+  Navigator plain(model, o);
+  o.stop_on_reversed_goal = true;
+  Navigator reversed(model, o);
+  for (Navigator* n : {&plain, &reversed}) n->Reset(goal.front, goal.back);
+  const auto facing_back = model->FromPose({5.05, 5, kPi});  // d_h 2 to the goal, 0.05 to it reversed
+  EXPECT_NE(plain.Decide(facing_back, false).action, Action::kStop);
+  const Decision d = reversed.Decide(facing_back, false);
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_NE(d.why.find("other way round"), std::string::npos) << d.why;
+  EXPECT_NE(reversed.Decide(model->FromPose({5.05, 5, kPi / 2}), false).action, Action::kStop);  // side-on: no
+  // A goal given as an embedding has no views to swap: the plain rule only.
+  reversed.ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
+  EXPECT_NE(reversed.Decide(facing_back, false).action, Action::kStop);
+}
+
 TEST(Navigator, BufferHoldsVisitedOrPredictedStatesUpToItsSize) {
   auto model = std::make_shared<PoseLatent>();
   NavigatorOptions o = MetricOptions();

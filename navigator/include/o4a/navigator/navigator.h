@@ -29,6 +29,9 @@ struct NavigatorOptions {
   double margin_pos = 1.0;        // m+ the bundle was trained with (train_local.margin_pos)
   bool buffer_predicted = false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
   bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
+  // Also STOP within thresh of the goal seen the other way round: its two views swapped between
+  // the cameras, embedded by Reset (o4a's addition; success asks for the place, not the heading).
+  bool stop_on_reversed_goal = false;
   double attractor_weight = 1.0;
   double repulsor_weight = 1.0;
   bool attractor = true;          // off: the "without p+" ablation
@@ -72,6 +75,7 @@ class Navigator : public Policy {
   std::string name_;
   CollisionChecker collision_;
   Embedding goal_;
+  Embedding reversed_goal_;  // h(goal back, goal front) with stop_on_reversed_goal; empty otherwise
   std::deque<Embedding> buffer_;
   std::vector<std::unique_ptr<PotentialTerm>> terms_;
   int blocked_streak_ = 0;
