@@ -154,8 +154,8 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
   m.plan = nav::MakePlanGraph(
       std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
       std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim));
-  m.attractor_graph =
-      nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0));
+  m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
+                                              static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
   return m;
 }
 

@@ -59,7 +59,7 @@ std::shared_ptr<const o4a::nav::AttractorGraph> DemoSizedAttractorGraph() {
   }
   const auto plan = o4a::nav::MakePlanGraph(std::make_shared<o4a::ConnectivityGraph>(n, std::move(edges)),
                                             std::move(nodes), dim);
-  return o4a::nav::MakeAttractorGraph(plan, 8.0);
+  return o4a::nav::MakeAttractorGraph(plan, 8.0, /*neighbours=*/8);
 }
 
 void BM_GraphAttractorDecision(benchmark::State& state) {

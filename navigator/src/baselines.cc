@@ -89,13 +89,29 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
   return plan;
 }
 
+namespace {
+// ‖n − x‖² − ‖x‖² = ‖n‖² − 2 n·x for every node n: one matrix-vector product over the nodes.
+Eigen::VectorXf ShiftedSquaredDistances(const PlanGraph& p, const float* x) {
+  const Eigen::Map<const Eigen::VectorXf> v(x, p.dim), norms(p.squared_norms.data(), p.graph->num_nodes());
+  return norms - 2.0f * (NodeMatrix(p) * v);
+}
+}  // namespace
+
 std::int32_t PlanGraph::NearestNode(const float* x) const {
-  // ‖n − x‖² = ‖n‖² − 2 n·x + ‖x‖²: one matrix-vector product over the nodes.
-  const Eigen::Map<const Eigen::VectorXf> v(x, dim), norms(squared_norms.data(), graph->num_nodes());
-  const Eigen::VectorXf d = norms - 2.0f * (NodeMatrix(*this) * v);
   Eigen::Index best = 0;
-  d.minCoeff(&best);
+  ShiftedSquaredDistances(*this, x).minCoeff(&best);
   return static_cast<std::int32_t>(best);
+}
+
+std::vector<std::int32_t> PlanGraph::NearestNodes(const float* x, int k) const {
+  const Eigen::VectorXf d = ShiftedSquaredDistances(*this, x);
+  std::vector<std::int32_t> order(static_cast<std::size_t>(graph->num_nodes()));
+  for (std::int32_t i = 0; i < graph->num_nodes(); ++i) order[i] = i;
+  const auto count = std::min<std::size_t>(static_cast<std::size_t>(std::max(k, 1)), order.size());
+  std::nth_element(order.begin(), order.begin() + (count - 1), order.end(),
+                   [&](std::int32_t a, std::int32_t b) { return d[a] < d[b]; });
+  order.resize(count);
+  return order;
 }
 
 GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan,

@@ -8,9 +8,11 @@
 namespace o4a::nav {
 
 std::shared_ptr<const AttractorGraph> MakeAttractorGraph(std::shared_ptr<const PlanGraph> plan,
-                                                         double motion_closure_factor) {
+                                                         double motion_closure_factor, int neighbours) {
   if (!(motion_closure_factor >= 1))
     throw InputError("nav.graph_attractor_motion_factor", std::to_string(motion_closure_factor), "must be >= 1");
+  if (neighbours < 1)
+    throw InputError("nav.graph_attractor_neighbours", std::to_string(neighbours), "must be >= 1");
   std::vector<GraphEdge> edges = plan->graph->Edges();
   for (auto& e : edges) {
     if (!e.chain && e.action != static_cast<std::int8_t>(Action::kStop))
@@ -19,6 +21,7 @@ std::shared_ptr<const AttractorGraph> MakeAttractorGraph(std::shared_ptr<const P
   }
   auto out = std::make_shared<AttractorGraph>();
   out->reversed = ConnectivityGraph(plan->graph->num_nodes(), std::move(edges));
+  out->neighbours = neighbours;
   out->plan = std::move(plan);
   return out;
 }
@@ -40,8 +43,10 @@ void GraphAttractorModel::Attractor(const float* xs, int count, const Embedding&
       if (std::isfinite(v)) unreachable_ = std::max(unreachable_, 2 * v + 1);
   }
   for (int k = 0; k < count; ++k) {
-    const float d = to_goal_[graph_->plan->NearestNode(xs + static_cast<std::ptrdiff_t>(k) * dim())];
-    out[k] = std::isfinite(d) ? d : unreachable_;
+    double sum = 0;
+    const auto near = graph_->plan->NearestNodes(xs + static_cast<std::ptrdiff_t>(k) * dim(), graph_->neighbours);
+    for (const std::int32_t u : near) sum += std::isfinite(to_goal_[u]) ? to_goal_[u] : unreachable_;
+    out[k] = static_cast<float>(sum / static_cast<double>(near.size()));
   }
 }
 

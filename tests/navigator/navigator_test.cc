@@ -330,6 +330,13 @@ TEST(GraphAttractor, ReadsDgOffTheGraphAndWeighsMotionClosures) {
   EXPECT_EQ(m.dim(), model->dim());
   EXPECT_EQ(m.IkLogits(goal, goal), model->IkLogits(goal, goal));
   EXPECT_THROW(MakeAttractorGraph(plan, 0.5), InputError);
+  // Averaged over the two nearest nodes (28 and 29: d_G 1.0 and 0.75).
+  GraphAttractorModel pair(model, MakeAttractorGraph(plan, 1, /*neighbours=*/2));
+  const Embedding x = model->FromPose({8.02, 5.05, 0});
+  float mean = 0;
+  pair.Attractor(x.data(), 1, goal, &mean);
+  EXPECT_FLOAT_EQ(mean, 0.875f);
+  EXPECT_THROW(MakeAttractorGraph(plan, 8, 0), InputError);
 }
 
 }  // namespace

@@ -5,7 +5,8 @@
 // It needs the graph and its node embeddings at run time, as SPTM and ViNG do. Closures that f†
 // names a motion for weigh `motion_closure_factor` times their d_h: half of them are near misses
 // and its STOP closures nearly all right (BENCHMARKS.md), so d_G keeps to the chain and the
-// STOP closures where it can.
+// STOP closures where it can. d_G is averaged over the candidate's `neighbours` nearest nodes:
+// one node's d_G is as noisy as the view's localisation.
 #include <cstdint>
 #include <memory>
 #include <vector>
@@ -19,10 +20,11 @@ namespace o4a::nav {
 struct AttractorGraph {
   std::shared_ptr<const PlanGraph> plan;
   ConnectivityGraph reversed;
+  int neighbours = 1;
 };
-// InputError when the factor is below 1.
+// InputError when the factor is below 1 or neighbours below 1.
 std::shared_ptr<const AttractorGraph> MakeAttractorGraph(std::shared_ptr<const PlanGraph> plan,
-                                                         double motion_closure_factor);
+                                                         double motion_closure_factor, int neighbours = 1);
 
 // The base model with its Attractor replaced; everything else is the base's. Keeps d_G to the
 // last goal it saw (one Dijkstra per goal): one instance per navigator, not shared by threads.
@@ -34,8 +36,8 @@ class GraphAttractorModel : public LatentModel {
   void Forward(const Embedding& x, const std::vector<std::int8_t>& actions, std::vector<float>* out) const override {
     base_->Forward(x, actions, out);
   }
-  // d_G(nearest node of x_k, nearest node of the goal); nodes that cannot reach the goal's
-  // node cost twice the largest finite d_G, plus one.
+  // The mean d_G(node, nearest node of the goal) over the nearest nodes of x_k; nodes that
+  // cannot reach the goal's node count twice the largest finite d_G, plus one.
   void Attractor(const float* xs, int count, const Embedding& goal, float* out) const override;
   std::vector<float> IkLogits(const Embedding& x, const Embedding& y) const override { return base_->IkLogits(x, y); }
   double StepDistance() const override { return base_->StepDistance(); }
