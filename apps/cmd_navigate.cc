@@ -130,13 +130,14 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
 }
 
 MapSetup Setup(const std::string& map, const NavigateRequest& args,
-               const std::shared_ptr<const learn::Models>& models, const Config& config, bool need_graph) {
+               const std::shared_ptr<const learn::Models>& models, const Config& config,
+               const std::vector<std::string>& methods) {
   MapSetup m;
   m.map = map;
   m.world = MakeWorld(map, sim::SimulatorOptions::FromConfig(config));
   m.env = !args.env.empty() ? args.env : m.world->map().name();  // the dataset's name for it
   m.latent = nav::MakeModelsLatent(models, m.env);
-  if (!need_graph) return m;
+  if (std::none_of(methods.begin(), methods.end(), NeedsGraph)) return m;
   const std::string graph_path = args.graph.empty() ? args.bundle + "/graph.h5" : args.graph;
   const std::string emb_path = args.embeddings.empty() ? args.bundle + "/embeddings.h5" : args.embeddings;
   const ConnectivityGraph g = ReadGraphH5(graph_path);
@@ -154,8 +155,9 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
   m.plan = nav::MakePlanGraph(
       std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
       std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim));
-  m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
-                                              static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
+  if (std::find(methods.begin(), methods.end(), "o4a_graph") != methods.end())
+    m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
+                                                static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
   return m;
 }
 
@@ -290,7 +292,6 @@ void RunNavigateEval(const NavigateRequest& request) {
   const Config base = NavigationConfig(*args, *models);
   const int threads =
       args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
-  const bool need_graph = std::any_of(methods.begin(), methods.end(), NeedsGraph);
   nav::EpisodeOptions eo;
   eo.max_steps = args->max_steps;
   eo.keep_trace = !args->no_trace;
@@ -299,7 +300,7 @@ void RunNavigateEval(const NavigateRequest& request) {
   nlohmann::json report;
   std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin;
   for (const auto& map : args->maps) {
-    const MapSetup m = Setup(map, *args, models, base, need_graph);
+    const MapSetup m = Setup(map, *args, models, base, methods);
     const auto episodes = Episodes(*m.world, args->episodes_per_bin, args->seed);
     std::cerr << map << ": " << episodes.size() << " episodes per method\n";
     ProgressBar bar("navigate " + map, std::cerr, IsTerminal(std::cerr));
@@ -409,7 +410,7 @@ void AddNavigateCommands(CLI::App& app) {
     std::vector<MapSetup> setups;
     std::vector<std::vector<nav::EpisodeSpec>> episodes;
     for (const auto& map : args->maps) {
-      setups.push_back(Setup(map, *args, models, base, NeedsGraph(method)));
+      setups.push_back(Setup(map, *args, models, base, {method}));
       episodes.push_back(Episodes(*setups.back().world, args->episodes_per_bin, args->seed));
     }
     nav::EpisodeOptions eo;

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """How right a graph's loop closures are, by the action f† named for them: the share of closures
 (E_p minus the chain) whose frames are truly one action apart (<= 0.25 m and <= 15 degrees, with the
-audit's small tolerance: 0.28 m, 17 degrees), and how far apart the wrong ones are. A test-side
+audit's default tolerance: 0.30 m, 17 degrees), and how far apart the wrong ones are. A test-side
 script: it reads the ground-truth poses of the dataset, which learn/ never does.
 
 usage: closure_precision_by_action.py GRAPH.h5 DATA.h5 [ENV]   (ENV: default the first environment)
@@ -20,7 +20,7 @@ with h5py.File(graph_path, "r") as g, h5py.File(data_path, "r") as d:
 source, target = poses[edges[:, 0]], poses[edges[:, 1]]
 distance = np.hypot(*(target[:, :2] - source[:, :2]).T)
 turn = np.degrees(np.abs((target[:, 2] - source[:, 2] + np.pi) % (2 * np.pi) - np.pi))
-right = (distance <= 0.28) & (turn <= 17)
+right = (distance <= 0.30) & (turn <= 17)
 print(f"{len(edges)} closures, precision {right.mean():.3f}")
 print("| f† action | closures | precision | median distance of the wrong ones (m) | median turn (°) |")
 print("|---|---:|---:|---:|---:|")

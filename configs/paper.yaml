@@ -103,5 +103,5 @@ nav:
   graph_stop_probability: 0.5  # SPTM/ViNG: STOP when f† says the goal is reachable this surely
   graph_reach_probability: 0.95  # SPTM/ViNG: a node is reachable (localised to, steered to) when f† says so this surely; none: lost, random motion
   graph_attractor_motion_factor: 8  # o4a_graph (O4A, attractor d_G read off the graph; o4a's variant): closures f† names a
-                                    # motion for weigh 8 × d_h (half are near misses; STOP closures nearly all right)
+                                    # motion for weigh 8 × d_h (two in five are near misses; STOP closures 95 % right)
   graph_attractor_neighbours: 8     # o4a_graph: d_G averaged over the candidate's 8 nearest nodes (localisation is noisy)

@@ -3,7 +3,7 @@
 // variant, method `o4a_graph`; not the paper's graph-free O4A): d_G from a candidate's nearest
 // node by d_h to the goal's nearest node — what a p+ that fitted its graph perfectly would give.
 // It needs the graph and its node embeddings at run time, as SPTM and ViNG do. Closures that f†
-// names a motion for weigh `motion_closure_factor` times their d_h: half of them are near misses
+// names a motion for weigh `motion_closure_factor` times their d_h: two in five are near misses
 // and its STOP closures nearly all right (BENCHMARKS.md), so d_G keeps to the chain and the
 // STOP closures where it can. d_G is averaged over the candidate's `neighbours` nearest nodes:
 // one node's d_G is as noisy as the view's localisation.
