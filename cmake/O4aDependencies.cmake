@@ -1,7 +1,16 @@
 # Every third-party dependency is found here, once, as DESIGN.md prescribes.
 find_package(Threads REQUIRED)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+# libceres-dev pulls in ATLAS, and Debian's Ceres names ATLAS's libf77blas and libatlas in its link
+# interface (its SuiteSparse targets too, through FindBLAS). Linked into a binary, libf77blas's sgemm_
+# wins over the system libblas and every torch matmul runs on ATLAS's generic kernels (graph build
+# measured 2.6x slower). Ceres needs only the standard BLAS/LAPACK symbols: the generic libblas and
+# liblapack, which Debian's alternatives point at OpenBLAS.
+set(BLA_VENDOR Generic)
 find_package(Ceres REQUIRED)
+get_target_property(_o4a_ceres_libs Ceres::ceres INTERFACE_LINK_LIBRARIES)
+list(FILTER _o4a_ceres_libs EXCLUDE REGEX "lib(f77blas|atlas)\\.so")
+set_target_properties(Ceres::ceres PROPERTIES INTERFACE_LINK_LIBRARIES "${_o4a_ceres_libs}")
 # CGAL's Eigen support needs Eigen3 found first.
 find_package(CGAL REQUIRED)
 include(CGAL_Eigen3_support)
