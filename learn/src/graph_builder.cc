@@ -96,6 +96,7 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
                                           " frames and the bundle's dimension " + std::to_string(models.dim()));
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
+  SetBlasThreads(o.threads);   // scoring is one large GEMM per layer and batch
   TuneAllocatorForTraining();  // the scoring batches are large, fixed-size allocations
   GraphBuildSummary s;
   s.candidates = o.candidates;

@@ -3,6 +3,7 @@
 #include <ATen/Parallel.h>
 #include <torch/version.h>
 
+#include <dlfcn.h>
 #include <malloc.h>
 
 #include <thread>
@@ -20,9 +21,20 @@ void TuneAllocatorForTraining() {
   mallopt(M_TOP_PAD, 256 << 20);
 }
 
+namespace {
+int AllCoresIfNotPositive(int n) { return n > 0 ? n : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
+}  // namespace
+
 void SetTorchThreads(int n) {
-  if (n <= 0) n = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  at::set_num_threads(n);
+  at::set_num_threads(AllCoresIfNotPositive(n));
+  SetBlasThreads(1);
+}
+
+void SetBlasThreads(int n) {
+  // Looked up at run time: the BLAS is whatever Debian's alternatives point libblas.so.3 at.
+  using SetThreads = void (*)(int);
+  if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
+    set(AllCoresIfNotPositive(n));
 }
 
 int TorchThreads() { return at::get_num_threads(); }

@@ -6,9 +6,14 @@ namespace o4a::learn {
 
 std::string TorchVersion();
 // libtorch starts with one intra-op thread on this Debian build; the CLI's --threads
-// (default: all cores) sets it here. n <= 0 means all cores.
+// (default: all cores) sets it here. n <= 0 means all cores. It also gives BLAS one thread:
+// OpenBLAS keeps its own pool, which torch's parallel regions (convolutions split over the batch)
+// oversubscribe — train local measured 3.7 steps/s with 2 BLAS threads, 6.4 with 1.
 void SetTorchThreads(int n);
 int TorchThreads();
+// BLAS threads for code whose time is one large GEMM at a time (the graph builder's scoring).
+// n <= 0 means all cores; a no-op when the BLAS is not OpenBLAS.
+void SetBlasThreads(int n);
 // Keeps large freed blocks in the heap (training allocates the same sizes every step).
 void TuneAllocatorForTraining();
 
