@@ -33,7 +33,7 @@ model:
 train:
   seed: 0
 train_local:
-  steps: 2700             # with the rest of train all: within 15 min here (BENCHMARKS.md)
+  steps: 4000             # with the rest of train all: within 15 min here (811 s, BENCHMARKS.md session 10)
   batch_size: 128
   learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
   lr_schedule: cosine      # constant (the paper) | cosine (to 0 over the run: more from a short CPU budget)

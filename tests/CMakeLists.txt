@@ -31,7 +31,7 @@ o4a_add_test(o4a_smoke_tests
   LIBS Ceres::ceres CGAL::CGAL NLopt::nlopt_cxx o4a_opencv Eigen3::Eigen)
 o4a_add_test(o4a_torch_smoke_test
   SOURCES smoke/torch_smoke_test.cc
-  LIBS o4a_torch o4a_learn)
+  LIBS o4a_torch o4a_learn Ceres::ceres)
 
 # End-to-end: the CLI on tiny inputs, and h5py reading what we write.
 add_test(NAME cli_end_to_end

@@ -1,7 +1,12 @@
-// libtorch is found and linked: autograd on a tiny least-squares problem, and the
-// thread setting the CLI's --threads uses.
+// libtorch is found and linked: autograd on a tiny least-squares problem, the thread setting
+// the CLI's --threads uses, and the BLAS its matmuls run on when Ceres is linked beside it.
+#include <dlfcn.h>
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+
+#include <climits>
+#include <cstdlib>
+#include <string>
 
 #include "o4a/learn/torch_runtime.h"
 
@@ -26,5 +31,17 @@ TEST(TorchSmoke, ThreadCountIsSettable) {
   o4a::learn::SetTorchThreads(2);
   EXPECT_EQ(o4a::learn::TorchThreads(), 2);
   EXPECT_FALSE(o4a::learn::TorchVersion().empty());
+}
+// Debian's Ceres names ATLAS's libf77blas in its link interface; when it reaches a binary, its
+// sgemm_ takes every torch matmul (2-3x slower). cmake/O4aDependencies.cmake strips it.
+TEST(TorchSmoke, MatmulsDoNotRunOnAtlas) {
+  void* sgemm = dlsym(RTLD_DEFAULT, "sgemm_");
+  ASSERT_NE(sgemm, nullptr);
+  Dl_info info{};
+  ASSERT_NE(dladdr(sgemm, &info), 0);
+  char resolved[PATH_MAX];
+  const std::string library = realpath(info.dli_fname, resolved) ? resolved : info.dli_fname;
+  EXPECT_EQ(library.find("atlas"), std::string::npos) << library;
+  EXPECT_EQ(library.find("f77blas"), std::string::npos) << library;
 }
 }  // namespace
