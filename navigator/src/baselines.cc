@@ -103,15 +103,32 @@ std::int32_t PlanGraph::NearestNode(const float* x) const {
   return static_cast<std::int32_t>(best);
 }
 
-std::vector<std::int32_t> PlanGraph::NearestNodes(const float* x, int k) const {
-  const Eigen::VectorXf d = ShiftedSquaredDistances(*this, x);
-  std::vector<std::int32_t> order(static_cast<std::size_t>(graph->num_nodes()));
-  for (std::int32_t i = 0; i < graph->num_nodes(); ++i) order[i] = i;
-  const auto count = std::min<std::size_t>(static_cast<std::size_t>(std::max(k, 1)), order.size());
-  std::nth_element(order.begin(), order.begin() + (count - 1), order.end(),
-                   [&](std::int32_t a, std::int32_t b) { return d[a] < d[b]; });
-  order.resize(count);
-  return order;
+std::vector<std::int32_t> PlanGraph::NearestNodesOfEach(const float* xs, int count, int k) const {
+  const std::int32_t n = graph->num_nodes();
+  const auto kept = static_cast<std::size_t>(std::min(std::max(k, 1), n));
+  const Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> points(xs, count, dim);
+  const Eigen::Map<const Eigen::VectorXf> norms(squared_norms.data(), n);
+  // ‖node‖² − 2 node·x for every node and point (‖x‖² does not change the order).
+  const Eigen::MatrixXf d = (-2.0f * (NodeMatrix(*this) * points.transpose())).colwise() + norms;
+  std::vector<std::int32_t> out;
+  out.reserve(kept * static_cast<std::size_t>(count));
+  std::vector<std::pair<float, std::int32_t>> heap;  // the nearest so far, farthest on top
+  for (int c = 0; c < count; ++c) {
+    heap.clear();
+    for (std::int32_t i = 0; i < n; ++i) {
+      const float v = d(i, c);
+      if (heap.size() < kept) {
+        heap.emplace_back(v, i);
+        std::push_heap(heap.begin(), heap.end());
+      } else if (v < heap.front().first) {
+        std::pop_heap(heap.begin(), heap.end());
+        heap.back() = {v, i};
+        std::push_heap(heap.begin(), heap.end());
+      }
+    }
+    for (const auto& h : heap) out.push_back(h.second);
+  }
+  return out;
 }
 
 GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan,

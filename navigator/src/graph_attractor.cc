@@ -42,11 +42,15 @@ void GraphAttractorModel::Attractor(const float* xs, int count, const Embedding&
     for (float v : to_goal_)
       if (std::isfinite(v)) unreachable_ = std::max(unreachable_, 2 * v + 1);
   }
+  const auto near = graph_->plan->NearestNodesOfEach(xs, count, graph_->neighbours);
+  const std::size_t per_point = near.size() / static_cast<std::size_t>(std::max(count, 1));
   for (int k = 0; k < count; ++k) {
     double sum = 0;
-    const auto near = graph_->plan->NearestNodes(xs + static_cast<std::ptrdiff_t>(k) * dim(), graph_->neighbours);
-    for (const std::int32_t u : near) sum += std::isfinite(to_goal_[u]) ? to_goal_[u] : unreachable_;
-    out[k] = static_cast<float>(sum / static_cast<double>(near.size()));
+    for (std::size_t m = 0; m < per_point; ++m) {
+      const std::int32_t u = near[static_cast<std::size_t>(k) * per_point + m];
+      sum += std::isfinite(to_goal_[u]) ? to_goal_[u] : unreachable_;
+    }
+    out[k] = static_cast<float>(sum / static_cast<double>(per_point));
   }
 }
 

@@ -52,7 +52,9 @@ struct PlanGraph {
   ConnectivityGraph reversed_hops;      // SPTM: unit weights
   ConnectivityGraph reversed_weighted;  // ViNG: d_h weights
   std::int32_t NearestNode(const float* x) const;  // by d_h
-  std::vector<std::int32_t> NearestNodes(const float* x, int k) const;  // the k nearest, any order
+  // The k nearest nodes (any order) of each of `count` points, row after row: one matrix
+  // product over the nodes for all of them, then a k-sized selection per point.
+  std::vector<std::int32_t> NearestNodesOfEach(const float* xs, int count, int k) const;
 };
 // InputError when the embeddings do not match the graph or the graph is empty.
 std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
