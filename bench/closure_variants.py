@@ -18,7 +18,6 @@ import h5py
 import numpy as np
 
 
-
 def trajectories(edges, chain):
     """Each frame's trajectory id: a frame with no chain edge into it starts one."""
     starts = np.ones(int(edges.max()) + 1, bool)

@@ -89,19 +89,7 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
   return plan;
 }
 
-namespace {
-// ‖n − x‖² − ‖x‖² = ‖n‖² − 2 n·x for every node n: one matrix-vector product over the nodes.
-Eigen::VectorXf ShiftedSquaredDistances(const PlanGraph& p, const float* x) {
-  const Eigen::Map<const Eigen::VectorXf> v(x, p.dim), norms(p.squared_norms.data(), p.graph->num_nodes());
-  return norms - 2.0f * (NodeMatrix(p) * v);
-}
-}  // namespace
-
-std::int32_t PlanGraph::NearestNode(const float* x) const {
-  Eigen::Index best = 0;
-  ShiftedSquaredDistances(*this, x).minCoeff(&best);
-  return static_cast<std::int32_t>(best);
-}
+std::int32_t PlanGraph::NearestNode(const float* x) const { return NearestNodesOfEach(x, 1, 1).front(); }
 
 std::vector<std::int32_t> PlanGraph::NearestNodesOfEach(const float* xs, int count, int k) const {
   const std::int32_t n = graph->num_nodes();

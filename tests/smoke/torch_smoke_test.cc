@@ -32,6 +32,19 @@ TEST(TorchSmoke, ThreadCountIsSettable) {
   EXPECT_EQ(o4a::learn::TorchThreads(), 2);
   EXPECT_FALSE(o4a::learn::TorchVersion().empty());
 }
+
+// Torch's threads come with one BLAS thread (OpenBLAS's pool would oversubscribe them); the
+// graph builder asks for more.
+TEST(TorchSmoke, BlasGetsOneThreadUnlessAskedForMore) {
+  using GetThreads = int (*)();
+  const auto get = reinterpret_cast<GetThreads>(dlsym(RTLD_DEFAULT, "openblas_get_num_threads"));
+  ASSERT_NE(get, nullptr) << "the BLAS is not OpenBLAS";
+  o4a::learn::SetBlasThreads(2);
+  o4a::learn::SetTorchThreads(2);
+  EXPECT_EQ(get(), 1);
+  o4a::learn::SetBlasThreads(2);
+  EXPECT_EQ(get(), 2);
+}
 // Debian's Ceres names ATLAS's libf77blas in its link interface; when it reaches a binary, its
 // sgemm_ takes every torch matmul (2-3x slower). cmake/O4aDependencies.cmake strips it.
 TEST(TorchSmoke, MatmulsDoNotRunOnAtlas) {

@@ -48,7 +48,7 @@ struct PlanGraph {
   std::shared_ptr<const ConnectivityGraph> graph;
   std::vector<float> nodes;             // num_nodes × dim embeddings
   int dim = 0;
-  std::vector<float> squared_norms;     // ‖node‖², for NearestNode
+  std::vector<float> squared_norms;     // ‖node‖², for the nearest-node searches
   ConnectivityGraph reversed_hops;      // SPTM: unit weights
   ConnectivityGraph reversed_weighted;  // ViNG: d_h weights
   std::int32_t NearestNode(const float* x) const;  // by d_h
