@@ -60,6 +60,7 @@ graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
   batch_pairs: 65536
+  scoring: auto            # f†: float32 | bfloat16 (AVX512-BF16 CPUs; near ties again in float32: the same graph) | auto
   odometry_check_m: 0.5      # o4a's addition (0 = the paper): drop closures the trajectories' registration
   odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
   registration_support: 20   # closures that must agree to register two trajectories

@@ -19,7 +19,9 @@ std::string GraphBuildSummary::BriefReport() const {
   std::ostringstream s;
   s << candidates << " candidates";
   if (candidates == "radius") s << " (radius " << radius << ")";
-  s << ": " << pairs_scored << " pairs scored, " << chain_edges << " chain + " << closure_edges
+  s << ": " << pairs_scored << " pairs scored";
+  if (bfloat16) s << " (bfloat16; " << pairs_rescored << " near ties again in float32)";
+  s << ", " << chain_edges << " chain + " << closure_edges
     << " loop-closure edges";
   if (odometry_checked)
     s << " (" << registered_trajectory_pairs << " trajectory pairs registered; left out: " << inconsistent_closures
@@ -27,6 +29,64 @@ std::string GraphBuildSummary::BriefReport() const {
       << unregistered_kept << ")";
   s << ", " << components << " weak component(s), " << seconds << " s";
   return s.str();
+}
+
+namespace {
+
+// Pairs whose two best logits are closer than this in bfloat16 are scored again in float32, so
+// the graph is float32's: on 4 M demo pairs the top-two gap moved by at most 0.14 where it was
+// below 3, and no pair changed class with a bfloat16 gap above 0.07 (BENCHMARKS.md, session 11).
+constexpr float kRecheckGap = 1.0f;
+
+float TopTwoGap(const float* l) {
+  float first = -INFINITY, second = -INFINITY;
+  for (int c = 0; c < 5; ++c) {
+    if (l[c] > first) {
+      second = first;
+      first = l[c];
+    } else if (l[c] > second) {
+      second = l[c];
+    }
+  }
+  return first - second;
+}
+
+// f†'s logits of the pairs (i[k], j[k]); in bfloat16, the near ties again in float32.
+// Returns how many pairs were scored twice.
+std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a, const std::vector<float>& half_b,
+                        const std::vector<std::int32_t>& i, const std::vector<std::int32_t>& j, bool bfloat16,
+                        std::vector<float>* logits) {
+  const int count = static_cast<int>(i.size());
+  logits->resize(static_cast<size_t>(count) * 5);
+  using P = Models::Precision;
+  models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), i.data(), j.data(), count, logits->data(),
+                                           bfloat16 ? P::kBFloat16 : P::kFloat32);
+  if (!bfloat16) return 0;
+  std::vector<int> ties;
+  for (int k = 0; k < count; ++k)
+    if (TopTwoGap(&(*logits)[k * 5]) < kRecheckGap) ties.push_back(k);
+  if (ties.empty()) return 0;
+  std::vector<std::int32_t> ti(ties.size()), tj(ties.size());
+  for (size_t t = 0; t < ties.size(); ++t) {
+    ti[t] = i[ties[t]];
+    tj[t] = j[ties[t]];
+  }
+  std::vector<float> exact(ties.size() * 5);
+  models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), ti.data(), tj.data(),
+                                           static_cast<int>(ties.size()), exact.data(), P::kFloat32);
+  for (size_t t = 0; t < ties.size(); ++t) std::copy_n(&exact[t * 5], 5, &(*logits)[ties[t] * 5]);
+  return static_cast<std::int64_t>(ties.size());
+}
+
+}  // namespace
+
+bool UseBFloat16Scoring(const std::string& scoring) {
+  if (scoring == "float32") return false;
+  __builtin_cpu_init();
+  const bool supported = __builtin_cpu_supports("avx512bf16");
+  if (scoring == "bfloat16" && !supported)
+    throw InputError("graph.scoring", "", "bfloat16 needs a CPU with AVX512-BF16; this one has none (use float32 or auto)");
+  return supported;
 }
 
 double DefaultCandidateRadius(double margin_pos, double margin_neg) {
@@ -129,12 +189,12 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   std::vector<float> logits;
   std::int64_t work_done = 0;
   const std::int64_t work_total = e.num;
+  const bool bfloat16 = UseBFloat16Scoring(o.scoring);
+  s.bfloat16 = bfloat16;
   auto flush = [&]() {
     const int count = static_cast<int>(cand_i.size());
     if (count == 0) return;
-    logits.resize(static_cast<size_t>(count) * 5);
-    models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), cand_i.data(), cand_j.data(), count,
-                                             logits.data());
+    s.pairs_rescored += ScorePairs(models, half_a, half_b, cand_i, cand_j, bfloat16, &logits);
     for (int k = 0; k < count; ++k) {
       const float* l = &logits[k * 5];
       const int best = static_cast<int>(std::max_element(l, l + 5) - l);

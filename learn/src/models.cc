@@ -147,7 +147,8 @@ void Models::InverseKinematicsHalves(const float* x, int count, float* a, float*
 }
 
 void Models::InverseKinematicsLogitsFromHalves(const float* a, const float* b, const std::int32_t* i,
-                                               const std::int32_t* j, int count, float* logits) const {
+                                               const std::int32_t* j, int count, float* logits,
+                                               Precision precision) const {
   torch::NoGradGuard no_grad;
   const int h = ik_hidden();
   std::vector<std::int64_t> ii(i, i + count), jj(j, j + count);
@@ -157,13 +158,14 @@ void Models::InverseKinematicsLogitsFromHalves(const float* a, const float* b, c
   const std::int64_t rows = std::max(ti.max().item<std::int64_t>(), tj.max().item<std::int64_t>()) + 1;
   const auto ta = torch::from_blob(const_cast<float*>(a), {rows, h}, torch::kFloat32);
   const auto tb = torch::from_blob(const_cast<float*>(b), {rows, h}, torch::kFloat32);
-  auto x = torch::relu(ta.index_select(0, ti) + tb.index_select(0, tj));
+  const auto type = precision == Precision::kBFloat16 ? torch::kBFloat16 : torch::kFloat32;
+  auto x = torch::relu(ta.index_select(0, ti) + tb.index_select(0, tj)).to(type);
   const auto& layers = impl_->ik->mlp->layers;
   for (size_t k = 1; k < layers.size(); ++k) {
-    x = torch::addmm(layers[k]->bias, x, layers[k]->weight.t());
+    x = torch::addmm(layers[k]->bias.to(type), x, layers[k]->weight.to(type).t());
     if (k + 1 < layers.size()) x = torch::relu(x);
   }
-  x = x.contiguous();
+  x = x.to(torch::kFloat32).contiguous();
   std::memcpy(logits, x.data_ptr<float>(), sizeof(float) * count * kNumIkClasses);
 }
 

@@ -192,6 +192,8 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
 bool GraphBuildOptions::IsValid(std::string* why) const {
   if (candidates != "radius" && candidates != "exhaustive") return Fail(why, "graph.candidates must be radius or exhaustive");
   if (batch_pairs < 1) return Fail(why, "graph.batch_pairs >= 1");
+  if (scoring != "auto" && scoring != "float32" && scoring != "bfloat16")
+    return Fail(why, "graph.scoring must be auto, float32 or bfloat16");
   if (odometry_check_m < 0 || odometry_check_deg <= 0) return Fail(why, "graph.odometry_check_m >= 0 and graph.odometry_check_deg > 0");
   if (weights != "latent" && weights != "metric") return Fail(why, "graph.weights must be latent or metric");
   if (weights == "metric" && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
@@ -204,6 +206,7 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.candidates = c.GetString("graph.candidates", o.candidates);
   o.radius = c.GetDouble("graph.radius", o.radius);
   o.batch_pairs = static_cast<int>(c.GetInt("graph.batch_pairs", o.batch_pairs));
+  o.scoring = c.GetString("graph.scoring", o.scoring);
   o.odometry_check_m = c.GetDouble("graph.odometry_check_m", o.odometry_check_m);
   o.odometry_check_deg = c.GetDouble("graph.odometry_check_deg", o.odometry_check_deg);
   o.registration_support = static_cast<int>(c.GetInt("graph.registration_support", o.registration_support));

@@ -179,6 +179,27 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   for (const auto& ed : g.Edges())
     for (std::int64_t k = gx.offsets()[ed.source]; k < gx.offsets()[ed.source + 1]; ++k) common += gx.targets()[k] == ed.target;
   EXPECT_GE(common, static_cast<std::int64_t>(0.95 * ex_edges.size()));
+  // bfloat16 scoring (near ties again in float32) builds float32's graph, edge for edge; a CPU
+  // without AVX512-BF16 refuses it by name and "auto" falls back to float32 there.
+  go.scoring = "float32";
+  GraphBuildSummary float_summary;
+  const auto gf = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &float_summary);
+  EXPECT_FALSE(float_summary.bfloat16);
+  if (UseBFloat16Scoring("auto")) {
+    EXPECT_TRUE(exhaustive_summary.bfloat16);
+    EXPECT_GT(exhaustive_summary.pairs_rescored, 0);
+    EXPECT_LT(exhaustive_summary.pairs_rescored, exhaustive_summary.pairs_scored / 4);
+    const auto a = gf.Edges(), b = gx.Edges();
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t k = 0; k < a.size(); ++k) {
+      EXPECT_EQ(a[k].source, b[k].source);
+      EXPECT_EQ(a[k].target, b[k].target);
+      EXPECT_EQ(a[k].action, b[k].action);
+    }
+  } else {
+    go.scoring = "bfloat16";
+    EXPECT_THROW(BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, nullptr), InputError);
+  }
   // Some loop closures join frames that are truly one action apart (test-side ground truth).
   const auto poses = data.GroundTruthPoses(0);
   int true_closures = 0;

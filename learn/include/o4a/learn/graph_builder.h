@@ -27,6 +27,8 @@ struct GraphBuildSummary {
   std::string candidates;
   double radius = 0.0;             // latent radius used by the radius mode
   std::int64_t pairs_scored = 0;   // pairs f† was evaluated on
+  bool bfloat16 = false;           // scored in bfloat16 (graph.scoring) …
+  std::int64_t pairs_rescored = 0; // … with these near ties again in float32
   std::int64_t chain_edges = 0;
   std::int64_t closure_edges = 0;  // E_p minus the chain
   bool odometry_checked = false;              // graph.odometry_check_m > 0
@@ -38,6 +40,10 @@ struct GraphBuildSummary {
   double seconds = 0.0;
   std::string BriefReport() const;
 };
+
+// Whether graph.scoring (auto | float32 | bfloat16) scores in bfloat16 on this CPU; InputError
+// when bfloat16 is asked for and the CPU has no AVX512-BF16.
+bool UseBFloat16Scoring(const std::string& scoring);
 
 // The radius mode's default: m+ + (m- − m+) / 4. Consecutive frames are trained to sit
 // at m+ and negatives beyond m-, so pairs f† connects lie near m+; see docs/LEARNING.md.

@@ -32,11 +32,13 @@ class Models {
   void InverseKinematicsLogits(const float* xi, const float* xj, int count, float* logits) const;
   // f† for many pairs (graph building): the first layer's two halves per node,
   // a = Wa x + b1 and b = Wb x (count × ik_hidden each), then the logits of pairs
-  // (i[k], j[k]) from those halves. Runs through libtorch (large batches).
+  // (i[k], j[k]) from those halves. Runs through libtorch (large batches); bfloat16 runs
+  // the hidden layers at half the cost on CPUs with AVX512-BF16 (rounds activations, weights).
+  enum class Precision { kFloat32, kBFloat16 };
   int ik_hidden() const;
   void InverseKinematicsHalves(const float* x, int count, float* a, float* b) const;
   void InverseKinematicsLogitsFromHalves(const float* a, const float* b, const std::int32_t* i, const std::int32_t* j,
-                                         int count, float* logits) const;
+                                         int count, float* logits, Precision precision = Precision::kFloat32) const;
   // f: predicted embedding after action a (0..3) from x.
   void ForwardKinematics(const float* x, const std::int8_t* actions, int count, float* out) const;
   // p+ of one environment for pairs (xs[k], xt[k]); non-negative.

@@ -144,6 +144,10 @@ struct GraphBuildOptions {
   // Latent radius for candidate pairs; <= 0 means m+ + (m- − m+) / 4 (see docs/LEARNING.md).
   double radius = 0.0;
   int batch_pairs = 65536;
+  // f†'s scoring: "float32", "bfloat16" (the hidden layers at about a third of the time on CPUs
+  // with AVX512-BF16; near ties scored again in float32, so the same graph), "auto" (bfloat16
+  // where the CPU has it).
+  std::string scoring = "auto";
   // Verifying f†'s closures against the actions (o4a's addition, docs/LEARNING.md; 0 keeps
   // every closure, the paper): drop closures that the trajectories' registration through the
   // closures (registration_support agreeing) puts more than odometry_check_m / _deg apart.
