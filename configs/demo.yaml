@@ -58,7 +58,8 @@ train_local:
   log_every: 10
 graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
-  radius: 0                # 0: m+ + (m- - m+)/4, see docs/LEARNING.md
+  radius: 6                # ~3 learned steps: 0.994 of the exhaustive edges at N = 5,000, 43 s at N = 20,000, and a
+                           # better p+ and navigation than 0: m+ + (m- - m+)/4 = 3.25 (BENCHMARKS.md session 11)
   batch_pairs: 65536
   scoring: auto            # f†: float32 | bfloat16 (AVX512-BF16 CPUs; near ties again in float32: the same graph) | auto
   odometry_check_m: 0.5      # o4a's addition (0 = the paper): drop closures the trajectories' registration
@@ -76,7 +77,7 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
   reverse_fraction: 0.1      # (t+k, t): the inverse motion (a step forward has none)
   stop_fraction: 0.05        # (t, t)
   revisit_fraction: 0.05     # (s, t) of one trajectory, > near_max_offset apart, within revisit_radius in d_h
-  revisit_radius: 0          # 0: the graph's candidate radius
+  revisit_radius: 3.25       # 0: the graph's candidate radius (m+ + (m- - m+)/4 when graph.radius is 0)
   registered_fraction: 0.1   # pairs of two trajectories within revisit_radius that the trajectories' registration
                              # through f†'s closures (docs/LEARNING.md) puts > registered_far_m apart: NOT_CONNECTED
   registered_far_m: 0.5

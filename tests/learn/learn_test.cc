@@ -111,7 +111,8 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_EQ(IkRefineOptions::FromConfig(paper).steps, 0);  // the paper's f† only
   const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
-  EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius, 3.25);  // the graph's candidate radius
+  EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).radius, 6.0);
+  EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius, 3.25);  // not the graph's candidate radius
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).revisit_radius, 3.25);  // 0 in demo.yaml: train_ik's
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).revisit_fraction, 0.0);  // no mining in the paper
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(paper).odometry_check_m, 0.0);  // every closure, the paper
