@@ -35,6 +35,7 @@ std::string LocalTrainSummary::BriefReport() const {
       << " far" << (mined_registered ? ", " + std::to_string(mined_registered) + " of them registered pairs of two trajectories" : "")
       << ")";
   s << ", " << seconds << " s";
+  if (already_finished) s << "; the run had already finished: the bundle is left as it was";
   return s.str();
 }
 
@@ -194,6 +195,15 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     rng.SetState(state.rng_state);
     summary.resumed_at = state.step;
   }
+  // A finished run resumed: the bundle already holds its h and f† and maybe what later stages
+  // added (the refined f†, f, p+, step_distance), which rewriting it would drop.
+  summary.already_finished = resume && state.step >= o.steps && [&] {
+    try {
+      return ReadBundleInfo(bundle_dir).has_local;
+    } catch (const InputError&) {
+      return false;
+    }
+  }();
   CsvLog log((fs::path(bundle_dir) / "logs" / "local.csv").string(), "step,loss,contrastive,cross_entropy,action_accuracy",
              resume ? state.step : -1);
 
@@ -382,14 +392,16 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     }
   }
 
-  SaveModule(backbone, BackbonePath(bundle_dir));
-  SaveModule(ik, InverseKinematicsPath(bundle_dir));
-  BundleInfo info;
-  info.model = model;
-  for (const auto& e : data.environments()) info.environments.push_back(e.name);
-  info.has_local = true;
-  info.config_yaml = config_yaml;
-  WriteBundleInfo(bundle_dir, info);
+  if (!summary.already_finished) {
+    SaveModule(backbone, BackbonePath(bundle_dir));
+    SaveModule(ik, InverseKinematicsPath(bundle_dir));
+    BundleInfo info;
+    info.model = model;
+    for (const auto& e : data.environments()) info.environments.push_back(e.name);
+    info.has_local = true;
+    info.config_yaml = config_yaml;
+    WriteBundleInfo(bundle_dir, info);
+  }
 
   summary.steps = o.steps;
   summary.first_loss = HeadMean(losses, 20);

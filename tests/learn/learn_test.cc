@@ -156,6 +156,18 @@ TEST(TrainLocal, ResumeAfterAnInterruptionGivesTheSameModel) {
   const auto img = DatasetReader::Open(DataPath());
   const Image f = img.ReadImage(0, 5, false), k = img.ReadImage(0, 5, true);
   EXPECT_EQ(ma->Embed(f, k), mb->Embed(f, k));
+  // Resuming the finished run leaves the bundle as later stages left it.
+  auto info = ReadBundleInfo(b);
+  info.ik_refined = true;
+  info.step_distance = 1.5;
+  WriteBundleInfo(b, info);
+  const std::string ik_before = read(b + "/ik.pt");
+  const auto again = TrainLocal(data, TinyModel(), TinyLocal(40), b, "", true, nullptr);
+  EXPECT_TRUE(again.already_finished);
+  EXPECT_NE(again.BriefReport().find("left as it was"), std::string::npos);
+  EXPECT_TRUE(ReadBundleInfo(b).ik_refined);
+  EXPECT_DOUBLE_EQ(ReadBundleInfo(b).step_distance, 1.5);
+  EXPECT_EQ(read(b + "/ik.pt"), ik_before);
 }
 
 TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {

@@ -14,6 +14,7 @@ namespace o4a::learn {
 struct LocalTrainSummary {
   int steps = 0;
   int resumed_at = 0;            // 0 when the run started fresh
+  bool already_finished = false; // resumed at its last step: bundle.yaml and the modules left untouched
   double first_loss = 0.0;       // mean over the first logged window
   double final_loss = 0.0;       // mean over the last logged window
   // On held-out trajectories (never trained on):
@@ -30,7 +31,7 @@ struct LocalTrainSummary {
 };
 
 // Writes backbone.pt, ik.pt and bundle.yaml into `bundle_dir`, the loss log to
-// logs/local.csv and checkpoints to checkpoints/local.pt.
+// logs/local.csv and checkpoints to checkpoints/local.pt. Resuming a finished run writes nothing.
 LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& model, const LocalTrainOptions& options,
                              const std::string& bundle_dir, const std::string& config_yaml, bool resume,
                              const ProgressCallback& progress);
