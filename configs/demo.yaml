@@ -95,9 +95,11 @@ train_fk:
   checkpoint_every: 500
   log_every: 20
 train_geodesic:
-  steps: 2000
+  steps: 8000              # in bfloat16 95 s here, held-out Spearman 0.900 (2,000 float32 steps: 78 s, 0.873; BENCHMARKS.md
+                           # session 11); a CPU without AVX512-BF16 takes about 4× as long
   batch_size: 512
   learning_rate: 5.0e-4
+  precision: auto          # bfloat16 matrix products where the CPU has AVX512-BF16 (3.6× faster here) | float32 | bfloat16
   sources: 64
   resample_every: 250
   turn_weight: 0           # heading-aware labels (o4a's addition, 0 = d_G, the paper): + this many steps of d_h per

@@ -78,6 +78,7 @@ train_geodesic:
   steps: 3000
   batch_size: 512
   learning_rate: 5.0e-4
+  precision: float32       # float32 (the paper) | bfloat16 matrix products (AVX512-BF16 CPUs) | auto
   sources: 64
   resample_every: 250
   turn_weight: 0           # heading-aware labels (o4a's addition, 0 = d_G, the paper): + this many steps of d_h per

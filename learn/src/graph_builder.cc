@@ -80,14 +80,7 @@ std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a, 
 
 }  // namespace
 
-bool UseBFloat16Scoring(const std::string& scoring) {
-  if (scoring == "float32") return false;
-  __builtin_cpu_init();
-  const bool supported = __builtin_cpu_supports("avx512bf16");
-  if (scoring == "bfloat16" && !supported)
-    throw InputError("graph.scoring", "", "bfloat16 needs a CPU with AVX512-BF16; this one has none (use float32 or auto)");
-  return supported;
-}
+bool UseBFloat16Scoring(const std::string& scoring) { return UseBFloat16(scoring, "graph.scoring"); }
 
 double DefaultCandidateRadius(double margin_pos, double margin_neg) {
   return margin_pos + (margin_neg - margin_pos) / 4.0;

@@ -169,6 +169,8 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
   if (!(turn_weight >= 0) || !(turn_lookahead_m > 0) || !(forward_step_m > 0) || !(rotate_step_deg > 0))
     return Fail(why, "train_geodesic: turn_weight >= 0, turn_lookahead_m > 0, sim's action sizes > 0");
+  if (precision != "auto" && precision != "float32" && precision != "bfloat16")
+    return Fail(why, "train_geodesic.precision must be auto, float32 or bfloat16");
   return true;
 }
 
@@ -177,6 +179,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.steps = static_cast<int>(c.GetInt("train_geodesic.steps", o.steps));
   o.batch_size = static_cast<int>(c.GetInt("train_geodesic.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_geodesic.learning_rate", o.learning_rate);
+  o.precision = c.GetString("train_geodesic.precision", o.precision);
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
   o.turn_weight = c.GetDouble("train_geodesic.turn_weight", o.turn_weight);

@@ -1,12 +1,15 @@
 #include "o4a/learn/torch_runtime.h"
 
 #include <ATen/Parallel.h>
+#include <ATen/autocast_mode.h>
 #include <torch/version.h>
 
 #include <dlfcn.h>
 #include <malloc.h>
 
 #include <thread>
+
+#include "o4a/core/errors.h"
 
 namespace o4a::learn {
 
@@ -38,5 +41,27 @@ void SetBlasThreads(int n) {
 }
 
 int TorchThreads() { return at::get_num_threads(); }
+
+bool UseBFloat16(const std::string& precision, const std::string& key) {
+  if (precision == "float32") return false;
+  __builtin_cpu_init();
+  const bool supported = __builtin_cpu_supports("avx512bf16");
+  if (precision == "bfloat16" && !supported)
+    throw InputError(key, "", "bfloat16 needs a CPU with AVX512-BF16; this one has none (use float32 or auto)");
+  return supported;
+}
+
+BFloat16Autocast::BFloat16Autocast(bool enabled) : enabled_(enabled) {
+  if (!enabled_) return;
+  at::autocast::set_autocast_cpu_dtype(at::kBFloat16);
+  at::autocast::set_cpu_enabled(true);
+  at::autocast::increment_nesting();
+}
+
+BFloat16Autocast::~BFloat16Autocast() {
+  if (!enabled_) return;
+  if (at::autocast::decrement_nesting() == 0) at::autocast::clear_cache();
+  at::autocast::set_cpu_enabled(false);
+}
 
 }  // namespace o4a::learn

@@ -161,6 +161,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   if (o.turn_weight > 0 && !(info.step_distance > 0))
     throw InputError(bundle_dir + "/bundle.yaml", "step_distance",
                      "is missing: train_geodesic.turn_weight counts turns in steps of d_h (run o4a train ik first)");
+  const bool bfloat16 = UseBFloat16(o.precision, "train_geodesic.precision");
   std::vector<HeadTrainSummary> out;
   const int n_env = static_cast<int>(e.env_names.size());
   for (int env = 0; env < n_env; ++env) {
@@ -249,7 +250,10 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
           }
         }
       }
-      const auto pred = net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt));
+      const auto pred = [&] {
+        const BFloat16Autocast autocast(bfloat16);
+        return net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt)).to(torch::kFloat32);
+      }();
       // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
       const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
       optimizer.zero_grad();

@@ -13,6 +13,7 @@
 #include "o4a/learn/bundle.h"
 #include "o4a/learn/graph_builder.h"
 #include "o4a/learn/models.h"
+#include "o4a/learn/torch_runtime.h"
 #include "o4a/learn/train_heads.h"
 #include "o4a/learn/train_local.h"
 #include "o4a/sim/explorer.h"
@@ -295,9 +296,28 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   gopt.batch_size = 64;
   gopt.sources = 8;
   gopt.resample_every = 50;
+  // p+ with bfloat16 matrix products trains as well, and does compute in bfloat16 (its
+  // predictions differ from float32's); a CPU without AVX512-BF16 refuses it by name.
+  std::vector<float> p_bf16(32), p_f32(32);
+  if (UseBFloat16("auto", "test")) {
+    gopt.precision = "bfloat16";
+    const auto gb = TrainGeodesic(dir, e, g, gopt, false, nullptr);
+    EXPECT_LT(gb[0].final_loss, 0.5 * gb[0].first_loss);
+    Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_bf16.data());
+  } else {
+    gopt.precision = "bfloat16";
+    EXPECT_THROW(TrainGeodesic(dir, e, g, gopt, false, nullptr), InputError);
+  }
+  gopt.precision = "float32";
   const auto gs = TrainGeodesic(dir, e, g, gopt, false, nullptr);
   ASSERT_EQ(gs.size(), 1u);
   EXPECT_LT(gs[0].final_loss, 0.5 * gs[0].first_loss);
+  if (UseBFloat16("auto", "test")) {
+    Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_f32.data());
+    float largest = 0;
+    for (int k = 0; k < 32; ++k) largest = std::max(largest, std::abs(p_bf16[k] - p_f32[k]));
+    EXPECT_GT(largest, 1e-3f);
+  }
 
   // The bundle now holds every module; Eigen and libtorch heads agree.
   const auto full = Models::Load(dir);

@@ -123,6 +123,9 @@ struct GeodesicTrainOptions {
   int steps = 3000;
   int batch_size = 512;
   double learning_rate = 5e-4;
+  // p+'s matrix products in bfloat16 ("auto": where the CPU has AVX512-BF16; "float32",
+  // "bfloat16"), with float32 weights, loss and optimiser.
+  std::string precision = "float32";
   int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
   int resample_every = 250;  // steps between fresh sources
   // Heading-aware labels (o4a's addition; 0 = d_G, the paper): each rotation step that faces

@@ -14,6 +14,22 @@ int TorchThreads();
 // BLAS threads for code whose time is one large GEMM at a time (the graph builder's scoring).
 // n <= 0 means all cores; a no-op when the BLAS is not OpenBLAS.
 void SetBlasThreads(int n);
+// "auto" (bfloat16 where the CPU has AVX512-BF16, whose bfloat16 matrix products run at about
+// 2.4× float32's rate here), "float32" or "bfloat16" (refused, naming `key`, on a CPU without
+// it): whether to compute in bfloat16.
+bool UseBFloat16(const std::string& precision, const std::string& key);
+// While alive and enabled, matrix products and convolutions run in bfloat16 (torch's CPU
+// autocast); weights, gradients and optimiser state stay float32.
+class BFloat16Autocast {
+ public:
+  explicit BFloat16Autocast(bool enabled);
+  ~BFloat16Autocast();
+  BFloat16Autocast(const BFloat16Autocast&) = delete;
+  BFloat16Autocast& operator=(const BFloat16Autocast&) = delete;
+
+ private:
+  bool enabled_;
+};
 // Keeps large freed blocks in the heap (training allocates the same sizes every step).
 void TuneAllocatorForTraining();
 
