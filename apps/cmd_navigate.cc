@@ -22,6 +22,7 @@
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/episode_sampler.h"
+#include "o4a/core/threads.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -290,8 +291,7 @@ void RunNavigateEval(const NavigateRequest& request) {
   learn::SetTorchThreads(1);  // episodes run in parallel instead
   std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
   const Config base = NavigationConfig(*args, *models);
-  const int threads =
-      args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+  const int threads = ThreadsOrAllCores(args->threads);
   nav::EpisodeOptions eo;
   eo.max_steps = args->max_steps;
   eo.keep_trace = !args->no_trace;
@@ -405,8 +405,7 @@ void AddNavigateCommands(CLI::App& app) {
     } else {
       throw InputError("--method", method, "has no thresholds to tune");
     }
-    const int threads =
-        args->threads > 0 ? args->threads : static_cast<int>(std::thread::hardware_concurrency());
+    const int threads = ThreadsOrAllCores(args->threads);
     std::vector<MapSetup> setups;
     std::vector<std::vector<nav::EpisodeSpec>> episodes;
     for (const auto& map : args->maps) {

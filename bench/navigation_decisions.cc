@@ -150,15 +150,9 @@ class ProbedModel : public o4a::nav::LatentModel {
     const o4a::Pose2& a = (*poses_)[u];
     std::int32_t w = u;
     for (int hop = 0; hop < 30; ++hop) {
-      std::int32_t next = w;  // the next node of w's shortest path to the goal
-      double best = std::numeric_limits<double>::infinity();
-      for (std::int64_t k = g.offsets()[w]; k < g.offsets()[w + 1]; ++k) {
-        const std::int32_t v = g.targets()[k];
-        const double c = g.weights()[k] + (*to_goal_)[v];
-        if (v != w && c < best) best = c, next = v;
-      }
-      if (next == w || !((*to_goal_)[next] < (*to_goal_)[w])) break;
-      w = next;
+      const std::int64_t edge = g.NextEdgeTowards(*to_goal_, w);  // w's next edge on its shortest path to the goal
+      if (edge < 0) break;
+      w = g.targets()[edge];
       const o4a::Pose2& b = (*poses_)[w];
       if (o4a::Distance(a.position(), b.position()) >= 0.5) {
         const double bearing = std::atan2(b.y - a.y, b.x - a.x);

@@ -9,6 +9,7 @@
 
 #include "o4a/core/errors.h"
 #include "o4a/core/statistics.h"
+#include "o4a/core/threads.h"
 
 namespace o4a::analysis {
 namespace {
@@ -61,7 +62,7 @@ double Trustworthiness(const PointTable& x, const PointTable& y, int k, std::int
     std::shuffle(queries.begin(), queries.end(), rng);
     queries.resize(static_cast<std::size_t>(max_queries));
   }
-  const int threads = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = ThreadsOrAllCores(0);
   std::vector<double> penalty(threads, 0.0);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/threads.h"
 
 namespace o4a::analysis {
 namespace {
@@ -101,7 +102,7 @@ NeighborGraph BuildKnnGraph(const PointTable& points, int k) {
   KdTree tree(points.cols, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
   std::vector<Arc> arcs(static_cast<std::size_t>(n) * k);
-  const int threads = std::max(1u, std::thread::hardware_concurrency());
+  const int threads = ThreadsOrAllCores(0);
   std::vector<std::thread> pool;
   for (int t = 0; t < threads; ++t)
     pool.emplace_back([&, t] {
@@ -169,7 +170,7 @@ std::vector<float> ShortestPathRows(const NeighborGraph& graph, const std::vecto
       }
     }
   };
-  const int count = std::max(1, threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency()));
+  const int count = ThreadsOrAllCores(threads);
   std::vector<std::thread> pool;
   for (int t = 0; t < count; ++t) pool.emplace_back(worker);
   for (auto& th : pool) th.join();

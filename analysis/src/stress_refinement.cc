@@ -6,10 +6,10 @@
 #include <cmath>
 #include <random>
 #include <sstream>
-#include <thread>
 
 #include "o4a/core/errors.h"
 #include "o4a/core/statistics.h"
+#include "o4a/core/threads.h"
 
 namespace o4a::analysis {
 namespace {
@@ -120,7 +120,7 @@ StressSummary RefineStress(const NeighborGraph& graph, PointTable* embedding, co
   ceres::Solver::Options solver;
   solver.max_num_iterations = options.max_iterations;
   solver.linear_solver_type = ceres::CGNR;
-  solver.num_threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+  solver.num_threads = ThreadsOrAllCores(options.threads);
   ceres::Solver::Summary ceres_summary;
   ceres::Solve(solver, &problem, &ceres_summary);
   summary.iterations = static_cast<int>(ceres_summary.iterations.size());

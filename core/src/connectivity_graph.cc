@@ -79,6 +79,19 @@ std::vector<float> ConnectivityGraph::Dijkstra(std::int32_t source) const {
   return dist;
 }
 
+std::int64_t ConnectivityGraph::NextEdgeTowards(const std::vector<float>& to, std::int32_t u, bool unit_weights) const {
+  O4A_CHECK(static_cast<std::int32_t>(to.size()) == num_nodes_ && u >= 0 && u < num_nodes_, "NextEdgeTowards: bad node");
+  std::int64_t best_edge = -1;
+  double best = std::numeric_limits<double>::infinity();
+  for (std::int64_t k = offsets_[u]; k < offsets_[u + 1]; ++k) {
+    const std::int32_t v = targets_[k];
+    if (!(to[v] < to[u])) continue;
+    const double c = (unit_weights ? 1.0 : weights_[k]) + to[v];
+    if (c < best) best = c, best_edge = k;
+  }
+  return best_edge;
+}
+
 std::vector<std::int32_t> ConnectivityGraph::WeakComponents(std::int32_t* count) const {
   std::vector<std::int32_t> parent(static_cast<size_t>(num_nodes_));
   for (std::int32_t i = 0; i < num_nodes_; ++i) parent[i] = i;

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <optional>
 
 namespace o4a::learn {
@@ -14,20 +13,6 @@ Motion EdgeMotion(std::int8_t action, const StepSizes& s) { return MotionOfClass
 
 // The turn, in rotation steps, that faces a point given in the frame's own coordinates.
 double TurnsToFace(const Motion& m, const StepSizes& s) { return std::abs(std::atan2(m.y, m.x)) / s.rotate_rad; }
-
-// The out-edge of u minimising weight + d(target) among strictly nearer targets (so that
-// following such edges always ends); -1 when there is none.
-std::int64_t BestEdge(const ConnectivityGraph& g, const std::vector<float>& d, std::int32_t u) {
-  std::int64_t best_edge = -1;
-  double best = std::numeric_limits<double>::infinity();
-  for (std::int64_t k = g.offsets()[u]; k < g.offsets()[u + 1]; ++k) {
-    const std::int32_t v = g.targets()[k];
-    if (!(d[v] < d[u])) continue;
-    const double c = g.weights()[k] + d[v];
-    if (c < best) best = c, best_edge = k;
-  }
-  return best_edge;
-}
 
 bool FarEnough(const Motion& m, const HeadingLabelOptions& o) {
   return std::hypot(m.x, m.y) >= o.lookahead_m - 1e-6;
@@ -42,7 +27,7 @@ void AddTurnsTowardsGoal(const ConnectivityGraph& g, const HeadingLabelOptions& 
   // Every node's next edge on its shortest path to the goal.
   std::vector<std::int64_t> next(static_cast<size_t>(n), -1);
   for (std::int32_t u = 0; u < n; ++u)
-    if (std::isfinite(d[u])) next[u] = BestEdge(g, d, u);
+    if (std::isfinite(d[u])) next[u] = g.NextEdgeTowards(d, u);
   std::vector<float> turns(static_cast<size_t>(n), 0.0f);
   for (std::int32_t u = 0; u < n; ++u) {
     Motion m;
@@ -73,7 +58,7 @@ void AddTurnsFromSource(const ConnectivityGraph& reversed, std::int32_t source, 
   for (std::int32_t t = 0; t < n; ++t)
     if (std::isfinite(d[t])) {
       order.push_back(t);
-      parent[t] = BestEdge(reversed, d, t);
+      parent[t] = reversed.NextEdgeTowards(d, t);
     }
   // Down the tree in order of distance, parents first: where each node lies in the source's
   // frame, and the turn that faces the first node of its path `lookahead_m` away.

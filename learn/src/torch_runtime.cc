@@ -7,9 +7,9 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
-#include <thread>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/threads.h"
 
 namespace o4a::learn {
 
@@ -24,12 +24,8 @@ void TuneAllocatorForTraining() {
   mallopt(M_TOP_PAD, 256 << 20);
 }
 
-namespace {
-int AllCoresIfNotPositive(int n) { return n > 0 ? n : static_cast<int>(std::max(1u, std::thread::hardware_concurrency())); }
-}  // namespace
-
 void SetTorchThreads(int n) {
-  at::set_num_threads(AllCoresIfNotPositive(n));
+  at::set_num_threads(ThreadsOrAllCores(n));
   SetBlasThreads(1);
 }
 
@@ -37,7 +33,7 @@ void SetBlasThreads(int n) {
   // Looked up at run time: the BLAS is whatever Debian's alternatives point libblas.so.3 at.
   using SetThreads = void (*)(int);
   if (auto set = reinterpret_cast<SetThreads>(dlsym(RTLD_DEFAULT, "openblas_set_num_threads")))
-    set(AllCoresIfNotPositive(n));
+    set(ThreadsOrAllCores(n));
 }
 
 int TorchThreads() { return at::get_num_threads(); }

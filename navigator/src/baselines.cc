@@ -170,16 +170,10 @@ Decision GraphPolicy::Act(const Observation& observation) {
   std::int32_t waypoint = -1;
   std::vector<double> p = Softmax(model_->IkLogits(x, node(u)));
   if (reachable(p)) waypoint = u;
-  for (int hop = 0; hop < options_.waypoint_hops && to_goal_[u] > 0; ++hop) {
-    std::int32_t next = u;
-    double best = std::numeric_limits<double>::infinity();
-    for (std::int64_t k = plan_->graph->offsets()[u]; k < plan_->graph->offsets()[u + 1]; ++k) {
-      const std::int32_t v = plan_->graph->targets()[k];
-      const double c = (options_.weighted ? plan_->graph->weights()[k] : 1.0) + to_goal_[v];
-      if (v != u && c < best) best = c, next = v;
-    }
-    if (next == u) break;
-    u = next;
+  for (int hop = 0; hop < options_.waypoint_hops; ++hop) {
+    const std::int64_t edge = plan_->graph->NextEdgeTowards(to_goal_, u, !options_.weighted);
+    if (edge < 0) break;
+    u = plan_->graph->targets()[edge];
     auto q = Softmax(model_->IkLogits(x, node(u)));
     if (reachable(q)) waypoint = u, p = std::move(q);
   }

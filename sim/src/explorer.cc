@@ -5,10 +5,10 @@
 #include <deque>
 #include <future>
 #include <sstream>
-#include <thread>
 
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/threads.h"
 
 namespace o4a::sim {
 
@@ -169,8 +169,7 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
   const auto started = std::chrono::steady_clock::now();
   const NavigableSpace planning = PlanningSpace(world, options.explorer);
   const Rng base = Rng(seed).Derive(streams::kCollection);
-  const int threads = options.threads > 0 ? options.threads
-                                          : std::max(1u, std::thread::hardware_concurrency());
+  const int threads = ThreadsOrAllCores(options.threads);
   CollectSummary summary;
   std::deque<std::future<TrajectoryRecord>> pending;
   int next = 0;

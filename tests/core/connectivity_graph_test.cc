@@ -48,6 +48,19 @@ TEST(ConnectivityGraph, DijkstraFollowsDirectedEdges) {
   EXPECT_NE(labels[0], labels[4]);
 }
 
+TEST(ConnectivityGraph, NextEdgeTowardsFollowsTheShortestPathAndEnds) {
+  const auto g = Sample();
+  const auto to_3 = g.Reversed().Dijkstra(3);  // every node's distance to node 3
+  const auto edge = [&](std::int64_t k) { return std::make_pair(g.targets()[k], g.weights()[k]); };
+  EXPECT_EQ(edge(g.NextEdgeTowards(to_3, 0)), std::make_pair(3, 2.5f));  // the shortcut (2.5 < 3)
+  EXPECT_EQ(g.targets()[g.NextEdgeTowards(to_3, 0, true)], 3);           // in hops too
+  EXPECT_EQ(g.targets()[g.NextEdgeTowards(to_3, 1)], 2);
+  EXPECT_EQ(g.NextEdgeTowards(to_3, 3), -1);  // at the end
+  EXPECT_EQ(g.NextEdgeTowards(to_3, 4), -1);  // no path
+  const auto hops_to_2 = g.Reversed(true).Dijkstra(2);
+  EXPECT_EQ(g.targets()[g.NextEdgeTowards(hops_to_2, 0, true)], 1);
+}
+
 TEST(ConnectivityGraph, H5RoundTripAndGraphML) {
   const std::string dir = test::TempDir();
   const auto g = Sample();

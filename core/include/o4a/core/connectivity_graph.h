@@ -39,6 +39,10 @@ class ConnectivityGraph {
   ConnectivityGraph Reversed(bool unit_weights = false) const;
   // Shortest-path lengths from `source` along directed edges (+inf when unreachable).
   std::vector<float> Dijkstra(std::int32_t source) const;
+  // u's next edge on a shortest path, given every node's distance `to` the path's end (Dijkstra
+  // on the reversed graph): the out-edge minimising its weight (1 with unit_weights) + to[target]
+  // among targets strictly nearer than u, so that following such edges always ends; -1 if none.
+  std::int64_t NextEdgeTowards(const std::vector<float>& to, std::int32_t u, bool unit_weights = false) const;
   // Weakly connected components: label per node, and their count.
   std::vector<std::int32_t> WeakComponents(std::int32_t* count) const;
 
