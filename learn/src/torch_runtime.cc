@@ -7,7 +7,6 @@
 #include <dlfcn.h>
 #include <malloc.h>
 
-
 #include "o4a/core/errors.h"
 #include "o4a/core/threads.h"
 

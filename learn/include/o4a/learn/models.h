@@ -33,7 +33,8 @@ class Models {
   // f† for many pairs (graph building): the first layer's two halves per node,
   // a = Wa x + b1 and b = Wb x (count × ik_hidden each), then the logits of pairs
   // (i[k], j[k]) from those halves. Runs through libtorch (large batches); bfloat16 runs
-  // the hidden layers at half the cost on CPUs with AVX512-BF16 (rounds activations, weights).
+  // the hidden layers in about a third of the time on CPUs with AVX512-BF16 (rounding activations
+  // and weights: the graph builder scores its near ties again in float32).
   enum class Precision { kFloat32, kBFloat16 };
   int ik_hidden() const;
   void InverseKinematicsHalves(const float* x, int count, float* a, float* b) const;
