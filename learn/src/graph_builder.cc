@@ -34,8 +34,8 @@ std::string GraphBuildSummary::BriefReport() const {
 namespace {
 
 // Pairs whose two best logits are closer than this in bfloat16 are scored again in float32, so
-// the graph is float32's: on 4 M demo pairs the top-two gap moved by at most 0.14 where it was
-// below 3, and no pair changed class with a bfloat16 gap above 0.07 (BENCHMARKS.md, session 11).
+// that the graph is float32's: the demo's graphs at N = 2,000, 5,000 and 20,000 come out edge for
+// edge (BENCHMARKS.md, session 11), with 0.16–24 % of the pairs scored twice; a test holds it.
 constexpr float kRecheckGap = 1.0f;
 
 float TopTwoGap(const float* l) {
@@ -79,8 +79,6 @@ std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a, 
 }
 
 }  // namespace
-
-bool UseBFloat16Scoring(const std::string& scoring) { return UseBFloat16(scoring, "graph.scoring"); }
 
 double DefaultCandidateRadius(double margin_pos, double margin_neg) {
   return margin_pos + (margin_neg - margin_pos) / 4.0;
@@ -182,7 +180,7 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   std::vector<float> logits;
   std::int64_t work_done = 0;
   const std::int64_t work_total = e.num;
-  const bool bfloat16 = UseBFloat16Scoring(o.scoring);
+  const bool bfloat16 = UseBFloat16(o.scoring, "graph.scoring");
   s.bfloat16 = bfloat16;
   auto flush = [&]() {
     const int count = static_cast<int>(cand_i.size());

@@ -7,6 +7,8 @@
 namespace o4a::learn {
 
 namespace {
+// graph.scoring and train_geodesic.precision (UseBFloat16 in torch_runtime.h).
+bool IsPrecision(const std::string& p) { return p == "auto" || p == "float32" || p == "bfloat16"; }
 bool Fail(std::string* why, const std::string& text) {
   if (why) *why = text;
   return false;
@@ -169,8 +171,7 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
   if (!(turn_weight >= 0) || !(turn_lookahead_m > 0) || !(forward_step_m > 0) || !(rotate_step_deg > 0))
     return Fail(why, "train_geodesic: turn_weight >= 0, turn_lookahead_m > 0, sim's action sizes > 0");
-  if (precision != "auto" && precision != "float32" && precision != "bfloat16")
-    return Fail(why, "train_geodesic.precision must be auto, float32 or bfloat16");
+  if (!IsPrecision(precision)) return Fail(why, "train_geodesic.precision must be auto, float32 or bfloat16");
   return true;
 }
 
@@ -195,8 +196,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
 bool GraphBuildOptions::IsValid(std::string* why) const {
   if (candidates != "radius" && candidates != "exhaustive") return Fail(why, "graph.candidates must be radius or exhaustive");
   if (batch_pairs < 1) return Fail(why, "graph.batch_pairs >= 1");
-  if (scoring != "auto" && scoring != "float32" && scoring != "bfloat16")
-    return Fail(why, "graph.scoring must be auto, float32 or bfloat16");
+  if (!IsPrecision(scoring)) return Fail(why, "graph.scoring must be auto, float32 or bfloat16");
   if (odometry_check_m < 0 || odometry_check_deg <= 0) return Fail(why, "graph.odometry_check_m >= 0 and graph.odometry_check_deg > 0");
   if (weights != "latent" && weights != "metric") return Fail(why, "graph.weights must be latent or metric");
   if (weights == "metric" && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");

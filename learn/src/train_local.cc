@@ -26,8 +26,10 @@ namespace fs = std::filesystem;
 std::string LocalTrainSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(3);
-  s << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "") << ", loss "
-    << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << val_action_accuracy
+  s << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "");
+  if (already_finished) s << ", already finished: the bundle is left as it was";
+  else s << ", loss " << first_loss << " -> " << final_loss;
+  s << "; held-out f†: action accuracy " << val_action_accuracy
     << ", connected recall " << val_connected_recall << ", negatives rejected " << val_negative_accuracy << " ("
     << val_pairs << " pairs)";
   if (mined_connected + mined_not_connected > 0)
@@ -35,7 +37,6 @@ std::string LocalTrainSummary::BriefReport() const {
       << " far" << (mined_registered ? ", " + std::to_string(mined_registered) + " of them registered pairs of two trajectories" : "")
       << ")";
   s << ", " << seconds << " s";
-  if (already_finished) s << "; the run had already finished: the bundle is left as it was";
   return s.str();
 }
 

@@ -166,6 +166,7 @@ TEST(TrainLocal, ResumeAfterAnInterruptionGivesTheSameModel) {
   const auto again = TrainLocal(data, TinyModel(), TinyLocal(40), b, "", true, nullptr);
   EXPECT_TRUE(again.already_finished);
   EXPECT_NE(again.BriefReport().find("left as it was"), std::string::npos);
+  EXPECT_EQ(again.BriefReport().find("loss"), std::string::npos);  // no losses were logged by this call
   EXPECT_TRUE(ReadBundleInfo(b).ik_refined);
   EXPECT_DOUBLE_EQ(ReadBundleInfo(b).step_distance, 1.5);
   EXPECT_EQ(read(b + "/ik.pt"), ik_before);
@@ -199,7 +200,7 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   GraphBuildSummary float_summary;
   const auto gf = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &float_summary);
   EXPECT_FALSE(float_summary.bfloat16);
-  if (UseBFloat16Scoring("auto")) {
+  if (UseBFloat16("auto", "graph.scoring")) {
     EXPECT_TRUE(exhaustive_summary.bfloat16);
     EXPECT_GT(exhaustive_summary.pairs_rescored, 0);
     EXPECT_LT(exhaustive_summary.pairs_rescored, exhaustive_summary.pairs_scored / 4);

@@ -41,10 +41,6 @@ struct GraphBuildSummary {
   std::string BriefReport() const;
 };
 
-// Whether graph.scoring (auto | float32 | bfloat16) scores in bfloat16 on this CPU; InputError
-// when bfloat16 is asked for and the CPU has no AVX512-BF16.
-bool UseBFloat16Scoring(const std::string& scoring);
-
 // The radius mode's default: m+ + (m- − m+) / 4. Consecutive frames are trained to sit
 // at m+ and negatives beyond m-, so pairs f† connects lie near m+; see docs/LEARNING.md.
 double DefaultCandidateRadius(double margin_pos, double margin_neg);

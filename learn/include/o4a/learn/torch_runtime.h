@@ -14,9 +14,9 @@ int TorchThreads();
 // BLAS threads for code whose time is one large GEMM at a time (the graph builder's scoring).
 // n <= 0 means all cores; a no-op when the BLAS is not OpenBLAS.
 void SetBlasThreads(int n);
-// "auto" (bfloat16 where the CPU has AVX512-BF16, whose bfloat16 matrix products run at about
-// 2.4× float32's rate here), "float32" or "bfloat16" (refused, naming `key`, on a CPU without
-// it): whether to compute in bfloat16.
+// "auto" (bfloat16 where the CPU has AVX512-BF16, where oneDNN's bfloat16 matrix products are
+// about 3× faster: `o4a_heads_bench` ik_pairs), "float32" or "bfloat16" (refused, naming `key`,
+// on a CPU without it): whether to compute in bfloat16.
 bool UseBFloat16(const std::string& precision, const std::string& key);
 // While alive and enabled, matrix products and convolutions run in bfloat16 (torch's CPU
 // autocast); weights, gradients and optimiser state stay float32.
