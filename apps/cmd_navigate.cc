@@ -30,10 +30,39 @@ namespace o4a::app {
 
 namespace {
 
-const std::vector<std::string> kAllMethods = {"o4a",         "random",       "sptm",   "ving",
-                                              "no_repulsor", "no_attractor", "oracle", "o4a_graph"};
-// The methods that read the connectivity graph at run time.
-bool NeedsGraph(const std::string& method) { return method == "sptm" || method == "ving" || method == "o4a_graph"; }
+// The methods `o4a navigate` knows: one row each, so the name list, the graph they need and what
+// calibration tunes are read from one place.
+enum class MethodFamily {
+  kPotential,     // O4A's Algorithm 1 and its variants: stop threshold and repulsor radius
+  kGraphPlanner,  // SPTM / ViNG: stop, reach and waypoint thresholds
+  kRandom,        // random walk with the oracle stop: nothing to tune
+  kOracle,        // ground-truth shortest path: nothing to tune
+};
+struct MethodSpec {
+  const char* name;
+  MethodFamily family;
+  bool reads_graph;  // needs graph.h5 and the nodes' embeddings at run time
+};
+constexpr MethodSpec kMethods[] = {
+    {"o4a", MethodFamily::kPotential, false},         {"random", MethodFamily::kRandom, false},
+    {"sptm", MethodFamily::kGraphPlanner, true},      {"ving", MethodFamily::kGraphPlanner, true},
+    {"no_repulsor", MethodFamily::kPotential, false}, {"no_attractor", MethodFamily::kPotential, false},
+    {"oracle", MethodFamily::kOracle, false},         {"o4a_graph", MethodFamily::kPotential, true},
+};
+
+std::string KnownMethods() {
+  std::string out;
+  for (const auto& m : kMethods) out += (out.empty() ? "" : ", ") + std::string(m.name);
+  return out;
+}
+
+const MethodSpec& FindMethod(const std::string& name, const std::string& option) {
+  for (const auto& m : kMethods)
+    if (name == m.name) return m;
+  throw InputError(option, name, "unknown method (known: " + KnownMethods() + ")");
+}
+
+bool NeedsGraph(const std::string& method) { return FindMethod(method, "--methods").reads_graph; }
 const std::vector<std::string> kBinNames = {"easy", "medium", "hard", "very_hard"};
 
 // Everything the methods of one map share.
@@ -61,13 +90,7 @@ std::vector<std::string> SplitMethods(const std::string& text) {
   std::stringstream s(text);
   std::string m;
   while (std::getline(s, m, ','))
-    if (!m.empty()) {
-      if (std::find(kAllMethods.begin(), kAllMethods.end(), m) == kAllMethods.end())
-        throw InputError(
-            "--methods", m,
-            "unknown method (known: o4a, random, sptm, ving, no_repulsor, no_attractor, oracle, o4a_graph)");
-      out.push_back(m);
-    }
+    if (!m.empty()) out.push_back(FindMethod(m, "--methods").name);
   if (out.empty()) throw InputError("--methods", "", "no method given");
   return out;
 }
@@ -156,7 +179,7 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
   m.plan = nav::MakePlanGraph(
       std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
       std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim));
-  if (std::find(methods.begin(), methods.end(), "o4a_graph") != methods.end())
+  if (std::find(methods.begin(), methods.end(), "o4a_graph") != methods.end())  // the only one reading d_G
     m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
                                                 static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
   return m;
@@ -387,18 +410,18 @@ void AddNavigateCommands(CLI::App& app) {
       ->required();
   cal->callback([args] {
     if (args->seed == 1000) args->seed = 2000;
-    SplitMethods(args->method);
+    const MethodSpec& spec = FindMethod(args->method, "--method");
     learn::SetTorchThreads(1);
     std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
     const Config base = NavigationConfig(*args, *models);
     const std::string& method = args->method;
     std::vector<nav::TunedParameter> params;
-    if (method == "sptm" || method == "ving") {
+    if (spec.family == MethodFamily::kGraphPlanner) {
       const auto o = GraphOptions(base, method == "ving");
       params = {{"nav.graph_stop_probability", 0.1, 0.99, o.stop_probability},
                 {"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability},
                 {"nav.graph_waypoint_hops", 1, 8, static_cast<double>(o.waypoint_hops)}};
-    } else if (method == "o4a" || method == "no_repulsor" || method == "no_attractor" || method == "o4a_graph") {
+    } else if (spec.family == MethodFamily::kPotential) {
       const auto o = nav::NavigatorOptions::FromConfig(base);
       params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},
                 {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
@@ -437,9 +460,9 @@ void AddNavigateCommands(CLI::App& app) {
     std::map<std::string, std::map<std::string, double>> tuned;
     if (std::ifstream(args->out).good()) {
       const Config old = Config::Load(args->out);
-      for (const auto& m : kAllMethods)
+      for (const auto& m : kMethods)
         for (const std::string key : kTunedKeys)
-          if (old.Has(m + "." + key)) tuned[m][key] = old.GetDouble(m + "." + key, 0.0);
+          if (old.Has(m.name + ("." + key))) tuned[m.name][key] = old.GetDouble(m.name + ("." + key), 0.0);
     }
     for (std::size_t i = 0; i < params.size(); ++i) tuned[method][params[i].key] = result.best[i];
     std::ostringstream yaml;
