@@ -87,6 +87,12 @@ torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, 
   return ImagesToTensor(s.images.index_select(0, index).select(1, camera));
 }
 
+torch::Tensor RowIndex(const std::vector<std::int64_t>& rows) {
+  return torch::from_blob(const_cast<std::int64_t*>(rows.data()), {static_cast<std::int64_t>(rows.size())},
+                          torch::kInt64)
+      .clone();
+}
+
 // The mined revisits as a buffer, so that a checkpoint holds them with the weights and a
 // resumed run trains on the same pairs as an uninterrupted one. Rows: from, to, IK label,
 // far (1 when dead reckoning puts them more than revisit_far_m apart, 2 for registered pairs
@@ -214,6 +220,23 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
   const int n_mined = static_cast<int>(std::lround(o.revisit_fraction * B));
   const float m_pos = static_cast<float>(o.margin_pos), m_neg = static_cast<float>(o.margin_neg);
+  // Consecutive pairs from runs of L frames: starts whose L - 1 pairs are all training anchors
+  // of one trajectory (L = 2: the anchors themselves).
+  const int L = o.snippet_length, n_snippets = B / (L - 1), near = std::max(2, L - 1);
+  std::vector<std::int64_t> train_snippets;
+  {
+    std::vector<char> is_anchor(static_cast<std::size_t>(store.size()), 0);
+    for (const auto a : train_anchors) is_anchor[static_cast<std::size_t>(a)] = 1;
+    for (const auto a : train_anchors) {
+      bool whole = true;
+      for (int p = 1; p + 1 < L && whole; ++p)
+        whole = is_anchor[static_cast<std::size_t>(a + p)] && store.trajectory[a + p] == store.trajectory[a];
+      if (whole) train_snippets.push_back(a);
+    }
+  }
+  if (train_snippets.empty())
+    throw InputError(data.path(), "action",
+                     "no run of train_local.snippet_length = " + std::to_string(L) + " consecutive frames to train on");
   const RevisitSearch search{o.hard_negative_max_offset, o.revisit_radius, steps,
                              {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)}};
   const auto trains_on = [&](std::int32_t t) { return !store.HeldOut(t, o.validation_fraction); };
@@ -246,21 +269,35 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       mined_index = MinedIndex(mined->rows);
       count_mined();
     }
+    // The snippets' frames go through h once each, row p · n_snippets + r for the p-th frame
+    // of snippet r: anchor i is row i, its positive row i + n_snippets.
     Batch batch;
-    for (int i = 0; i < B; ++i) {
-      const std::int64_t a = train_anchors[rng.UniformInt(train_anchors.size())];
-      batch.anchors.push_back(a);
-      batch.positives.push_back(a + 1);
-      batch.labels.push_back(store.actions[a] + 1);
-    }
+    std::vector<std::int64_t> snippet_start(n_snippets);
+    for (auto& s0 : snippet_start) s0 = train_snippets[rng.UniformInt(train_snippets.size())];
+    std::vector<std::int64_t> all;
+    for (int p = 0; p < L; ++p)
+      for (const auto s0 : snippet_start) all.push_back(s0 + p);
+    batch.anchors.assign(all.begin(), all.begin() + B);
+    batch.positives.assign(all.begin() + n_snippets, all.begin() + n_snippets + B);
+    for (const auto a : batch.anchors) batch.labels.push_back(store.actions[a] + 1);
+    std::vector<std::int64_t> hard_from_rows, hard_rows;
     for (int i = 0; i < n_hard; ++i) {
       // A frame a few steps along the same trajectory: close in space, and labelled by
       // dead reckoning of the recorded actions (no pose): usually NOT_CONNECTED, but
       // STOP or an action when the steps cancel out (LEFT then RIGHT, …).
-      const std::int64_t a = batch.anchors[i];
-      const int t = store.trajectory[a];
       const int k = o.hard_negative_min_offset +
                     static_cast<int>(rng.UniformInt(o.hard_negative_max_offset - o.hard_negative_min_offset + 1));
+      if (k <= L - 1) {  // both inside snippet r: no frame through h twice
+        const int r = i % n_snippets, p = static_cast<int>(rng.UniformInt(L - k));
+        const std::int64_t a = snippet_start[r] + p;
+        hard_from_rows.push_back(static_cast<std::int64_t>(p) * n_snippets + r);
+        hard_rows.push_back(static_cast<std::int64_t>(p + k) * n_snippets + r);
+        batch.hard.push_back(a + k);
+        batch.hard_labels.push_back(IkClassOf(IntegrateActions(store.actions, a, a + k, steps), steps));
+        continue;
+      }
+      const std::int64_t a = batch.anchors[i];
+      const int t = store.trajectory[a];
       std::int64_t j = a + k;
       int label = 0;
       if (j < store.traj_end[t]) {
@@ -268,6 +305,9 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       } else {
         j = train_anchors[rng.UniformInt(train_anchors.size())];
       }
+      hard_from_rows.push_back(i);
+      hard_rows.push_back(static_cast<std::int64_t>(all.size()));
+      all.push_back(j);
       batch.hard.push_back(j);
       batch.hard_labels.push_back(label);
     }
@@ -287,9 +327,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     }
     const int M = static_cast<int>(batch.mined_from.size());
 
-    std::vector<std::int64_t> all = batch.anchors;
-    all.insert(all.end(), batch.positives.begin(), batch.positives.end());
-    all.insert(all.end(), batch.hard.begin(), batch.hard.end());
+    const std::int64_t stop_at = static_cast<std::int64_t>(all.size());
     all.insert(all.end(), batch.stop.begin(), batch.stop.end());
     all.insert(all.end(), batch.mined_from.begin(), batch.mined_from.end());
     all.insert(all.end(), batch.mined_to.begin(), batch.mined_to.end());
@@ -299,21 +337,22 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       back = augment.Apply(back, rng);
     }
     const auto x = backbone->forward(front, back);
-    const auto xa = x.slice(0, 0, B), xp = x.slice(0, B, 2 * B);
-    const auto xh = x.slice(0, 2 * B, 2 * B + n_hard), xs = x.slice(0, 2 * B + n_hard, 2 * B + n_hard + n_stop);
-    const std::int64_t mined_at = 2 * B + n_hard + n_stop;
+    const auto xa = x.slice(0, 0, B), xp = x.slice(0, n_snippets, n_snippets + B);
+    const auto xh_from = x.index_select(0, RowIndex(hard_from_rows)), xh = x.index_select(0, RowIndex(hard_rows));
+    const auto xs = x.slice(0, stop_at, stop_at + n_stop);
+    const std::int64_t mined_at = stop_at + n_stop;
     const auto xm_from = x.slice(0, mined_at, mined_at + M), xm_to = x.slice(0, mined_at + M, mined_at + 2 * M);
 
     // Eq. 2: positives at distance m+, negatives (other pairs of the batch, and the
-    // hard ones) pushed beyond m-. Pairs of the same trajectory within 2 steps are not
-    // treated as negatives.
+    // hard ones) pushed beyond m-. Pairs of the same trajectory within 2 steps (or one
+    // snippet) are not treated as negatives.
     const auto pos_term = (m_pos - (xa - xp).norm(2, 1)).pow(2).mean();
     auto dist = torch::cdist(xa, xp);
     std::vector<float> mask_values(static_cast<size_t>(B) * B, 1.0f);
     for (int i = 0; i < B; ++i)
       for (int j = 0; j < B; ++j) {
         const auto fi = batch.anchors[i], fj = batch.positives[j];
-        if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) mask_values[i * B + j] = 0.0f;
+        if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= near) mask_values[i * B + j] = 0.0f;
       }
     const auto mask = torch::from_blob(mask_values.data(), {B, B}).clone();
     // The hard pairs stay out of this term: frames k steps apart are within k·m+ by the
@@ -333,7 +372,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     // f†: actions for consecutive pairs, NOT_CONNECTED for negatives, STOP for (x, x').
     const auto labels = torch::from_blob(batch.labels.data(), {B}, torch::kInt64).clone();
     const auto shifted = torch::roll(xp, {1}, {0});
-    auto logits = torch::cat({ik->forward(xa, xp), ik->forward(xa, shifted), ik->forward(xa.slice(0, 0, n_hard), xh),
+    auto logits = torch::cat({ik->forward(xa, xp), ik->forward(xa, shifted), ik->forward(xh_from, xh),
                               ik->forward(xa.slice(0, 0, n_stop), xs), ik->forward(xm_from, xm_to)},
                              0);
     const auto hard_labels = torch::from_blob(batch.hard_labels.data(), {n_hard}, torch::kInt64).clone();
@@ -344,7 +383,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     std::fill(weights.end() - M, weights.end(), static_cast<float>(o.revisit_label_weight));
     for (int i = 0; i < B; ++i) {
       const auto fi = batch.anchors[i], fj = batch.positives[(i + B - 1) % B];
-      if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= 2) weights[B + i] = 0.0f;
+      if (store.trajectory[fi] == store.trajectory[fj] && std::abs(fi - fj) <= near) weights[B + i] = 0.0f;
     }
     const auto w = torch::from_blob(weights.data(), {static_cast<std::int64_t>(weights.size())}).clone();
     const auto ce = (torch::nn::functional::cross_entropy(

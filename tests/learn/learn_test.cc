@@ -106,6 +106,10 @@ TEST(LearnOptions, DefaultsAreValid) {
   IkRefineOptions too_much;
   too_much.near_fraction = 0.9;
   EXPECT_FALSE(too_much.IsValid(&why));
+  LocalTrainOptions uneven;
+  uneven.snippet_length = 6;  // 128 pairs do not split into runs of 5
+  EXPECT_FALSE(uneven.IsValid(&why));
+  EXPECT_NE(why.find("snippet_length"), std::string::npos);
   const auto paper = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/paper.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).learning_rate, 5e-4);
   EXPECT_EQ(LocalTrainOptions::FromConfig(paper).lr_schedule, "constant");
@@ -136,6 +140,19 @@ TEST(TrainLocal, LossFallsAndInverseKinematicsBeatsChance) {
   EXPECT_GT(s.val_connected_recall, 0.6) << s.BriefReport();
   EXPECT_GT(s.val_negative_accuracy, 0.9) << s.BriefReport();
   EXPECT_TRUE(fs::exists(dir + "/logs/local.csv"));
+}
+
+// Consecutive pairs from runs of 9 frames, the hard pairs inside the runs: 40 frames a step
+// through h instead of 84 for the same 32 pairs, and it still learns.
+TEST(TrainLocal, SnippetsOfConsecutiveFramesTrain) {
+  const auto data = DatasetReader::Open(DataPath());
+  LocalTrainOptions o = TinyLocal(800);
+  o.snippet_length = 9;
+  const auto s = TrainLocal(data, TinyModel(), o, Root() + "/local_snippets", "", false, nullptr);
+  EXPECT_LT(s.final_loss, 0.7 * s.first_loss);
+  EXPECT_GT(s.val_action_accuracy, 0.5) << s.BriefReport();
+  EXPECT_GT(s.val_connected_recall, 0.6) << s.BriefReport();
+  EXPECT_GT(s.val_negative_accuracy, 0.9) << s.BriefReport();
 }
 
 TEST(TrainLocal, ResumeAfterAnInterruptionGivesTheSameModel) {

@@ -35,6 +35,10 @@ struct LocalTrainOptions {
   double margin_pos = 1.0;      // m+ (paper §IV-A)
   double margin_neg = 10.0;     // m- (paper §IV-A)
   double ce_weight = 1.0;
+  // Consecutive pairs come from runs of this many consecutive frames of one trajectory, so a
+  // frame through h serves two pairs (and the hard pairs inside the run): L - 1 pairs cost L
+  // frames instead of 2 (L - 1). 2: independent pairs (the paper). batch_size % (L - 1) == 0.
+  int snippet_length = 2;
   double stop_fraction = 0.125;          // (x, x') STOP pairs per anchor
   double hard_negative_fraction = 0.5;   // same-trajectory pairs a few steps apart, for f†
   int hard_negative_min_offset = 2;
