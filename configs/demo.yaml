@@ -40,6 +40,7 @@ train_local:
   margin_pos: 1.0          # m+ (paper §IV-A)
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0
+  snippet_length: 2        # consecutive pairs from runs of this many frames (2: independent pairs, the paper)
   stop_fraction: 0.125
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
   hard_negative_min_offset: 2
