@@ -74,7 +74,7 @@ class Augmenter {
 };
 
 struct Batch {
-  std::vector<std::int64_t> anchors, positives, hard, stop;
+  std::vector<std::int64_t> anchors, positives, stop;
   std::vector<std::int64_t> labels;  // IK class of (anchor, positive)
   std::vector<std::int64_t> hard_labels;
   std::vector<std::int64_t> mined_from, mined_to, mined_labels;
@@ -292,7 +292,6 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
         const std::int64_t a = snippet_start[r] + p;
         hard_from_rows.push_back(static_cast<std::int64_t>(p) * n_snippets + r);
         hard_rows.push_back(static_cast<std::int64_t>(p + k) * n_snippets + r);
-        batch.hard.push_back(a + k);
         batch.hard_labels.push_back(IkClassOf(IntegrateActions(store.actions, a, a + k, steps), steps));
         continue;
       }
@@ -308,7 +307,6 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       hard_from_rows.push_back(i);
       hard_rows.push_back(static_cast<std::int64_t>(all.size()));
       all.push_back(j);
-      batch.hard.push_back(j);
       batch.hard_labels.push_back(label);
     }
     for (int i = 0; i < n_stop; ++i) batch.stop.push_back(batch.anchors[i]);
