@@ -202,6 +202,7 @@ std::vector<nav::EpisodeResult> RunAll(const MapSetup& m, const std::string& met
                                        int total) {
   std::vector<nav::EpisodeResult> results(episodes.size());
   std::atomic<std::size_t> next{0};
+  std::atomic<int> method_done{0};  // this method's episodes: its running SR
   std::mutex mutex;
   std::exception_ptr failure;
   auto worker = [&] {
@@ -210,10 +211,10 @@ std::vector<nav::EpisodeResult> RunAll(const MapSetup& m, const std::string& met
       for (std::size_t i; (i = next++) < episodes.size();) {
         auto policy = MakePolicy(method, m, c, seed + i);
         results[i] = nav::RunEpisode(env, *policy, episodes[i], eo);
-        const int d = ++*done;
+        const int d = ++*done, mine = ++method_done;
         const int s = (*successes += static_cast<int>(results[i].metrics.success));
         std::lock_guard<std::mutex> lock(mutex);
-        if (bar) bar->Update(d, total, method + " SR so far " + Fmt(static_cast<double>(s) / d, 3));
+        if (bar) bar->Update(d, total, method + " SR so far " + Fmt(static_cast<double>(s) / mine, 3));
       }
     } catch (...) {
       std::lock_guard<std::mutex> lock(mutex);
