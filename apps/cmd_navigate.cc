@@ -14,6 +14,7 @@
 #include "o4a/core/embeddings_file.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/progress.h"
+#include "o4a/core/threads.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 #include "o4a/navigator/baselines.h"
@@ -22,7 +23,6 @@
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/episode_sampler.h"
-#include "o4a/core/threads.h"
 #include "report_files.h"
 #include "stages.h"
 

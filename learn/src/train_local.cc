@@ -81,16 +81,15 @@ struct Batch {
   std::vector<float> mined_far;
 };
 
-torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
-  const auto index = torch::from_blob(const_cast<std::int64_t*>(idx.data()), {static_cast<std::int64_t>(idx.size())},
-                                      torch::kInt64);
-  return ImagesToTensor(s.images.index_select(0, index).select(1, camera));
-}
-
+// Frame or row indices as an index tensor (a copy: it may outlive the vector in autograd).
 torch::Tensor RowIndex(const std::vector<std::int64_t>& rows) {
   return torch::from_blob(const_cast<std::int64_t*>(rows.data()), {static_cast<std::int64_t>(rows.size())},
                           torch::kInt64)
       .clone();
+}
+
+torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
+  return ImagesToTensor(s.images.index_select(0, RowIndex(idx)).select(1, camera));
 }
 
 // The mined revisits as a buffer, so that a checkpoint holds them with the weights and a
@@ -287,26 +286,27 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       // STOP or an action when the steps cancel out (LEFT then RIGHT, …).
       const int k = o.hard_negative_min_offset +
                     static_cast<int>(rng.UniformInt(o.hard_negative_max_offset - o.hard_negative_min_offset + 1));
-      if (k <= L - 1) {  // both inside snippet r: no frame through h twice
+      // Inside snippet r when it is long enough (no frame through h twice), else from anchor i.
+      std::int64_t a = batch.anchors[i], from_row = i, row = -1;
+      if (k <= L - 1) {
         const int r = i % n_snippets, p = static_cast<int>(rng.UniformInt(L - k));
-        const std::int64_t a = snippet_start[r] + p;
-        hard_from_rows.push_back(static_cast<std::int64_t>(p) * n_snippets + r);
-        hard_rows.push_back(static_cast<std::int64_t>(p + k) * n_snippets + r);
-        batch.hard_labels.push_back(IkClassOf(IntegrateActions(store.actions, a, a + k, steps), steps));
-        continue;
+        a = snippet_start[r] + p;
+        from_row = static_cast<std::int64_t>(p) * n_snippets + r;
+        row = static_cast<std::int64_t>(p + k) * n_snippets + r;
       }
-      const std::int64_t a = batch.anchors[i];
-      const int t = store.trajectory[a];
       std::int64_t j = a + k;
       int label = 0;
-      if (j < store.traj_end[t]) {
+      if (j < store.traj_end[store.trajectory[a]]) {
         label = IkClassOf(IntegrateActions(store.actions, a, j, steps), steps);
       } else {
         j = train_anchors[rng.UniformInt(train_anchors.size())];
       }
-      hard_from_rows.push_back(i);
-      hard_rows.push_back(static_cast<std::int64_t>(all.size()));
-      all.push_back(j);
+      if (row < 0) {
+        row = static_cast<std::int64_t>(all.size());
+        all.push_back(j);
+      }
+      hard_from_rows.push_back(from_row);
+      hard_rows.push_back(row);
       batch.hard_labels.push_back(label);
     }
     for (int i = 0; i < n_stop; ++i) batch.stop.push_back(batch.anchors[i]);
