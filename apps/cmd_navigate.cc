@@ -243,6 +243,12 @@ nlohmann::json SummaryJson(const nav::MetricSummary& s) {
   put("dtg", s.dtg);
   put("collisions", s.collisions);
   put("cft", s.cft);
+  put("stop_near", s.stop_near);
+  put("stop_far", s.stop_far);
+  put("missed_stop", s.missed_stop);
+  put("lost", s.lost);
+  put("turn_share", s.turn_share);
+  put("forward_masked_share", s.forward_masked_share);
   return j;
 }
 
@@ -280,6 +286,29 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) 
   return j;
 }
 
+std::string Cell(const nlohmann::json& bin, const char* key) {
+  if (!bin.contains(key) || bin[key].is_null()) return "–";
+  std::string s = Fmt(bin[key].get<double>(), 2);
+  const std::string ci = std::string(key) + "_ci95";
+  if (bin.contains(ci) && !bin[ci].is_null()) s += " ± " + Fmt(bin[ci].get<double>(), 2);
+  return s;
+}
+
+// The diagnosis issue 4 asks for beside the table: how the episodes that fail end, and how
+// the agent moved (thrashing shows as turns; walls as FORWARD masked).
+std::string EndingsMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
+  std::ostringstream md;
+  md << "| method | success | STOP 1–2 m away | STOP > 2 m away | out of steps, passed the goal | out of steps, "
+        "never near | turns | FORWARD masked |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& m : methods) {
+    const auto& o = report[m]["overall"];
+    md << "| " << m << " | " << Cell(o, "sr") << " | " << Cell(o, "stop_near") << " | " << Cell(o, "stop_far")
+       << " | " << Cell(o, "missed_stop") << " | " << Cell(o, "lost") << " | " << Cell(o, "turn_share") << " | "
+       << Cell(o, "forward_masked_share") << " |\n";
+  }
+  return md.str();
+}
+
 std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
   std::ostringstream md;
   md << "| method |";
@@ -287,22 +316,15 @@ std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::s
   md << " overall SR | SPL | SSR | soft-SPL | DTG (m) | CFT |\n|---|";
   for (std::size_t i = 0; i < kBinNames.size() * 2 + 6; ++i) md << "---:|";
   md << "\n";
-  auto cell = [](const nlohmann::json& bin, const char* key) {
-    if (!bin.contains(key) || bin[key].is_null()) return std::string("–");
-    std::string s = Fmt(bin[key].get<double>(), 2);
-    const std::string ci = std::string(key) + "_ci95";
-    if (bin.contains(ci) && !bin[ci].is_null()) s += " ± " + Fmt(bin[ci].get<double>(), 2);
-    return s;
-  };
   for (const auto& m : methods) {
     const auto& r = report[m];
     md << "| " << m << " |";
     for (const auto& b : kBinNames)
-      md << " " << (r.contains(b) ? cell(r[b], "sr") : "–") << " | "
-         << (r.contains(b) ? cell(r[b], "spl") : "–") << " |";
+      md << " " << (r.contains(b) ? Cell(r[b], "sr") : "–") << " | "
+         << (r.contains(b) ? Cell(r[b], "spl") : "–") << " |";
     const auto& o = r["overall"];
-    md << " " << cell(o, "sr") << " | " << cell(o, "spl") << " | " << cell(o, "ssr") << " | "
-       << cell(o, "soft_spl") << " | " << cell(o, "dtg") << " | " << cell(o, "cft") << " |\n";
+    md << " " << Cell(o, "sr") << " | " << Cell(o, "spl") << " | " << Cell(o, "ssr") << " | "
+       << Cell(o, "soft_spl") << " | " << Cell(o, "dtg") << " | " << Cell(o, "cft") << " |\n";
   }
   return md.str();
 }
@@ -357,7 +379,13 @@ void RunNavigateEval(const NavigateRequest& request) {
      << "habitat-lab; CFT = share of episodes without a collision. Values are means ± 95 % confidence "
         "half-widths"
      << (args->tuned.empty() ? "" : "; thresholds from `" + args->tuned + "`") << ".\n\n"
-     << TableMarkdown(report, methods) << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
+     << TableMarkdown(report, methods)
+     << "\n## How the episodes end\n\nShares of each method's episodes (all bins; per bin in "
+        "`navigation_report.json`). A STOP 1–2 m away is a near miss of the stop rule, one further a look-alike of "
+        "the goal view; an episode out of steps that never came within 1 m is lost (thrashing, walled in or "
+        "wandering). Turns and FORWARD masked are shares of the decisions (masked: methods that score "
+        "candidates).\n\n"
+     << EndingsMarkdown(report, methods) << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
   WriteTextAtomically(args->out + "/navigation_report.md", md.str());
   std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
 }

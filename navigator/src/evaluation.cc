@@ -21,6 +21,13 @@ EpisodeResult RunEpisode(Environment& env, Policy& policy, const EpisodeSpec& sp
     const Pose2 before = env.TruePose();
     const Decision d = policy.Act(env.Observe());
     if (d.status == NavStatus::kBlocked) ++r.blocked_decisions;
+    ++r.outcome.decisions;
+    r.outcome.turns += d.action == Action::kRotateLeft || d.action == Action::kRotateRight ? 1 : 0;
+    for (const auto& c : d.candidates)
+      if (c.action == Action::kForward) {
+        ++r.outcome.scored_decisions;
+        r.outcome.forward_masked += c.collides ? 1 : 0;
+      }
     StepTrace t;
     t.pose = before;
     t.action = d.action;

@@ -1,6 +1,8 @@
 #include "o4a/navigator/metrics.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace o4a::nav {
 
@@ -15,6 +17,14 @@ EpisodeMetrics ComputeMetrics(const EpisodeOutcome& o, double success_distance) 
   m.dtg = o.final_geodesic;
   m.collisions = o.collisions;
   m.cft = o.collisions == 0 ? 1.0 : 0.0;
+  const bool near = o.final_geodesic <= 2 * success_distance;
+  m.stop_near = o.stopped && !m.success && near ? 1.0 : 0.0;
+  m.stop_far = o.stopped && !near ? 1.0 : 0.0;
+  m.missed_stop = !o.stopped && m.ssr ? 1.0 : 0.0;
+  m.lost = !o.stopped && !m.ssr ? 1.0 : 0.0;
+  m.turn_share = o.decisions > 0 ? static_cast<double>(o.turns) / o.decisions : 0.0;
+  m.forward_masked_share = o.scored_decisions > 0 ? static_cast<double>(o.forward_masked) / o.scored_decisions
+                                                  : std::numeric_limits<double>::quiet_NaN();
   return m;
 }
 
@@ -24,7 +34,8 @@ MetricSummary Summarise(const std::vector<EpisodeMetrics>& episodes) {
   auto column = [&](double EpisodeMetrics::*field) {
     std::vector<double> v;
     v.reserve(episodes.size());
-    for (const auto& e : episodes) v.push_back(e.*field);
+    for (const auto& e : episodes)
+      if (!std::isnan(e.*field)) v.push_back(e.*field);  // only forward_masked_share is ever NaN
     return MeanWithCi95(v);
   };
   s.sr = column(&EpisodeMetrics::success);
@@ -34,6 +45,12 @@ MetricSummary Summarise(const std::vector<EpisodeMetrics>& episodes) {
   s.dtg = column(&EpisodeMetrics::dtg);
   s.collisions = column(&EpisodeMetrics::collisions);
   s.cft = column(&EpisodeMetrics::cft);
+  s.stop_near = column(&EpisodeMetrics::stop_near);
+  s.stop_far = column(&EpisodeMetrics::stop_far);
+  s.missed_stop = column(&EpisodeMetrics::missed_stop);
+  s.lost = column(&EpisodeMetrics::lost);
+  s.turn_share = column(&EpisodeMetrics::turn_share);
+  s.forward_masked_share = column(&EpisodeMetrics::forward_masked_share);
   return s;
 }
 

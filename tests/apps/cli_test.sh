@@ -138,17 +138,25 @@ echo "cli training end-to-end ok"
 "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 2 --max-steps 120 \
   --methods o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph --out "$OUT/nav" > "$OUT/nav.txt" 2>/dev/null
 grep -q "| oracle |" "$OUT/nav.txt" || fail "navigate eval printed no table"
+grep -q "How the episodes end" "$OUT/nav/navigation_report.md" || fail "the navigation report has no diagnosis"
 /usr/bin/python3 - "$OUT/nav/navigation_report.json" "$OUT/nav/episodes.jsonl" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))
 methods = ["o4a", "random", "sptm", "ving", "no_repulsor", "no_attractor", "oracle", "o4a_graph"]
 for m in methods:
     for b in ["easy", "medium", "hard", "very_hard", "overall"]:
-        for k in ["sr", "ssr", "spl", "soft_spl", "dtg", "collisions", "cft"]:
+        for k in ["sr", "ssr", "spl", "soft_spl", "dtg", "collisions", "cft", "stop_near", "stop_far",
+                  "missed_stop", "lost", "turn_share", "forward_masked_share"]:
             assert k in r[m][b] and k + "_ci95" in r[m][b], (m, b, k)
         assert r[m][b]["episodes"] == (8 if b == "overall" else 2), (m, b, r[m][b]["episodes"])
 assert r["oracle"]["overall"]["sr"] == 1.0, r["oracle"]["overall"]
 assert r["oracle"]["overall"]["spl"] > 0.9, r["oracle"]["overall"]
+for m in methods:  # every episode ends one way
+    o = r[m]["overall"]
+    ends = o["sr"] + o["stop_near"] + o["stop_far"] + o["missed_stop"] + o["lost"]
+    assert abs(ends - 1) < 1e-9, (m, o)
+assert r["oracle"]["overall"]["forward_masked_share"] is None  # scores no candidates
+assert 0 <= r["o4a"]["overall"]["forward_masked_share"] <= 1, r["o4a"]["overall"]
 episodes = [json.loads(l) for l in open(sys.argv[2])]
 assert len(episodes) == 8 * 8
 o4a = [e for e in episodes if e["method"] == "o4a"][0]

@@ -91,6 +91,23 @@ TEST(Navigator, TheIkStopRuleIsAnOption) {
   EXPECT_EQ(with_ik.Decide(x, false).action, Action::kStop);
 }
 
+TEST(Navigator, TheStopRuleCanAskTheIkHeadToConfirm) {
+  auto model = std::make_shared<PoseLatent>();
+  NavigatorOptions o = MetricOptions();
+  o.stop_threshold = 0.5;
+  Navigator plain(model, o);
+  o.stop_needs_ik_connected = true;
+  Navigator confirmed(model, o);
+  for (Navigator* n : {&plain, &confirmed}) n->ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
+  // d_h 0.4 < 0.5, but f† calls pairs 0.3 apart or more NOT_CONNECTED: a look-alike to f†.
+  const auto look_alike = model->FromPose({5.4, 5, 0});
+  EXPECT_EQ(plain.Decide(look_alike, false).action, Action::kStop);
+  EXPECT_NE(confirmed.Decide(look_alike, false).action, Action::kStop);
+  const Decision d = confirmed.Decide(model->FromPose({5.2, 5, 0}), false);  // both agree
+  EXPECT_EQ(d.action, Action::kStop);
+  EXPECT_NE(d.why.find("f†"), std::string::npos) << d.why;
+}
+
 TEST(Navigator, StopsAtTheGoalSeenTheOtherWayRoundWhenAsked) {
   auto model = std::make_shared<PoseLatent>(/*heading_scale=*/1.0);
   FakeWorld world;
@@ -219,6 +236,46 @@ TEST(Metrics, HandMadeTrajectories) {
   EXPECT_NEAR(s.sr.ci95, 1.96 * std::sqrt(0.5 / 2), 1e-12);
 }
 
+TEST(Metrics, EveryEpisodeEndsOneWay) {
+  auto outcome = [](double final_m, double min_m, bool stopped) {
+    EpisodeOutcome o{4.0, 5.0, final_m, min_m, stopped, 0};
+    o.decisions = 10;
+    o.turns = 4;
+    return o;
+  };
+  struct Case {
+    EpisodeOutcome o;
+    double success, stop_near, stop_far, missed_stop, lost;
+  };
+  const std::vector<Case> cases = {
+      {outcome(0.5, 0.5, true), 1, 0, 0, 0, 0},   // stopped at the goal
+      {outcome(1.5, 0.5, true), 0, 1, 0, 0, 0},   // stopped a little short: the stop rule's near miss
+      {outcome(2.0, 2.0, true), 0, 1, 0, 0, 0},   // 2 m is still near (twice the success distance)
+      {outcome(3.0, 0.5, true), 0, 0, 1, 0, 0},   // stopped at a look-alike after passing the goal
+      {outcome(3.0, 0.5, false), 0, 0, 0, 1, 0},  // passed within 1 m, never stopped
+      {outcome(3.0, 3.0, false), 0, 0, 0, 0, 1},  // never near, never stopped
+  };
+  for (const auto& c : cases) {
+    const EpisodeMetrics m = ComputeMetrics(c.o);
+    EXPECT_DOUBLE_EQ(m.success, c.success);
+    EXPECT_DOUBLE_EQ(m.stop_near, c.stop_near);
+    EXPECT_DOUBLE_EQ(m.stop_far, c.stop_far);
+    EXPECT_DOUBLE_EQ(m.missed_stop, c.missed_stop);
+    EXPECT_DOUBLE_EQ(m.lost, c.lost);
+    EXPECT_DOUBLE_EQ(m.turn_share, 0.4);
+    EXPECT_TRUE(std::isnan(m.forward_masked_share));  // no candidates were scored
+  }
+  // The masked share averages only over the episodes that scored candidates.
+  EpisodeOutcome scored = outcome(0.5, 0.5, true);
+  scored.scored_decisions = 8;
+  scored.forward_masked = 2;
+  const MetricSummary s = Summarise({ComputeMetrics(scored), ComputeMetrics(outcome(3.0, 3.0, false))});
+  EXPECT_DOUBLE_EQ(s.forward_masked_share.mean, 0.25);
+  EXPECT_DOUBLE_EQ(s.lost.mean, 0.5);
+  EXPECT_DOUBLE_EQ(s.turn_share.mean, 0.4);
+  EXPECT_TRUE(std::isnan(Summarise({ComputeMetrics(outcome(0.5, 0.5, true))}).forward_masked_share.mean));
+}
+
 TEST(Evaluation, OracleFollowsTheShortestPathWithSplNearOne) {
   FakeWorld world;
   OraclePolicy oracle;
@@ -229,6 +286,9 @@ TEST(Evaluation, OracleFollowsTheShortestPathWithSplNearOne) {
   EXPECT_DOUBLE_EQ(r.metrics.spl, 1.0);  // 6 turns then 16 steps of exactly 0.25 m
   EXPECT_EQ(r.steps, 6 + 16);
   EXPECT_EQ(r.outcome.collisions, 0);
+  EXPECT_EQ(r.outcome.decisions, 6 + 16 + 1);  // and the STOP
+  EXPECT_EQ(r.outcome.turns, 6);
+  EXPECT_EQ(r.outcome.scored_decisions, 0);  // the oracle scores no candidates
 }
 
 TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoesNot) {
@@ -245,6 +305,8 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   EXPECT_GT(r.metrics.spl, 0.8);
   ASSERT_FALSE(r.trace.empty());
   EXPECT_EQ(r.trace.front().potentials.size(), 3u);
+  EXPECT_EQ(r.outcome.scored_decisions, r.outcome.decisions - 1);  // every decision but the STOP scored F, L, R
+  EXPECT_GT(r.outcome.decisions, r.outcome.turns);
   // Without p+, nothing pulls towards the goal: it wanders until the step limit.
   NavigatorOptions o = options;
   o.attractor = false;
@@ -254,6 +316,7 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   const EpisodeResult w = RunEpisode(world, no_attractor, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, short_run);
   EXPECT_EQ(w.status, NavStatus::kTimeout);
   EXPECT_DOUBLE_EQ(w.metrics.success, 0.0);
+  EXPECT_DOUBLE_EQ(w.metrics.lost + w.metrics.missed_stop, 1.0);
 }
 
 // Nodes along y = 5 from x = 1 to x = 9, 0.25 m apart (33), and the chain edges i -> i + 1.

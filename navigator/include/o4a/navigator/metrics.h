@@ -18,6 +18,13 @@ struct EpisodeMetrics {
   double dtg = 0;       // final geodesic distance to the goal
   double collisions = 0;
   double cft = 0;       // 1 when no step collided
+  // How the episode ended, for the diagnosis: success and these four sum to 1.
+  double stop_near = 0;    // STOP within twice the success distance: a near miss of the stop rule
+  double stop_far = 0;     // STOP further from the goal: a look-alike of the goal view
+  double missed_stop = 0;  // out of steps after passing within the success distance
+  double lost = 0;         // out of steps, never within it: thrashing, walled in or wandering
+  double turn_share = 0;   // LEFT and RIGHT among the decisions
+  double forward_masked_share = 0;  // FORWARD masked by the scan among the scored decisions (NaN: none)
 };
 
 struct EpisodeOutcome {
@@ -27,6 +34,10 @@ struct EpisodeOutcome {
   double min_geodesic = 0;     // over every visited pose
   bool stopped = false;        // the agent called STOP (vs ran out of steps)
   int collisions = 0;
+  int decisions = 0;         // actions taken, the final STOP included
+  int turns = 0;             // of them LEFT or RIGHT
+  int scored_decisions = 0;  // decisions that scored candidates (the potential methods)
+  int forward_masked = 0;    // of them with FORWARD masked by the collision checker
 };
 
 EpisodeMetrics ComputeMetrics(const EpisodeOutcome& outcome, double success_distance = 1.0);
@@ -34,6 +45,8 @@ EpisodeMetrics ComputeMetrics(const EpisodeOutcome& outcome, double success_dist
 struct MetricSummary {  // each rate with its 95 % confidence half-width
   int episodes = 0;
   MeanCi sr, ssr, spl, soft_spl, dtg, collisions, cft;
+  MeanCi stop_near, stop_far, missed_stop, lost, turn_share;
+  MeanCi forward_masked_share;  // over the episodes that scored candidates (NaN: none did)
 };
 MetricSummary Summarise(const std::vector<EpisodeMetrics>& episodes);
 
