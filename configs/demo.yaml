@@ -116,7 +116,6 @@ nav:
   distance_unit: margin    # margin: m_r, thresh as raw d_h (the paper) | step: × the bundle's step_distance / m+
   buffer: predicted        # predicted (the authors' code keeps f(x, a); SR 0.13 vs 0.03, BENCHMARKS.md) | visited (Algorithm 1)
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
-  stop_needs_ik_connected: false  # STOP by d_h only when f† also says (x, x_g) connected (o4a's addition)
   stop_on_reversed_goal: true   # also STOP near the goal seen the other way round (its views swapped; o4a's addition;
                                # SR +0.02-0.04 on 2 × 100 episodes, BENCHMARKS.md)
   attractor: true          # p+ on (off: the "without p+" ablation)

@@ -94,7 +94,6 @@ nav:
   distance_unit: margin    # m_r, thresh as raw d_h (the paper); step: in units of the learned step (demo.yaml)
   buffer: visited          # visited (Algorithm 1) | predicted (the authors' code keeps f(x, a))
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
-  stop_needs_ik_connected: false  # STOP by d_h only when f† also says (x, x_g) connected (o4a's addition)
   stop_on_reversed_goal: false  # also STOP near the goal seen the other way round (its views swapped; o4a's addition)
   attractor: true          # p+ on (off: the "without p+" ablation)
   repulsor: true           # p- on (off: the "without p-" ablation)

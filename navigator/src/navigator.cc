@@ -54,7 +54,6 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
     throw InputError(c.source(), "nav.buffer", "must be visited or predicted, got '" + buffer + "'");
   o.buffer_predicted = buffer == "predicted";
   o.stop_on_ik_connected = c.GetBool("nav.stop_on_ik_connected", o.stop_on_ik_connected);
-  o.stop_needs_ik_connected = c.GetBool("nav.stop_needs_ik_connected", o.stop_needs_ik_connected);
   o.stop_on_reversed_goal = c.GetBool("nav.stop_on_reversed_goal", o.stop_on_reversed_goal);
   o.attractor_weight = c.GetDouble("nav.attractor_weight", o.attractor_weight);
   o.repulsor_weight = c.GetDouble("nav.repulsor_weight", o.repulsor_weight);
@@ -119,26 +118,20 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
   Decision d;
   d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
-  // f†'s most likely class is not NOT_CONNECTED (class 0).
-  const auto ik_connected = [&](const Embedding& goal) {
-    const auto logits = model_->IkLogits(x, goal);
-    return std::max_element(logits.begin(), logits.end()) != logits.begin();
-  };
-  const auto near = [&](const Embedding& goal, double distance) {
-    return distance < stop_threshold_ && (!options_.stop_needs_ik_connected || ik_connected(goal));
-  };
-  bool stop = near(goal_, d.goal_distance);
+  bool stop = d.goal_distance < stop_threshold_;
   std::ostringstream why;
   if (stop) why << "d_h to goal " << d.goal_distance << " < " << stop_threshold_;
   if (!stop && !reversed_goal_.empty()) {
     const double reversed = LatentDistance(x.data(), reversed_goal_.data(), dim);
-    stop = near(reversed_goal_, reversed);
+    stop = reversed < stop_threshold_;
     if (stop) why << "d_h to the goal seen the other way round " << reversed << " < " << stop_threshold_;
   }
-  if (stop && options_.stop_needs_ik_connected) why << ", and f† says it is connected";
-  if (!stop && options_.stop_on_ik_connected && ik_connected(goal_)) {
-    stop = true;
-    why << "f† says the goal is connected";
+  if (!stop && options_.stop_on_ik_connected) {
+    const auto logits = model_->IkLogits(x, goal_);
+    if (std::max_element(logits.begin(), logits.end()) != logits.begin()) {
+      stop = true;
+      why << "f† says the goal is connected";
+    }
   }
   if (stop) {
     d.action = Action::kStop;

@@ -156,7 +156,6 @@ for m in methods:  # every episode ends one way
     ends = o["sr"] + o["stop_near"] + o["stop_far"] + o["missed_stop"] + o["lost"]
     assert abs(ends - 1) < 1e-9, (m, o)
 assert r["oracle"]["overall"]["forward_masked_share"] is None  # scores no candidates
-assert 0 <= r["o4a"]["overall"]["forward_masked_share"] <= 1, r["o4a"]["overall"]
 episodes = [json.loads(l) for l in open(sys.argv[2])]
 assert len(episodes) == 8 * 8
 o4a = [e for e in episodes if e["method"] == "o4a"][0]
@@ -175,13 +174,17 @@ for T in 1000000 0; do
   "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods o4a \
     --tuned "$OUT/stop_$T.yaml" --out "$OUT/nav_stop_$T" >/dev/null 2>&1
 done
-/usr/bin/python3 - "$OUT/nav_stop_1000000/episodes.jsonl" "$OUT/nav_stop_0/episodes.jsonl" <<'PY' \
+/usr/bin/python3 - "$OUT/nav_stop_1000000/episodes.jsonl" "$OUT/nav_stop_0/episodes.jsonl" \
+  "$OUT/nav_stop_0/navigation_report.json" <<'PY' \
   || fail "eval --tuned did not apply the tuned stop threshold"
 import json, sys
 now, never = ([json.loads(l) for l in open(p)] for p in sys.argv[1:3])
 assert now and all(len(e["actions"]) <= 1 and e["status"] == "reached" for e in now), \
     [(len(e["actions"]), e["status"]) for e in now]
 assert never and all(e["status"] != "reached" for e in never), [e["status"] for e in never]
+# Never stopping, O4A scores its candidates at every decision: the masked share is a share.
+masked = json.load(open(sys.argv[3]))["o4a"]["overall"]["forward_masked_share"]
+assert masked is not None and 0 <= masked <= 1, masked
 PY
 if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods o4a,teleport --out "$OUT/x" 2> "$OUT/m.txt"; then
   fail "an unknown method was accepted"

@@ -91,23 +91,6 @@ TEST(Navigator, TheIkStopRuleIsAnOption) {
   EXPECT_EQ(with_ik.Decide(x, false).action, Action::kStop);
 }
 
-TEST(Navigator, TheStopRuleCanAskTheIkHeadToConfirm) {
-  auto model = std::make_shared<PoseLatent>();
-  NavigatorOptions o = MetricOptions();
-  o.stop_threshold = 0.5;
-  Navigator plain(model, o);
-  o.stop_needs_ik_connected = true;
-  Navigator confirmed(model, o);
-  for (Navigator* n : {&plain, &confirmed}) n->ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
-  // d_h 0.4 < 0.5, but f† calls pairs 0.3 apart or more NOT_CONNECTED: a look-alike to f†.
-  const auto look_alike = model->FromPose({5.4, 5, 0});
-  EXPECT_EQ(plain.Decide(look_alike, false).action, Action::kStop);
-  EXPECT_NE(confirmed.Decide(look_alike, false).action, Action::kStop);
-  const Decision d = confirmed.Decide(model->FromPose({5.2, 5, 0}), false);  // both agree
-  EXPECT_EQ(d.action, Action::kStop);
-  EXPECT_NE(d.why.find("f†"), std::string::npos) << d.why;
-}
-
 TEST(Navigator, StopsAtTheGoalSeenTheOtherWayRoundWhenAsked) {
   auto model = std::make_shared<PoseLatent>(/*heading_scale=*/1.0);
   FakeWorld world;

@@ -29,9 +29,6 @@ struct NavigatorOptions {
   double margin_pos = 1.0;        // m+ the bundle was trained with (train_local.margin_pos)
   bool buffer_predicted = false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
   bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
-  // STOP by d_h only when f† also says (x, x_g) connected, so that a look-alike of the goal
-  // view does not end the episode (o4a's addition).
-  bool stop_needs_ik_connected = false;
   // Also STOP within thresh of the goal seen the other way round: its two views swapped between
   // the cameras, embedded by Reset (o4a's addition; success asks for the place, not the heading).
   bool stop_on_reversed_goal = false;
