@@ -232,23 +232,10 @@ std::vector<nav::EpisodeResult> RunAll(const MapSetup& m, const std::string& met
 nlohmann::json SummaryJson(const nav::MetricSummary& s) {
   nlohmann::json j;
   j["episodes"] = s.episodes;
-  auto put = [&](const char* name, const MeanCi& v) {
-    j[name] = Number(v.mean);
-    j[std::string(name) + "_ci95"] = Number(v.ci95);
-  };
-  put("sr", s.sr);
-  put("ssr", s.ssr);
-  put("spl", s.spl);
-  put("soft_spl", s.soft_spl);
-  put("dtg", s.dtg);
-  put("collisions", s.collisions);
-  put("cft", s.cft);
-  put("stop_near", s.stop_near);
-  put("stop_far", s.stop_far);
-  put("missed_stop", s.missed_stop);
-  put("lost", s.lost);
-  put("turn_share", s.turn_share);
-  put("forward_masked_share", s.forward_masked_share);
+  for (const auto& c : nav::kMetricColumns) {
+    j[c.name] = Number((s.*c.summary).mean);
+    j[std::string(c.name) + "_ci95"] = Number((s.*c.summary).ci95);
+  }
   return j;
 }
 

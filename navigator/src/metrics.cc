@@ -28,29 +28,32 @@ EpisodeMetrics ComputeMetrics(const EpisodeOutcome& o, double success_distance) 
   return m;
 }
 
+const std::vector<MetricColumn> kMetricColumns = {
+    {"sr", &EpisodeMetrics::success, &MetricSummary::sr},
+    {"ssr", &EpisodeMetrics::ssr, &MetricSummary::ssr},
+    {"spl", &EpisodeMetrics::spl, &MetricSummary::spl},
+    {"soft_spl", &EpisodeMetrics::soft_spl, &MetricSummary::soft_spl},
+    {"dtg", &EpisodeMetrics::dtg, &MetricSummary::dtg},
+    {"collisions", &EpisodeMetrics::collisions, &MetricSummary::collisions},
+    {"cft", &EpisodeMetrics::cft, &MetricSummary::cft},
+    {"stop_near", &EpisodeMetrics::stop_near, &MetricSummary::stop_near},
+    {"stop_far", &EpisodeMetrics::stop_far, &MetricSummary::stop_far},
+    {"missed_stop", &EpisodeMetrics::missed_stop, &MetricSummary::missed_stop},
+    {"lost", &EpisodeMetrics::lost, &MetricSummary::lost},
+    {"turn_share", &EpisodeMetrics::turn_share, &MetricSummary::turn_share},
+    {"forward_masked_share", &EpisodeMetrics::forward_masked_share, &MetricSummary::forward_masked_share},
+};
+
 MetricSummary Summarise(const std::vector<EpisodeMetrics>& episodes) {
   MetricSummary s;
   s.episodes = static_cast<int>(episodes.size());
-  auto column = [&](double EpisodeMetrics::*field) {
+  for (const auto& c : kMetricColumns) {
     std::vector<double> v;
     v.reserve(episodes.size());
     for (const auto& e : episodes)
-      if (!std::isnan(e.*field)) v.push_back(e.*field);  // only forward_masked_share is ever NaN
-    return MeanWithCi95(v);
-  };
-  s.sr = column(&EpisodeMetrics::success);
-  s.ssr = column(&EpisodeMetrics::ssr);
-  s.spl = column(&EpisodeMetrics::spl);
-  s.soft_spl = column(&EpisodeMetrics::soft_spl);
-  s.dtg = column(&EpisodeMetrics::dtg);
-  s.collisions = column(&EpisodeMetrics::collisions);
-  s.cft = column(&EpisodeMetrics::cft);
-  s.stop_near = column(&EpisodeMetrics::stop_near);
-  s.stop_far = column(&EpisodeMetrics::stop_far);
-  s.missed_stop = column(&EpisodeMetrics::missed_stop);
-  s.lost = column(&EpisodeMetrics::lost);
-  s.turn_share = column(&EpisodeMetrics::turn_share);
-  s.forward_masked_share = column(&EpisodeMetrics::forward_masked_share);
+      if (!std::isnan(e.*c.episode)) v.push_back(e.*c.episode);  // only forward_masked_share is ever NaN
+    s.*c.summary = MeanWithCi95(v);
+  }
   return s;
 }
 

@@ -50,4 +50,12 @@ struct MetricSummary {  // each rate with its 95 % confidence half-width
 };
 MetricSummary Summarise(const std::vector<EpisodeMetrics>& episodes);
 
+// Every summarised metric: its name in navigation_report.json, its per-episode value and its summary.
+struct MetricColumn {
+  const char* name;
+  double EpisodeMetrics::*episode;
+  MeanCi MetricSummary::*summary;
+};
+extern const std::vector<MetricColumn> kMetricColumns;
+
 }  // namespace o4a::nav
