@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <atomic>
 #include <fstream>
+#include <iterator>
 #include <iostream>
 #include <mutex>
 #include <sstream>
@@ -23,6 +24,8 @@
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/episode_sampler.h"
+#include "o4a/viz/image_io.h"
+#include "o4a/viz/plot_figure.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -281,19 +284,54 @@ std::string Cell(const nlohmann::json& bin, const char* key) {
   return s;
 }
 
-// The diagnosis issue 4 asks for beside the table: how the episodes that fail end, and how
-// the agent moved (thrashing shows as turns; walls as FORWARD masked).
+// The diagnosis issue 4 asks for beside the table: how the episodes end (the shares sum to 1),
+// and how the agent moved (thrashing shows as turns; walls as FORWARD masked).
+struct EndingColumn {
+  const char* key;
+  const char* label;
+  viz::Rgb colour;
+};
+const EndingColumn kEndings[] = {{"sr", "success", {46, 160, 67}},
+                                 {"stop_near", "STOP 1-2 m away", {240, 190, 60}},
+                                 {"stop_far", "STOP > 2 m away", {214, 96, 40}},
+                                 {"missed_stop", "out of steps, passed the goal", {140, 90, 200}},
+                                 {"lost", "out of steps, never near", {150, 150, 150}}};
+
 std::string EndingsMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
   std::ostringstream md;
-  md << "| method | success | STOP 1–2 m away | STOP > 2 m away | out of steps, passed the goal | out of steps, "
-        "never near | turns | FORWARD masked |\n|---|---:|---:|---:|---:|---:|---:|---:|\n";
+  md << "| method |";
+  for (const auto& e : kEndings) md << " " << e.label << " |";
+  md << " turns | FORWARD masked |\n|---|";
+  for (std::size_t i = 0; i < std::size(kEndings) + 2; ++i) md << "---:|";
+  md << "\n";
   for (const auto& m : methods) {
     const auto& o = report[m]["overall"];
-    md << "| " << m << " | " << Cell(o, "sr") << " | " << Cell(o, "stop_near") << " | " << Cell(o, "stop_far")
-       << " | " << Cell(o, "missed_stop") << " | " << Cell(o, "lost") << " | " << Cell(o, "turn_share") << " | "
-       << Cell(o, "forward_masked_share") << " |\n";
+    md << "| " << m << " |";
+    for (const auto& e : kEndings) md << " " << Cell(o, e.key) << " |";
+    md << " " << Cell(o, "turn_share") << " | " << Cell(o, "forward_masked_share") << " |\n";
   }
   return md.str();
+}
+
+// One stacked bar per method: its episodes' shares of each ending.
+Image EndingsFigure(const nlohmann::json& report, const std::vector<std::string>& methods) {
+  viz::PlotInput in;
+  in.title = "How the episodes end";
+  in.y_label = "share of the episodes";
+  in.x_categories = methods;
+  in.width_px = std::max(480, 90 * static_cast<int>(methods.size()));
+  in.height_px = 320;
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    double y = 0;
+    for (const auto& e : kEndings) {
+      const auto& v = report[methods[k]]["overall"][e.key];
+      const double share = v.is_number() ? v.get<double>() : 0.0;
+      in.bars.push_back({static_cast<double>(k), y, y + share, 0.35, e.colour});
+      y += share;
+    }
+  }
+  for (const auto& e : kEndings) in.legend.push_back({e.label, e.colour});
+  return viz::RenderPlot(in);
 }
 
 std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
@@ -372,7 +410,9 @@ void RunNavigateEval(const NavigateRequest& request) {
         "the goal view; an episode out of steps that never came within 1 m is lost (thrashing, walled in or "
         "wandering). Turns and FORWARD masked are shares of the decisions (masked: methods that score "
         "candidates).\n\n"
-     << EndingsMarkdown(report, methods) << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
+     << EndingsMarkdown(report, methods) << "\n![How the episodes end](navigation_endings.png)\n"
+     << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
+  viz::WritePng(EndingsFigure(report, methods), args->out + "/navigation_endings.png");
   WriteTextAtomically(args->out + "/navigation_report.md", md.str());
   std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
 }

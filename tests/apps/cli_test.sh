@@ -139,6 +139,14 @@ echo "cli training end-to-end ok"
   --methods o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph --out "$OUT/nav" > "$OUT/nav.txt" 2>/dev/null
 grep -q "| oracle |" "$OUT/nav.txt" || fail "navigate eval printed no table"
 grep -q "How the episodes end" "$OUT/nav/navigation_report.md" || fail "the navigation report has no diagnosis"
+grep -q "navigation_endings.png" "$OUT/nav/navigation_report.md" || fail "the navigation report shows no endings figure"
+/usr/bin/python3 - "$OUT/nav/navigation_endings.png" <<'PY' || fail "navigation_endings.png is not a bar per method"
+import sys, struct
+data = open(sys.argv[1], "rb").read()
+assert data[:8] == b"\x89PNG\r\n\x1a\n"
+w, h = struct.unpack(">II", data[16:24])
+assert w >= 8 * 90 and h > 320, (w, h)  # eight methods side by side, a legend below
+PY
 /usr/bin/python3 - "$OUT/nav/navigation_report.json" "$OUT/nav/episodes.jsonl" <<'PY'
 import json, sys
 r = json.load(open(sys.argv[1]))

@@ -42,6 +42,10 @@ Image RenderPlot(const PlotInput& in) {
   for (const auto& p : in.points) extend(p.x, p.y);
   for (const auto& s : in.series)
     for (std::size_t i = 0; i < s.x.size(); ++i) extend(s.x[i], s.y[i]);
+  for (const auto& b : in.bars) {
+    extend(b.x - b.half_width, b.y0);
+    extend(b.x + b.half_width, b.y1);
+  }
   if (!std::isfinite(x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
   if (x1 - x0 <= 0) x0 -= 0.5, x1 += 0.5;
   if (y1 - y0 <= 0) y0 -= 0.5, y1 += 0.5;
@@ -65,12 +69,21 @@ Image RenderPlot(const PlotInput& in) {
   const cv::Rect area(left, top, w, h);
   cv::Mat plot = canvas(cv::Rect(0, 0, canvas.cols, top + h + 1));
   // Grid and ticks.
-  for (double t : Ticks(x0, x1)) {
-    const int x = px(t, in.log_y ? 1.0 : y0).x;
-    cv::line(canvas, {x, top}, {x, top + h}, {235, 235, 235}, 1);
-    char text[32];
-    std::snprintf(text, sizeof text, "%g", t);
-    cv::putText(canvas, text, {x - 12, top + h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+  if (in.x_categories.empty()) {
+    for (double t : Ticks(x0, x1)) {
+      const int x = px(t, in.log_y ? 1.0 : y0).x;
+      cv::line(canvas, {x, top}, {x, top + h}, {235, 235, 235}, 1);
+      char text[32];
+      std::snprintf(text, sizeof text, "%g", t);
+      cv::putText(canvas, text, {x - 12, top + h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+    }
+  }
+  for (std::size_t i = 0; i < in.x_categories.size(); ++i) {
+    int baseline = 0;
+    const cv::Size size = cv::getTextSize(in.x_categories[i], cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
+    const int x = px(static_cast<double>(i), in.log_y ? 1.0 : y0).x;
+    cv::putText(canvas, in.x_categories[i], {x - size.width / 2, top + h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                {0, 0, 0}, 1, cv::LINE_AA);
   }
   for (double t : Ticks(y0, y1)) {
     const int y = static_cast<int>(std::round(top + h - (t - y0) / (y1 - y0) * h));
@@ -80,6 +93,12 @@ Image RenderPlot(const PlotInput& in) {
     int baseline = 0;
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
     cv::putText(canvas, text, {left - 6 - size.width, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+  }
+  for (const auto& b : in.bars) {
+    if (!std::isfinite(b.x) || !std::isfinite(b.y0) || !std::isfinite(b.y1)) continue;
+    const cv::Point a = px(b.x - b.half_width, b.y0), c = px(b.x + b.half_width, b.y1);
+    cv::rectangle(plot, cv::Rect(cv::Point(std::min(a.x, c.x), std::min(a.y, c.y)), cv::Point(std::max(a.x, c.x), std::max(a.y, c.y))),
+                  Bgr(b.colour), cv::FILLED);
   }
   for (const auto& s : in.series)
     for (std::size_t i = 0; i + 1 < s.x.size(); ++i) {
