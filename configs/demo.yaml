@@ -33,14 +33,15 @@ model:
 train:
   seed: 0
 train_local:
-  steps: 6500             # with the rest of train all: within 15 min here (855 s, BENCHMARKS.md session 12)
-  batch_size: 128
+  steps: 11000            # with the rest of train all: within 15 min here (817 s, BENCHMARKS.md session 13)
+  batch_size: 64           # 1.7x the steps of 128 in the same time: f† held-out 0.878 -> 0.919, p+ Spearman 0.896 ->
+                           # 0.920; O4A's SR within the noise (BENCHMARKS.md session 13)
   learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
   lr_schedule: cosine      # constant (the paper) | cosine (to 0 over the run: more from a short CPU budget)
   margin_pos: 1.0          # m+ (paper §IV-A)
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0
-  snippet_length: 9        # consecutive pairs from runs of 9 frames: 224 frames a step through h instead of 400
+  snippet_length: 9        # consecutive pairs from runs of 9 frames: 112 frames a step through h instead of 200
                            # (2: independent pairs, the paper); O4A SR 0.26 -> 0.45 (BENCHMARKS.md session 12)
   stop_fraction: 0.125
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
