@@ -260,7 +260,8 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) 
                       {"dtg", Number(r.metrics.dtg)},
                       {"collisions", r.outcome.collisions}};
   nlohmann::json poses = nlohmann::json::array(), actions = nlohmann::json::array(),
-                 potentials = nlohmann::json::array(), collided = nlohmann::json::array();
+                 potentials = nlohmann::json::array(), attractors = nlohmann::json::array(),
+                 goal_distances = nlohmann::json::array(), collided = nlohmann::json::array();
   for (const auto& t : r.trace) {
     if (t.collided) collided.push_back(poses.size());
     poses.push_back({t.pose.x, t.pose.y, t.pose.theta});
@@ -268,10 +269,16 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) 
     nlohmann::json p = nlohmann::json::array();
     for (double v : t.potentials) p.push_back(Number(v));
     potentials.push_back(p);
+    nlohmann::json a = nlohmann::json::array();
+    for (double v : t.attractors) a.push_back(Number(v));
+    attractors.push_back(a);
+    goal_distances.push_back(Number(t.goal_distance));
   }
   j["poses"] = poses;
   j["actions"] = actions;
   j["potentials"] = potentials;
+  j["attractors"] = attractors;
+  j["goal_distances"] = goal_distances;
   j["collided_steps"] = collided;
   return j;
 }

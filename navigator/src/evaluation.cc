@@ -32,7 +32,10 @@ EpisodeResult RunEpisode(Environment& env, Policy& policy, const EpisodeSpec& sp
     t.pose = before;
     t.action = d.action;
     t.goal_distance = d.goal_distance;
-    for (const auto& c : d.candidates) t.potentials.push_back(c.total);
+    for (const auto& c : d.candidates) {
+      t.potentials.push_back(c.total);
+      t.attractors.push_back(c.attractor);
+    }
     if (d.action == Action::kStop) {
       r.outcome.stopped = true;
       r.status = NavStatus::kReached;

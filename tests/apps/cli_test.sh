@@ -168,6 +168,11 @@ episodes = [json.loads(l) for l in open(sys.argv[2])]
 assert len(episodes) == 8 * 8
 o4a = [e for e in episodes if e["method"] == "o4a"][0]
 assert len(o4a["poses"]) == len(o4a["actions"]) == len(o4a["potentials"]) and len(o4a["potentials"][0]) in (0, 3)
+assert len(o4a["goal_distances"]) == len(o4a["attractors"]) == len(o4a["poses"])
+for pots, atts in zip(o4a["potentials"], o4a["attractors"]):  # potential = attractor + repulsor (≥ 0)
+    assert len(pots) == len(atts)
+    assert all(p is None or p >= a - 1e-6 for p, a in zip(pots, atts)), (pots, atts)
+assert all(d > 0 for d in o4a["goal_distances"]), o4a["goal_distances"]
 PY
 "$O4A" navigate calibrate --bundle "$OUT/all" --map apartment --method o4a --episodes-per-bin 1 --max-steps 40 \
   --budget 3 --out "$OUT/tuned.yaml" >/dev/null 2>&1

@@ -288,6 +288,12 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   EXPECT_GT(r.metrics.spl, 0.8);
   ASSERT_FALSE(r.trace.empty());
   EXPECT_EQ(r.trace.front().potentials.size(), 3u);
+  ASSERT_EQ(r.trace.front().attractors.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_LE(r.trace.front().attractors[k], r.trace.front().potentials[k]);
+  // The trace's d_h to the goal: above thresh at the start, below it at the STOP.
+  EXPECT_GT(r.trace.front().goal_distance, options.stop_threshold);
+  EXPECT_LT(r.trace.back().goal_distance, options.stop_threshold);
+  EXPECT_EQ(r.trace.back().action, Action::kStop);
   EXPECT_EQ(r.outcome.scored_decisions, r.outcome.decisions - 1);  // every decision but the STOP scored F, L, R
   EXPECT_GT(r.outcome.decisions, r.outcome.turns);
   // Without p+, nothing pulls towards the goal: it wanders until the step limit.

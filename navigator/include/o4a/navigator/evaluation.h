@@ -29,6 +29,7 @@ struct StepTrace {
   bool collided = false;
   double goal_distance = 0;         // the method's own distance to the goal
   std::vector<double> potentials;   // per candidate (F, L, R), O4A only
+  std::vector<double> attractors;   // the attractor term of each candidate (its p+ or d_G), O4A only
 };
 
 struct EpisodeResult {
