@@ -43,6 +43,10 @@ train_local:
   ce_weight: 1.0
   snippet_length: 9        # consecutive pairs from runs of 9 frames: 112 frames a step through h instead of 200
                            # (2: independent pairs, the paper); O4A SR 0.26 -> 0.45 (BENCHMARKS.md session 12)
+  rank_weight: 1           # ranking within a snippet (o4a's addition, 0 = the paper): d_h(p, q) + rank_margin <= d_h(p, r)
+                           # when dead reckoning puts r at least one action further from p than q; O4A SR 0.44 -> 0.53,
+                           # closure precision 0.615 -> 0.678 (BENCHMARKS.md session 14)
+  rank_margin: 0.5
   stop_fraction: 0.125
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
   hard_negative_min_offset: 2

@@ -41,6 +41,9 @@ train_local:
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0
   snippet_length: 2        # consecutive pairs from runs of this many frames (2: independent pairs, the paper)
+  rank_weight: 0           # ranking within a snippet (o4a's addition, 0 = the paper): d_h(p, q) + rank_margin <= d_h(p, r)
+                           # when dead reckoning puts r at least one action further from p than q
+  rank_margin: 0.5
   stop_fraction: 0.125
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
   hard_negative_min_offset: 2

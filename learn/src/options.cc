@@ -65,6 +65,8 @@ bool LocalTrainOptions::IsValid(std::string* why) const {
     return Fail(why, "train_local: 2 <= hard_negative_min_offset <= hard_negative_max_offset");
   if (snippet_length < 2 || batch_size % (snippet_length - 1) != 0)
     return Fail(why, "train_local: snippet_length >= 2 and batch_size a multiple of snippet_length - 1");
+  if (!(rank_weight >= 0 && rank_margin >= 0)) return Fail(why, "train_local: rank_weight and rank_margin >= 0");
+  if (rank_weight > 0 && snippet_length < 3) return Fail(why, "train_local.rank_weight > 0 needs snippet_length >= 3");
   if (!(revisit_fraction >= 0 && revisit_fraction <= 1)) return Fail(why, "train_local.revisit_fraction in [0, 1]");
   if (!(revisit_label_weight >= 0)) return Fail(why, "train_local.revisit_label_weight >= 0");
   if (!(revisit_far_m > 0 && revisit_radius > 0 && label_tolerance_m > 0 && label_tolerance_deg > 0) || mine_every < 1)
@@ -86,6 +88,8 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.margin_neg = c.GetDouble("train_local.margin_neg", o.margin_neg);
   o.ce_weight = c.GetDouble("train_local.ce_weight", o.ce_weight);
   o.snippet_length = static_cast<int>(c.GetInt("train_local.snippet_length", o.snippet_length));
+  o.rank_weight = c.GetDouble("train_local.rank_weight", o.rank_weight);
+  o.rank_margin = c.GetDouble("train_local.rank_margin", o.rank_margin);
   o.stop_fraction = c.GetDouble("train_local.stop_fraction", o.stop_fraction);
   o.hard_negative_fraction = c.GetDouble("train_local.hard_negative_fraction", o.hard_negative_fraction);
   o.hard_negative_min_offset = static_cast<int>(c.GetInt("train_local.hard_negative_min_offset", o.hard_negative_min_offset));

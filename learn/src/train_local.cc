@@ -31,7 +31,8 @@ std::string LocalTrainSummary::BriefReport() const {
   else s << ", loss " << first_loss << " -> " << final_loss;
   s << "; held-out f†: action accuracy " << val_action_accuracy
     << ", connected recall " << val_connected_recall << ", negatives rejected " << val_negative_accuracy << " ("
-    << val_pairs << " pairs)";
+    << val_pairs << " pairs); d_h orders " << val_rank_agreement << " of " << val_rank_triples
+    << " held-out triples of runs of 9 frames as dead reckoning does";
   if (mined_connected + mined_not_connected > 0)
     s << "; mined revisits: " << mined_connected << " connected, " << mined_not_connected << " not (" << mined_far
       << " far" << (mined_registered ? ", " + std::to_string(mined_registered) + " of them registered pairs of two trajectories" : "")
@@ -90,6 +91,52 @@ torch::Tensor RowIndex(const std::vector<std::int64_t>& rows) {
 
 torch::Tensor Gather(const FrameStore& s, const std::vector<std::int64_t>& idx, int camera) {
   return ImagesToTensor(s.images.index_select(0, RowIndex(idx)).select(1, camera));
+}
+
+// Starts of runs of L frames whose L - 1 consecutive pairs are all among `anchors`, in one
+// trajectory (L = 2: the anchors themselves).
+std::vector<std::int64_t> SnippetStarts(const FrameStore& store, const std::vector<std::int64_t>& anchors, int L) {
+  std::vector<char> is_anchor(static_cast<std::size_t>(store.size()), 0);
+  for (const auto a : anchors) is_anchor[static_cast<std::size_t>(a)] = 1;
+  std::vector<std::int64_t> starts;
+  for (const auto a : anchors) {
+    bool whole = true;
+    for (int p = 1; p + 1 < L && whole; ++p)
+      whole = is_anchor[static_cast<std::size_t>(a + p)] && store.trajectory[a + p] == store.trajectory[a];
+    if (whole) starts.push_back(a);
+  }
+  return starts;
+}
+
+// Rows (frame p of snippet r is row p · n_snippets + r) of the triples (p, q, r) of one snippet
+// where dead reckoning puts r at least one action further from p than q.
+struct SnippetTriples {
+  std::vector<std::int64_t> anchor, nearer, further;
+};
+
+SnippetTriples RankTriples(const FrameStore& store, const std::vector<std::int64_t>& snippet_start, int L,
+                           const StepSizes& steps) {
+  const auto n_snippets = static_cast<std::int64_t>(snippet_start.size());
+  SnippetTriples t;
+  std::vector<double> actions(static_cast<std::size_t>(L * L), 0.0);  // the motion between p and q, in actions
+  for (std::int64_t r = 0; r < n_snippets; ++r) {
+    for (int p = 0; p < L; ++p)
+      for (int q = p + 1; q < L; ++q) {
+        const Motion m = IntegrateActions(store.actions, snippet_start[r] + p, snippet_start[r] + q, steps);
+        const double wrapped = std::remainder(m.theta, 2 * kPi);
+        actions[p * L + q] = actions[q * L + p] =
+            std::hypot(m.x, m.y) / steps.forward_m + std::abs(wrapped) / steps.rotate_rad;
+      }
+    for (int p = 0; p < L; ++p)
+      for (int q = 0; q < L; ++q)
+        for (int f = 0; f < L; ++f) {
+          if (q == p || f == p || actions[p * L + f] - actions[p * L + q] < 0.99) continue;
+          t.anchor.push_back(p * n_snippets + r);
+          t.nearer.push_back(q * n_snippets + r);
+          t.further.push_back(f * n_snippets + r);
+        }
+  }
+  return t;
 }
 
 // The mined revisits as a buffer, so that a checkpoint holds them with the weights and a
@@ -222,17 +269,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   // Consecutive pairs from runs of L frames: starts whose L - 1 pairs are all training anchors
   // of one trajectory (L = 2: the anchors themselves).
   const int L = o.snippet_length, n_snippets = B / (L - 1), near = std::max(2, L - 1);
-  std::vector<std::int64_t> train_snippets;
-  {
-    std::vector<char> is_anchor(static_cast<std::size_t>(store.size()), 0);
-    for (const auto a : train_anchors) is_anchor[static_cast<std::size_t>(a)] = 1;
-    for (const auto a : train_anchors) {
-      bool whole = true;
-      for (int p = 1; p + 1 < L && whole; ++p)
-        whole = is_anchor[static_cast<std::size_t>(a + p)] && store.trajectory[a + p] == store.trajectory[a];
-      if (whole) train_snippets.push_back(a);
-    }
-  }
+  const std::vector<std::int64_t> train_snippets = SnippetStarts(store, train_anchors, L);
   if (train_snippets.empty())
     throw InputError(data.path(), "action",
                      "no run of train_local.snippet_length = " + std::to_string(L) + " consecutive frames to train on");
@@ -357,6 +394,16 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     // triangle inequality, so pushing them to m- would fight the positives.
     const auto neg_term = (torch::relu(m_neg - dist).pow(2) * mask).sum() / mask.sum().clamp_min(1.0);
     auto contrastive = pos_term + neg_term;
+    if (o.rank_weight > 0) {
+      const SnippetTriples t = RankTriples(store, snippet_start, L, steps);
+      if (!t.anchor.empty()) {
+        const auto xa_t = x.index_select(0, RowIndex(t.anchor));
+        const auto d_near = (xa_t - x.index_select(0, RowIndex(t.nearer))).norm(2, 1);
+        const auto d_far = (xa_t - x.index_select(0, RowIndex(t.further))).norm(2, 1);
+        contrastive = contrastive + static_cast<float>(o.rank_weight) *
+                                        torch::relu(d_near - d_far + static_cast<float>(o.rank_margin)).pow(2).mean();
+      }
+    }
     const auto mined_targets = torch::from_blob(batch.mined_labels.data(), {M}, torch::kInt64).clone();
     if (M > 0) {
       // Mined revisits: connected ones within m+ (closer is fine), far look-alikes beyond m-;
@@ -427,6 +474,25 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       const auto far = ik->forward(xa, torch::roll(xp, {static_cast<std::int64_t>(va.size() / 3 + 1)}, {0})).argmax(1);
       summary.val_negative_accuracy = far.eq(0).to(torch::kFloat32).mean().item<double>();
       summary.val_pairs = static_cast<std::int64_t>(va.size());
+    }
+    // How often d_h orders frames of a run of 9 as dead reckoning does (what rank_weight trains),
+    // over runs that do not overlap.
+    constexpr int kRankLength = 9;
+    std::vector<std::int64_t> starts;
+    for (const auto s0 : SnippetStarts(store, val_anchors, kRankLength))
+      if (starts.empty() || s0 >= starts.back() + kRankLength) starts.push_back(s0);
+    if (starts.size() > 200) starts.resize(200);
+    const SnippetTriples t = RankTriples(store, starts, kRankLength, steps);
+    if (!t.anchor.empty()) {
+      std::vector<std::int64_t> frames;
+      for (int p = 0; p < kRankLength; ++p)
+        for (const auto s0 : starts) frames.push_back(s0 + p);
+      const auto x = backbone->forward(Gather(store, frames, 0), Gather(store, frames, 1));
+      const auto xa = x.index_select(0, RowIndex(t.anchor));
+      const auto d_near = (xa - x.index_select(0, RowIndex(t.nearer))).norm(2, 1);
+      const auto d_far = (xa - x.index_select(0, RowIndex(t.further))).norm(2, 1);
+      summary.val_rank_agreement = d_near.lt(d_far).to(torch::kFloat32).mean().item<double>();
+      summary.val_rank_triples = static_cast<std::int64_t>(t.anchor.size());
     }
   }
 

@@ -155,6 +155,27 @@ TEST(TrainLocal, SnippetsOfConsecutiveFramesTrain) {
   EXPECT_GT(s.val_negative_accuracy, 0.9) << s.BriefReport();
 }
 
+// The ranking term orders d_h within runs of frames as dead reckoning does, on held-out
+// trajectories, more often than contrastive training alone.
+TEST(TrainLocal, RankingWithinSnippetsOrdersLatentDistancesByTheMotion) {
+  const auto data = DatasetReader::Open(DataPath());
+  LocalTrainOptions o = TinyLocal(300);
+  o.snippet_length = 9;
+  const auto plain = TrainLocal(data, TinyModel(), o, Root() + "/local_rank0", "", false, nullptr);
+  o.rank_weight = 10.0;
+  o.rank_margin = 1.0;
+  const auto ranked = TrainLocal(data, TinyModel(), o, Root() + "/local_rank3", "", false, nullptr);
+  ASSERT_GT(ranked.val_rank_triples, 1000);
+  EXPECT_EQ(ranked.val_rank_triples, plain.val_rank_triples);
+  EXPECT_GT(ranked.val_rank_agreement, plain.val_rank_agreement + 0.01) << ranked.BriefReport() << "\n" << plain.BriefReport();
+  EXPECT_GT(ranked.val_action_accuracy, 0.4) << ranked.BriefReport();
+  LocalTrainOptions pairs;
+  pairs.rank_weight = 1.0;  // independent pairs have no runs to rank within
+  std::string why;
+  EXPECT_FALSE(pairs.IsValid(&why));
+  EXPECT_NE(why.find("rank_weight"), std::string::npos);
+}
+
 TEST(TrainLocal, ResumeAfterAnInterruptionGivesTheSameModel) {
   const auto data = DatasetReader::Open(DataPath());
   const std::string a = Root() + "/resume_a", b = Root() + "/resume_b";

@@ -39,6 +39,13 @@ struct LocalTrainOptions {
   // frame through h serves two pairs (and the hard pairs inside the run): L - 1 pairs cost L
   // frames instead of 2 (L - 1). 2: independent pairs (the paper). batch_size % (L - 1) == 0.
   int snippet_length = 2;
+  // Ranking within a snippet (o4a's addition; 0 = the paper): for frames p, q, r of one snippet
+  // that dead reckoning puts at least one action further apart from p to r than from p to q
+  // (actions counted as metres / forward step + turn / rotate step), h is asked for
+  // d_h(p, q) + rank_margin <= d_h(p, r) (squared hinge, weighted rank_weight): the local order of
+  // d_h follows the motion, which the stop rule and the attractor read.
+  double rank_weight = 0.0;
+  double rank_margin = 0.5;
   double stop_fraction = 0.125;          // (x, x') STOP pairs per anchor
   double hard_negative_fraction = 0.5;   // same-trajectory pairs a few steps apart, for f†
   int hard_negative_min_offset = 2;

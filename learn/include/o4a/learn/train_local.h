@@ -22,6 +22,10 @@ struct LocalTrainSummary {
   double val_connected_recall = 0.0;   // consecutive frames not called NOT_CONNECTED
   double val_negative_accuracy = 0.0;  // random pairs called NOT_CONNECTED
   std::int64_t val_pairs = 0;
+  // Triples (p, q, r) of runs of 9 frames where dead reckoning puts r at least one action further
+  // from p than q: the share with d_h(p, q) < d_h(p, r).
+  double val_rank_agreement = 0.0;
+  std::int64_t val_rank_triples = 0;
   // The last mining of revisits (train_local.revisit_fraction > 0): pairs f† connects by dead
   // reckoning, the others, and the far look-alikes among those.
   std::int64_t mined_connected = 0, mined_not_connected = 0, mined_far = 0;
