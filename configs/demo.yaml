@@ -33,7 +33,7 @@ model:
 train:
   seed: 0
 train_local:
-  steps: 11000            # with the rest of train all: within 15 min here (817 s, BENCHMARKS.md session 13)
+  steps: 11000            # with the rest of train all: within 15 min here (803 s, BENCHMARKS.md session 14)
   batch_size: 64           # 1.7x the steps of 128 in the same time: f† held-out 0.878 -> 0.919, p+ Spearman 0.896 ->
                            # 0.920; O4A's SR within the noise (BENCHMARKS.md session 13)
   learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
