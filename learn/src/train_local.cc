@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <sstream>
+#include <utility>
 
 #include "dead_reckoning.h"
 #include "frame_store.h"
@@ -118,25 +119,30 @@ SnippetTriples RankTriples(const FrameStore& store, const std::vector<std::int64
                            const StepSizes& steps) {
   const auto n_snippets = static_cast<std::int64_t>(snippet_start.size());
   SnippetTriples t;
-  std::vector<double> actions(static_cast<std::size_t>(L * L), 0.0);  // the motion between p and q, in actions
+  std::vector<double> apart(static_cast<std::size_t>(L * L), 0.0);  // the motion between p and q, in actions
   for (std::int64_t r = 0; r < n_snippets; ++r) {
     for (int p = 0; p < L; ++p)
       for (int q = p + 1; q < L; ++q) {
+        // theta comes wrapped to (-π, π]; the motion back from q to p is as long.
         const Motion m = IntegrateActions(store.actions, snippet_start[r] + p, snippet_start[r] + q, steps);
-        const double wrapped = std::remainder(m.theta, 2 * kPi);
-        actions[p * L + q] = actions[q * L + p] =
-            std::hypot(m.x, m.y) / steps.forward_m + std::abs(wrapped) / steps.rotate_rad;
+        apart[p * L + q] = apart[q * L + p] = std::hypot(m.x, m.y) / steps.forward_m + std::abs(m.theta) / steps.rotate_rad;
       }
     for (int p = 0; p < L; ++p)
       for (int q = 0; q < L; ++q)
         for (int f = 0; f < L; ++f) {
-          if (q == p || f == p || actions[p * L + f] - actions[p * L + q] < 0.99) continue;
+          if (q == p || f == p || apart[p * L + f] - apart[p * L + q] < 0.99) continue;
           t.anchor.push_back(p * n_snippets + r);
           t.nearer.push_back(q * n_snippets + r);
           t.further.push_back(f * n_snippets + r);
         }
   }
   return t;
+}
+
+// d_h(p, q) and d_h(p, r) of each triple, from the embeddings of the rows.
+std::pair<torch::Tensor, torch::Tensor> TripleDistances(const torch::Tensor& x, const SnippetTriples& t) {
+  const auto xa = x.index_select(0, RowIndex(t.anchor));
+  return {(xa - x.index_select(0, RowIndex(t.nearer))).norm(2, 1), (xa - x.index_select(0, RowIndex(t.further))).norm(2, 1)};
 }
 
 // The mined revisits as a buffer, so that a checkpoint holds them with the weights and a
@@ -266,8 +272,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   const int n_stop = std::max(1, static_cast<int>(std::lround(o.stop_fraction * B)));
   const int n_mined = static_cast<int>(std::lround(o.revisit_fraction * B));
   const float m_pos = static_cast<float>(o.margin_pos), m_neg = static_cast<float>(o.margin_neg);
-  // Consecutive pairs from runs of L frames: starts whose L - 1 pairs are all training anchors
-  // of one trajectory (L = 2: the anchors themselves).
+  // Consecutive pairs from runs of L frames of the training anchors.
   const int L = o.snippet_length, n_snippets = B / (L - 1), near = std::max(2, L - 1);
   const std::vector<std::int64_t> train_snippets = SnippetStarts(store, train_anchors, L);
   if (train_snippets.empty())
@@ -397,9 +402,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     if (o.rank_weight > 0) {
       const SnippetTriples t = RankTriples(store, snippet_start, L, steps);
       if (!t.anchor.empty()) {
-        const auto xa_t = x.index_select(0, RowIndex(t.anchor));
-        const auto d_near = (xa_t - x.index_select(0, RowIndex(t.nearer))).norm(2, 1);
-        const auto d_far = (xa_t - x.index_select(0, RowIndex(t.further))).norm(2, 1);
+        const auto [d_near, d_far] = TripleDistances(x, t);
         contrastive = contrastive + static_cast<float>(o.rank_weight) *
                                         torch::relu(d_near - d_far + static_cast<float>(o.rank_margin)).pow(2).mean();
       }
@@ -487,10 +490,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
       std::vector<std::int64_t> frames;
       for (int p = 0; p < kRankLength; ++p)
         for (const auto s0 : starts) frames.push_back(s0 + p);
-      const auto x = backbone->forward(Gather(store, frames, 0), Gather(store, frames, 1));
-      const auto xa = x.index_select(0, RowIndex(t.anchor));
-      const auto d_near = (xa - x.index_select(0, RowIndex(t.nearer))).norm(2, 1);
-      const auto d_far = (xa - x.index_select(0, RowIndex(t.further))).norm(2, 1);
+      const auto [d_near, d_far] =
+          TripleDistances(backbone->forward(Gather(store, frames, 0), Gather(store, frames, 1)), t);
       summary.val_rank_agreement = d_near.lt(d_far).to(torch::kFloat32).mean().item<double>();
       summary.val_rank_triples = static_cast<std::int64_t>(t.anchor.size());
     }

@@ -174,6 +174,17 @@ for pots, atts in zip(o4a["potentials"], o4a["attractors"]):  # potential = attr
     assert all(p is None or p >= a - 1e-6 for p, a in zip(pots, atts)), (pots, atts)
 assert all(d > 0 for d in o4a["goal_distances"]), o4a["goal_distances"]
 PY
+# The stop-rule diagnosis reads the log: its SR is the report's, its replay table is whole.
+STOPS=$(/usr/bin/python3 "$(dirname "$0")/../../bench/stop_rule_from_log.py" "$OUT/nav/episodes.jsonl") ||
+  fail "bench/stop_rule_from_log.py failed on the episode log"
+/usr/bin/python3 - "$OUT/nav/navigation_report.json" "$STOPS" <<'PY' || fail "stop_rule_from_log.py disagrees with the report"
+import json, re, sys
+sr = json.load(open(sys.argv[1]))["o4a"]["overall"]["sr"]
+out = sys.argv[2]
+assert abs(float(re.search(r"SR ([0-9.]+)", out).group(1)) - sr) < 1e-3, (sr, out)
+rows = [l for l in out.splitlines() if re.match(r"^0\.[0-9]+ [0-9.]+ ", l)]
+assert len(rows) == 4 and all(len(r.split()) == 6 for r in rows), out
+PY
 "$O4A" navigate calibrate --bundle "$OUT/all" --map apartment --method o4a --episodes-per-bin 1 --max-steps 40 \
   --budget 3 --out "$OUT/tuned.yaml" >/dev/null 2>&1
 grep -q "nav.stop_threshold" "$OUT/tuned.yaml" || fail "calibrate wrote no threshold"

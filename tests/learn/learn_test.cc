@@ -164,7 +164,7 @@ TEST(TrainLocal, RankingWithinSnippetsOrdersLatentDistancesByTheMotion) {
   const auto plain = TrainLocal(data, TinyModel(), o, Root() + "/local_rank0", "", false, nullptr);
   o.rank_weight = 10.0;
   o.rank_margin = 1.0;
-  const auto ranked = TrainLocal(data, TinyModel(), o, Root() + "/local_rank3", "", false, nullptr);
+  const auto ranked = TrainLocal(data, TinyModel(), o, Root() + "/local_rank10", "", false, nullptr);
   ASSERT_GT(ranked.val_rank_triples, 1000);
   EXPECT_EQ(ranked.val_rank_triples, plain.val_rank_triples);
   EXPECT_GT(ranked.val_rank_agreement, plain.val_rank_agreement + 0.01) << ranked.BriefReport() << "\n" << plain.BriefReport();
