@@ -12,6 +12,7 @@
 #include "app_context.h"
 #include "commands.h"
 #include "o4a/core/config.h"
+#include "o4a/core/dataset.h"
 #include "o4a/core/embeddings_file.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/progress.h"
@@ -51,6 +52,7 @@ constexpr MethodSpec kMethods[] = {
     {"sptm", MethodFamily::kGraphPlanner, true},      {"ving", MethodFamily::kGraphPlanner, true},
     {"no_repulsor", MethodFamily::kPotential, false}, {"no_attractor", MethodFamily::kPotential, false},
     {"oracle", MethodFamily::kOracle, false},         {"o4a_graph", MethodFamily::kPotential, true},
+    {"ving_oracle", MethodFamily::kGraphPlanner, true},  // the paper's ViNG: the ground truth walks to the waypoints
 };
 
 std::string KnownMethods() {
@@ -114,9 +116,10 @@ Config MethodConfig(const Config& base, const std::string& tuned_path, const std
   return c;
 }
 
-nav::GraphPolicyOptions GraphOptions(const Config& c, bool weighted) {
+nav::GraphPolicyOptions GraphOptions(const Config& c, const std::string& method) {
   nav::GraphPolicyOptions o;
-  o.weighted = weighted;
+  o.weighted = method != "sptm";
+  o.oracle_controller = method == "ving_oracle";
   o.waypoint_hops = static_cast<int>(std::lround(c.GetDouble("nav.graph_waypoint_hops", o.waypoint_hops)));
   o.stop_probability = c.GetDouble("nav.graph_stop_probability", o.stop_probability);
   o.reach_probability = c.GetDouble("nav.graph_reach_probability", o.reach_probability);
@@ -143,17 +146,31 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
     return std::make_unique<nav::Navigator>(m.latent, o, "no_attractor");
   }
   if (method == "random") return std::make_unique<nav::RandomPolicy>(seed, 1.0, o.collision);
-  if (method == "sptm" || method == "ving") {
-    if (!m.plan)
-      throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
-    return std::make_unique<nav::GraphPolicy>(m.latent, m.plan, GraphOptions(c, method == "ving"),
-                                              o.collision);
-  }
   nav::OraclePolicy::Options oracle;
   oracle.forward_step_m = m.world->options().forward_step_m;
   oracle.rotate_step_deg = m.world->options().rotate_step_deg;
   oracle.collision = o.collision;
+  if (FindMethod(method, "--methods").family == MethodFamily::kGraphPlanner) {
+    if (!m.plan)
+      throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
+    return std::make_unique<nav::GraphPolicy>(m.latent, m.plan, GraphOptions(c, method), o.collision, oracle);
+  }
   return std::make_unique<nav::OraclePolicy>(oracle);
+}
+
+// The true positions of one environment's frames (the graph's nodes), for ving_oracle's controller.
+std::vector<Point2> NodePositions(const std::string& data_path, const std::string& env, std::int64_t nodes) {
+  if (data_path.empty())
+    throw InputError("--data", "", "ving_oracle needs the dataset the graph was built from (the nodes' true poses)");
+  const DatasetReader data = DatasetReader::Open(data_path);
+  const int k = data.FindEnvironment(env);
+  if (k < 0) throw InputError(data_path, "envs", "has no environment '" + env + "'");
+  if (data.NumFrames(k) != nodes)
+    throw InputError(data_path, "envs/" + env, "has " + std::to_string(data.NumFrames(k)) + " frames, the graph " +
+                                                   std::to_string(nodes) + " nodes: not the graph's dataset");
+  std::vector<Point2> out;
+  for (const Pose2& p : data.GroundTruthPoses(k)) out.push_back(p.position());
+  return out;
 }
 
 MapSetup Setup(const std::string& map, const NavigateRequest& args,
@@ -179,9 +196,11 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
     if (ed.source >= first && ed.source < last && ed.target >= first && ed.target < last)
       edges.push_back({static_cast<std::int32_t>(ed.source - first),
                        static_cast<std::int32_t>(ed.target - first), ed.weight, ed.action, ed.chain});
+  const bool walks_to_nodes = std::find(methods.begin(), methods.end(), "ving_oracle") != methods.end();
   m.plan = nav::MakePlanGraph(
       std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
-      std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim));
+      std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim),
+      walks_to_nodes ? NodePositions(args.data, m.env, last - first) : std::vector<Point2>{});
   if (std::find(methods.begin(), methods.end(), "o4a_graph") != methods.end())  // the only one reading d_G
     m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
                                                 static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
@@ -436,6 +455,8 @@ void AddNavigateCommands(CLI::App& app) {
     c->add_option("--graph", args->graph, "graph.h5 for sptm, ving and o4a_graph (default: BUNDLE/graph.h5)");
     c->add_option("--embeddings", args->embeddings,
                   "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
+    c->add_option("--data", args->data,
+                  "The dataset the graph was built from: its frames' true poses, which ving_oracle walks to");
     c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
     c->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
     c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")
@@ -449,7 +470,8 @@ void AddNavigateCommands(CLI::App& app) {
   common(eval);
   eval->add_option("--methods", args->methods,
                    "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph (O4A with "
-                   "the attractor read off the graph: o4a's variant, not the paper's graph-free O4A)")
+                   "the attractor read off the graph: o4a's variant, not the paper's graph-free O4A),ving_oracle "
+                   "(ViNG as the paper ran it: the ground truth walks between its waypoints; needs --data)")
       ->capture_default_str();
   eval->add_option("--seed", args->seed, "Episode seed (keep it apart from calibration's)")
       ->capture_default_str();
@@ -463,7 +485,7 @@ void AddNavigateCommands(CLI::App& app) {
       "calibrate",
       "Tune a method's thresholds on validation episodes with NLopt (BOBYQA), maximising mean SPL");
   common(cal);
-  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, o4a_graph, sptm or ving")
+  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, o4a_graph, sptm, ving or ving_oracle")
       ->capture_default_str();
   cal->add_option("--budget", args->budget,
                   "Evaluations of the objective (each one runs every validation episode)")
@@ -480,7 +502,7 @@ void AddNavigateCommands(CLI::App& app) {
     const std::string& method = args->method;
     std::vector<nav::TunedParameter> params;
     if (spec.family == MethodFamily::kGraphPlanner) {
-      const auto o = GraphOptions(base, method == "ving");
+      const auto o = GraphOptions(base, method);
       params = {{"nav.graph_stop_probability", 0.1, 0.99, o.stop_probability},
                 {"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability},
                 {"nav.graph_waypoint_hops", 1, 8, static_cast<double>(o.waypoint_hops)}};

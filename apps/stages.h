@@ -38,7 +38,7 @@ void RunTopology(const TopologyRequest& request);
 
 // o4a navigate eval (and the settings calibrate shares)
 struct NavigateRequest {
-  std::string bundle, config, out, graph, embeddings, tuned, env;
+  std::string bundle, config, out, graph, embeddings, tuned, env, data;
   std::string methods = "o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph";
   std::string method = "o4a";  // calibrate
   std::vector<std::string> maps, set;

@@ -72,12 +72,16 @@ bool GraphPolicyOptions::IsValid(std::string* why) const {
 }
 
 std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
-                                               int dim) {
+                                               int dim, std::vector<Point2> node_positions) {
   if (graph->num_nodes() == 0) throw InputError("graph", "", "the graph is empty");
   if (nodes.size() != static_cast<std::size_t>(graph->num_nodes()) * dim)
     throw InputError("graph", "nodes", "the node embeddings do not match the graph (" + std::to_string(graph->num_nodes()) +
                                            " nodes of dimension " + std::to_string(dim) + " expected)");
+  if (!node_positions.empty() && node_positions.size() != static_cast<std::size_t>(graph->num_nodes()))
+    throw InputError("graph", "positions", "the node positions do not match the graph (" +
+                                               std::to_string(graph->num_nodes()) + " nodes)");
   auto plan = std::make_shared<PlanGraph>();
+  plan->node_positions = std::move(node_positions);
   plan->reversed_hops = graph->Reversed(/*unit_weights=*/true);
   plan->reversed_weighted = graph->Reversed(/*unit_weights=*/false);
   plan->graph = std::move(graph);
@@ -120,17 +124,30 @@ std::vector<std::int32_t> PlanGraph::NearestNodesOfEach(const float* xs, int cou
 }
 
 GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan,
-                         GraphPolicyOptions options, CollisionChecker::Options collision)
+                         GraphPolicyOptions options, CollisionChecker::Options collision,
+                         OraclePolicy::Options controller)
     : model_(std::move(model)), plan_(std::move(plan)), options_(options), collision_(collision) {
   std::string why;
   if (!options_.IsValid(&why)) throw InputError("graph policy options", "", why);
   O4A_CHECK(plan_->nodes.size() == static_cast<std::size_t>(plan_->graph->num_nodes()) * model_->dim(),
             "plan graph built for another embedding size");
+  if (options_.oracle_controller && plan_->node_positions.size() != static_cast<std::size_t>(plan_->graph->num_nodes()))
+    throw InputError("graph policy options", "oracle_controller",
+                     "the oracle controller needs the true position of every graph node (" +
+                         std::to_string(plan_->graph->num_nodes()) + "), got " +
+                         std::to_string(plan_->node_positions.size()));
+  controller.collision = collision;
+  controller_ = OraclePolicy(controller);
 }
 
 std::int32_t GraphPolicy::Localise(const Embedding& x) const { return plan_->NearestNode(x.data()); }
 
-void GraphPolicy::Reset(const Observation& goal, const EpisodeContext&) {
+void GraphPolicy::Reset(const Observation& goal, const EpisodeContext& context) {
+  if (options_.oracle_controller) {
+    O4A_CHECK(context.env != nullptr, "the oracle controller needs the ground truth");
+    controller_.Reset(goal, context);
+    context_ = context;
+  }
   goal_ = model_->Embed(goal.front, goal.back);
   const std::int32_t g = Localise(goal_);
   // Plan costs to the goal's node.
@@ -157,6 +174,11 @@ Decision GraphPolicy::Act(const Observation& observation) {
     d.action = RandomOf(free, rng_);
     d.why = "no plan from node " + std::to_string(u) + ": random motion";
     return d;
+  }
+  if (options_.oracle_controller) {
+    Decision step = OracleWaypointStep(observation, u, free);
+    step.goal_distance = d.goal_distance;
+    return step;
   }
   // SPTM's waypoint: the furthest node along the plan, within waypoint_hops, that f† calls
   // reachable from here (P(connected) ≥ reach_probability), starting with the node the view localised to.
@@ -196,6 +218,30 @@ Decision GraphPolicy::Act(const Observation& observation) {
   return d;
 }
 
+Decision GraphPolicy::OracleWaypointStep(const Observation& observation, std::int32_t u,
+                                         const std::vector<Action>& free) {
+  const Point2 here = context_.env->TruePose().position();
+  const double reached_m = controller_.options().forward_step_m;
+  const auto near = [&](std::int32_t v) { return Distance(here, plan_->node_positions[v]) <= reached_m; };
+  // waypoint_hops along the plan, and on past nodes already within a step (the plan ends at the
+  // goal's node; its costs fall along it, so the walk ends).
+  std::int32_t w = u;
+  for (int hops = 0; hops < options_.waypoint_hops || near(w); ++hops) {
+    const std::int64_t edge = plan_->graph->NextEdgeTowards(to_goal_, w, !options_.weighted);
+    if (edge < 0) break;
+    w = plan_->graph->targets()[edge];
+  }
+  Decision d;
+  if (near(w)) {  // at the plan's end and f† has not called STOP: look around
+    d.action = free.back();
+    d.why = "at the goal's node " + std::to_string(w) + ": turning";
+    return d;
+  }
+  d = controller_.SteerTowards(observation, plan_->node_positions[w]);
+  d.why = "oracle controller towards node " + std::to_string(w);
+  return d;
+}
+
 void OraclePolicy::Reset(const Observation&, const EpisodeContext& context) {
   O4A_CHECK(context.env != nullptr, "the oracle needs the ground truth");
   context_ = context;
@@ -204,17 +250,29 @@ void OraclePolicy::Reset(const Observation&, const EpisodeContext& context) {
 }
 
 Decision OraclePolicy::Act(const Observation& observation) {
+  const Pose2 pose = context_.env->TruePose();
+  const Point2 goal = context_.goal.position();
+  const double to_go = context_.env->GeodesicDistance(pose.position(), goal);
+  Decision d;
+  // At the goal, or facing it nearer than half a step: a step would only move away from it.
+  if (to_go > options_.stop_radius_m) {
+    d = SteerTowards(observation, goal);
+    if (d.action != Action::kForward || Distance(pose.position(), goal) >= 0.5 * options_.forward_step_m) {
+      d.goal_distance = to_go;
+      return d;
+    }
+  }
+  d.action = Action::kStop;
+  d.status = NavStatus::kReached;
+  d.goal_distance = to_go;
+  d.why = "at the goal";
+  return d;
+}
+
+Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2& goal) {
   const Environment& env = *context_.env;
   const Pose2 pose = env.TruePose();
-  const Point2 goal = context_.goal.position();
   Decision d;
-  d.goal_distance = env.GeodesicDistance(pose.position(), goal);
-  if (d.goal_distance <= options_.stop_radius_m) {
-    d.action = Action::kStop;
-    d.status = NavStatus::kReached;
-    d.why = "at the goal";
-    return d;
-  }
   // Turn towards the next corner of the shortest path; walk when facing it within half a turn step.
   const Point2 w = env.NextWaypoint(pose.position(), goal);
   const double error = WrapAngle(std::atan2(w.y - pose.y, w.x - pose.x) - pose.theta);
@@ -241,13 +299,6 @@ Decision OraclePolicy::Act(const Observation& observation) {
     }
   }
   if (std::abs(error) <= half + 1e-9 && !blocked) {
-    // Stepping past a goal that is nearer than a step would only move away from it.
-    if (Distance(pose.position(), goal) < 0.5 * options_.forward_step_m) {
-      d.action = Action::kStop;
-      d.status = NavStatus::kReached;
-      d.why = "at the goal";
-      return d;
-    }
     d.action = Action::kForward;
     d.why = "shortest path";
     return d;

@@ -214,6 +214,26 @@ if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods o4a,telepo
   fail "an unknown method was accepted"
 fi
 grep -q "teleport" "$OUT/m.txt" || fail "unclear unknown-method error"
+# The paper's ViNG walks to the graph's nodes: it needs the graph's own dataset for their poses.
+if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods ving_oracle --out "$OUT/x" 2> "$OUT/v.txt"; then
+  fail "ving_oracle ran without the nodes' poses"
+fi
+grep -q -- "--data" "$OUT/v.txt" || fail "unclear error for ving_oracle without --data: $(cat "$OUT/v.txt")"
+if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods ving_oracle --data "$OUT/data.h5" \
+  --out "$OUT/x" 2> "$OUT/v.txt"; then
+  fail "ving_oracle accepted another dataset's poses"
+fi
+grep -q "data.h5" "$OUT/v.txt" && grep -q "frames" "$OUT/v.txt" || fail "unclear mismatch error: $(cat "$OUT/v.txt")"
+"$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods ving,ving_oracle \
+  --data "$OUT/tiny.h5" --out "$OUT/nav_ving" >/dev/null 2>&1 || fail "ving_oracle failed with the graph's dataset"
+/usr/bin/python3 - "$OUT/nav_ving/episodes.jsonl" <<'PY' || fail "ving_oracle did not walk by its controller"
+import json, sys
+eps = [json.loads(l) for l in open(sys.argv[1])]
+walks = [e for e in eps if e["method"] == "ving_oracle"]
+assert len(walks) == 4, len(walks)
+# It localises, plans and walks: poses change (the f†-steered ViNG of this tiny bundle may not move).
+assert any(len({(round(p[0], 3), round(p[1], 3)) for p in e["poses"]}) > 1 for e in walks), walks[0]["poses"][:3]
+PY
 echo "cli navigation end-to-end ok"
 
 # The point-cloud tools: a noisy circle has one long-lived hole; Isomap of a 3-D spiral

@@ -352,6 +352,41 @@ TEST(Baselines, RandomAgentStopsByOracleAndGraphPlannerFollowsItsGraph) {
   EXPECT_THROW(MakePlanGraph(graph, std::vector<float>(7), model->dim()), InputError);
 }
 
+TEST(Baselines, PapersVingWalksToItsWaypointsByTheGroundTruthAndStopsByFDagger) {
+  // The line graph of the test above, both ways, with its nodes' true positions. Start off the
+  // line at (3, 6) facing away from the goal at (9, 5): the nearest node is 8 (x = 3), f† connects
+  // none of the plan's nodes (the f†-steered ViNG is lost here), the oracle controller walks to the
+  // node waypoint_hops on regardless, and f† calls STOP within 0.3 m of the goal.
+  auto model = std::make_shared<PoseLatent>();
+  std::vector<float> nodes;
+  std::vector<GraphEdge> edges = LineGraph(*model, &nodes);
+  for (int i = 1; i <= 32; ++i) edges.push_back({i, i - 1, 0.25f, 1, false});
+  auto graph = std::make_shared<ConnectivityGraph>(33, edges);
+  std::vector<Point2> positions;
+  for (int i = 0; i <= 32; ++i) positions.push_back({1 + 0.25 * i, 5});
+  GraphPolicyOptions options;
+  options.weighted = true;
+  options.oracle_controller = true;
+  EXPECT_THROW(GraphPolicy(model, MakePlanGraph(graph, nodes, model->dim()), options), InputError);  // no positions
+  EXPECT_THROW(MakePlanGraph(graph, nodes, model->dim(), std::vector<Point2>(5)), InputError);
+  GraphPolicy ving(model, MakePlanGraph(graph, nodes, model->dim(), positions), options);
+  EXPECT_EQ(ving.name(), "ving_oracle");
+  FakeWorld world;
+  const EpisodeSpec spec{"hard", {3, 6, kPi}, {9, 5, 0}, std::hypot(6, 1)};
+  world.Teleport({9, 5, 0});
+  const Observation goal = world.Observe();
+  world.Teleport(spec.start);
+  ving.Reset(goal, {&world, spec.goal});
+  const Decision first = ving.Act(world.Observe());
+  EXPECT_EQ(first.why, "oracle controller towards node 11");  // 8 + 3 hops
+  EXPECT_NE(first.action, Action::kForward);                   // facing away: it turns first
+  const EpisodeResult r = RunEpisode(world, ving, spec, EpisodeOptions{});
+  EXPECT_EQ(r.status, NavStatus::kReached);
+  EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);
+  EXPECT_LT(r.metrics.dtg, 0.3);
+  EXPECT_GT(r.metrics.spl, 0.7);  // the turn around and the walk to the line cost a little
+}
+
 TEST(GraphAttractor, ReadsDgOffTheGraphAndWeighsMotionClosures) {
   // A chain along y = 5 from x = 1 to x = 9 (nodes 0..32, 0.25 m apart) towards the goal at
   // node 32; a FORWARD closure from node 0 and a STOP closure from node 24 straight to it (d_h

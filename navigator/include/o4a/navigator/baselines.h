@@ -1,8 +1,9 @@
 #pragma once
 // The baselines of the paper's Table I (§IV-B), on the same backbone and collision checking:
 // a random agent with an oracle stop, graph planners in the style of SPTM (unweighted graph)
-// and ViNG (graph weighted by d_h) steering with f†, and the ground-truth shortest-path
-// follower that defines SPL = 1. The ablations of O4A are Navigator options.
+// and ViNG (graph weighted by d_h) steering with f† — or, as the paper ran ViNG, walked between
+// waypoints by the ground truth — and the ground-truth shortest-path follower that defines
+// SPL = 1. The ablations of O4A are Navigator options.
 #include <cstdint>
 #include <memory>
 #include <random>
@@ -34,6 +35,9 @@ class RandomPolicy : public Policy {
 
 struct GraphPolicyOptions {
   bool weighted = false;       // false: SPTM (hop counts); true: ViNG (d_h weights)
+  // The paper's ViNG (§IV-B: "an oracle Habitat controller"): the true shortest path walks to the
+  // waypoint node's true position instead of f†'s motion; needs PlanGraph::node_positions.
+  bool oracle_controller = false;
   int waypoint_hops = 3;       // steer to the furthest node within this many hops along the plan f† calls reachable
   double stop_probability = 0.5;  // STOP when f†(x, x_g) says "connected" with this probability
   // A node counts as reachable (localised to, steered to) when f† says "connected" this surely;
@@ -51,36 +55,15 @@ struct PlanGraph {
   std::vector<float> squared_norms;     // ‖node‖², for the nearest-node searches
   ConnectivityGraph reversed_hops;      // SPTM: unit weights
   ConnectivityGraph reversed_weighted;  // ViNG: d_h weights
+  std::vector<Point2> node_positions;   // ground truth, for the oracle controller only (else empty)
   std::int32_t NearestNode(const float* x) const;  // by d_h
   // The k nearest nodes (any order) of each of `count` points, row after row: one matrix
   // product over the nodes for all of them, then a k-sized selection per point.
   std::vector<std::int32_t> NearestNodesOfEach(const float* xs, int count, int k) const;
 };
-// InputError when the embeddings do not match the graph or the graph is empty.
+// InputError when the embeddings (or the positions, when given) do not match the graph or the graph is empty.
 std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
-                                               int dim);
-
-// Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a
-// waypoint along the plan (the furthest f† calls reachable, as SPTM) with f†'s most likely motion;
-// when f† reaches none of the plan's first nodes (a view unlike the data's), move at random.
-class GraphPolicy : public Policy {
- public:
-  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan, GraphPolicyOptions options,
-              CollisionChecker::Options collision = {});
-  std::string name() const override { return options_.weighted ? "ving" : "sptm"; }
-  void Reset(const Observation& goal, const EpisodeContext& context) override;
-  Decision Act(const Observation& observation) override;
-  std::int32_t Localise(const Embedding& x) const;
-
- private:
-  std::shared_ptr<const LatentModel> model_;
-  std::shared_ptr<const PlanGraph> plan_;
-  GraphPolicyOptions options_;
-  CollisionChecker collision_;
-  Embedding goal_;
-  std::vector<float> to_goal_;  // plan cost from every node to the goal's node
-  std::mt19937_64 rng_{7};
-};
+                                               int dim, std::vector<Point2> node_positions = {});
 
 // Follows the true shortest path: turns towards the path's next corner and walks when facing
 // it; when the laser says the quantised heading would clip a corner, turns to the free heading
@@ -94,11 +77,16 @@ class OraclePolicy : public Policy {
     double stop_radius_m = 0.2;
     CollisionChecker::Options collision;
   };
+
   explicit OraclePolicy(Options options) : options_(options), collision_(options.collision) {}
   OraclePolicy() : OraclePolicy(Options{}) {}
   std::string name() const override { return "oracle"; }
+  const Options& options() const { return options_; }
   void Reset(const Observation& goal, const EpisodeContext& context) override;
   Decision Act(const Observation& observation) override;
+  // One step of the true shortest path towards `target`, never STOP: the oracle's own walk, and
+  // the paper's ViNG's controller between waypoints. Needs a Reset with the ground truth first.
+  Decision SteerTowards(const Observation& observation, const Point2& target);
 
  private:
   Options options_;
@@ -108,6 +96,37 @@ class OraclePolicy : public Policy {
   double detour_heading_ = 0.0;
   std::vector<double> blocked_headings_;
   Point2 blocked_at_;
+};
+
+// Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a
+// waypoint along the plan (the furthest f† calls reachable, as SPTM) with f†'s most likely motion;
+// when f† reaches none of the plan's first nodes (a view unlike the data's), move at random.
+// With the oracle controller the waypoint is the node waypoint_hops along the plan (past nodes
+// already within a step of the agent), walked to by the ground truth; STOP stays f†'s.
+class GraphPolicy : public Policy {
+ public:
+  // `controller`: the oracle controller's step sizes (its collision box is `collision`).
+  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan, GraphPolicyOptions options,
+              CollisionChecker::Options collision = {}, OraclePolicy::Options controller = {});
+  std::string name() const override {
+    return std::string(options_.weighted ? "ving" : "sptm") + (options_.oracle_controller ? "_oracle" : "");
+  }
+  void Reset(const Observation& goal, const EpisodeContext& context) override;
+  Decision Act(const Observation& observation) override;
+  std::int32_t Localise(const Embedding& x) const;
+
+ private:
+  Decision OracleWaypointStep(const Observation& observation, std::int32_t u, const std::vector<Action>& free);
+
+  std::shared_ptr<const LatentModel> model_;
+  std::shared_ptr<const PlanGraph> plan_;
+  GraphPolicyOptions options_;
+  CollisionChecker collision_;
+  Embedding goal_;
+  std::vector<float> to_goal_;  // plan cost from every node to the goal's node
+  std::mt19937_64 rng_{7};
+  OraclePolicy controller_;     // the oracle controller's walk (unused with f† steering)
+  EpisodeContext context_;
 };
 
 }  // namespace o4a::nav
