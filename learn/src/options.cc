@@ -1,7 +1,5 @@
 #include "o4a/learn/options.h"
 
-#include <cmath>
-
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/graph_builder.h"
@@ -181,7 +179,6 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
   if (!(turn_weight >= 0) || !(turn_lookahead_m > 0) || !(forward_step_m > 0) || !(rotate_step_deg > 0))
     return Fail(why, "train_geodesic: turn_weight >= 0, turn_lookahead_m > 0, sim's action sizes > 0");
   if (!IsPrecision(precision)) return Fail(why, "train_geodesic.precision must be auto, float32 or bfloat16");
-  if (!(input_noise >= 0 && std::isfinite(input_noise))) return Fail(why, "train_geodesic.input_noise must be >= 0");
   return true;
 }
 
@@ -195,7 +192,6 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
   o.turn_weight = c.GetDouble("train_geodesic.turn_weight", o.turn_weight);
   o.turn_lookahead_m = c.GetDouble("train_geodesic.turn_lookahead_m", o.turn_lookahead_m);
-  o.input_noise = c.GetDouble("train_geodesic.input_noise", o.input_noise);
   o.forward_step_m = c.GetDouble("sim.forward_step_m", o.forward_step_m);
   o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_geodesic.checkpoint_every", o.checkpoint_every));

@@ -7,8 +7,6 @@
 #include <functional>
 #include <sstream>
 
-#include <ATen/CPUGeneratorImpl.h>
-
 #include "embedding_rows.h"
 #include "heading_labels.h"
 #include "module_io.h"
@@ -160,9 +158,6 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   heading.turn_cost = o.turn_weight * info.step_distance;
   heading.lookahead_m = o.turn_lookahead_m;
   heading.steps = {o.forward_step_m, DegToRad(o.rotate_step_deg)};
-  if (o.input_noise > 0 && !(info.step_distance > 0))
-    throw InputError(bundle_dir + "/bundle.yaml", "step_distance",
-                     "is missing: train_geodesic.input_noise is in steps of d_h (run o4a train ik first)");
   if (o.turn_weight > 0 && !(info.step_distance > 0))
     throw InputError(bundle_dir + "/bundle.yaml", "step_distance",
                      "is missing: train_geodesic.turn_weight counts turns in steps of d_h (run o4a train ik first)");
@@ -255,17 +250,9 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
           }
         }
       }
-      torch::Tensor xs = EmbeddingRows(e, bs), xt = EmbeddingRows(e, bt);
-      if (o.input_noise > 0) {
-        // Drawn from a generator seeded by the checkpointed stream: a resumed run draws the same.
-        auto gen = at::detail::createCPUGenerator(rng.NextU64());
-        const double sd = o.input_noise * info.step_distance / std::sqrt(static_cast<double>(e.dim));
-        xs = xs + sd * torch::randn(xs.sizes(), gen);
-        xt = xt + sd * torch::randn(xt.sizes(), gen);
-      }
       const auto pred = [&] {
         const BFloat16Autocast autocast(bfloat16);
-        return net->forward(xs, xt).to(torch::kFloat32);
+        return net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt)).to(torch::kFloat32);
       }();
       // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
       const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);

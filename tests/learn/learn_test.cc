@@ -357,27 +357,6 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
     for (int k = 0; k < 32; ++k) largest = std::max(largest, std::abs(p_bf16[k] - p_f32[k]));
     EXPECT_GT(largest, 1e-3f);
   }
-  // Noise on p+'s inputs (train_geodesic.input_noise): training sees perturbed pairs, so it fits
-  // its own batches worse; the noise comes from the seeded stream, so a rerun is the same p+.
-  gopt.input_noise = 5.0;
-  EXPECT_THROW(TrainGeodesic(dir, e, g, gopt, false, nullptr), InputError);  // in steps of d_h: none known yet
-  BundleInfo with_step = ReadBundleInfo(dir);
-  with_step.step_distance = step;
-  WriteBundleInfo(dir, with_step);
-  const auto noisy = TrainGeodesic(dir, e, g, gopt, false, nullptr);
-  std::vector<float> p_noisy(32), p_noisy_again(32), p_plain(32);
-  Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_noisy.data());
-  TrainGeodesic(dir, e, g, gopt, false, nullptr);
-  Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_noisy_again.data());
-  EXPECT_EQ(p_noisy, p_noisy_again);
-  EXPECT_GT(noisy[0].final_loss, 1.5 * gs[0].final_loss);
-  gopt.input_noise = -1;
-  EXPECT_FALSE(gopt.IsValid(&why));
-  EXPECT_NE(why.find("input_noise"), std::string::npos);
-  gopt.input_noise = 0;
-  TrainGeodesic(dir, e, g, gopt, false, nullptr);
-  Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_plain.data());
-  EXPECT_NE(p_plain, p_noisy);
 
   // The bundle now holds every module; Eigen and libtorch heads agree.
   const auto full = Models::Load(dir);

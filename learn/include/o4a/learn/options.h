@@ -143,10 +143,6 @@ struct GeodesicTrainOptions {
   // the shortest path's point turn_lookahead_m on costs turn_weight × the bundle's step_distance.
   double turn_weight = 0.0;
   double turn_lookahead_m = 0.5;
-  // Gaussian noise on both of p+'s inputs while training, of expected norm this many actions' d_h
-  // (o4a's addition; 0 = the paper): navigation asks p+ about f(x, a) and a goal view, never
-  // exactly a training node.
-  double input_noise = 0.0;
   double forward_step_m = 0.25;  // the robot's action sizes (sim.*), to follow a path by its actions
   double rotate_step_deg = 15.0;
   int checkpoint_every = 500;
