@@ -1,7 +1,8 @@
 #!/usr/bin/python3
 """What O4A's stop rule could tell, read off an episode log (`o4a navigate eval` without --no-trace):
 d_h to the goal by distance to it, how well d_h (and p+, the least attractor of a step's candidates)
-tell a step within 1 m of the goal from one 1-2.5 m away, and what extra STOP rules would have given.
+tell a step within 1 m of the goal from one 1-2.5 m away, what extra STOP rules would have given, and
+whether the attractor could veto the STOPs made far from the goal (look-alikes of the goal view).
 "Also STOP when d_h + lam * p+ < T" only adds STOPs, so replaying the log is exact for it: an episode
 ends at the first step the rule fires, or as it ended. Distances are straight-line (the goal is near).
 
@@ -69,3 +70,22 @@ def replay(lam, threshold):
 print("also STOP when d_h + lam p+ < T: SR by lam (rows) and T (columns 4 5 6 7 8)")
 for lam in [0.1, 0.2, 0.3, 0.5]:
     print(lam, " ".join(f"{replay(lam, t):.3f}" for t in [4, 5, 6, 7, 8]))
+
+
+# A veto ("no STOP while the attractor is above V") cannot be replayed (the episode would go on), but
+# the STOPs it would have blocked can be counted: the least attractor of the last scored decision
+# before each STOP, by how far from the goal (geodesic, the episode's dtg) the STOP was made.
+stops = []
+for e in episodes:
+    if e["status"] != "reached":
+        continue
+    scored = [a for a in (least_attractor(e, k) for k in range(len(e["poses"]) - 1)) if a is not None]
+    if scored:
+        stops.append((e["dtg"], scored[-1]))
+within = [a for d, a in stops if d < 1]
+beyond = [a for d, a in stops if d >= 2]
+if within and beyond:
+    print(f"STOPs: {len(within)} within 1 m (median attractor before {statistics.median(within):.2f}), "
+          f"{len(beyond)} > 2 m away ({statistics.median(beyond):.2f})")
+    for v in [15, 20, 25, 30]:
+        print(f"veto above {v}: blocks {sum(a > v for a in within)} within 1 m, {sum(a > v for a in beyond)} > 2 m away")
