@@ -147,6 +147,8 @@ void GraphPolicy::Reset(const Observation& goal, const EpisodeContext& context) 
     O4A_CHECK(context.env != nullptr, "the oracle controller needs the ground truth");
     controller_.Reset(goal, context);
     context_ = context;
+    waypoint_ = -1;
+    waypoint_steps_ = 0;
   }
   goal_ = model_->Embed(goal.front, goal.back);
   const std::int32_t g = Localise(goal_);
@@ -224,13 +226,19 @@ Decision GraphPolicy::OracleWaypointStep(const Observation& observation, std::in
   const double reached_m = controller_.options().forward_step_m;
   const auto near = [&](std::int32_t v) { return Distance(here, plan_->node_positions[v]) <= reached_m; };
   // waypoint_hops along the plan, and on past nodes already within a step (the plan ends at the
-  // goal's node; its costs fall along it, so the walk ends).
-  std::int32_t w = u;
-  for (int hops = 0; hops < options_.waypoint_hops || near(w); ++hops) {
+  // goal's node; its costs fall along it, so the walk ends). The waypoint is kept until reached, then the view is localised again (ViNG replans at each
+  // waypoint): a view localised to two look-alikes in turn would otherwise turn to and fro.
+  // (A waypoint not reached within kWaypointSteps decisions is given up.)
+  constexpr int kWaypointSteps = 40;
+  const bool keep = waypoint_ >= 0 && !near(waypoint_) && waypoint_steps_ < kWaypointSteps;
+  std::int32_t w = keep ? waypoint_ : u;
+  for (int hops = 0; !keep && (hops < options_.waypoint_hops || near(w)); ++hops) {
     const std::int64_t edge = plan_->graph->NextEdgeTowards(to_goal_, w, !options_.weighted);
     if (edge < 0) break;
     w = plan_->graph->targets()[edge];
   }
+  waypoint_steps_ = keep ? waypoint_steps_ + 1 : 0;
+  waypoint_ = w;
   Decision d;
   if (near(w)) {  // at the plan's end and f† has not called STOP: look around
     d.action = free.back();

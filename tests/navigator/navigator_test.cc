@@ -380,6 +380,12 @@ TEST(Baselines, PapersVingWalksToItsWaypointsByTheGroundTruthAndStopsByFDagger) 
   const Decision first = ving.Act(world.Observe());
   EXPECT_EQ(first.why, "oracle controller towards node 11");  // 8 + 3 hops
   EXPECT_NE(first.action, Action::kForward);                   // facing away: it turns first
+  // The waypoint is kept until reached, wherever the view localises meanwhile (node 4 here).
+  world.Teleport({2, 5.2, kPi});
+  EXPECT_EQ(ving.Act(world.Observe()).why, "oracle controller towards node 11");
+  world.Teleport({3.75, 5, 0});  // node 11 reached: chosen again, 3 hops on
+  EXPECT_EQ(ving.Act(world.Observe()).why, "oracle controller towards node 14");
+  world.Teleport(spec.start);
   const EpisodeResult r = RunEpisode(world, ving, spec, EpisodeOptions{});
   EXPECT_EQ(r.status, NavStatus::kReached);
   EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);

@@ -102,7 +102,8 @@ class OraclePolicy : public Policy {
 // waypoint along the plan (the furthest f† calls reachable, as SPTM) with f†'s most likely motion;
 // when f† reaches none of the plan's first nodes (a view unlike the data's), move at random.
 // With the oracle controller the waypoint is the node waypoint_hops along the plan (past nodes
-// already within a step of the agent), walked to by the ground truth; STOP stays f†'s.
+// already within a step of the agent), walked to by the ground truth until reached, then chosen
+// again from where the view localises; STOP stays f†'s.
 class GraphPolicy : public Policy {
  public:
   // `controller`: the oracle controller's step sizes (its collision box is `collision`).
@@ -127,6 +128,8 @@ class GraphPolicy : public Policy {
   std::mt19937_64 rng_{7};
   OraclePolicy controller_;     // the oracle controller's walk (unused with f† steering)
   EpisodeContext context_;
+  std::int32_t waypoint_ = -1;  // the oracle controller's node, kept until reached
+  int waypoint_steps_ = 0;      // decisions spent walking to it
 };
 
 }  // namespace o4a::nav
