@@ -504,8 +504,9 @@ void AddNavigateCommands(CLI::App& app) {
     if (spec.family == MethodFamily::kGraphPlanner) {
       const auto o = GraphOptions(base, method);
       params = {{"nav.graph_stop_probability", 0.1, 0.99, o.stop_probability},
-                {"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability},
                 {"nav.graph_waypoint_hops", 1, 8, static_cast<double>(o.waypoint_hops)}};
+      // The oracle controller walks to its waypoints without asking f† whether they are reachable.
+      if (!o.oracle_controller) params.push_back({"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability});
     } else if (spec.family == MethodFamily::kPotential) {
       const auto o = nav::NavigatorOptions::FromConfig(base);
       params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},

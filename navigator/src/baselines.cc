@@ -171,14 +171,16 @@ Decision GraphPolicy::Act(const Observation& observation) {
     return d;
   }
   const auto free = FreeMotions(collision_, observation.scan);
-  std::int32_t u = Localise(x);
+  // A waypoint the oracle controller still walks to needs no localisation (a search over every node).
+  const bool walking = options_.oracle_controller && WalkingToWaypoint();
+  std::int32_t u = walking ? waypoint_ : Localise(x);
   if (!std::isfinite(to_goal_[u])) {
     d.action = RandomOf(free, rng_);
     d.why = "no plan from node " + std::to_string(u) + ": random motion";
     return d;
   }
   if (options_.oracle_controller) {
-    Decision step = OracleWaypointStep(observation, u, free);
+    Decision step = OracleWaypointStep(observation, u, walking);
     step.goal_distance = d.goal_distance;
     return step;
   }
@@ -220,19 +222,22 @@ Decision GraphPolicy::Act(const Observation& observation) {
   return d;
 }
 
-Decision GraphPolicy::OracleWaypointStep(const Observation& observation, std::int32_t u,
-                                         const std::vector<Action>& free) {
-  const Point2 here = context_.env->TruePose().position();
-  const double reached_m = controller_.options().forward_step_m;
-  const auto near = [&](std::int32_t v) { return Distance(here, plan_->node_positions[v]) <= reached_m; };
+bool GraphPolicy::WalkingToWaypoint() const {
+  constexpr int kWaypointSteps = 40;  // decisions after which a waypoint not reached is given up
+  return waypoint_ >= 0 && waypoint_steps_ < kWaypointSteps && !NearNode(waypoint_);
+}
+
+bool GraphPolicy::NearNode(std::int32_t v) const {
+  return Distance(context_.env->TruePose().position(), plan_->node_positions[v]) <= controller_.options().forward_step_m;
+}
+
+Decision GraphPolicy::OracleWaypointStep(const Observation& observation, std::int32_t u, bool keep) {
   // waypoint_hops along the plan, and on past nodes already within a step (the plan ends at the
-  // goal's node; its costs fall along it, so the walk ends). The waypoint is kept until reached, then the view is localised again (ViNG replans at each
-  // waypoint): a view localised to two look-alikes in turn would otherwise turn to and fro.
-  // (A waypoint not reached within kWaypointSteps decisions is given up.)
-  constexpr int kWaypointSteps = 40;
-  const bool keep = waypoint_ >= 0 && !near(waypoint_) && waypoint_steps_ < kWaypointSteps;
+  // goal's node; its costs fall along it, so the walk ends). The waypoint is kept until reached,
+  // then the view is localised again (ViNG replans at each waypoint): a view localised to two
+  // look-alikes in turn would otherwise turn to and fro.
   std::int32_t w = keep ? waypoint_ : u;
-  for (int hops = 0; !keep && (hops < options_.waypoint_hops || near(w)); ++hops) {
+  for (int hops = 0; !keep && (hops < options_.waypoint_hops || NearNode(w)); ++hops) {
     const std::int64_t edge = plan_->graph->NextEdgeTowards(to_goal_, w, !options_.weighted);
     if (edge < 0) break;
     w = plan_->graph->targets()[edge];
@@ -240,8 +245,8 @@ Decision GraphPolicy::OracleWaypointStep(const Observation& observation, std::in
   waypoint_steps_ = keep ? waypoint_steps_ + 1 : 0;
   waypoint_ = w;
   Decision d;
-  if (near(w)) {  // at the plan's end and f† has not called STOP: look around
-    d.action = free.back();
+  if (NearNode(w)) {  // at the plan's end and f† has not called STOP: look around
+    d.action = Action::kRotateRight;
     d.why = "at the goal's node " + std::to_string(w) + ": turning";
     return d;
   }

@@ -117,7 +117,10 @@ class GraphPolicy : public Policy {
   std::int32_t Localise(const Embedding& x) const;
 
  private:
-  Decision OracleWaypointStep(const Observation& observation, std::int32_t u, const std::vector<Action>& free);
+  // `keep`: walk on to the current waypoint (u is it); else choose one along the plan from node u.
+  Decision OracleWaypointStep(const Observation& observation, std::int32_t u, bool keep);
+  bool WalkingToWaypoint() const;        // the oracle controller's waypoint: kept, not reached yet
+  bool NearNode(std::int32_t v) const;   // the agent within a step of node v (the ground truth)
 
   std::shared_ptr<const LatentModel> model_;
   std::shared_ptr<const PlanGraph> plan_;
