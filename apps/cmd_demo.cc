@@ -194,13 +194,16 @@ void RunDemo(const DemoArgs& a) {
     r.max_steps = a.quick ? 150 : 500;
     r.threads = a.threads;
     r.set = a.set;
+    r.methods += ",ving_oracle";  // the paper's ViNG: its walk between waypoints is the ground truth's
+    r.data = data_path;
     r.out = out + "/navigation";
     RunNavigateEval(r);
   }
   const auto nav = ReadJson(out + "/navigation/navigation_report.json");
   log.End("navigation", "SR overall: O4A " + Fmt(J(nav, {"o4a", "overall", "sr"}), 3) + ", O4A with the graph's attractor " +
                             Fmt(J(nav, {"o4a_graph", "overall", "sr"}), 3) + ", ViNG " +
-                            Fmt(J(nav, {"ving", "overall", "sr"}), 3) + ", random " +
+                            Fmt(J(nav, {"ving", "overall", "sr"}), 3) + ", ViNG walked by the ground truth " +
+                            Fmt(J(nav, {"ving_oracle", "overall", "sr"}), 3) + ", random " +
                             Fmt(J(nav, {"random", "overall", "sr"}), 3) + ", oracle " +
                             Fmt(J(nav, {"oracle", "overall", "sr"}), 3));
 
@@ -237,7 +240,7 @@ void RunDemo(const DemoArgs& a) {
 
   log.Begin("index.md");
   const double o4a_sr = J(nav, {"o4a", "overall", "sr"}), o4a_graph_sr = J(nav, {"o4a_graph", "overall", "sr"}),
-               ving_sr = J(nav, {"ving", "overall", "sr"}),
+               ving_sr = J(nav, {"ving", "overall", "sr"}), ving_oracle_sr = J(nav, {"ving_oracle", "overall", "sr"}),
                random_sr = J(nav, {"random", "overall", "sr"}), oracle_spl = J(nav, {"oracle", "overall", "spl"});
   std::ostringstream md;
   md << "# o4a demo on `" << map << "`" << (a.quick ? " (--quick)" : "") << "\n\n"
@@ -250,8 +253,9 @@ void RunDemo(const DemoArgs& a) {
      << Fmt(J(iso, {"topology", "found_b1"}), 3) << " of the map's " << Fmt(J(iso, {"topology", "expected_b1"}), 3)
      << " holes (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
-     << " % for the ViNG-like graph planner and " << Fmt(100 * random_sr, 3) << " % for a random walk with an oracle "
-     << "stop; O4A's potential with its attractor read off the graph instead of p+ (`o4a_graph`, o4a's variant, which "
+     << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3) << " % when the ground truth walks it "
+     << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3)
+     << " % for a random walk with an oracle stop; O4A's potential with its attractor read off the graph instead of p+ (`o4a_graph`, o4a's variant, which "
      << "needs the graph at run time) in " << Fmt(100 * o4a_graph_sr, 3) << " %; the shortest-path oracle's SPL is "
      << Fmt(oracle_spl, 2) << ". "
      << (o4a_sr >= 0.85 ? "This reproduces the paper's story." :
