@@ -7,6 +7,7 @@
 
 #include "o4a/core/errors.h"
 #include "o4a/core/hdf5_file.h"
+#include "o4a/core/pose.h"
 
 namespace o4a {
 
@@ -54,6 +55,13 @@ ConnectivityGraph ConnectivityGraph::Reversed(bool unit_weights) const {
     std::swap(e.source, e.target);
     if (unit_weights) e.weight = 1.0f;
   }
+  return ConnectivityGraph(num_nodes_, std::move(edges));
+}
+
+ConnectivityGraph ConnectivityGraph::WithMotionClosuresWeighed(double factor) const {
+  std::vector<GraphEdge> edges = Edges();
+  for (auto& e : edges)
+    if (!e.chain && e.action != static_cast<std::int8_t>(Action::kStop)) e.weight *= static_cast<float>(factor);
   return ConnectivityGraph(num_nodes_, std::move(edges));
 }
 

@@ -179,6 +179,7 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
   if (!(turn_weight >= 0) || !(turn_lookahead_m > 0) || !(forward_step_m > 0) || !(rotate_step_deg > 0))
     return Fail(why, "train_geodesic: turn_weight >= 0, turn_lookahead_m > 0, sim's action sizes > 0");
   if (!IsPrecision(precision)) return Fail(why, "train_geodesic.precision must be auto, float32 or bfloat16");
+  if (!(motion_closure_factor >= 1)) return Fail(why, "train_geodesic.motion_closure_factor must be >= 1");
   return true;
 }
 
@@ -190,6 +191,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.precision = c.GetString("train_geodesic.precision", o.precision);
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
+  o.motion_closure_factor = c.GetDouble("train_geodesic.motion_closure_factor", o.motion_closure_factor);
   o.turn_weight = c.GetDouble("train_geodesic.turn_weight", o.turn_weight);
   o.turn_lookahead_m = c.GetDouble("train_geodesic.turn_lookahead_m", o.turn_lookahead_m);
   o.forward_step_m = c.GetDouble("sim.forward_step_m", o.forward_step_m);

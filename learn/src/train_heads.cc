@@ -152,6 +152,11 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   TuneAllocatorForTraining();
   BundleInfo info = ReadBundleInfo(bundle_dir);
   CheckInputs(e, g, info);
+  // The distances p+ learns: d_G on the graph as built (the paper) or with its motion closures
+  // weighed as o4a_graph's attractor weighs them.
+  ConnectivityGraph reweighted;
+  if (o.motion_closure_factor != 1.0) reweighted = g.WithMotionClosuresWeighed(o.motion_closure_factor);
+  const ConnectivityGraph& labels = o.motion_closure_factor != 1.0 ? reweighted : g;
   std::int32_t n_components = 0;
   const auto component = g.WeakComponents(&n_components);
   HeadingLabelOptions heading;
@@ -189,7 +194,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
     // a goal: Dijkstra on the reversed graph gives every node's distance *to* it, so the
     // first argument — the candidate waypoint when navigating — sees every node, not only the
     // few sources of a round.
-    const ConnectivityGraph reversed = g.Reversed();
+    const ConnectivityGraph reversed = labels.Reversed();
     std::vector<std::int64_t> sources;
     std::vector<std::vector<float>> dist;
     int round = -1;
@@ -199,8 +204,8 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       dist.clear();
       for (int s = 0; s < o.sources; ++s) {
         const std::int64_t src = begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
-        auto d = (s % 2 ? reversed : g).Dijkstra(static_cast<std::int32_t>(src));
-        if (s % 2) AddTurnsTowardsGoal(g, heading, &d);
+        auto d = (s % 2 ? reversed : labels).Dijkstra(static_cast<std::int32_t>(src));
+        if (s % 2) AddTurnsTowardsGoal(labels, heading, &d);
         else AddTurnsFromSource(reversed, static_cast<std::int32_t>(src), heading, &d);
         sources.push_back(src);
         dist.emplace_back(d.begin() + begin, d.begin() + end);

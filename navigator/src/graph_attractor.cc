@@ -13,14 +13,8 @@ std::shared_ptr<const AttractorGraph> MakeAttractorGraph(std::shared_ptr<const P
     throw InputError("nav.graph_attractor_motion_factor", std::to_string(motion_closure_factor), "must be >= 1");
   if (neighbours < 1)
     throw InputError("nav.graph_attractor_neighbours", std::to_string(neighbours), "must be >= 1");
-  std::vector<GraphEdge> edges = plan->graph->Edges();
-  for (auto& e : edges) {
-    if (!e.chain && e.action != static_cast<std::int8_t>(Action::kStop))
-      e.weight *= static_cast<float>(motion_closure_factor);
-    std::swap(e.source, e.target);
-  }
   auto out = std::make_shared<AttractorGraph>();
-  out->reversed = ConnectivityGraph(plan->graph->num_nodes(), std::move(edges));
+  out->reversed = plan->graph->WithMotionClosuresWeighed(motion_closure_factor).Reversed();
   out->neighbours = neighbours;
   out->plan = std::move(plan);
   return out;

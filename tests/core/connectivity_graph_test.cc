@@ -48,6 +48,21 @@ TEST(ConnectivityGraph, DijkstraFollowsDirectedEdges) {
   EXPECT_NE(labels[0], labels[4]);
 }
 
+TEST(ConnectivityGraph, MotionClosuresWeighedLeaveChainAndStopClosures) {
+  // The shortcut 0 → 3 stands for a FORWARD: weighed 2 × it loses to the chain; a STOP closure keeps its weight.
+  const auto g = ConnectivityGraph(5, {{0, 1, 1.0f, 1, true},
+                                       {1, 2, 1.0f, 1, true},
+                                       {2, 3, 1.0f, 2, true},
+                                       {0, 3, 2.5f, 1, false},
+                                       {3, 4, 0.5f, 0, false}});
+  const auto w = g.WithMotionClosuresWeighed(2.0);
+  ASSERT_EQ(w.num_edges(), g.num_edges());
+  const auto d = w.Dijkstra(0);
+  EXPECT_FLOAT_EQ(d[3], 3.0f);  // the chain now (the shortcut weighs 5)
+  EXPECT_FLOAT_EQ(d[4], 3.5f);  // the STOP closure's 0.5 unchanged
+  EXPECT_FLOAT_EQ(g.Dijkstra(0)[3], 2.5f);
+}
+
 TEST(ConnectivityGraph, NextEdgeTowardsFollowsTheShortestPathAndEnds) {
   const auto g = Sample();
   const auto to_3 = g.Reversed().Dijkstra(3);  // every node's distance to node 3

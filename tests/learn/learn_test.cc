@@ -3,9 +3,11 @@
 // round-trip, and bad bundles are rejected.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <numeric>
 #include <unistd.h>
 
 #include "o4a/core/config.h"
@@ -357,6 +359,32 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
     for (int k = 0; k < 32; ++k) largest = std::max(largest, std::abs(p_bf16[k] - p_f32[k]));
     EXPECT_GT(largest, 1e-3f);
   }
+  // Labels on the graph with its motion closures weighed (train_geodesic.motion_closure_factor):
+  // the detours the factor forces lengthen d_G, and p+ follows.
+  const auto mean_prediction = [&] {
+    const auto p = Models::Load(dir);
+    std::vector<float> out(e.num / 2);
+    p->Geodesic(0, e.row(0), e.row(e.num / 2), static_cast<int>(out.size()), out.data());
+    return std::accumulate(out.begin(), out.end(), 0.0) / out.size();
+  };
+  const auto mean_distance = [&](const ConnectivityGraph& graph) {
+    const auto d = graph.Dijkstra(0);
+    double sum = 0;
+    int count = 0;
+    for (float v : d)
+      if (std::isfinite(v)) sum += v, ++count;
+    return sum / count;
+  };
+  const double plain_mean = mean_prediction();
+  const ConnectivityGraph weighed = g.WithMotionClosuresWeighed(8.0);
+  ASSERT_GT(mean_distance(weighed), 1.1 * mean_distance(g));
+  gopt.motion_closure_factor = 8.0;
+  TrainGeodesic(dir, e, g, gopt, false, nullptr);
+  EXPECT_GT(mean_prediction(), 1.1 * plain_mean);
+  gopt.motion_closure_factor = 0.5;
+  EXPECT_FALSE(gopt.IsValid(&why));
+  EXPECT_NE(why.find("motion_closure_factor"), std::string::npos);
+  gopt.motion_closure_factor = 1.0;
 
   // The bundle now holds every module; Eigen and libtorch heads agree.
   const auto full = Models::Load(dir);

@@ -37,6 +37,9 @@ class ConnectivityGraph {
   // Every edge turned around (paths *to* a node are paths from it in the reverse), with
   // unit weights when `unit_weights` (hop counts).
   ConnectivityGraph Reversed(bool unit_weights = false) const;
+  // The closures that stand for a motion (neither chain edges nor STOP closures) weighed `factor`
+  // times: f† names a closure's motion rightly far less often than "the same view" (docs/LEARNING.md).
+  ConnectivityGraph WithMotionClosuresWeighed(double factor) const;
   // Shortest-path lengths from `source` along directed edges (+inf when unreachable).
   std::vector<float> Dijkstra(std::int32_t source) const;
   // u's next edge on a shortest path, given every node's distance `to` the path's end (Dijkstra

@@ -139,6 +139,9 @@ struct GeodesicTrainOptions {
   std::string precision = "float32";
   int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
   int resample_every = 250;  // steps between fresh sources
+  // p+'s labels on the graph with its motion closures weighed this many times (o4a's addition;
+  // 1 = the graph as built, the paper; o4a_graph's attractor uses nav.graph_attractor_motion_factor).
+  double motion_closure_factor = 1.0;
   // Heading-aware labels (o4a's addition; 0 = d_G, the paper): each rotation step that faces
   // the shortest path's point turn_lookahead_m on costs turn_weight × the bundle's step_distance.
   double turn_weight = 0.0;
