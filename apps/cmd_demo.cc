@@ -254,9 +254,9 @@ void RunDemo(const DemoArgs& a) {
      << " holes (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
      << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3) << " % when the ground truth walks it "
-     << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3)
-     << " % for a random walk with an oracle stop; O4A's potential with its attractor read off the graph instead of p+ (`o4a_graph`, o4a's variant, which "
-     << "needs the graph at run time) in " << Fmt(100 * o4a_graph_sr, 3) << " %; the shortest-path oracle's SPL is "
+     << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3) << " % for a random walk "
+     << "with an oracle stop; O4A's potential with its attractor read off the graph instead of p+ (`o4a_graph`, o4a's "
+     << "variant, which needs the graph at run time) in " << Fmt(100 * o4a_graph_sr, 3) << " %; the shortest-path oracle's SPL is "
      << Fmt(oracle_spl, 2) << ". "
      << (o4a_sr >= 0.85 ? "This reproduces the paper's story." :
                           "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "

@@ -1,8 +1,9 @@
 #!/usr/bin/python3
 """What O4A's stop rule could tell, read off an episode log (`o4a navigate eval` without --no-trace):
 d_h to the goal by distance to it, how well d_h (and p+, the least attractor of a step's candidates)
-tell a step within 1 m of the goal from one 1-2.5 m away, what extra STOP rules would have given, and
-whether the attractor could veto the STOPs made far from the goal (look-alikes of the goal view).
+tell a step within 1 m of the goal from one 1-2.5 m away, what extra STOP rules would have given,
+whether the attractor could veto the STOPs made far from the goal (look-alikes of the goal view), and
+how the STOPs 1-2 m short were made (how far out, after a turn or not).
 "Also STOP when d_h + lam * p+ < T" only adds STOPs, so replaying the log is exact for it: an episode
 ends at the first step the rule fires, or as it ended. Distances are straight-line (the goal is near).
 
@@ -89,3 +90,13 @@ if within and beyond:
           f"{len(beyond)} > 2 m away ({statistics.median(beyond):.2f})")
     for v in [15, 20, 25, 30]:
         print(f"veto above {v}: blocks {sum(a > v for a in within)} within 1 m, {sum(a > v for a in beyond)} > 2 m away")
+
+
+# The near misses: STOPs 1-2 m short (geodesic), how far out, and whether the decision before the STOP
+# turned (the view swinging onto the goal view's heading) rather than moved.
+TURNS = (2, 3)  # Action ids: kRotateLeft, kRotateRight (the log's last action is the STOP)
+short = [e for e in episodes if e["status"] == "reached" and 1 <= e["dtg"] < 2]
+if short:
+    print(f"STOPs 1-2 m short: {len(short)}; within 1.1 m {sum(e['dtg'] < 1.1 for e in short)}, "
+          f"within 1.25 m {sum(e['dtg'] < 1.25 for e in short)}; right after a turn "
+          f"{sum(len(e['actions']) > 1 and e['actions'][-2] in TURNS for e in short)}")

@@ -109,7 +109,7 @@ train_geodesic:
   precision: auto          # bfloat16 matrix products where the CPU has AVX512-BF16 (3.6× faster here) | float32 | bfloat16
   sources: 64
   resample_every: 250
-  motion_closure_factor: 1  # labels on the graph with its motion closures weighed this many times (o4a's addition,
+  motion_closure_factor: 1 # labels on the graph with its motion closures weighed this many times (o4a's addition,
                            # 1 = the graph as built, the paper; o4a_graph weighs them nav.graph_attractor_motion_factor)
   turn_weight: 0           # heading-aware labels (o4a's addition, 0 = d_G, the paper): + this many steps of d_h per
                            # rotation step that faces the shortest path's point turn_lookahead_m on (docs/LEARNING.md)
