@@ -54,6 +54,16 @@ learn::LocalTrainSummary RunLocal(const TrainArgs& a, const Config& config, cons
   return summary;
 }
 
+// bundle.yaml's config keeps what train local ran with; a later stage run with other settings
+// (--config, --set) records its own section there, so the bundle says how each module was trained.
+void RecordStageConfig(const std::string& bundle, const Config& config, const std::string& section) {
+  auto info = learn::ReadBundleInfo(bundle);
+  Config recorded = Config::FromString(info.config_yaml, bundle + "/bundle.yaml");
+  recorded.CopySection(config, section);
+  info.config_yaml = recorded.ToYaml();
+  learn::WriteBundleInfo(bundle, info);
+}
+
 void RunIk(const TrainArgs& a, const Config& config, const std::string& bundle, const Embeddings& e,
            const DatasetReader& data) {
   auto options = learn::IkRefineOptions::FromConfig(config);
@@ -61,6 +71,7 @@ void RunIk(const TrainArgs& a, const Config& config, const std::string& bundle, 
   ProgressBar bar("train ik", std::cerr, IsTerminal(std::cerr));
   const auto s = learn::RefineInverseKinematics(bundle, e, data, options, a.resume, bar.AsCallback());
   bar.Finish();
+  RecordStageConfig(bundle, config, "train_ik");
   std::cout << "train " << s.BriefReport() << "\n";
 }
 
@@ -71,6 +82,7 @@ void RunFk(const TrainArgs& a, const Config& config, const std::string& bundle, 
   ProgressBar bar("train fk", std::cerr, IsTerminal(std::cerr));
   const auto s = learn::TrainForwardKinematics(bundle, e, g, options, a.resume, bar.AsCallback());
   bar.Finish();
+  RecordStageConfig(bundle, config, "train_fk");
   std::cout << "train " << s.BriefReport() << "\n";
 }
 
@@ -81,6 +93,7 @@ void RunGeodesic(const TrainArgs& a, const Config& config, const std::string& bu
   ProgressBar bar("train geodesic", std::cerr, IsTerminal(std::cerr));
   const auto all = learn::TrainGeodesic(bundle, e, g, options, a.resume, bar.AsCallback());
   bar.Finish();
+  RecordStageConfig(bundle, config, "train_geodesic");
   for (const auto& s : all) std::cout << "train " << s.BriefReport() << "\n";
 }
 

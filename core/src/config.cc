@@ -128,14 +128,29 @@ void Config::Override(const std::string& key, const std::string& value) {
   node[parts.back()] = parsed;
 }
 
-void Config::AddMissing(const Config& defaults, const std::string& section) {
-  const YAML::Node from = Find(defaults.impl_->root, section);
+namespace {
+// Applies `write(key, value)` to every leaf key of `source` under `section`.
+template <typename Write>
+void ForEachLeaf(const YAML::Node& source, const std::string& section, const Write& write) {
+  const YAML::Node from = Find(source, section);
   if (!from.IsDefined() || !from.IsMap()) return;
   for (const auto& kv : from) {
     const std::string key = section + "." + kv.first.as<std::string>();
-    if (kv.second.IsMap()) AddMissing(defaults, key);
-    else if (!Has(key)) Override(key, YAML::Dump(kv.second));
+    if (kv.second.IsMap()) ForEachLeaf(source, key, write);
+    else write(key, YAML::Dump(kv.second));
   }
+}
+}  // namespace
+
+void Config::AddMissing(const Config& defaults, const std::string& section) {
+  ForEachLeaf(defaults.impl_->root, section, [this](const std::string& key, const std::string& value) {
+    if (!Has(key)) Override(key, value);
+  });
+}
+
+void Config::CopySection(const Config& from, const std::string& section) {
+  ForEachLeaf(from.impl_->root, section,
+              [this](const std::string& key, const std::string& value) { Override(key, value); });
 }
 
 bool Config::Has(const std::string& key) const { return Find(impl_->root, key).IsDefined(); }

@@ -91,7 +91,11 @@ assert len(graph.findall("g:node", ns)) == 300
 assert len(graph.findall("g:edge", ns)) >= 295  # at least the chain
 PY
 "$O4A" train fk --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" >/dev/null 2>&1
-"$O4A" train geodesic --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" >/dev/null 2>&1
+"$O4A" train geodesic --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --graph "$OUT/graph.h5" \
+  --set train_geodesic.steps=61 >/dev/null 2>&1
+# bundle.yaml records the settings p+ was trained with, not only train local's.
+sed -n '/^  train_geodesic:/,/^  [a-z_]*:$/p' "$OUT/full/bundle.yaml" | grep -q "steps: 61" \
+  || fail "bundle.yaml does not record train geodesic's --set"
 grep -q "geodesic: \[apartment\]" "$OUT/full/bundle.yaml" || fail "bundle lacks the geodesic regressor"
 grep -q "fk: true" "$OUT/full/bundle.yaml" || fail "bundle lacks the forward kinematics"
 

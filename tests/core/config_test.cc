@@ -53,6 +53,17 @@ TEST(Config, AddMissingKeepsWhatIsSetAndAddsTheRest) {
   old.AddMissing(defaults, "no_such_section");
 }
 
+TEST(Config, CopySectionOverwritesOneSectionOnly) {
+  Config bundle = Config::FromString("train_geodesic:\n  steps: 8000\n  sources: 64\nnav:\n  buffer_size: 500\n", "b");
+  const Config used =
+      Config::FromString("train_geodesic:\n  steps: 48000\n  new_key: 3\nnav:\n  buffer_size: 1000\n", "u");
+  bundle.CopySection(used, "train_geodesic");
+  EXPECT_EQ(bundle.GetInt("train_geodesic.steps", 0), 48000);
+  EXPECT_EQ(bundle.GetInt("train_geodesic.new_key", 0), 3);
+  EXPECT_EQ(bundle.GetInt("train_geodesic.sources", 0), 64);  // a key `used` lacks stays
+  EXPECT_EQ(bundle.GetInt("nav.buffer_size", 0), 500);        // other sections untouched
+}
+
 TEST(Config, WrongTypeNamesTheKey) {
   const Config c = Config::FromString("sim:\n  image_width: wide\n", "cfg.yaml");
   try {

@@ -28,6 +28,9 @@ class Config {
   // Copies the keys of `defaults` under `section` ("train_ik") that this config lacks: a
   // config saved before a section existed (an older bundle's) gains its defaults.
   void AddMissing(const Config& defaults, const std::string& section);
+  // Copies every key of `from` under `section`, overwriting: a bundle records the settings
+  // a later stage (train fk, train geodesic) ran with.
+  void CopySection(const Config& from, const std::string& section);
   double GetDouble(const std::string& key, double fallback) const;
   long long GetInt(const std::string& key, long long fallback) const;
   bool GetBool(const std::string& key, bool fallback) const;
