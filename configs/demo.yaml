@@ -20,6 +20,9 @@ collect:
   waypoint_min_m: 1.0
   waypoint_max_m: 5.0
   planning_margin_m: 0.08
+  wall_waypoint_prob: 0.0  # waypoints drawn from the band along the walls (o4a's addition; goals lie there too)
+  wall_band_m: 0.25        # the band: clearance within this of the planning margin's
+  arrival_turn_prob: 0.0   # on reaching a waypoint, turn to a random heading (o4a's addition)
   seed: 0
 model:
   encoder: small           # small (CPU, 64x64) | resnet18 (paper §IV-A, 96x96)

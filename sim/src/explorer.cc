@@ -15,8 +15,11 @@ namespace o4a::sim {
 bool ExplorerOptions::IsValid(std::string* why) const {
   if (steps < 2 || !(random_action_prob >= 0 && random_action_prob <= 1) ||
       !(waypoint_min_m >= 0 && waypoint_max_m > waypoint_min_m) || !(planning_margin_m >= 0) ||
-      !(heading_tolerance_deg > 0)) {
-    if (why) *why = "explorer: steps >= 2, random_action_prob in [0,1], 0 <= waypoint_min_m < waypoint_max_m";
+      !(heading_tolerance_deg > 0) || !(wall_waypoint_prob >= 0 && wall_waypoint_prob <= 1) || !(wall_band_m > 0) ||
+      !(arrival_turn_prob >= 0 && arrival_turn_prob <= 1)) {
+    if (why)
+      *why = "explorer: steps >= 2, random_action_prob, wall_waypoint_prob and arrival_turn_prob in [0,1], "
+             "0 <= waypoint_min_m < waypoint_max_m, wall_band_m > 0";
     return false;
   }
   return true;
@@ -38,6 +41,9 @@ CollectOptions CollectOptions::FromConfig(const Config& c) {
   o.explorer.waypoint_min_m = c.GetDouble("collect.waypoint_min_m", o.explorer.waypoint_min_m);
   o.explorer.waypoint_max_m = c.GetDouble("collect.waypoint_max_m", o.explorer.waypoint_max_m);
   o.explorer.planning_margin_m = c.GetDouble("collect.planning_margin_m", o.explorer.planning_margin_m);
+  o.explorer.wall_waypoint_prob = c.GetDouble("collect.wall_waypoint_prob", o.explorer.wall_waypoint_prob);
+  o.explorer.wall_band_m = c.GetDouble("collect.wall_band_m", o.explorer.wall_band_m);
+  o.explorer.arrival_turn_prob = c.GetDouble("collect.arrival_turn_prob", o.explorer.arrival_turn_prob);
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "collect", why);
   return o;
@@ -57,7 +63,10 @@ NavigableSpace PlanningSpace(const World& world, const ExplorerOptions& options)
 
 namespace {
 
-Point2 RandomNavigablePoint(const NavigableSpace& space, Rng& rng, const Point2* near, double radius) {
+// A navigable point (within `radius` of `near` when given); with `max_clearance`, one whose
+// cell lies at most that far from a wall.
+Point2 RandomNavigablePoint(const NavigableSpace& space, Rng& rng, const Point2* near, double radius,
+                            double max_clearance = kUnreachable) {
   const GridGeometry& g = space.geometry;
   for (int attempt = 0; attempt < 2000; ++attempt) {
     Point2 p;
@@ -67,8 +76,11 @@ Point2 RandomNavigablePoint(const NavigableSpace& space, Rng& rng, const Point2*
       p = {g.origin.x + rng.Uniform() * g.width * g.resolution,
            g.origin.y + rng.Uniform() * g.height * g.resolution};
     }
-    if (space.IsNavigable(p)) return p;
+    int cx, cy;
+    g.ToCell(p, &cx, &cy);
+    if (space.IsNavigable(cx, cy) && space.clearance[g.Index(cx, cy)] <= max_clearance) return p;
   }
+  if (max_clearance < kUnreachable) return RandomNavigablePoint(space, rng, near, radius);
   // Tiny spaces: scan for any navigable cell.
   for (int cy = 0; cy < g.height; ++cy)
     for (int cx = 0; cx < g.width; ++cx)
@@ -96,10 +108,16 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
   int steps_on_goal = 0, budget = 0;
   const double tolerance = DegToRad(options.heading_tolerance_deg);
 
+  bool turning = false, turned_here = false;
+  double turn_to = 0;
   auto pick_goal = [&]() {
     const Point2 here = sim.TruePose().position();
+    // Waypoints along the walls: the planning space's own cells there are few, and goals lie there too.
+    const bool by_wall = options.wall_waypoint_prob > 0 && rng.Bernoulli(options.wall_waypoint_prob);
+    const double max_clearance = by_wall ? start_space.agent_radius + options.wall_band_m : kUnreachable;
+    turned_here = false;
     for (int attempt = 0; attempt < 20; ++attempt) {
-      goal = RandomNavigablePoint(start_space, rng, &here, options.waypoint_max_m);
+      goal = RandomNavigablePoint(start_space, rng, &here, options.waypoint_max_m, max_clearance);
       field = planner.FieldFrom(goal, options.waypoint_max_m * 1.5);
       const double d = field.At(here);
       if (d >= options.waypoint_min_m && d <= options.waypoint_max_m) break;
@@ -121,7 +139,17 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
       out.actions.push_back(kNoAction);
       break;
     }
-    if (!have_goal || Distance(pose.position(), goal) < 0.3 || steps_on_goal > budget) pick_goal();
+    const bool arrived = have_goal && Distance(pose.position(), goal) < 0.3;
+    if (turning && std::abs(WrapAngle(turn_to - pose.theta)) <= tolerance) {
+      turning = false;
+      turned_here = true;
+    }
+    if (arrived && !turning && !turned_here && options.arrival_turn_prob > 0 &&
+        rng.Bernoulli(options.arrival_turn_prob)) {
+      turning = true;  // look another way from here before going on
+      turn_to = rng.Uniform(-kPi, kPi);
+    }
+    if (!turning && (!have_goal || arrived || steps_on_goal > budget)) pick_goal();
     ++steps_on_goal;
     Action action = Action::kRotateLeft;
     const bool forward_free = !sim.ForwardCollides(pose);
@@ -130,6 +158,8 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
       action = pick == 0 && forward_free ? Action::kForward
                : pick == 1               ? Action::kRotateLeft
                                          : Action::kRotateRight;
+    } else if (turning) {
+      action = WrapAngle(turn_to - pose.theta) > 0 ? Action::kRotateLeft : Action::kRotateRight;
     } else if (have_goal) {
       const Point2 next = field.NextWaypoint(pose.position());
       const double want = std::atan2(next.y - pose.y, next.x - pose.x);

@@ -95,5 +95,40 @@ TEST(Explorer, PosesFollowTheRecordedActionsWithoutCollisions) {
   EXPECT_GT(travelled, 15.0);  // it explores rather than spinning in place
 }
 
+// Fraction of frames, over a few trajectories, whose position lies within `band` of a wall.
+double NearWallFraction(const World& world, const ExplorerOptions& o, double band) {
+  const NavigableSpace planning = PlanningSpace(world, o);
+  const GridGeometry& g = world.space().geometry;
+  int near = 0, total = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    Rng rng(seed);
+    for (const Pose2& p : ExploreTrajectory(world, planning, o, rng).poses) {
+      int cx, cy;
+      g.ToCell(p.position(), &cx, &cy);
+      near += world.space().clearance[g.Index(cx, cy)] < band;
+      ++total;
+    }
+  }
+  return static_cast<double>(near) / total;
+}
+
+TEST(Explorer, WallWaypointsAndArrivalTurnsCoverTheWalls) {
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
+  ExplorerOptions plain;
+  plain.steps = 300;
+  ExplorerOptions seeking = plain;
+  seeking.wall_waypoint_prob = 1.0;
+  seeking.arrival_turn_prob = 1.0;
+  const double before = NearWallFraction(world, plain, 0.45), after = NearWallFraction(world, seeking, 0.45);
+  EXPECT_GT(after, 1.5 * before) << before << " -> " << after;
+  EXPECT_GT(after, 0.3);
+
+  ExplorerOptions bad = plain;
+  bad.arrival_turn_prob = 1.5;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("arrival_turn_prob"), std::string::npos) << why;
+}
+
 }  // namespace
 }  // namespace o4a::sim

@@ -1,6 +1,7 @@
 #pragma once
 // Data collection: trajectories that wander between random nearby waypoints along
-// shortest paths, with random actions mixed in (globally sub-optimal, as in the paper).
+// shortest paths, with random actions mixed in (globally sub-optimal, as in the paper),
+// optionally seeking the walls and turning on the spot to cover every heading.
 #include <cstdint>
 #include <string>
 
@@ -22,6 +23,12 @@ struct ExplorerOptions {
   double waypoint_max_m = 5.0;
   double planning_margin_m = 0.08;  // keep this far beyond the agent radius from walls
   double heading_tolerance_deg = 8.0;
+  // Coverage of the poses an episode's goal can take (any navigable cell, any heading;
+  // BENCHMARKS.md, session 17): a waypoint is drawn from the band along the walls with this
+  // probability, and on reaching one the explorer turns to a random heading with this one.
+  double wall_waypoint_prob = 0.0;
+  double wall_band_m = 0.25;        // the band: clearance within this of the planning margin's
+  double arrival_turn_prob = 0.0;
   bool IsValid(std::string* why) const;
 };
 
