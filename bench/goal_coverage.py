@@ -1,11 +1,12 @@
 #!/usr/bin/python3
 """How well a dataset covers the goals of navigation episodes, and how O4A fares by coverage.
 
-    /usr/bin/python3 bench/goal_coverage.py DATA.h5 MAP.yaml EPISODES.jsonl [EPISODES.jsonl ...]
+    /usr/bin/python3 bench/goal_coverage.py DATA.h5 MAP.yaml EPISODES.jsonl [EPISODES.jsonl ...] [--method NAME]
 
 For every episode's goal pose it counts the dataset frames within 0.5 m and 30 degrees (the
 views h has seen of that place, looking that way) and the goal's clearance from the walls, then
-prints, by coverage and by clearance, the share of goals and the success rate the log records.
+prints, by coverage and by clearance, the share of goals and the success rate the log records
+for one method (o4a unless --method names another).
 The success rates mean something only for a log of a bundle trained on DATA.h5; the coverage
 columns hold for any log with the same episodes (same map, seed and episodes per bin).
 Reads ground-truth poses, so it belongs to the analysis side, never to learn/.
@@ -39,6 +40,11 @@ def read_map(yaml_path):
 
 
 def main(argv):
+    method = "o4a"
+    if "--method" in argv:
+        k = argv.index("--method")
+        method = argv[k + 1]
+        argv = argv[:k] + argv[k + 2:]
     if len(argv) < 4:
         sys.exit(__doc__)
     data, map_yaml, logs = argv[1], argv[2], argv[3:]
@@ -48,9 +54,9 @@ def main(argv):
             sys.exit(f"{data}: expected one environment, found {len(envs)}")
         poses = f[f"envs/{envs[0]}/gt/pose"][:]
     walls = read_map(map_yaml)
-    episodes = [json.loads(line) for path in logs for line in open(path)]
+    episodes = [e for path in logs for e in map(json.loads, open(path)) if e["method"] == method]
     if not episodes:
-        sys.exit("no episodes in " + ", ".join(logs))
+        sys.exit(f"no {method} episodes in " + ", ".join(logs))
     counts, clearance, success, very_hard = [], [], [], []
     for e in episodes:
         gx, gy, gt = e["goal"]
@@ -61,7 +67,7 @@ def main(argv):
         success.append(e["success"])
         very_hard.append(e["bin"] == "very_hard")
     counts, clearance, success, very_hard = map(np.array, (counts, clearance, success, very_hard))
-    print(f"{data}: {len(poses)} frames; {len(episodes)} goals from {', '.join(logs)}")
+    print(f"{data}: {len(poses)} frames; {len(episodes)} {method} goals from {', '.join(logs)}")
     print(f"frames within {RADIUS_M} m and {HEADING_DEG:.0f} deg of a goal: median {np.median(counts):.0f}, "
           f"goals with none {np.mean(counts == 0):.3f}, with fewer than 10 {np.mean(counts < 10):.3f}")
 
