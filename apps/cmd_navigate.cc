@@ -22,6 +22,7 @@
 #include "o4a/navigator/baselines.h"
 #include "o4a/navigator/calibration.h"
 #include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/goal_coverage.h"
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/episode_sampler.h"
@@ -77,6 +78,7 @@ struct MapSetup {
   std::shared_ptr<const nav::LatentModel> latent;
   std::shared_ptr<const nav::PlanGraph> plan;  // the environment's nodes only; built once for every episode
   std::shared_ptr<const nav::AttractorGraph> attractor_graph;  // o4a_graph's
+  std::vector<Pose2> frame_poses;  // the dataset's true poses of the environment (with --data): goal coverage
 };
 
 // The bundle's config, with the nav.* keys of configs/demo.yaml that it lacks (bundles
@@ -158,18 +160,24 @@ std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetu
   return std::make_unique<nav::OraclePolicy>(oracle);
 }
 
-// The true positions of one environment's frames (the graph's nodes), for ving_oracle's controller.
-std::vector<Point2> NodePositions(const std::string& data_path, const std::string& env, std::int64_t nodes) {
-  if (data_path.empty())
-    throw InputError("--data", "", "ving_oracle needs the dataset the graph was built from (the nodes' true poses)");
+// The true poses of one environment's frames in the dataset of --data.
+std::vector<Pose2> DatasetPoses(const std::string& data_path, const std::string& env) {
   const DatasetReader data = DatasetReader::Open(data_path);
   const int k = data.FindEnvironment(env);
   if (k < 0) throw InputError(data_path, "envs", "has no environment '" + env + "'");
-  if (data.NumFrames(k) != nodes)
-    throw InputError(data_path, "envs/" + env, "has " + std::to_string(data.NumFrames(k)) + " frames, the graph " +
+  return data.GroundTruthPoses(k);
+}
+
+// The true positions of the graph's nodes, for ving_oracle's controller.
+std::vector<Point2> NodePositions(const std::vector<Pose2>& frames, const std::string& data_path,
+                                  const std::string& env, std::int64_t nodes) {
+  if (data_path.empty())
+    throw InputError("--data", "", "ving_oracle needs the dataset the graph was built from (the nodes' true poses)");
+  if (static_cast<std::int64_t>(frames.size()) != nodes)
+    throw InputError(data_path, "envs/" + env, "has " + std::to_string(frames.size()) + " frames, the graph " +
                                                    std::to_string(nodes) + " nodes: not the graph's dataset");
   std::vector<Point2> out;
-  for (const Pose2& p : data.GroundTruthPoses(k)) out.push_back(p.position());
+  for (const Pose2& p : frames) out.push_back(p.position());
   return out;
 }
 
@@ -181,6 +189,7 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
   m.world = MakeWorld(map, sim::SimulatorOptions::FromConfig(config));
   m.env = !args.env.empty() ? args.env : m.world->map().name();  // the dataset's name for it
   m.latent = nav::MakeModelsLatent(models, m.env);
+  if (!args.data.empty()) m.frame_poses = DatasetPoses(args.data, m.env);
   if (std::none_of(methods.begin(), methods.end(), NeedsGraph)) return m;
   const std::string graph_path = args.graph.empty() ? args.bundle + "/graph.h5" : args.graph;
   const std::string emb_path = args.embeddings.empty() ? args.bundle + "/embeddings.h5" : args.embeddings;
@@ -200,7 +209,7 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
   m.plan = nav::MakePlanGraph(
       std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
       std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim),
-      walks_to_nodes ? NodePositions(args.data, m.env, last - first) : std::vector<Point2>{});
+      walks_to_nodes ? NodePositions(m.frame_poses, args.data, m.env, last - first) : std::vector<Point2>{});
   if (std::find(methods.begin(), methods.end(), "o4a_graph") != methods.end())  // the only one reading d_G
     m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
                                                 static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
@@ -261,7 +270,7 @@ nlohmann::json SummaryJson(const nav::MetricSummary& s) {
   return j;
 }
 
-nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) {
+nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map, int goal_coverage) {
   nlohmann::json j = {{"method", r.method},
                       {"map", map},
                       {"bin", r.spec.bin},
@@ -278,6 +287,7 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map) 
                       {"soft_spl", r.metrics.soft_spl},
                       {"dtg", Number(r.metrics.dtg)},
                       {"collisions", r.outcome.collisions}};
+  if (goal_coverage >= 0) j["goal_coverage"] = goal_coverage;
   nlohmann::json poses = nlohmann::json::array(), actions = nlohmann::json::array(),
                  potentials = nlohmann::json::array(), attractors = nlohmann::json::array(),
                  goal_distances = nlohmann::json::array(), collided = nlohmann::json::array();
@@ -360,6 +370,28 @@ Image EndingsFigure(const nlohmann::json& report, const std::vector<std::string>
   return viz::RenderPlot(in);
 }
 
+// SR by goal coverage: rows methods, columns the coverage buckets (with their share of the goals).
+std::string CoverageMarkdown(const nlohmann::json& coverage, const std::vector<std::string>& methods) {
+  const auto& buckets = nav::CoverageBucketNames();
+  const nlohmann::json& by = coverage["methods"];
+  const std::string& first = methods.front();
+  std::ostringstream md;
+  md << "| method |";
+  for (const auto& b : buckets) {
+    const int n = by[first].contains(b) ? by[first][b]["episodes"].get<int>() : 0;
+    md << " " << b << " frames (" << n << " goals) SR |";
+  }
+  md << "\n|---|";
+  for (std::size_t i = 0; i < buckets.size(); ++i) md << "---:|";
+  md << "\n";
+  for (const auto& m : methods) {
+    md << "| " << m << " |";
+    for (const auto& b : buckets) md << " " << (by[m].contains(b) ? Cell(by[m][b], "sr") : "–") << " |";
+    md << "\n";
+  }
+  return md.str();
+}
+
 std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
   std::ostringstream md;
   md << "| method |";
@@ -395,11 +427,18 @@ void RunNavigateEval(const NavigateRequest& request) {
   EnsureParentDir(args->out + "/x");
   std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
   nlohmann::json report;
-  std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin;
+  std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin, by_method_coverage;
+  const nav::GoalCoverageOptions coverage_options;
   for (const auto& map : args->maps) {
     const MapSetup m = Setup(map, *args, models, base, methods);
     const auto episodes = Episodes(*m.world, args->episodes_per_bin, args->seed);
     std::cerr << map << ": " << episodes.size() << " episodes per method\n";
+    std::vector<int> coverage(episodes.size(), -1);  // frames of --data near each goal (-1: no --data)
+    if (!m.frame_poses.empty()) {
+      std::vector<Pose2> goals;
+      for (const auto& e : episodes) goals.push_back(e.goal);
+      coverage = nav::CountCoveringFrames(m.frame_poses, goals, coverage_options);
+    }
     ProgressBar bar("navigate " + map, std::cerr, IsTerminal(std::cerr));
     std::atomic<int> done{0};
     const int total = static_cast<int>(episodes.size() * methods.size());
@@ -408,10 +447,12 @@ void RunNavigateEval(const NavigateRequest& request) {
       const Config c = MethodConfig(base, args->tuned, method);
       const auto results =
           RunAll(m, method, c, episodes, eo, threads, args->seed, &bar, &done, &successes, total);
-      for (const auto& r : results) {
-        jsonl << EpisodeJson(r, map).dump() << "\n";
+      for (std::size_t i = 0; i < results.size(); ++i) {
+        const auto& r = results[i];
+        jsonl << EpisodeJson(r, map, coverage[i]).dump() << "\n";
         by_method_bin[method][r.spec.bin].push_back(r.metrics);
         by_method_bin[method]["overall"].push_back(r.metrics);
+        if (coverage[i] >= 0) by_method_coverage[method][nav::CoverageBucket(coverage[i])].push_back(r.metrics);
       }
     }
     bar.Finish();
@@ -422,6 +463,16 @@ void RunNavigateEval(const NavigateRequest& request) {
     for (const auto& [bin, metrics] : by_method_bin[method])
       report[method][bin] = SummaryJson(nav::Summarise(metrics));
   WriteJson(args->out + "/navigation_report.json", report);
+  nlohmann::json coverage;  // with --data: every method's metrics by how well the dataset covers the goal
+  if (!by_method_coverage.empty()) {
+    coverage = {{"dataset", args->data},
+                {"radius_m", coverage_options.radius_m},
+                {"heading_deg", coverage_options.heading_deg}};
+    for (const auto& method : methods)
+      for (const auto& [bucket, metrics] : by_method_coverage[method])
+        coverage["methods"][method][bucket] = SummaryJson(nav::Summarise(metrics));
+    WriteJson(args->out + "/goal_coverage.json", coverage);
+  }
   std::ostringstream md;
   md << "# Navigation report\n\nBundle `" << args->bundle << "`, map(s)";
   for (const auto& m : args->maps) md << " `" << m << "`";
@@ -436,7 +487,14 @@ void RunNavigateEval(const NavigateRequest& request) {
         "the goal view; an episode out of steps that never came within 1 m is lost (thrashing, walled in or "
         "wandering). Turns and FORWARD masked are shares of the decisions (masked: methods that score "
         "candidates).\n\n"
-     << EndingsMarkdown(report, methods) << "\n![How the episodes end](navigation_endings.png)\n"
+     << EndingsMarkdown(report, methods) << "\n![How the episodes end](navigation_endings.png)\n";
+  if (!coverage.is_null())
+    md << "\n## Success by how well the data covers the goal\n\nGoals binned by the frames of `" << args->data
+       << "` within " << coverage_options.radius_m << " m of the goal and " << coverage_options.heading_deg
+       << "° of its heading — the views the models have seen of it (all methods, every metric: "
+          "`goal_coverage.json`; per episode: `goal_coverage` in `episodes.jsonl`).\n\n"
+       << CoverageMarkdown(coverage, methods);
+  md
      << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
   viz::WritePng(EndingsFigure(report, methods), args->out + "/navigation_endings.png");
   WriteTextAtomically(args->out + "/navigation_report.md", md.str());
@@ -456,7 +514,8 @@ void AddNavigateCommands(CLI::App& app) {
     c->add_option("--embeddings", args->embeddings,
                   "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
     c->add_option("--data", args->data,
-                  "The dataset the graph was built from: its frames' true poses, which ving_oracle walks to");
+                  "The dataset the bundle was trained on: its frames' true poses, which ving_oracle walks to and "
+                  "the report's success by goal coverage counts");
     c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
     c->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
     c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")

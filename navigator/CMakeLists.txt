@@ -3,6 +3,7 @@ add_library(o4a_navigator
   src/calibration.cc
   src/dependencies.cc
   src/evaluation.cc
+  src/goal_coverage.cc
   src/graph_attractor.cc
   src/metrics.cc
   src/models_latent.cc

@@ -242,6 +242,24 @@ assert len(eps) == 4 and all(e["status"] in ("reached", "timeout") for e in eps)
 assert all(len(e["actions"]) == e["steps"] + (e["status"] == "reached") for e in eps), \
     [(len(e["actions"]), e["steps"], e["status"]) for e in eps]
 PY
+# With --data, success by goal coverage: each goal's count of frames within 0.5 m and 30 degrees,
+# recounted here from the dataset's poses, and the buckets of goal_coverage.json adding up.
+grep -q "Success by how well the data covers the goal" "$OUT/nav_ving/navigation_report.md" \
+  || fail "the navigation report has no goal coverage section"
+/usr/bin/python3 - "$OUT/tiny.h5" "$OUT/nav_ving/episodes.jsonl" "$OUT/nav_ving/goal_coverage.json" <<'PY' \
+  || fail "goal coverage is miscounted"
+import json, sys, h5py, numpy as np
+poses = h5py.File(sys.argv[1], "r")["envs/apartment/gt/pose"][:]
+eps = [json.loads(l) for l in open(sys.argv[2])]
+for e in eps:
+    gx, gy, gt = e["goal"]
+    near = np.hypot(poses[:, 0] - gx, poses[:, 1] - gy) < 0.5
+    facing = np.abs((poses[:, 2] - gt + np.pi) % (2 * np.pi) - np.pi) < np.radians(30)
+    assert e["goal_coverage"] == int((near & facing).sum()), (e["goal"], e["goal_coverage"])
+cov = json.load(open(sys.argv[3]))
+for m in ("ving", "ving_oracle"):
+    assert sum(b["episodes"] for b in cov["methods"][m].values()) == 4, cov["methods"][m]
+PY
 echo "cli navigation end-to-end ok"
 
 # The point-cloud tools: a noisy circle has one long-lived hole; Isomap of a 3-D spiral

@@ -9,6 +9,7 @@
 #include "o4a/navigator/baselines.h"
 #include "o4a/navigator/calibration.h"
 #include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/goal_coverage.h"
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/metrics.h"
 #include "o4a/navigator/navigator.h"
@@ -454,6 +455,29 @@ TEST(Calibration, FindsTheMaximumWithinTheBudgetAndRespectsBounds) {
   EXPECT_NEAR(b.best[0], 1.0, 1e-6);
   EXPECT_THROW(Calibrate({{"d", 1, 0, 0.5}}, [](const std::vector<double>&) { return 0.0; }, CalibrationOptions{}),
                InputError);
+}
+
+TEST(GoalCoverage, CountsFramesNearTheGoalLookingItsWay) {
+  const std::vector<Pose2> frames{
+      {1.0, 1.0, 0.0},             // at the goal, same heading
+      {1.3, 1.0, DegToRad(25)},    // 0.3 m, 25 degrees: counts
+      {1.0, 1.45, DegToRad(-29)},  // 0.45 m, -29 degrees: counts
+      {1.6, 1.0, 0.0},             // 0.6 m: too far
+      {1.0, 1.0, DegToRad(40)},    // 40 degrees: looks elsewhere
+      {1.0, 1.0, kPi},             // the other way round
+  };
+  const std::vector<Pose2> goals{{1.0, 1.0, 0.0}, {1.0, 1.0, DegToRad(359)}, {5.0, 5.0, 0.0}};
+  const auto n = CountCoveringFrames(frames, goals);
+  ASSERT_EQ(n.size(), 3u);
+  EXPECT_EQ(n[0], 3);
+  EXPECT_EQ(n[1], 3);  // headings wrap: 359 degrees is -1
+  EXPECT_EQ(n[2], 0);
+  EXPECT_EQ(CountCoveringFrames(frames, goals, {0.35, 45.0})[0], 3);  // the 0.45 m one out, the 40-degree one in
+  EXPECT_EQ(CoverageBucket(0), "0");
+  EXPECT_EQ(CoverageBucket(9), "1-9");
+  EXPECT_EQ(CoverageBucket(10), "10-19");
+  EXPECT_EQ(CoverageBucket(250), "20+");
+  EXPECT_EQ(CoverageBucketNames().size(), 4u);
 }
 
 }  // namespace
