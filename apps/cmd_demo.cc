@@ -17,6 +17,7 @@
 #include "o4a/core/errors.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/models.h"
+#include "o4a/navigator/goal_coverage.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
@@ -93,6 +94,25 @@ double J(const nlohmann::json& j, const std::vector<std::string>& path) {
     p = &(*p)[k];
   }
   return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
+
+// O4A's success on the goals whose view the dataset holds 10 frames or more of, and on the
+// others (navigate eval's goal_coverage.json): where the learned models fail, in one sentence.
+std::string CoverageReading(const std::string& path) {
+  if (!JsonIsValid(path)) return "";
+  const auto cov = ReadJson(path);
+  if (!cov.contains("methods") || !cov["methods"].contains("o4a")) return "";
+  double n[2] = {0, 0}, s[2] = {0, 0};  // [0]: under 10 frames, [1]: 10 or more
+  for (const auto& [bucket, m] : cov["methods"]["o4a"].items()) {
+    const auto& few = nav::CoverageBucketNames();  // "0", "1-9", then 10 frames or more
+    const int k = bucket == few[0] || bucket == few[1] ? 0 : 1;
+    n[k] += m["episodes"].get<double>();
+    s[k] += m["episodes"].get<double>() * m["sr"].get<double>();
+  }
+  if (n[0] == 0 || n[1] == 0) return "";
+  return " Where the dataset holds 10 frames or more of the goal's view (" + Fmt(100 * n[1] / (n[0] + n[1]), 3) +
+         " % of the goals), O4A succeeds in " + Fmt(100 * s[1] / n[1], 3) + " % of the episodes; on the goals it hardly "
+         "saw, in " + Fmt(100 * s[0] / n[0], 3) + " % (`navigation/goal_coverage.json`).";
 }
 
 void RunDemo(const DemoArgs& a) {
@@ -262,6 +282,7 @@ void RunDemo(const DemoArgs& a) {
                           "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "
                           "and BENCHMARKS.md), not the harness: in the same episodes the shortest-path oracle reaches "
                           "SPL near 1, and the navigator's rules are unit-tested on an analytic model.")
+     << CoverageReading(out + "/navigation/goal_coverage.json")
      << "\n\n## Stages\n\n| stage | result |\n|---|---|\n";
   for (const auto& [stage, result] : log.rows) md << "| " << stage << " | " << result << " |\n";
   md << "\n## Reports\n\n- [Graph audit](audit/graph_audit.md)\n- [Topology report](topology/topology_report.md)\n"
