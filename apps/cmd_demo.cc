@@ -110,9 +110,10 @@ std::string CoverageReading(const std::string& path) {
     s[k] += m["episodes"].get<double>() * m["sr"].get<double>();
   }
   if (n[0] == 0 || n[1] == 0) return "";
-  return " Where the dataset holds 10 frames or more of the goal's view (" + Fmt(100 * n[1] / (n[0] + n[1]), 3) +
-         " % of the goals), O4A succeeds in " + Fmt(100 * s[1] / n[1], 3) + " % of the episodes; on the goals it hardly "
-         "saw, in " + Fmt(100 * s[0] / n[0], 3) + " % (`navigation/goal_coverage.json`).";
+  return " Where the dataset holds 10 frames or more of the goal's view (" +
+         Fmt(100 * n[1] / (n[0] + n[1]), 3) + " % of the goals), O4A succeeds in " +
+         Fmt(100 * s[1] / n[1], 3) + " % of the episodes; on the goals it hardly saw, in " + Fmt(100 * s[0] / n[0], 3) +
+         " % (`navigation/goal_coverage.json`).";
 }
 
 void RunDemo(const DemoArgs& a) {

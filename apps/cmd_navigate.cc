@@ -172,10 +172,12 @@ std::vector<Pose2> DatasetPoses(const std::string& data_path, const std::string&
 std::vector<Point2> NodePositions(const std::vector<Pose2>& frames, const std::string& data_path,
                                   const std::string& env, std::int64_t nodes) {
   if (data_path.empty())
-    throw InputError("--data", "", "ving_oracle needs the dataset the graph was built from (the nodes' true poses)");
+    throw InputError("--data", "",
+                     "ving_oracle needs the dataset the graph was built from (the nodes' true poses)");
   if (static_cast<std::int64_t>(frames.size()) != nodes)
-    throw InputError(data_path, "envs/" + env, "has " + std::to_string(frames.size()) + " frames, the graph " +
-                                                   std::to_string(nodes) + " nodes: not the graph's dataset");
+    throw InputError(data_path, "envs/" + env,
+                     "has " + std::to_string(frames.size()) + " frames, the graph " + std::to_string(nodes) +
+                         " nodes: not the graph's dataset");
   std::vector<Point2> out;
   for (const Pose2& p : frames) out.push_back(p.position());
   return out;
@@ -427,7 +429,8 @@ void RunNavigateEval(const NavigateRequest& request) {
   EnsureParentDir(args->out + "/x");
   std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
   nlohmann::json report;
-  std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin, by_method_coverage;
+  std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin,
+      by_method_coverage;
   const nav::GoalCoverageOptions coverage_options;
   for (const auto& map : args->maps) {
     const MapSetup m = Setup(map, *args, models, base, methods);
@@ -452,7 +455,8 @@ void RunNavigateEval(const NavigateRequest& request) {
         jsonl << EpisodeJson(r, map, coverage[i]).dump() << "\n";
         by_method_bin[method][r.spec.bin].push_back(r.metrics);
         by_method_bin[method]["overall"].push_back(r.metrics);
-        if (coverage[i] >= 0) by_method_coverage[method][nav::CoverageBucket(coverage[i])].push_back(r.metrics);
+        if (coverage[i] >= 0)
+          by_method_coverage[method][nav::CoverageBucket(coverage[i])].push_back(r.metrics);
       }
     }
     bar.Finish();
@@ -494,8 +498,7 @@ void RunNavigateEval(const NavigateRequest& request) {
        << "° of its heading — the views the models have seen of it (all methods, every metric: "
           "`goal_coverage.json`; per episode: `goal_coverage` in `episodes.jsonl`).\n\n"
        << CoverageMarkdown(coverage, methods);
-  md
-     << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
+  md << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
   viz::WritePng(EndingsFigure(report, methods), args->out + "/navigation_endings.png");
   WriteTextAtomically(args->out + "/navigation_report.md", md.str());
   std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
@@ -514,8 +517,8 @@ void AddNavigateCommands(CLI::App& app) {
     c->add_option("--embeddings", args->embeddings,
                   "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
     c->add_option("--data", args->data,
-                  "The dataset the bundle was trained on: its frames' true poses, which ving_oracle walks to and "
-                  "the report's success by goal coverage counts");
+                  "The dataset the bundle was trained on: its frames' true poses, which ving_oracle walks "
+                  "to and the report's success by goal coverage counts");
     c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
     c->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
     c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")

@@ -15,7 +15,7 @@
 namespace o4a::learn {
 
 struct OdometryCheck {
-  double max_m = 0.5;    // closures registered further apart than this are dropped (> 0; graph.odometry_check_m)
+  double max_m = 0.5;    // closures registered further apart than this are dropped (> 0; the config's)
   double max_rad = 0.5235987755982988;  // … or turned further than this (30°)
   int registration_support = 20;  // closures that must agree to register two trajectories
   bool keep_unregistered = true;   // closures between trajectories that did not register

@@ -15,8 +15,8 @@ namespace o4a::sim {
 bool ExplorerOptions::IsValid(std::string* why) const {
   if (steps < 2 || !(random_action_prob >= 0 && random_action_prob <= 1) ||
       !(waypoint_min_m >= 0 && waypoint_max_m > waypoint_min_m) || !(planning_margin_m >= 0) ||
-      !(heading_tolerance_deg > 0) || !(wall_waypoint_prob >= 0 && wall_waypoint_prob <= 1) || !(wall_band_m > 0) ||
-      !(arrival_turn_prob >= 0 && arrival_turn_prob <= 1)) {
+      !(heading_tolerance_deg > 0) || !(wall_waypoint_prob >= 0 && wall_waypoint_prob <= 1) ||
+      !(wall_band_m > 0) || !(arrival_turn_prob >= 0 && arrival_turn_prob <= 1)) {
     if (why)
       *why = "explorer: steps >= 2, random_action_prob, wall_waypoint_prob and arrival_turn_prob in [0,1], "
              "0 <= waypoint_min_m < waypoint_max_m, wall_band_m > 0";

@@ -54,7 +54,8 @@ TEST(Config, AddMissingKeepsWhatIsSetAndAddsTheRest) {
 }
 
 TEST(Config, CopySectionOverwritesOneSectionOnly) {
-  Config bundle = Config::FromString("train_geodesic:\n  steps: 8000\n  sources: 64\nnav:\n  buffer_size: 500\n", "b");
+  Config bundle =
+      Config::FromString("train_geodesic:\n  steps: 8000\n  sources: 64\nnav:\n  buffer_size: 500\n", "b");
   const Config used =
       Config::FromString("train_geodesic:\n  steps: 48000\n  new_key: 3\nnav:\n  buffer_size: 1000\n", "u");
   bundle.CopySection(used, "train_geodesic");

@@ -472,7 +472,8 @@ TEST(GoalCoverage, CountsFramesNearTheGoalLookingItsWay) {
   EXPECT_EQ(n[0], 3);
   EXPECT_EQ(n[1], 3);  // headings wrap: 359 degrees is -1
   EXPECT_EQ(n[2], 0);
-  EXPECT_EQ(CountCoveringFrames(frames, goals, {0.35, 45.0})[0], 3);  // the 0.45 m one out, the 40-degree one in
+  // Within 0.35 m and 45 degrees: the 0.45 m frame drops out, the 40-degree one comes in.
+  EXPECT_EQ(CountCoveringFrames(frames, goals, {0.35, 45.0})[0], 3);
   EXPECT_EQ(CoverageBucket(0), "0");
   EXPECT_EQ(CoverageBucket(9), "1-9");
   EXPECT_EQ(CoverageBucket(10), "10-19");
