@@ -372,7 +372,7 @@ Image EndingsFigure(const nlohmann::json& report, const std::vector<std::string>
   return viz::RenderPlot(in);
 }
 
-// SR by goal coverage: rows methods, columns the coverage buckets (with their share of the goals).
+// SR by goal coverage: rows methods, columns the coverage buckets (with their number of goals).
 std::string CoverageMarkdown(const nlohmann::json& coverage, const std::vector<std::string>& methods) {
   const auto& buckets = nav::CoverageBucketNames();
   const nlohmann::json& by = coverage["methods"];
