@@ -73,18 +73,59 @@ Config& Config::operator=(const Config& other) {
   return *this;
 }
 
-Config Config::Load(const std::string& path) {
-  Config c;
-  c.source_ = path;
+namespace {
+
+YAML::Node LoadMapping(const std::string& path) {
+  YAML::Node root;
   try {
-    c.impl_->root = YAML::LoadFile(path);
+    root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw InputError(path, "", "cannot open config file");
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }
-  if (c.impl_->root.IsNull()) c.impl_->root = YAML::Node(YAML::NodeType::Map);
-  if (!c.impl_->root.IsMap()) throw InputError(path, "", "a config must be a YAML mapping");
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw InputError(path, "", "a config must be a YAML mapping");
+  return root;
+}
+
+// Writes every leaf of `overlay` into `base`. A key the base lacks is a typo, as with --set.
+void OverlayLeaves(YAML::Node base, const YAML::Node& overlay, const std::string& prefix, const std::string& path,
+                   const std::string& base_path) {
+  for (const auto& kv : overlay) {
+    const std::string name = kv.first.as<std::string>();
+    const std::string key = prefix.empty() ? name : prefix + "." + name;
+    const YAML::Node& const_base = base;
+    const YAML::Node target = const_base[name];
+    if (!target.IsDefined()) throw InputError(path, key, "no such key in its base " + base_path + " (check the spelling)");
+    if (kv.second.IsMap() && target.IsMap()) OverlayLeaves(target, kv.second, key, path, base_path);
+    else base[name] = YAML::Clone(kv.second);
+  }
+}
+
+// A config may name another as `base: FILE` (relative to its own folder) and hold only what it changes.
+YAML::Node LoadWithBase(const std::string& path, int depth) {
+  YAML::Node root = LoadMapping(path);
+  const YAML::Node base_key = root["base"];
+  if (!base_key.IsDefined()) return root;
+  if (!base_key.IsScalar()) throw InputError(path, "base", "expected the path of another config");
+  if (depth >= 8) throw InputError(path, "base", "more than 8 configs deep: do the bases name each other?");
+  std::string base_path = base_key.as<std::string>();
+  const auto slash = path.rfind('/');
+  if (!base_path.empty() && base_path.front() != '/' && slash != std::string::npos)
+    base_path = path.substr(0, slash + 1) + base_path;
+  YAML::Node merged = LoadWithBase(base_path, depth + 1);
+  root.remove("base");
+  OverlayLeaves(merged, root, "", path, base_path);
+  return merged;
+}
+
+}  // namespace
+
+Config Config::Load(const std::string& path) {
+  Config c;
+  c.source_ = path;
+  c.impl_->root = LoadWithBase(path, 0);
   return c;
 }
 

@@ -83,12 +83,41 @@ TEST(Config, MalformedAndMissingFilesAreInputErrors) {
   EXPECT_THROW(Config::Load(dir + "/absent.yaml"), InputError);
 }
 
+TEST(Config, BaseIsLoadedFirstAndOverwrittenKeyByKey) {
+  const std::string dir = test::TempDir();
+  std::ofstream(dir + "/root.yaml") << "a: {x: 1, y: 2}\nb: {z: [1, 2]}\n";
+  std::ofstream(dir + "/mid.yaml") << "base: root.yaml\na: {y: 5}\n";
+  std::ofstream(dir + "/top.yaml") << "base: mid.yaml\nb: {z: [3]}\n";
+  const Config c = Config::Load(dir + "/top.yaml");
+  EXPECT_EQ(c.GetInt("a.x", 0), 1);
+  EXPECT_EQ(c.GetInt("a.y", 0), 5);
+  EXPECT_EQ(c.GetDoubleList("b.z", {}), std::vector<double>{3});
+  EXPECT_FALSE(c.Has("base"));
+  EXPECT_EQ(c.source(), dir + "/top.yaml");
+
+  std::ofstream(dir + "/typo.yaml") << "base: root.yaml\na: {yy: 5}\n";
+  try {
+    Config::Load(dir + "/typo.yaml");
+    FAIL() << "a key the base lacks was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("a.yy"), std::string::npos) << e.what();
+  }
+  std::ofstream(dir + "/loop.yaml") << "base: loop.yaml\n";
+  EXPECT_THROW(Config::Load(dir + "/loop.yaml"), InputError);
+  std::ofstream(dir + "/absent_base.yaml") << "base: nowhere.yaml\n";
+  EXPECT_THROW(Config::Load(dir + "/absent_base.yaml"), InputError);
+}
+
 TEST(Config, ShippedConfigsLoad) {
-  for (const char* name : {"demo", "paper"}) {
+  for (const char* name : {"demo", "paper", "long"}) {
     const Config c = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/" + name + ".yaml");
     EXPECT_DOUBLE_EQ(c.GetDouble("sim.forward_step_m", 0), 0.25) << name;
     EXPECT_DOUBLE_EQ(c.GetDouble("sim.rotate_step_deg", 0), 15.0) << name;
   }
+  const Config long_recipe = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/long.yaml");
+  EXPECT_EQ(long_recipe.GetInt("train_local.steps", 0), 32000);
+  EXPECT_EQ(long_recipe.GetInt("collect.trajectories", 0), 60);
+  EXPECT_EQ(long_recipe.GetInt("train_ik.steps", 0), 1000);  // from demo.yaml
 }
 
 }  // namespace

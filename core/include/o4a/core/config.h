@@ -15,7 +15,9 @@ class Config {
   Config(const Config& other);
   Config& operator=(const Config& other);
 
-  static Config Load(const std::string& path);  // InputError on a missing/malformed file
+  // InputError on a missing/malformed file. `base: FILE` (relative to the file's folder) loads
+  // FILE first and overwrites only the keys given here; a key FILE lacks is an error.
+  static Config Load(const std::string& path);
   static Config FromString(const std::string& yaml_text, const std::string& source);
 
   // Applies "key=value"; the value is parsed as YAML (number, bool, string, list).
