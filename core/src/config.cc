@@ -90,16 +90,19 @@ YAML::Node LoadMapping(const std::string& path) {
 }
 
 // Writes every leaf of `overlay` into `base`. A key the base lacks is a typo, as with --set.
-void OverlayLeaves(YAML::Node base, const YAML::Node& overlay, const std::string& prefix, const std::string& path,
-                   const std::string& base_path) {
+void OverlayLeaves(YAML::Node base, const YAML::Node& overlay, const std::string& prefix,
+                   const std::string& path, const std::string& base_path) {
   for (const auto& kv : overlay) {
     const std::string name = kv.first.as<std::string>();
     const std::string key = prefix.empty() ? name : prefix + "." + name;
     const YAML::Node& const_base = base;
     const YAML::Node target = const_base[name];
-    if (!target.IsDefined()) throw InputError(path, key, "no such key in its base " + base_path + " (check the spelling)");
-    if (kv.second.IsMap() && target.IsMap()) OverlayLeaves(target, kv.second, key, path, base_path);
-    else base[name] = YAML::Clone(kv.second);
+    if (!target.IsDefined())
+      throw InputError(path, key, "no such key in its base " + base_path + " (check the spelling)");
+    if (kv.second.IsMap() && target.IsMap())
+      OverlayLeaves(target, kv.second, key, path, base_path);
+    else
+      base[name] = YAML::Clone(kv.second);
   }
 }
 
