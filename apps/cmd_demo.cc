@@ -202,8 +202,10 @@ void RunDemo(const DemoArgs& a) {
   const auto topo = ReadJson(out + "/topology/topology_report.json");
   const auto& iso = topo["isomap_verdict"];
   log.End("topology", std::string(topo["pass"].get<bool>() ? "PASS" : "FAIL") + ": " +
-                          Fmt(J(iso, {"topology", "found_b1"}), 3) + " of " + Fmt(J(iso, {"topology", "expected_b1"}), 3) +
-                          " holes, alignment RMSE " + Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
+                          Fmt(J(iso, {"topology", "matched_obstacles"}), 3) + " of " +
+                          Fmt(J(iso, {"topology", "expected_b1"}), 3) + " holes found (" +
+                          Fmt(J(iso, {"topology", "found_b1"}), 3) + " in all), alignment RMSE " +
+                          Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
 
   log.Begin("navigation evaluation (O4A, ablations, baselines)");
   if (!JsonIsValid(out + "/navigation/navigation_report.json")) {
@@ -271,8 +273,10 @@ void RunDemo(const DemoArgs& a) {
      << Fmt(J(audit, {"edge_classes", "wormhole"}), 6) << " wormhole edges; its shortest paths follow true geodesics "
      << "with Spearman ρ " << Fmt(J(audit, {"distortion", "spearman"}), 2) << ". The Isomap of the graph, aligned to the "
      << "map, is off by " << Fmt(J(iso, {"alignment", "rmse_m"}), 2) << " m RMSE and shows "
-     << Fmt(J(iso, {"topology", "found_b1"}), 3) << " of the map's " << Fmt(J(iso, {"topology", "expected_b1"}), 3)
-     << " holes (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
+     << Fmt(J(iso, {"topology", "found_b1"}), 3) << " lasting hole(s), "
+     << Fmt(J(iso, {"topology", "matched_obstacles"}), 3) << " of them where the map's "
+     << Fmt(J(iso, {"topology", "expected_b1"}), 3) << " holes are (topology "
+     << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
      << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3) << " % when the ground truth walks it "
      << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3) << " % for a random walk "
