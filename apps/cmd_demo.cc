@@ -96,6 +96,13 @@ double J(const nlohmann::json& j, const std::vector<std::string>& path) {
   return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
 }
 
+// The topology check's holes: those found where the map's are, of the map's, and all that last.
+std::string HolesFound(const nlohmann::json& isomap_verdict) {
+  const auto count = [&](const char* key) { return Fmt(J(isomap_verdict, {"topology", key}), 3); };
+  return count("matched_obstacles") + " of the map's " + count("expected_b1") + " holes found among " +
+         count("found_b1") + " lasting hole(s)";
+}
+
 // O4A's success on the goals whose view the dataset holds 10 frames or more of, and on the
 // others (navigate eval's goal_coverage.json): where the learned models fail, in one sentence.
 std::string CoverageReading(const std::string& path) {
@@ -202,10 +209,7 @@ void RunDemo(const DemoArgs& a) {
   const auto topo = ReadJson(out + "/topology/topology_report.json");
   const auto& iso = topo["isomap_verdict"];
   log.End("topology", std::string(topo["pass"].get<bool>() ? "PASS" : "FAIL") + ": " +
-                          Fmt(J(iso, {"topology", "matched_obstacles"}), 3) + " of " +
-                          Fmt(J(iso, {"topology", "expected_b1"}), 3) + " holes found (" +
-                          Fmt(J(iso, {"topology", "found_b1"}), 3) + " in all), alignment RMSE " +
-                          Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
+                          HolesFound(iso) + ", alignment RMSE " + Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
 
   log.Begin("navigation evaluation (O4A, ablations, baselines)");
   if (!JsonIsValid(out + "/navigation/navigation_report.json")) {
@@ -272,11 +276,8 @@ void RunDemo(const DemoArgs& a) {
      << " and recall " << Fmt(J(audit, {"loop_closures", "recall"}), 2) << " against the ground truth, with "
      << Fmt(J(audit, {"edge_classes", "wormhole"}), 6) << " wormhole edges; its shortest paths follow true geodesics "
      << "with Spearman ρ " << Fmt(J(audit, {"distortion", "spearman"}), 2) << ". The Isomap of the graph, aligned to the "
-     << "map, is off by " << Fmt(J(iso, {"alignment", "rmse_m"}), 2) << " m RMSE and shows "
-     << Fmt(J(iso, {"topology", "found_b1"}), 3) << " lasting hole(s), "
-     << Fmt(J(iso, {"topology", "matched_obstacles"}), 3) << " of them where the map's "
-     << Fmt(J(iso, {"topology", "expected_b1"}), 3) << " holes are (topology "
-     << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
+     << "map, is off by " << Fmt(J(iso, {"alignment", "rmse_m"}), 2) << " m RMSE, with " << HolesFound(iso)
+     << " (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
      << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3) << " % when the ground truth walks it "
      << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3) << " % for a random walk "

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <filesystem>
 #include <sstream>
 
 #include "o4a/core/errors.h"
@@ -89,46 +90,50 @@ YAML::Node LoadMapping(const std::string& path) {
   return root;
 }
 
-// Writes every leaf of `overlay` into `base`. A key the base lacks is a typo, as with --set.
-void OverlayLeaves(YAML::Node base, const YAML::Node& overlay, const std::string& prefix,
-                   const std::string& path, const std::string& base_path) {
-  for (const auto& kv : overlay) {
-    const std::string name = kv.first.as<std::string>();
-    const std::string key = prefix.empty() ? name : prefix + "." + name;
-    const YAML::Node& const_base = base;
-    const YAML::Node target = const_base[name];
-    if (!target.IsDefined())
-      throw InputError(path, key, "no such key in its base " + base_path + " (check the spelling)");
-    if (kv.second.IsMap() && target.IsMap())
-      OverlayLeaves(target, kv.second, key, path, base_path);
-    else
-      base[name] = YAML::Clone(kv.second);
+// Applies `write(key, value)` to every leaf key of `source` under `section`.
+template <typename Write>
+void ForEachLeaf(const YAML::Node& source, const std::string& section, const Write& write) {
+  const YAML::Node from = Find(source, section);
+  if (!from.IsDefined() || !from.IsMap()) return;
+  for (const auto& kv : from) {
+    const std::string key = section + "." + kv.first.as<std::string>();
+    if (kv.second.IsMap()) ForEachLeaf(source, key, write);
+    else write(key, YAML::Dump(kv.second));
   }
-}
-
-// A config may name another as `base: FILE` (relative to its own folder) and hold only what it changes.
-YAML::Node LoadWithBase(const std::string& path, int depth) {
-  YAML::Node root = LoadMapping(path);
-  const YAML::Node base_key = root["base"];
-  if (!base_key.IsDefined()) return root;
-  if (!base_key.IsScalar()) throw InputError(path, "base", "expected the path of another config");
-  if (depth >= 8) throw InputError(path, "base", "more than 8 configs deep: do the bases name each other?");
-  std::string base_path = base_key.as<std::string>();
-  const auto slash = path.rfind('/');
-  if (!base_path.empty() && base_path.front() != '/' && slash != std::string::npos)
-    base_path = path.substr(0, slash + 1) + base_path;
-  YAML::Node merged = LoadWithBase(base_path, depth + 1);
-  root.remove("base");
-  OverlayLeaves(merged, root, "", path, base_path);
-  return merged;
 }
 
 }  // namespace
 
-Config Config::Load(const std::string& path) {
-  Config c;
+Config Config::Load(const std::string& path) { return Load(path, 0); }
+
+// `base: FILE` (relative to this file's folder): FILE's config, with this file's leaves written over
+// it one by one. A key FILE lacks is a typo, as with --set.
+Config Config::Load(const std::string& path, int depth) {
+  YAML::Node root = LoadMapping(path);
+  const YAML::Node& const_root = root;
+  const YAML::Node base = const_root["base"];
+  if (!base.IsDefined()) {
+    Config c;
+    c.source_ = path;
+    c.impl_->root = root;
+    return c;
+  }
+  if (!base.IsScalar()) throw InputError(path, "base", "expected the path of another config");
+  if (depth >= 8) throw InputError(path, "base", "more than 8 configs deep: do the bases name each other?");
+  const std::filesystem::path base_path = std::filesystem::path(path).parent_path() / base.as<std::string>();
+  Config c = Load(base_path.string(), depth + 1);
   c.source_ = path;
-  c.impl_->root = LoadWithBase(path, 0);
+  root.remove("base");
+  const auto write = [&](const std::string& key, const std::string& value) {
+    if (!c.Has(key))
+      throw InputError(path, key, "no such key in its base " + base_path.string() + " (check the spelling)");
+    c.Override(key, value);
+  };
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (kv.second.IsMap()) ForEachLeaf(root, key, write);
+    else write(key, YAML::Dump(kv.second));
+  }
   return c;
 }
 
@@ -172,19 +177,6 @@ void Config::Override(const std::string& key, const std::string& value) {
   node[parts.back()] = parsed;
 }
 
-namespace {
-// Applies `write(key, value)` to every leaf key of `source` under `section`.
-template <typename Write>
-void ForEachLeaf(const YAML::Node& source, const std::string& section, const Write& write) {
-  const YAML::Node from = Find(source, section);
-  if (!from.IsDefined() || !from.IsMap()) return;
-  for (const auto& kv : from) {
-    const std::string key = section + "." + kv.first.as<std::string>();
-    if (kv.second.IsMap()) ForEachLeaf(source, key, write);
-    else write(key, YAML::Dump(kv.second));
-  }
-}
-}  // namespace
 
 void Config::AddMissing(const Config& defaults, const std::string& section) {
   ForEachLeaf(defaults.impl_->root, section, [this](const std::string& key, const std::string& value) {

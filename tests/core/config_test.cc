@@ -113,6 +113,7 @@ TEST(Config, ShippedConfigsLoad) {
     const Config c = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/" + name + ".yaml");
     EXPECT_DOUBLE_EQ(c.GetDouble("sim.forward_step_m", 0), 0.25) << name;
     EXPECT_DOUBLE_EQ(c.GetDouble("sim.rotate_step_deg", 0), 15.0) << name;
+    EXPECT_FALSE(c.Has("base")) << name;
   }
   const Config long_recipe = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/long.yaml");
   EXPECT_EQ(long_recipe.GetInt("train_local.steps", 0), 32000);

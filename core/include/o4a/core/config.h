@@ -44,6 +44,7 @@ class Config {
   const std::string& source() const { return source_; }
 
  private:
+  static Config Load(const std::string& path, int depth);  // depth: bases followed so far
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string source_;
