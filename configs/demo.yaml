@@ -128,6 +128,9 @@ nav:
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
   stop_on_reversed_goal: true   # also STOP near the goal seen the other way round (its views swapped; o4a's addition;
                                # SR +0.02-0.04 on 2 × 100 episodes, BENCHMARKS.md)
+  stop_descent_steps: 0    # within thresh, step on to a free waypoint f(x, a) nearer the goal in d_h by
+                           # stop_descent_margin, at most this many steps an episode (o4a's addition; 0 = the paper)
+  stop_descent_margin: 0.25
   attractor: true          # p+ on (off: the "without p+" ablation)
   repulsor: true           # p- on (off: the "without p-" ablation)
   attractor_weight: 1.0

@@ -103,6 +103,8 @@ nav:
   buffer: visited          # visited (Algorithm 1) | predicted (the authors' code keeps f(x, a))
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
   stop_on_reversed_goal: false  # also STOP near the goal seen the other way round (its views swapped; o4a's addition)
+  stop_descent_steps: 0    # within thresh, step on while a waypoint is nearer the goal (o4a's addition)
+  stop_descent_margin: 0.25
   attractor: true          # p+ on (off: the "without p+" ablation)
   repulsor: true           # p- on (off: the "without p-" ablation)
   attractor_weight: 1.0

@@ -28,6 +28,8 @@ bool NavigatorOptions::IsValid(std::string* why) const {
   if (!(attractor_weight >= 0) || !(repulsor_weight >= 0)) return fail("nav weights must be ≥ 0");
   if (!attractor && !repulsor) return fail("at least one of nav.attractor and nav.repulsor must be on");
   if (blocked_after < 1) return fail("nav.blocked_after must be ≥ 1");
+  if (stop_descent_steps < 0) return fail("nav.stop_descent_steps must be ≥ 0");
+  if (!(stop_descent_margin >= 0)) return fail("nav.stop_descent_margin must be ≥ 0");
   if (distance_unit != "margin" && distance_unit != "step") return fail("nav.distance_unit must be margin or step");
   if (!(margin_pos > 0)) return fail("train_local.margin_pos must be positive");
   return collision.IsValid(why);
@@ -55,6 +57,8 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
   o.buffer_predicted = buffer == "predicted";
   o.stop_on_ik_connected = c.GetBool("nav.stop_on_ik_connected", o.stop_on_ik_connected);
   o.stop_on_reversed_goal = c.GetBool("nav.stop_on_reversed_goal", o.stop_on_reversed_goal);
+  o.stop_descent_steps = static_cast<int>(c.GetInt("nav.stop_descent_steps", o.stop_descent_steps));
+  o.stop_descent_margin = c.GetDouble("nav.stop_descent_margin", o.stop_descent_margin);
   o.attractor_weight = c.GetDouble("nav.attractor_weight", o.attractor_weight);
   o.repulsor_weight = c.GetDouble("nav.repulsor_weight", o.repulsor_weight);
   o.attractor = c.GetBool("nav.attractor", o.attractor);
@@ -74,6 +78,7 @@ Navigator::Navigator(std::shared_ptr<const LatentModel> model, NavigatorOptions 
   const double unit = options_.DistanceScale(model_->StepDistance());
   repulsor_radius_ = options_.repulsor_radius * unit;
   stop_threshold_ = options_.stop_threshold * unit;
+  stop_descent_margin_ = options_.stop_descent_margin * unit;
   terms_.push_back(std::make_unique<CollisionMaskTerm>(true));
   terms_.push_back(std::make_unique<AttractorTerm>(*model_, goal_, options_.attractor_weight, options_.attractor));
   terms_.push_back(
@@ -87,6 +92,7 @@ void Navigator::ResetWithGoalEmbedding(const Embedding& goal) {
   reversed_goal_.clear();
   buffer_.clear();
   blocked_streak_ = 0;
+  descent_steps_ = 0;
 }
 
 void Navigator::Reset(const Image& goal_front, const Image& goal_back) {
@@ -110,6 +116,26 @@ void Navigator::Remember(const Embedding& x) {
   while (static_cast<int>(buffer_.size()) > options_.buffer_size) buffer_.pop_front();
 }
 
+double Navigator::GoalDistance(const float* x) const {
+  const int dim = model_->dim();
+  double distance = LatentDistance(x, goal_.data(), dim);
+  if (!reversed_goal_.empty()) distance = std::min(distance, LatentDistance(x, reversed_goal_.data(), dim));
+  return distance;
+}
+
+CandidateBatch Navigator::Candidates(const Embedding& x, bool forward_blocked) const {
+  CandidateBatch batch;
+  batch.actions = {Action::kForward, Action::kRotateLeft, Action::kRotateRight};
+  batch.collides = {forward_blocked, false, false};
+  batch.dim = model_->dim();
+  std::vector<std::int8_t> ids;
+  for (auto a : batch.actions) ids.push_back(static_cast<std::int8_t>(a));
+  model_->Forward(x, ids, &batch.next);
+  for (float v : batch.next)
+    if (!std::isfinite(v)) throw NumericalError("f(x, a) has NaN/Inf: the forward kinematics model is broken");
+  return batch;
+}
+
 Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   O4A_CHECK(!goal_.empty(), "Navigator::Decide before Reset");
   const int dim = model_->dim();
@@ -126,30 +152,44 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     stop = reversed < stop_threshold_;
     if (stop) why << "d_h to the goal seen the other way round " << reversed << " < " << stop_threshold_;
   }
+  bool ik_stop = false;
   if (!stop && options_.stop_on_ik_connected) {
     const auto logits = model_->IkLogits(x, goal_);
     if (std::max_element(logits.begin(), logits.end()) != logits.begin()) {
-      stop = true;
+      stop = ik_stop = true;
       why << "f† says the goal is connected";
     }
   }
-  if (stop) {
+  auto stop_here = [&] {
     d.action = Action::kStop;
     d.status = NavStatus::kReached;
     d.why = why.str();
+    if (descent_steps_ > 0) d.why += ", after " + std::to_string(descent_steps_) + " step(s) down d_h";
+    return d;
+  };
+  if (stop && (ik_stop || descent_steps_ >= options_.stop_descent_steps)) return stop_here();
+  const CandidateBatch batch = Candidates(x, forward_blocked);
+  if (stop) {
+    // Within thresh: step on while a free waypoint is nearer the goal in d_h by the margin (the
+    // threshold ball is entered at its rim); STOP where none is.
+    const double here = GoalDistance(x.data());
+    std::size_t nearest = batch.actions.size();
+    double nearest_distance = here - stop_descent_margin_;
+    for (std::size_t k = 0; k < batch.actions.size(); ++k) {
+      if (batch.collides[k]) continue;
+      const double there = GoalDistance(batch.row(k));
+      if (there < nearest_distance) nearest = k, nearest_distance = there;
+    }
+    if (nearest == batch.actions.size()) return stop_here();
+    ++descent_steps_;
+    d.action = batch.actions[nearest];
+    why << ": " << ActionName(d.action) << " to d_h " << nearest_distance << " first";
+    d.why = why.str();
+    Remember(options_.buffer_predicted ? Embedding(batch.row(nearest), batch.row(nearest) + dim) : x);
     return d;
   }
   // Algorithm 1 keeps the current state in B while scoring (B starts as {x_0}).
   if (!options_.buffer_predicted) Remember(x);
-  CandidateBatch batch;
-  batch.actions = {Action::kForward, Action::kRotateLeft, Action::kRotateRight};
-  batch.collides = {forward_blocked, false, false};
-  batch.dim = dim;
-  std::vector<std::int8_t> ids;
-  for (auto a : batch.actions) ids.push_back(static_cast<std::int8_t>(a));
-  model_->Forward(x, ids, &batch.next);
-  for (float v : batch.next)
-    if (!std::isfinite(v)) throw NumericalError("f(x, a) has NaN/Inf: the forward kinematics model is broken");
   d.candidates.resize(batch.actions.size());
   for (std::size_t k = 0; k < batch.actions.size(); ++k) {
     d.candidates[k].action = batch.actions[k];

@@ -92,6 +92,35 @@ TEST(Navigator, TheIkStopRuleIsAnOption) {
   EXPECT_EQ(with_ik.Decide(x, false).action, Action::kStop);
 }
 
+TEST(Navigator, StopDescentStepsOnWhileAWaypointIsNearerTheGoal) {
+  auto model = std::make_shared<PoseLatent>();
+  NavigatorOptions o = MetricOptions();
+  Navigator plain(model, o);
+  o.stop_descent_steps = 1;
+  o.stop_descent_margin = 0.1;
+  Navigator descent(model, o);
+  for (Navigator* n : {&plain, &descent}) n->ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
+  const auto rim = model->FromPose({4.8, 5, 0});  // d_h 0.2 < 0.3; FORWARD's waypoint at 0.05
+  EXPECT_EQ(plain.Decide(rim, false).action, Action::kStop);
+  const Decision first = descent.Decide(rim, false);
+  EXPECT_EQ(first.action, Action::kForward) << first.why;
+  EXPECT_EQ(first.status, NavStatus::kRunning);
+  EXPECT_NE(first.why.find("first"), std::string::npos) << first.why;
+  const Decision spent = descent.Decide(rim, false);  // the episode's one step is taken
+  EXPECT_EQ(spent.action, Action::kStop);
+  EXPECT_NE(spent.why.find("after 1 step"), std::string::npos) << spent.why;
+
+  descent.ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));  // Reset restores the budget
+  EXPECT_EQ(descent.Decide(rim, true).action, Action::kStop);  // FORWARD blocked; turns gain < 0.1
+  EXPECT_EQ(descent.Decide(rim, false).action, Action::kForward);
+  EXPECT_EQ(descent.Decide(model->FromPose({5.05, 5, 0}), false).action, Action::kStop);  // at the bottom
+
+  o.stop_descent_steps = -1;
+  std::string why;
+  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_NE(why.find("stop_descent_steps"), std::string::npos);
+}
+
 TEST(Navigator, StopsAtTheGoalSeenTheOtherWayRoundWhenAsked) {
   auto model = std::make_shared<PoseLatent>(/*heading_scale=*/1.0);
   FakeWorld world;

@@ -32,6 +32,10 @@ struct NavigatorOptions {
   // Also STOP within thresh of the goal seen the other way round: its two views swapped between
   // the cameras, embedded by Reset (o4a's addition; success asks for the place, not the heading).
   bool stop_on_reversed_goal = false;
+  // Within thresh, take up to this many steps to a free waypoint f(x, a) nearer the goal in d_h
+  // by stop_descent_margin (same unit as thresh) before the STOP (o4a's addition; 0 = the paper).
+  int stop_descent_steps = 0;
+  double stop_descent_margin = 0.25;
   double attractor_weight = 1.0;
   double repulsor_weight = 1.0;
   bool attractor = true;          // off: the "without p+" ablation
@@ -68,10 +72,12 @@ class Navigator : public Policy {
 
  private:
   void Remember(const Embedding& x);  // push to B, dropping the oldest beyond |B|
+  double GoalDistance(const float* x) const;  // d_h to the goal, or to it reversed when nearer
+  CandidateBatch Candidates(const Embedding& x, bool forward_blocked) const;  // f(x, a) for every action
 
   std::shared_ptr<const LatentModel> model_;
   NavigatorOptions options_;
-  double repulsor_radius_ = 0, stop_threshold_ = 0;
+  double repulsor_radius_ = 0, stop_threshold_ = 0, stop_descent_margin_ = 0;
   std::string name_;
   CollisionChecker collision_;
   Embedding goal_;
@@ -79,6 +85,7 @@ class Navigator : public Policy {
   std::deque<Embedding> buffer_;
   std::vector<std::unique_ptr<PotentialTerm>> terms_;
   int blocked_streak_ = 0;
+  int descent_steps_ = 0;  // steps taken within thresh this episode
 };
 
 }  // namespace o4a::nav
