@@ -132,7 +132,8 @@ CandidateBatch Navigator::Candidates(const Embedding& x, bool forward_blocked) c
   for (auto a : batch.actions) ids.push_back(static_cast<std::int8_t>(a));
   model_->Forward(x, ids, &batch.next);
   for (float v : batch.next)
-    if (!std::isfinite(v)) throw NumericalError("f(x, a) has NaN/Inf: the forward kinematics model is broken");
+    if (!std::isfinite(v))
+      throw NumericalError("f(x, a) has NaN/Inf: the forward kinematics model is broken");
   return batch;
 }
 
