@@ -37,6 +37,9 @@ o4a_add_test(o4a_torch_smoke_test
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/cli)
 set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)
+add_test(NAME demo_quick
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/demo_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/demo)
+set_tests_properties(demo_quick PROPERTIES TIMEOUT 600)
 
 o4a_add_test(o4a_learn_tests
   SOURCES learn/learn_test.cc test_util.cc
