@@ -76,18 +76,21 @@ Config& Config::operator=(const Config& other) {
 
 namespace {
 
+// An empty document is an empty config; anything but a mapping is an error naming `source`.
+YAML::Node AsMapping(YAML::Node root, const std::string& source) {
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw InputError(source, "", "a config must be a YAML mapping");
+  return root;
+}
+
 YAML::Node LoadMapping(const std::string& path) {
-  YAML::Node root;
   try {
-    root = YAML::LoadFile(path);
+    return AsMapping(YAML::LoadFile(path), path);
   } catch (const YAML::BadFile&) {
     throw InputError(path, "", "cannot open config file");
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }
-  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
-  if (!root.IsMap()) throw InputError(path, "", "a config must be a YAML mapping");
-  return root;
 }
 
 // Applies `write(key, value)` to every leaf key of `source` under `section`.
@@ -141,12 +144,10 @@ Config Config::FromString(const std::string& yaml_text, const std::string& sourc
   Config c;
   c.source_ = source;
   try {
-    c.impl_->root = YAML::Load(yaml_text);
+    c.impl_->root = AsMapping(YAML::Load(yaml_text), source);
   } catch (const YAML::Exception& e) {
     throw InputError(source, "", std::string("malformed YAML: ") + e.what());
   }
-  if (c.impl_->root.IsNull()) c.impl_->root = YAML::Node(YAML::NodeType::Map);
-  if (!c.impl_->root.IsMap()) throw InputError(source, "", "a config must be a YAML mapping");
   return c;
 }
 
