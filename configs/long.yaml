@@ -1,11 +1,12 @@
-# o4a's navigation recipe: demo.yaml with a collection that covers the goals and h trained about an hour here
-# (BENCHMARKS.md, session 18: O4A SR 0.92 / 0.89 on 2 × 800 episodes of the apartment). Only the keys that
-# differ from demo.yaml are here.
+# o4a's navigation recipe: demo.yaml with a collection that covers the goals, h trained about 1.5 hours here, and
+# a few steps on within the stop threshold (BENCHMARKS.md, session 19: O4A SR 0.948 / 0.940 on 2 × 800 episodes of
+# the apartment, very hard 0.865 / 0.850). Only the keys that differ from demo.yaml are here.
 #   o4a collect --map apartment --config configs/long.yaml --seed 1 --out data.h5
 #   o4a train all --data data.h5 --config configs/long.yaml --out bundle/
+# bench/navigation_recipe.sh runs both and the evaluation for one map.
 base: demo.yaml
 collect:
-  trajectories: 60         # 30,000 frames: goals with fewer than 10 frames' cover 0.157 -> 0.079 (40 trajectories)
+  trajectories: 80         # 40,000 frames: goals with fewer than 10 frames' cover 0.157 (40) -> 0.079 (60) -> 0.034
   waypoint_max_m: 3        # shorter legs: more arrivals, so more turns in place
   wall_waypoint_prob: 0.5  # half the waypoints along the walls, where goals lie too
   arrival_turn_prob: 1     # look around at every waypoint
@@ -15,3 +16,6 @@ train_local:
 train_geodesic:
   steps: 48000
   motion_closure_factor: 3 # labels weigh f†'s motion closures 3 × d_h (about a quarter are near misses)
+nav:
+  stop_descent_steps: 4    # within thresh, up to 4 steps to a waypoint nearer the goal in d_h by 0.1 before the
+  stop_descent_margin: 0.1 # STOP (chosen on seed 2000: SR 0.948 -> 0.956; the STOPs short are most failures)
