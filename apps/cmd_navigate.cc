@@ -38,7 +38,7 @@ namespace {
 // The methods `o4a navigate` knows: one row each, so the name list, the graph they need and what
 // calibration tunes are read from one place.
 enum class MethodFamily {
-  kPotential,     // O4A's Algorithm 1 and its variants: stop threshold and repulsor radius
+  kPotential,     // O4A's Algorithm 1 and its variants: stop threshold, repulsor radius and weight
   kGraphPlanner,  // SPTM / ViNG: stop, reach and waypoint thresholds
   kRandom,        // random walk with the oracle stop: nothing to tune
   kOracle,        // ground-truth shortest path: nothing to tune
@@ -103,7 +103,8 @@ std::vector<std::string> SplitMethods(const std::string& text) {
 }
 
 // The keys `o4a navigate calibrate` tunes (for some method) and tuned.yaml may hold.
-const char* const kTunedKeys[] = {"nav.stop_threshold", "nav.repulsor_radius", "nav.graph_stop_probability",
+const char* const kTunedKeys[] = {"nav.stop_threshold",          "nav.repulsor_radius",
+                                  "nav.repulsor_weight",         "nav.graph_stop_probability",
                                   "nav.graph_reach_probability", "nav.graph_waypoint_hops"};
 
 // The config of one method: the base config plus its tuned keys (tuned.yaml: method → key → value).
@@ -573,6 +574,10 @@ void AddNavigateCommands(CLI::App& app) {
       const auto o = nav::NavigatorOptions::FromConfig(base);
       params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},
                 {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
+      // With both terms on, their balance matters as well (the house's SR on seed 2000: 0.88 at
+      // weight 1, 0.94 at 2); with one term off, the weight only scales the potential.
+      if (method == "o4a" || method == "o4a_graph")
+        params.push_back({"nav.repulsor_weight", 0.25, 5.0, o.repulsor_weight});
     } else {
       throw InputError("--method", method, "has no thresholds to tune");
     }

@@ -145,14 +145,13 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
   Decision d;
   d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
-  bool stop = d.goal_distance < stop_threshold_;
+  const double here = GoalDistance(x.data());  // the nearer of the goal and the goal seen reversed
+  bool stop = here < stop_threshold_;
   std::ostringstream why;
-  if (stop) why << "d_h to goal " << d.goal_distance << " < " << stop_threshold_;
-  if (!stop && !reversed_goal_.empty()) {
-    const double reversed = LatentDistance(x.data(), reversed_goal_.data(), dim);
-    stop = reversed < stop_threshold_;
-    if (stop) why << "d_h to the goal seen the other way round " << reversed << " < " << stop_threshold_;
-  }
+  if (d.goal_distance < stop_threshold_)
+    why << "d_h to goal " << d.goal_distance << " < " << stop_threshold_;
+  else if (stop)
+    why << "d_h to the goal seen the other way round " << here << " < " << stop_threshold_;
   bool ik_stop = false;
   if (!stop && options_.stop_on_ik_connected) {
     const auto logits = model_->IkLogits(x, goal_);
@@ -173,7 +172,6 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   if (stop) {
     // Within thresh: step on while a free waypoint is nearer the goal in d_h by the margin (the
     // threshold ball is entered at its rim); STOP where none is.
-    const double here = GoalDistance(x.data());
     std::size_t nearest = batch.actions.size();
     double nearest_distance = here - stop_descent_margin_;
     for (std::size_t k = 0; k < batch.actions.size(); ++k) {

@@ -192,6 +192,7 @@ PY
 "$O4A" navigate calibrate --bundle "$OUT/all" --map apartment --method o4a --episodes-per-bin 1 --max-steps 40 \
   --budget 3 --out "$OUT/tuned.yaml" >/dev/null 2>&1
 grep -q "nav.stop_threshold" "$OUT/tuned.yaml" || fail "calibrate wrote no threshold"
+grep -q "nav.repulsor_weight" "$OUT/tuned.yaml" || fail "calibrate did not tune o4a's repulsor weight"
 "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods o4a \
   --tuned "$OUT/tuned.yaml" --out "$OUT/nav_tuned" >/dev/null 2>&1
 grep -q "tuned.yaml" "$OUT/nav_tuned/navigation_report.md" || fail "eval did not say it used the tuned thresholds"
