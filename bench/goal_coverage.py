@@ -16,27 +16,16 @@ import sys
 
 import h5py
 import numpy as np
+from map_grid import read_grid
 
 RADIUS_M, HEADING_DEG = 0.5, 30.0
 
 
 def read_map(yaml_path):
     """Occupied cells' centres (world metres) of a map_server map, trinary PGM."""
-    keys = {}
-    for line in open(yaml_path):
-        if ":" in line:
-            k, v = line.split(":", 1)
-            keys[k.strip()] = v.strip()
-    res = float(keys["resolution"])
-    origin = [float(t) for t in keys["origin"].strip("[]").split(",")[:2]]
-    pgm = open(yaml_path.rsplit("/", 1)[0] + "/" + keys["image"], "rb").read()
-    magic, w, h, _maxval, pixels = pgm.split(maxsplit=4)
-    if magic != b"P5":
-        sys.exit(f"{yaml_path}: image is not a binary PGM")
-    w, h = int(w), int(h)
-    image = np.frombuffer(pixels[:w * h], dtype=np.uint8).reshape(h, w)
+    image, res, origin = read_grid(yaml_path)
     rows, cols = np.nonzero(image < 100)
-    return np.stack([origin[0] + (cols + 0.5) * res, origin[1] + (h - 1 - rows + 0.5) * res], axis=1)
+    return np.stack([origin[0] + (cols + 0.5) * res, origin[1] + (image.shape[0] - 1 - rows + 0.5) * res], axis=1)
 
 
 def main(argv):
