@@ -15,8 +15,10 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
   for (const auto& c : closures) as_classes.push_back({c.source, c.target, c.action + 1});
   RegistrationOptions options;
   options.min_support = check.registration_support;
+  options.cycle_check = check.cycle_check;
   const TrajectoryRegistration registration(chains, steps, as_classes, options);
   out.registered_pairs = registration.registered_pairs();
+  out.cycle_inconsistent_pairs = registration.cycle_inconsistent_pairs();
   for (const auto& c : closures) {
     const auto m = registration.Relative(c.source, c.target);
     if (!m) ++out.unregistered;

@@ -19,6 +19,7 @@ struct OdometryCheck {
   double max_rad = 0.5235987755982988;  // … or turned further than this (30°)
   int registration_support = 20;  // closures that must agree to register two trajectories
   bool keep_unregistered = true;   // closures between trajectories that did not register
+  bool cycle_check = false;        // RegistrationOptions::cycle_check
 };
 
 struct OdometryCheckResult {
@@ -27,6 +28,7 @@ struct OdometryCheckResult {
   std::int64_t inconsistent = 0;  // dropped: registered (or dead-reckoned) too far apart
   std::int64_t unregistered = 0;  // between trajectories that did not register (kept or dropped)
   std::int64_t registered_pairs = 0;
+  std::int64_t cycle_inconsistent_pairs = 0;  // registrations dropped by the cycle check
 };
 
 // Closures within one trajectory are checked by dead reckoning, across two through the

@@ -24,9 +24,12 @@ std::string GraphBuildSummary::BriefReport() const {
   s << ", " << chain_edges << " chain + " << closure_edges
     << " loop-closure edges";
   if (odometry_checked)
-    s << " (" << registered_trajectory_pairs << " trajectory pairs registered; left out: " << inconsistent_closures
-      << " against the odometry, " << unregistered_left_out << " between unregistered trajectories; kept unchecked: "
-      << unregistered_kept << ")";
+    s << " (" << registered_trajectory_pairs << " trajectory pairs registered"
+      << (cycle_inconsistent_pairs
+              ? ", " + std::to_string(cycle_inconsistent_pairs) + " more dropped by the cycle check"
+              : "")
+      << "; left out: " << inconsistent_closures << " against the odometry, " << unregistered_left_out
+      << " between unregistered trajectories; kept unchecked: " << unregistered_kept << ")";
   s << ", " << components << " weak component(s), " << seconds << " s";
   return s.str();
 }
@@ -219,12 +222,13 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     const StepSizes sizes = StepSizesOf(data);
     const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
     const OdometryCheck check{o.odometry_check_m, DegToRad(o.odometry_check_deg), o.registration_support,
-                              o.keep_unregistered};
+                              o.keep_unregistered, o.cycle_check};
     const auto checked = KeepOdometryConsistentClosures(closures, LoadChains(data), sizes, check);
     s.odometry_checked = true;
     s.inconsistent_closures = checked.inconsistent;
     (o.keep_unregistered ? s.unregistered_kept : s.unregistered_left_out) = checked.unregistered;
     s.registered_trajectory_pairs = checked.registered_pairs;
+    s.cycle_inconsistent_pairs = checked.cycle_inconsistent_pairs;
     edges.resize(static_cast<size_t>(s.chain_edges));
     edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
     if (o.weights == "metric") {

@@ -224,6 +224,7 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.registration_support = static_cast<int>(c.GetInt("graph.registration_support", o.registration_support));
   o.weights = c.GetString("graph.weights", o.weights);
   o.keep_unregistered = c.GetBool("graph.keep_unregistered", o.keep_unregistered);
+  o.cycle_check = c.GetBool("graph.cycle_check", o.cycle_check);
   return Checked(o, c, "graph");
 }
 

@@ -62,6 +62,33 @@ TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepS
   }
   for (const auto& [pair, starts] : implied)
     if (const auto mode = Mode(starts, o)) start_of_[pair] = *mode;
+  if (o.cycle_check) DropCycleInconsistentPairs(o);
+}
+
+void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOptions& o) {
+  // start[A][B]: B's first frame in A's, both ways round.
+  std::map<int, std::map<int, Motion>> start;
+  for (const auto& [pair, m] : start_of_) {
+    start[pair.first][pair.second] = m;
+    start[pair.second][pair.first] = m.Inverse();
+  }
+  std::vector<std::pair<int, int>> dropped;
+  for (const auto& [pair, direct] : start_of_) {
+    const auto& [a, b] = pair;
+    int agree = 0, disagree = 0;
+    for (const auto& [c, a_to_c] : start[a]) {
+      const auto c_to_b = start[c].find(b);
+      if (c == b || c_to_b == start[c].end()) continue;
+      const Motion off = direct.Inverse().Then(a_to_c.Then(c_to_b->second));  // identity when consistent
+      const bool same = std::hypot(off.x, off.y) < o.cycle_tolerance_m &&
+                        std::abs(WrapAngle(off.theta)) < o.cycle_tolerance_rad;
+      (same ? agree : disagree) += 1;
+    }
+    if (disagree > agree) dropped.push_back(pair);
+  }
+  // All judged on the same registrations first, then dropped: the order of the pairs does not matter.
+  for (const auto& pair : dropped) start_of_.erase(pair);
+  cycle_inconsistent_ = static_cast<std::int64_t>(dropped.size());
 }
 
 std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int64_t j) const {

@@ -28,6 +28,13 @@ struct RegistrationOptions {
   int min_support = 20;        // closures that must agree on a pair's transform
   double tolerance_m = 0.3;    // "agree": implied starts within about one action of each other
   double tolerance_rad = 0.17453292519943295;  // 10°
+  // Cycle consistency: a pair (A, B) is dropped when more trajectories C say otherwise than
+  // agree, C's registrations to A and to B composed landing B's start further than these from
+  // where (A, B)'s own registration puts it. It removes the registrations a stretch of
+  // look-alike places supports on its own (a corridor shifted by a door's spacing).
+  bool cycle_check = false;
+  double cycle_tolerance_m = 1.0;
+  double cycle_tolerance_rad = 0.2617993877991494;  // 15°
 };
 
 class TrajectoryRegistration {
@@ -41,11 +48,14 @@ class TrajectoryRegistration {
   std::optional<Motion> Relative(std::int64_t i, std::int64_t j) const;
 
   std::int64_t registered_pairs() const { return static_cast<std::int64_t>(start_of_.size()); }
+  std::int64_t cycle_inconsistent_pairs() const { return cycle_inconsistent_; }
 
  private:
   const Chains& chains_;
   std::vector<Motion> from_start_;                    // each frame's pose in its trajectory's first frame
   std::map<std::pair<int, int>, Motion> start_of_;    // (A < B) -> B's first frame in A's first frame
+  std::int64_t cycle_inconsistent_ = 0;
+  void DropCycleInconsistentPairs(const RegistrationOptions& options);
 };
 
 // f†'s classes (0 NOT_CONNECTED … 4 RIGHT) for the pairs (from[k], to[k]).

@@ -573,6 +573,50 @@ TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
   EXPECT_NEAR(std::hypot(start->x, start->y), 0.0, 1e-9);
 }
 
+// Four trajectories of 24 steps forward along one line, trajectory t starting t metres along
+// it (4 steps): frame k of t and frame k - 4 (u - t) of u are the same pose.
+constexpr int kLineSteps = 24;
+Chains FourTrajectoriesOnALine() {
+  Chains c;
+  for (int t = 0; t < 4; ++t) {
+    c.traj_begin.push_back(static_cast<std::int32_t>(c.actions.size()));
+    for (int k = 0; k < kLineSteps; ++k) c.actions.push_back(1);
+    c.actions.push_back(kNoAction);
+    c.traj_end.push_back(static_cast<std::int32_t>(c.actions.size()));
+    c.trajectory.resize(c.actions.size(), t);
+  }
+  const std::int32_t n = static_cast<std::int32_t>(c.actions.size());
+  c.env.assign(n, 0);
+  c.env_offsets = {0, n};
+  return c;
+}
+
+TEST(Registration, CycleCheckDropsARegistrationTheOthersContradict) {
+  const Chains c = FourTrajectoriesOnALine();
+  const auto frame = [&](int t, int k) { return static_cast<std::int64_t>(c.traj_begin[t] + k); };
+  // Every pair closes where it truly overlaps (STOP), except trajectories 0 and 3, whose closures
+  // all join places 2 m apart (a look-alike stretch), consistently enough to register them.
+  std::vector<Closure> closures;
+  for (int t = 0; t < 4; ++t)
+    for (int u = t + 1; u < 4; ++u) {
+      const int shift = 4 * (u - t) - (t == 0 && u == 3 ? 8 : 0);
+      for (int k = shift; k <= kLineSteps; ++k) closures.push_back({frame(t, k), frame(u, k - shift), 1});
+    }
+  RegistrationOptions o;
+  o.min_support = 10;
+  const TrajectoryRegistration plain(c, StepSizes{}, closures, o);
+  EXPECT_EQ(plain.registered_pairs(), 6);
+  EXPECT_NEAR(plain.Relative(frame(0, 12), frame(3, 0))->x, -2.0, 1e-9);  // the same pose, put 2 m behind
+  o.cycle_check = true;
+  const TrajectoryRegistration checked(c, StepSizes{}, closures, o);
+  EXPECT_EQ(checked.registered_pairs(), 5);
+  EXPECT_EQ(checked.cycle_inconsistent_pairs(), 1);
+  EXPECT_FALSE(checked.Relative(frame(0, 12), frame(3, 0)).has_value());
+  // The pairs that only one contradicting cycle (through 3) touches stay.
+  EXPECT_NEAR(checked.Relative(frame(0, 4), frame(1, 0))->x, 0.0, 1e-9);
+  EXPECT_NEAR(checked.Relative(frame(1, 8), frame(3, 0))->x, 0.0, 1e-9);
+}
+
 // Closures as graph edges (action = IK class - 1).
 std::vector<GraphEdge> AsEdges(const std::vector<Closure>& closures) {
   std::vector<GraphEdge> edges;

@@ -36,6 +36,7 @@ struct GraphBuildSummary {
   std::int64_t unregistered_left_out = 0;     // … between trajectories that did not register
   std::int64_t unregistered_kept = 0;         // … the same, kept unchecked (graph.keep_unregistered)
   std::int64_t registered_trajectory_pairs = 0;
+  std::int64_t cycle_inconsistent_pairs = 0;  // registrations graph.cycle_check dropped
   int components = 0;              // weakly connected
   double seconds = 0.0;
   std::string BriefReport() const;

@@ -172,6 +172,9 @@ struct GraphBuildOptions {
   double odometry_check_deg = 30.0;
   int registration_support = 20;
   bool keep_unregistered = true;  // closures of two trajectories that did not register
+  // Registrations that the trajectories registered to both sides contradict are dropped
+  // (cycle consistency, registration.h), so their closures count as unregistered.
+  bool cycle_check = false;
   // Edge weights: "latent" d_h (the paper), or "metric" (needs the odometry check): metres
   // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
   std::string weights = "latent";
