@@ -1,7 +1,8 @@
 # o4a's navigation recipe: demo.yaml with a collection that covers the goals, h trained about 1.5 hours here, and
 # a few steps on within the stop threshold (BENCHMARKS.md, session 19), and the repulsors at twice the paper's weight
-# (session 20: the house's very hard episodes thrash in its corridor at weight 1). Only the keys that differ from
-# demo.yaml are here.
+# (session 20: the house's very hard episodes thrash in its corridor at weight 1), and the graph's registrations
+# checked for cycle consistency (session 21: wormholes along that corridor were what trapped them). Only the keys
+# that differ from demo.yaml are here.
 #   o4a collect --map apartment --config configs/long.yaml --seed 1 --out data.h5
 #   o4a train all --data data.h5 --config configs/long.yaml --out bundle/
 # bench/navigation_recipe.sh runs both and the evaluation for one map.
@@ -14,10 +15,13 @@ collect:
 train_local:
   steps: 32000             # the budget is what limits navigation (demo: 11,000 at batch 64)
   batch_size: 128
+graph:
+  cycle_check: true        # drop registrations others contradict: the house's false edges 289 -> 16 (session 21)
 train_geodesic:
   steps: 48000
   motion_closure_factor: 3 # labels weigh f†'s motion closures 3 × d_h (about a quarter are near misses)
 nav:
   stop_descent_steps: 4    # within thresh, up to 4 steps to a waypoint nearer the goal in d_h by 0.1 before the
   stop_descent_margin: 0.1 # STOP (chosen on seed 2000: SR 0.948 -> 0.956; the STOPs short are most failures)
-  repulsor_weight: 2       # chosen on seed 2000 among 1 / 1.5 / 2 / 2.5 / 3: house SR 0.882 -> 0.935, apartment 0.956 -> 0.964
+  repulsor_weight: 2       # chosen on seed 2000 among 1 / 1.5 / 2 / 2.5 / 3: house SR 0.882 -> 0.935,
+                           # apartment 0.956 -> 0.964

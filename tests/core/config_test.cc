@@ -120,6 +120,8 @@ TEST(Config, ShippedConfigsLoad) {
   EXPECT_EQ(long_recipe.GetInt("collect.trajectories", 0), 80);
   EXPECT_EQ(long_recipe.GetInt("nav.stop_descent_steps", -1), 4);
   EXPECT_DOUBLE_EQ(long_recipe.GetDouble("nav.repulsor_weight", 0), 2.0);
+  EXPECT_TRUE(long_recipe.GetBool("graph.cycle_check", false));
+  EXPECT_FALSE(long_recipe.GetBool("graph.keep_unregistered", true));  // demo.yaml's: the check drops their closures
   EXPECT_EQ(long_recipe.GetInt("nav.buffer_size", 0), 500);  // nav keys it lacks: demo.yaml's
   EXPECT_EQ(long_recipe.GetInt("train_ik.steps", 0), 1000);  // from demo.yaml
 }
