@@ -1,8 +1,10 @@
 #!/usr/bin/python3
 """Where a learned graph's false edges are: the non-chain edges whose frames are more than 0.75 m
 apart by the dataset's ground-truth poses (the near-miss bound of bench/without_false_edges.py), by
-length, and the pairs of places (1 m cells) they join most often. Wormholes between two look-alike
-places show up as one pair of cells holding many edges.
+length, and the pairs of places (1 m cells) they join most often, and the pairs of trajectories holding most of them with the
+true closures (<= 0.30 m apart) between the same two. Wormholes between two look-alike places show up
+as one pair of cells holding many edges; a pair of trajectories registered on false closures alone
+as a pair with none true.
 
 usage: false_edges.py LEARNED_GRAPH.h5 DATA.h5 [--top K]   (one environment)
 """
@@ -13,6 +15,7 @@ import h5py
 import numpy as np
 
 NEAR_MISS_M = 0.75
+TRUE_M = 0.30  # the audit's 0.25 m plus its tolerance
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("graph")
@@ -23,7 +26,9 @@ with h5py.File(args.data, "r") as f:
     envs = list(f["envs"].keys())
     if len(envs) != 1:
         raise SystemExit(f"{args.data}: {len(envs)} environments; this script reads one")
-    poses = f["envs"][envs[0]]["gt/pose"][:]
+    env = f["envs"][envs[0]]
+    poses = env["gt/pose"][:]
+    trajectory = np.repeat(np.arange(len(env["traj_start"])), env["traj_length"][:])
 with h5py.File(args.graph, "r") as g:
     edges, chain = g["edges"][:], g["chain"][:].astype(bool)
 if edges.max() >= len(poses):
@@ -42,3 +47,11 @@ if false.any():
     for (a, b), n in cells.most_common(args.top):
         print(f"  ({a[0]:3d}, {a[1]:3d}) - ({b[0]:3d}, {b[1]:3d}): {n} edge(s), "
               f"{np.hypot(a[0] - b[0], a[1] - b[1]):.1f} m apart")
+    pair = np.sort(np.stack([trajectory[i], trajectory[j]], axis=1), axis=1)
+    true = ~chain & (length <= TRUE_M)
+    print(f"{(trajectory[i[false]] == trajectory[j[false]]).sum()} false edge(s) within one trajectory; "
+          "pairs of trajectories holding the most:")
+    held = collections.Counter(map(tuple, pair[false]))
+    for (a, b), n in held.most_common(args.top):
+        same = (pair[:, 0] == a) & (pair[:, 1] == b)
+        print(f"  trajectories {a} and {b}: {n} false, {int((same & true).sum())} true closure(s) between them")
