@@ -131,23 +131,24 @@ nav::GraphPolicyOptions GraphOptions(const Config& c, const std::string& method)
   return o;
 }
 
+// A potential method's navigator options: the config's, with the term its ablation leaves out off.
+nav::NavigatorOptions PotentialOptions(const std::string& method, const Config& c) {
+  nav::NavigatorOptions o = nav::NavigatorOptions::FromConfig(c);
+  if (method == "no_repulsor") o.repulsor = false;
+  if (method == "no_attractor") o.attractor = false;
+  return o;
+}
+
 std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetup& m, const Config& c,
                                         std::uint64_t seed) {
-  nav::NavigatorOptions o = nav::NavigatorOptions::FromConfig(c);
+  const nav::NavigatorOptions o = PotentialOptions(method, c);
   if (method == "o4a") return std::make_unique<nav::Navigator>(m.latent, o, "o4a");
   if (method == "o4a_graph") {
     if (!m.attractor_graph) throw InputError("--graph", "", "o4a_graph needs the connectivity graph and the embeddings");
     return std::make_unique<nav::Navigator>(std::make_shared<nav::GraphAttractorModel>(m.latent, m.attractor_graph), o,
                                             "o4a_graph");
   }
-  if (method == "no_repulsor") {
-    o.repulsor = false;
-    return std::make_unique<nav::Navigator>(m.latent, o, "no_repulsor");
-  }
-  if (method == "no_attractor") {
-    o.attractor = false;
-    return std::make_unique<nav::Navigator>(m.latent, o, "no_attractor");
-  }
+  if (method == "no_repulsor" || method == "no_attractor") return std::make_unique<nav::Navigator>(m.latent, o, method);
   if (method == "random") return std::make_unique<nav::RandomPolicy>(seed, 1.0, o.collision);
   nav::OraclePolicy::Options oracle;
   oracle.forward_step_m = m.world->options().forward_step_m;
@@ -571,13 +572,12 @@ void AddNavigateCommands(CLI::App& app) {
       // The oracle controller walks to its waypoints without asking f† whether they are reachable.
       if (!o.oracle_controller) params.push_back({"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability});
     } else if (spec.family == MethodFamily::kPotential) {
-      const auto o = nav::NavigatorOptions::FromConfig(base);
+      const auto o = PotentialOptions(method, base);
       params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},
                 {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
       // With both terms on, their balance matters as well (the house's SR on seed 2000: 0.88 at
       // weight 1, 0.94 at 2); with one term off, the weight only scales the potential.
-      if (method == "o4a" || method == "o4a_graph")
-        params.push_back({"nav.repulsor_weight", 0.25, 5.0, o.repulsor_weight});
+      if (o.attractor && o.repulsor) params.push_back({"nav.repulsor_weight", 0.25, 5.0, o.repulsor_weight});
     } else {
       throw InputError("--method", method, "has no thresholds to tune");
     }

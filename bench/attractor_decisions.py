@@ -3,8 +3,9 @@
 (`o4a navigate eval` without --no-trace) and the map's true geodesics.
 
 For every decision of the chosen episodes taken at a pose inside a box, FORWARD is "right" when it
-brings the robot at least half a step (0.125 m) nearer the goal by the true geodesic (a grid
-Dijkstra on the map, walls grown by the agent's radius), "wrong" otherwise. Printed: how often p+
+brings the robot at least half a step (0.125 m) nearer the goal by the true geodesic (SciPy's
+Dijkstra on the map's grid, walls grown by the agent's radius; checked against the simulator's
+geodesics the log holds, d0 and the final distance), "wrong" otherwise. Printed: how often p+
 (the attractor alone) ranks FORWARD first in each case, and how often the potential chose it.
 Decisions with FORWARD masked by the laser are counted apart. A p+ that tells the two cases apart
 ranks FORWARD first far more often when it is right.
@@ -13,12 +14,13 @@ usage: attractor_decisions.py EPISODES.jsonl MAP.yaml X0 X1 Y0 Y1 [--bin BIN] [-
        [--method NAME]   (box in world metres; BIN default all; lost: out of steps, never within 1 m)
 """
 import argparse
-import heapq
 import json
 import math
 
 import numpy as np
 from map_grid import read_grid
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
 
 AGENT_RADIUS_M, STEP_M = 0.18, 0.25  # sim defaults (sim/simulator.h)
 FORWARD = 1  # action id (core/pose.h); candidates are logged FORWARD, LEFT, RIGHT
@@ -48,23 +50,33 @@ def cell(x, y):
     return rows - 1 - int((y - origin[1]) / res), int((x - origin[0]) / res)
 
 
+# The free cells as an 8-connected graph (edge lengths in metres), built once; one Dijkstra a goal.
+free = np.flatnonzero(~blocked.ravel())
+index = np.full(rows * cols, -1)
+index[free] = np.arange(len(free))
+edge_from, edge_to, edge_m = [], [], []
+for dy, dx in ((0, 1), (1, -1), (1, 0), (1, 1)):
+    r, c = np.divmod(free, cols)
+    r2, c2 = r + dy, c + dx
+    inside = (r2 >= 0) & (r2 < rows) & (c2 >= 0) & (c2 < cols)
+    other = np.full(len(free), -1)
+    other[inside] = index[r2[inside] * cols + c2[inside]]
+    keep = other >= 0
+    edge_from.append(np.flatnonzero(keep))
+    edge_to.append(other[keep])
+    edge_m.append(np.full(keep.sum(), math.hypot(dy, dx) * res))
+grid = csr_matrix((np.concatenate(edge_m), (np.concatenate(edge_from), np.concatenate(edge_to))),
+                  shape=(len(free), len(free)))
+
+
 def geodesic_field(x, y):
-    """True geodesic distance (m) from (x, y) to every free cell: 8-connected Dijkstra."""
-    field = np.full((rows, cols), np.inf)
-    start = cell(x, y)
-    field[start] = 0.0
-    queue = [(0.0, start)]
-    steps = [(dy, dx, math.hypot(dy, dx) * res) for dy in (-1, 0, 1) for dx in (-1, 0, 1) if dy or dx]
-    while queue:
-        d, (i, j) = heapq.heappop(queue)
-        if d > field[i, j]:
-            continue
-        for dy, dx, c in steps:
-            a, b = i + dy, j + dx
-            if 0 <= a < rows and 0 <= b < cols and not blocked[a, b] and d + c < field[a, b]:
-                field[a, b] = d + c
-                heapq.heappush(queue, (d + c, (a, b)))
-    return field
+    """True geodesic distance (m) from (x, y) to every cell (inf where walled or unreachable)."""
+    i, j = cell(x, y)
+    if index[i * cols + j] < 0:
+        raise SystemExit(f"{args.log}: goal ({x:.2f}, {y:.2f}) is not on a free cell of {args.map_yaml}")
+    field = np.full(rows * cols, np.inf)
+    field[free] = dijkstra(grid, directed=False, indices=index[i * cols + j])
+    return field.reshape(rows, cols)
 
 
 def at(field, x, y):
@@ -72,6 +84,7 @@ def at(field, x, y):
     return field[i, j] if 0 <= i < rows and 0 <= j < cols else math.inf
 
 
+field_error = []  # |grid geodesic - the simulator's| at the episodes' starts and ends, metres
 count = {"episodes": 0, "masked": 0, "right": 0, "right_pplus": 0, "right_chosen": 0,
          "wrong": 0, "wrong_pplus": 0, "wrong_chosen": 0}
 for e in map(json.loads, open(args.log)):
@@ -86,6 +99,8 @@ for e in map(json.loads, open(args.log)):
         raise SystemExit(f"{args.log}: episodes without poses; rerun the evaluation without --no-trace")
     count["episodes"] += 1
     field = geodesic_field(*e["goal"][:2])
+    # The log's true geodesics, from the simulator: d0 at the start, dtg where the episode ended.
+    field_error += [abs(at(field, *e["start"][:2]) - e["d0"]), abs(at(field, *e["poses"][-1][:2]) - e["dtg"])]
     for (x, y, heading), action, attractor, potential in zip(e["poses"], e["actions"], e["attractors"],
                                                            e["potentials"]):
         if not attractor or not (x0 < x < x1 and y0 < y < y1):
@@ -108,3 +123,6 @@ print(f"{count['episodes']} {args.episodes} episode(s); decisions in the box: {c
       f"{count['wrong']} with FORWARD wrong, {count['masked']} with FORWARD masked")
 print(f"FORWARD right: p+ ranks it first {share('right_pplus', 'right')}, chosen {share('right_chosen', 'right')}")
 print(f"FORWARD wrong: p+ ranks it first {share('wrong_pplus', 'wrong')}, chosen {share('wrong_chosen', 'wrong')}")
+if field_error:
+    print(f"grid geodesics against the simulator's at the episodes' starts and ends: median error {np.median(field_error):.3f} m, "
+          f"max {np.max(field_error):.3f} m")

@@ -145,7 +145,10 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
   Decision d;
   d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
-  const double here = GoalDistance(x.data());  // the nearer of the goal and the goal seen reversed
+  // The nearer of the goal and the goal seen reversed (GoalDistance, without measuring the goal twice).
+  const double here = reversed_goal_.empty()
+                          ? d.goal_distance
+                          : std::min(d.goal_distance, LatentDistance(x.data(), reversed_goal_.data(), dim));
   bool stop = here < stop_threshold_;
   std::ostringstream why;
   if (d.goal_distance < stop_threshold_)

@@ -193,6 +193,11 @@ PY
   --budget 3 --out "$OUT/tuned.yaml" >/dev/null 2>&1
 grep -q "nav.stop_threshold" "$OUT/tuned.yaml" || fail "calibrate wrote no threshold"
 grep -q "nav.repulsor_weight" "$OUT/tuned.yaml" || fail "calibrate did not tune o4a's repulsor weight"
+# Without p+, the weight only scales the potential: not tuned.
+"$O4A" navigate calibrate --bundle "$OUT/all" --map apartment --method no_attractor --episodes-per-bin 1 --max-steps 20 \
+  --budget 2 --out "$OUT/tuned_ablation.yaml" >/dev/null 2>&1
+grep -q "nav.stop_threshold" "$OUT/tuned_ablation.yaml" || fail "calibrate wrote no threshold for no_attractor"
+! grep -q "nav.repulsor_weight" "$OUT/tuned_ablation.yaml" || fail "calibrate tuned no_attractor's repulsor weight"
 "$O4A" navigate eval --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 --methods o4a \
   --tuned "$OUT/tuned.yaml" --out "$OUT/nav_tuned" >/dev/null 2>&1
 grep -q "tuned.yaml" "$OUT/nav_tuned/navigation_report.md" || fail "eval did not say it used the tuned thresholds"
