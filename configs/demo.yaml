@@ -93,6 +93,7 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
                              # through f†'s closures (docs/LEARNING.md) puts > registered_far_m apart: NOT_CONNECTED
   registered_far_m: 0.5
   registration_support: 20   # closures that must agree on where one trajectory started in the other's frame
+  registration_cycle_check: false  # true: drop registrations others contradict (as graph.cycle_check), for these labels
   near_max_offset: 8         # the rest of a batch: random pairs, NOT_CONNECTED
   label_tolerance_m: 0.1     # dead-reckoned motion within this of an action's takes its label
   label_tolerance_deg: 5

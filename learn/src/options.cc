@@ -105,6 +105,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.mine_registered = c.GetBool("train_local.mine_registered", o.mine_registered);
   o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
   o.registration_support = static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
+  o.registration_cycle_check = c.GetBool("train_ik.registration_cycle_check", o.registration_cycle_check);
   o.augment = c.GetBool("train_local.augment", o.augment);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
@@ -143,6 +144,7 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.registered_fraction = c.GetDouble("train_ik.registered_fraction", o.registered_fraction);
   o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
   o.registration_support = static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
+  o.registration_cycle_check = c.GetBool("train_ik.registration_cycle_check", o.registration_cycle_check);
   o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);

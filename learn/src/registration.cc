@@ -117,7 +117,10 @@ RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, c
   std::vector<Closure> closures;
   for (size_t k = 0; k < from.size(); ++k)
     if (classes[k] != 0) closures.push_back({from[k], to[k], classes[k]});
-  const TrajectoryRegistration registration(chains, steps, closures, {search.min_support});
+  RegistrationOptions options;
+  options.min_support = search.min_support;
+  options.cycle_check = search.cycle_check;
+  const TrajectoryRegistration registration(chains, steps, closures, options);
   RegisteredPairs out;
   out.trajectory_pairs = registration.registered_pairs();
   for (size_t k = 0; k < from.size(); ++k) {

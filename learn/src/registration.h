@@ -66,6 +66,7 @@ struct RegisteredSearch {
   double radius = 3.25;  // candidate pairs within this d_h
   double far_m = 0.75;   // registered further apart than this: NOT_CONNECTED
   int min_support = 20;
+  bool cycle_check = false;  // RegistrationOptions::cycle_check
 };
 
 struct RegisteredPairs {

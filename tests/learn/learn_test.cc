@@ -125,6 +125,11 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(paper).odometry_check_m, 0.0);  // every closure, the paper
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).odometry_check_m,
                    IkRefineOptions::FromConfig(demo).registered_far_m);  // what f† was taught to reject
+  Config checked = demo;  // train_local's registrations follow train_ik's key
+  checked.Set("train_ik.registration_cycle_check=true");
+  EXPECT_FALSE(IkRefineOptions::FromConfig(demo).registration_cycle_check);
+  EXPECT_TRUE(IkRefineOptions::FromConfig(checked).registration_cycle_check);
+  EXPECT_TRUE(LocalTrainOptions::FromConfig(checked).registration_cycle_check);
   GraphBuildOptions bad;
   bad.odometry_check_m = -1;
   EXPECT_FALSE(bad.IsValid(&why));
@@ -615,6 +620,50 @@ TEST(Registration, CycleCheckDropsARegistrationTheOthersContradict) {
   // The pairs that only one contradicting cycle (through 3) touches stay.
   EXPECT_NEAR(checked.Relative(frame(0, 4), frame(1, 0))->x, 0.0, 1e-9);
   EXPECT_NEAR(checked.Relative(frame(1, 8), frame(3, 0))->x, 0.0, 1e-9);
+}
+
+TEST(Registration, CycleCheckKeepsAWrongRegistrationsLabelsOutOfTheFarPairs) {
+  // The four trajectories above, every frame a candidate of every other, and an f† that says
+  // STOP where two frames are the same pose, except between 0 and 3, where it closes places 2 m
+  // apart. That registration labels the true revisits of 0 and 3 NOT_CONNECTED, 2 m apart.
+  const Chains c = FourTrajectoriesOnALine();
+  const std::int32_t n = static_cast<std::int32_t>(c.size());
+  const auto along = [&](std::int64_t f) {  // metres along the line
+    const int t = c.trajectory[f];
+    return t + 0.25 * static_cast<double>(f - c.traj_begin[t]);
+  };
+  Embeddings e;
+  e.num = n;
+  e.dim = 1;
+  e.values.assign(static_cast<size_t>(n), 0.0f);
+  const auto classify = [&](const std::vector<std::int64_t>& from, const std::vector<std::int64_t>& to) {
+    std::vector<int> classes(from.size(), 0);
+    for (size_t k = 0; k < from.size(); ++k) {
+      const bool look_alike = c.trajectory[from[k]] == 0 && c.trajectory[to[k]] == 3;
+      classes[k] = std::abs(along(to[k]) - along(from[k]) - (look_alike ? 2.0 : 0.0)) < 1e-9 ? 1 : 0;
+    }
+    return classes;
+  };
+  RegisteredSearch search;
+  search.radius = 1.0;
+  search.far_m = 0.75;
+  search.min_support = 10;
+  const auto no_held_out = [](std::int32_t) { return false; };
+  const auto wrong_labels = [&](const RegisteredPairs& pairs) {  // far pairs that are not far
+    int wrong = 0;
+    for (size_t k = 0; k < pairs.train.size(); ++k)
+      wrong += std::abs(std::abs(along(pairs.train.from[k]) - along(pairs.train.to[k])) -
+                        pairs.train.distance_m[k]) > 1e-4;
+    return wrong;
+  };
+  const auto plain = FindRegisteredPairs(c, e, StepSizes{}, search, classify, no_held_out);
+  EXPECT_EQ(plain.trajectory_pairs, 6);
+  EXPECT_GT(wrong_labels(plain), 0);
+  search.cycle_check = true;
+  const auto checked = FindRegisteredPairs(c, e, StepSizes{}, search, classify, no_held_out);
+  EXPECT_EQ(checked.trajectory_pairs, 5);
+  EXPECT_EQ(wrong_labels(checked), 0);
+  EXPECT_GT(checked.train.size(), 0u);
 }
 
 // Closures as graph edges (action = IK class - 1).

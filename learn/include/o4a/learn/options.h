@@ -69,6 +69,7 @@ struct LocalTrainOptions {
   bool mine_registered = false;
   double registered_far_m = 0.75;        // FromConfig: train_ik's
   int registration_support = 20;         // FromConfig: train_ik's
+  bool registration_cycle_check = false;  // FromConfig: train_ik's
   bool augment = true;                   // brightness/contrast, noise, small shifts
   double validation_fraction = 0.05;     // every k-th trajectory is held out
   int checkpoint_every = 200;
@@ -102,6 +103,9 @@ struct IkRefineOptions {
   double registered_fraction = 0.0;
   double registered_far_m = 0.75;
   int registration_support = 20;      // closures that must agree to register two trajectories
+  // Drop the registrations the trajectories registered to both sides contradict, as graph.cycle_check
+  // does for the graph's: a wrong registration labels the true closures it shifts NOT_CONNECTED.
+  bool registration_cycle_check = false;
   int near_max_offset = 8;
   // A near pair whose dead-reckoned motion is this close to one action's takes its label.
   double label_tolerance_m = 0.001;
