@@ -1,12 +1,12 @@
 #!/usr/bin/python3
 """How well a dataset covers the goals of navigation episodes, and how O4A fares by coverage.
 
-    /usr/bin/python3 bench/goal_coverage.py DATA.h5 MAP.yaml EPISODES.jsonl [EPISODES.jsonl ...] [--method NAME]
+    /usr/bin/python3 bench/goal_coverage.py DATA.h5 MAP.yaml EPISODES.jsonl [EPISODES.jsonl ...] [--method NAME] [--bin NAME]
 
 For every episode's goal pose it counts the dataset frames within 0.5 m and 30 degrees (the
 views h has seen of that place, looking that way) and the goal's clearance from the walls, then
 prints, by coverage and by clearance, the share of goals and the success rate the log records
-for one method (o4a unless --method names another).
+for one method (o4a unless --method names another), over every bin unless --bin names one.
 The success rates mean something only for a log of a bundle trained on DATA.h5; the coverage
 columns hold for any log with the same episodes (same map, seed and episodes per bin).
 Reads ground-truth poses, so it belongs to the analysis side, never to learn/.
@@ -29,11 +29,16 @@ def read_map(yaml_path):
 
 
 def main(argv):
-    method = "o4a"
-    if "--method" in argv:
-        k = argv.index("--method")
-        method = argv[k + 1]
+    def option(name, default):
+        nonlocal argv
+        if name not in argv:
+            return default
+        k = argv.index(name)
+        value = argv[k + 1]
         argv = argv[:k] + argv[k + 2:]
+        return value
+
+    method, only_bin = option("--method", "o4a"), option("--bin", None)
     if len(argv) < 4:
         sys.exit(__doc__)
     data, map_yaml, logs = argv[1], argv[2], argv[3:]
@@ -43,9 +48,10 @@ def main(argv):
             sys.exit(f"{data}: expected one environment, found {len(envs)}")
         poses = f[f"envs/{envs[0]}/gt/pose"][:]
     walls = read_map(map_yaml)
-    episodes = [e for path in logs for e in map(json.loads, open(path)) if e["method"] == method]
+    episodes = [e for path in logs for e in map(json.loads, open(path))
+                if e["method"] == method and only_bin in (None, e["bin"])]
     if not episodes:
-        sys.exit(f"no {method} episodes in " + ", ".join(logs))
+        sys.exit(f"no {method} episodes{'' if only_bin is None else ' in bin ' + only_bin} in " + ", ".join(logs))
     counts, clearance, success, very_hard = [], [], [], []
     for e in episodes:
         gx, gy, gt = e["goal"]
