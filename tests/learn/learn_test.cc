@@ -578,6 +578,15 @@ TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
   EXPECT_NEAR(std::hypot(start->x, start->y), 0.0, 1e-9);
 }
 
+// n frames at one embedding: every pair is a candidate of every search.
+Embeddings AllAtOnePoint(std::int32_t n) {
+  Embeddings e;
+  e.num = n;
+  e.dim = 1;
+  e.values.assign(static_cast<size_t>(n), 0.0f);
+  return e;
+}
+
 // Four trajectories of 24 steps forward along one line, trajectory t starting t metres along
 // it (4 steps): frame k of t and frame k - 4 (u - t) of u are the same pose.
 constexpr int kLineSteps = 24;
@@ -632,10 +641,7 @@ TEST(Registration, CycleCheckKeepsAWrongRegistrationsLabelsOutOfTheFarPairs) {
     const int t = c.trajectory[f];
     return t + 0.25 * static_cast<double>(f - c.traj_begin[t]);
   };
-  Embeddings e;
-  e.num = n;
-  e.dim = 1;
-  e.values.assign(static_cast<size_t>(n), 0.0f);
+  const Embeddings e = AllAtOnePoint(n);
   const auto classify = [&](const std::vector<std::int64_t>& from, const std::vector<std::int64_t>& to) {
     std::vector<int> classes(from.size(), 0);
     for (size_t k = 0; k < from.size(); ++k) {
@@ -724,10 +730,7 @@ TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
     theta[b0 + k] = DegToRad(turns[k]);
   }
   for (int k = 1; k <= 12; ++k) x[b0 + 4 + k] = 1.0 + 0.25 * k;
-  Embeddings e;
-  e.num = n;
-  e.dim = 1;
-  e.values.assign(static_cast<size_t>(n), 0.0f);
+  const Embeddings e = AllAtOnePoint(n);
   const auto classify = [&](const std::vector<std::int64_t>& from, const std::vector<std::int64_t>& to) {
     std::vector<int> classes(from.size(), 0);
     for (size_t k = 0; k < from.size(); ++k) {
