@@ -123,6 +123,7 @@ RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, c
   const TrajectoryRegistration registration(chains, steps, closures, options);
   RegisteredPairs out;
   out.trajectory_pairs = registration.registered_pairs();
+  out.cycle_inconsistent_pairs = registration.cycle_inconsistent_pairs();
   for (size_t k = 0; k < from.size(); ++k) {
     const auto m = registration.Relative(from[k], to[k]);
     if (!m) continue;

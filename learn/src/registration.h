@@ -73,6 +73,7 @@ struct RegisteredPairs {
   LabelledPairs train;       // pairs of two kept trajectories
   LabelledPairs validation;  // pairs with a held-out trajectory (at most 4,000)
   std::int64_t trajectory_pairs = 0;  // pairs of trajectories registered
+  std::int64_t cycle_inconsistent_pairs = 0;  // registrations the cycle check dropped
 };
 
 // Every pair of two trajectories within the radius is classified; the closures among them

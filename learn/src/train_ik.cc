@@ -32,8 +32,13 @@ std::string IkRefineSummary::BriefReport() const {
     << near_rejection_after << ", revisits rejected " << revisit_rejection_before << " -> " << revisit_rejection_after
     << " (" << val_pairs << " pairs; " << revisit_pairs << " training revisits)";
   if (registered_trajectory_pairs > 0)
-    s << ", far registered pairs rejected " << registered_rejection_before << " -> " << registered_rejection_after << " ("
-      << registered_pairs << " training pairs, " << registered_trajectory_pairs << " trajectory pairs registered)";
+    s << ", far registered pairs rejected " << registered_rejection_before << " -> "
+      << registered_rejection_after << " (" << registered_pairs << " training pairs, "
+      << registered_trajectory_pairs << " trajectory pairs registered"
+      << (cycle_inconsistent_pairs
+              ? ", " + std::to_string(cycle_inconsistent_pairs) + " more dropped by the cycle check"
+              : "")
+      << ")";
   s << ", " << seconds << " s";
   return s.str();
 }
@@ -195,6 +200,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() + val_revisits.from.size() +
                                                 registered.validation.size());
   summary.registered_trajectory_pairs = registered.trajectory_pairs;
+  summary.cycle_inconsistent_pairs = registered.cycle_inconsistent_pairs;
   summary.registered_pairs = registered_count;
   ik->eval();
   summary.registered_rejection_before = Accuracy(ik, e, registered.validation);

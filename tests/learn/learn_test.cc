@@ -668,6 +668,8 @@ TEST(Registration, CycleCheckKeepsAWrongRegistrationsLabelsOutOfTheFarPairs) {
   search.cycle_check = true;
   const auto checked = FindRegisteredPairs(c, e, StepSizes{}, search, classify, no_held_out);
   EXPECT_EQ(checked.trajectory_pairs, 5);
+  EXPECT_EQ(checked.cycle_inconsistent_pairs, 1);
+  EXPECT_EQ(plain.cycle_inconsistent_pairs, 0);
   EXPECT_EQ(wrong_labels(checked), 0);
   EXPECT_GT(checked.train.size(), 0u);
 }

@@ -36,9 +36,9 @@ struct IkRefineSummary {
   // Held-out revisits (see IkRefineOptions) that are not one action apart, rejected.
   double revisit_rejection_before = 0.0, revisit_rejection_after = 0.0;
   std::int64_t revisit_pairs = 0;     // training revisit pairs found
-  // Registered pairs (see IkRefineOptions): trajectory pairs registered, training pairs found,
-  // and the share of held-out ones (a held-out trajectory's) f† rejects.
-  std::int64_t registered_trajectory_pairs = 0, registered_pairs = 0;
+  // Registered pairs (see IkRefineOptions): trajectory pairs registered (and dropped by the cycle
+  // check), training pairs found, and the share of held-out ones (a held-out trajectory's) f† rejects.
+  std::int64_t registered_trajectory_pairs = 0, registered_pairs = 0, cycle_inconsistent_pairs = 0;
   double registered_rejection_before = 0.0, registered_rejection_after = 0.0;
   std::int64_t val_pairs = 0;
   double seconds = 0.0;
