@@ -100,6 +100,13 @@ std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int6
   return from_start_[i].Inverse().Then(b_in_a).Then(from_start_[j]);
 }
 
+RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check) {
+  RegisteredSearch search{radius, far_m, {}};
+  search.registration.min_support = min_support;
+  search.registration.cycle_check = cycle_check;
+  return search;
+}
+
 RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, const StepSizes& steps,
                                     const RegisteredSearch& search, const PairClassifier& classify,
                                     const std::function<bool(std::int32_t)>& held_out) {
@@ -117,10 +124,7 @@ RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, c
   std::vector<Closure> closures;
   for (size_t k = 0; k < from.size(); ++k)
     if (classes[k] != 0) closures.push_back({from[k], to[k], classes[k]});
-  RegistrationOptions options;
-  options.min_support = search.min_support;
-  options.cycle_check = search.cycle_check;
-  const TrajectoryRegistration registration(chains, steps, closures, options);
+  const TrajectoryRegistration registration(chains, steps, closures, search.registration);
   RegisteredPairs out;
   out.trajectory_pairs = registration.registered_pairs();
   out.cycle_inconsistent_pairs = registration.cycle_inconsistent_pairs();

@@ -65,9 +65,11 @@ using PairClassifier =
 struct RegisteredSearch {
   double radius = 3.25;  // candidate pairs within this d_h
   double far_m = 0.75;   // registered further apart than this: NOT_CONNECTED
-  int min_support = 20;
-  bool cycle_check = false;  // RegistrationOptions::cycle_check
+  RegistrationOptions registration;  // how the trajectories are registered
 };
+
+// The search of train_ik's and train_local's keys: the registration's tolerances are its defaults.
+RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check);
 
 struct RegisteredPairs {
   LabelledPairs train;       // pairs of two kept trajectories

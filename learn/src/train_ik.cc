@@ -130,7 +130,8 @@ class PairSampler {
 };
 
 RegisteredSearch RegisteredSearchOf(const IkRefineOptions& o) {
-  return {o.revisit_radius, o.registered_far_m, o.registration_support, o.registration_cycle_check};
+  return MakeRegisteredSearch(o.revisit_radius, o.registered_far_m, o.registration_support,
+                              o.registration_cycle_check);
 }
 
 RevisitSearch SearchOf(const IkRefineOptions& o, StepSizes steps) {

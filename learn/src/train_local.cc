@@ -291,8 +291,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
     summary.mined_registered = mined->rows.numel() ? mined->rows.select(1, 3).eq(2).sum().item<std::int64_t>() : 0;
   };
   count_mined();
-  const RegisteredSearch registered{o.revisit_radius, o.registered_far_m, o.registration_support,
-                                    o.registration_cycle_check};
+  const RegisteredSearch registered = MakeRegisteredSearch(
+      o.revisit_radius, o.registered_far_m, o.registration_support, o.registration_cycle_check);
   std::vector<double> losses;
   StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir);
   backbone->train();

@@ -117,10 +117,12 @@ void Navigator::Remember(const Embedding& x) {
 }
 
 double Navigator::GoalDistance(const float* x) const {
-  const int dim = model_->dim();
-  double distance = LatentDistance(x, goal_.data(), dim);
-  if (!reversed_goal_.empty()) distance = std::min(distance, LatentDistance(x, reversed_goal_.data(), dim));
-  return distance;
+  return GoalDistance(x, LatentDistance(x, goal_.data(), model_->dim()));
+}
+
+double Navigator::GoalDistance(const float* x, double to_goal) const {
+  if (reversed_goal_.empty()) return to_goal;
+  return std::min(to_goal, LatentDistance(x, reversed_goal_.data(), model_->dim()));
 }
 
 CandidateBatch Navigator::Candidates(const Embedding& x, bool forward_blocked) const {
@@ -145,10 +147,7 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
     if (!std::isfinite(v)) throw NumericalError("the current embedding has NaN/Inf: the backbone is broken");
   Decision d;
   d.goal_distance = LatentDistance(x.data(), goal_.data(), dim);
-  // The nearer of the goal and the goal seen reversed (GoalDistance, without measuring the goal twice).
-  const double here = reversed_goal_.empty()
-                          ? d.goal_distance
-                          : std::min(d.goal_distance, LatentDistance(x.data(), reversed_goal_.data(), dim));
+  const double here = GoalDistance(x.data(), d.goal_distance);
   bool stop = here < stop_threshold_;
   std::ostringstream why;
   if (d.goal_distance < stop_threshold_)

@@ -653,7 +653,7 @@ TEST(Registration, CycleCheckKeepsAWrongRegistrationsLabelsOutOfTheFarPairs) {
   RegisteredSearch search;
   search.radius = 1.0;
   search.far_m = 0.75;
-  search.min_support = 10;
+  search.registration.min_support = 10;
   const auto no_held_out = [](std::int32_t) { return false; };
   const auto wrong_labels = [&](const RegisteredPairs& pairs) {  // far pairs that are not far
     int wrong = 0;
@@ -665,7 +665,7 @@ TEST(Registration, CycleCheckKeepsAWrongRegistrationsLabelsOutOfTheFarPairs) {
   const auto plain = FindRegisteredPairs(c, e, StepSizes{}, search, classify, no_held_out);
   EXPECT_EQ(plain.trajectory_pairs, 6);
   EXPECT_GT(wrong_labels(plain), 0);
-  search.cycle_check = true;
+  search.registration.cycle_check = true;
   const auto checked = FindRegisteredPairs(c, e, StepSizes{}, search, classify, no_held_out);
   EXPECT_EQ(checked.trajectory_pairs, 5);
   EXPECT_EQ(checked.cycle_inconsistent_pairs, 1);
@@ -746,7 +746,7 @@ TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
   RegisteredSearch search;
   search.radius = 1.0;
   search.far_m = 0.75;
-  search.min_support = 10;
+  search.registration.min_support = 10;
   const auto pairs = FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t) { return false; });
   EXPECT_EQ(pairs.trajectory_pairs, 1);
   EXPECT_TRUE(pairs.validation.from.empty());

@@ -73,6 +73,7 @@ class Navigator : public Policy {
  private:
   void Remember(const Embedding& x);  // push to B, dropping the oldest beyond |B|
   double GoalDistance(const float* x) const;  // d_h to the goal, or to it reversed when nearer
+  double GoalDistance(const float* x, double to_goal) const;  // the same, d_h to the goal given
   CandidateBatch Candidates(const Embedding& x, bool forward_blocked) const;  // f(x, a) for every action
 
   std::shared_ptr<const LatentModel> model_;
