@@ -5,6 +5,7 @@ add_library(o4a_navigator
   src/evaluation.cc
   src/goal_coverage.cc
   src/graph_attractor.cc
+  src/lattice_search.cc
   src/metrics.cc
   src/models_latent.cc
   src/navigator.cc

@@ -54,6 +54,10 @@ o4a_add_test(o4a_analysis_tests
 o4a_add_test(o4a_navigator_tests
   SOURCES navigator/navigator_test.cc
   LIBS o4a_navigator o4a_core)
+# The oracle baseline in the simulator, on the built-in maps.
+o4a_add_test(o4a_navigator_sim_tests
+  SOURCES navigator/oracle_on_maps_test.cc
+  LIBS o4a_navigator o4a_sim o4a_core)
 
 # The notebooks: every command block runs, in order, on the tiny config, and every figure shown exists.
 add_test(NAME notebooks

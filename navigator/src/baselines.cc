@@ -1,12 +1,12 @@
 #include "o4a/navigator/baselines.h"
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
-#include <Eigen/Core>
-
 #include "o4a/core/errors.h"
+#include "o4a/navigator/lattice_search.h"
 #include "o4a/navigator/potential.h"
 
 namespace o4a::nav {
@@ -260,6 +260,8 @@ void OraclePolicy::Reset(const Observation&, const EpisodeContext& context) {
   context_ = context;
   detour_ = false;
   blocked_headings_.clear();
+  forward_issued_ = false;
+  lattice_path_.clear();
 }
 
 Decision OraclePolicy::Act(const Observation& observation) {
@@ -282,15 +284,43 @@ Decision OraclePolicy::Act(const Observation& observation) {
   return d;
 }
 
+Decision OraclePolicy::Forward(const char* why) {
+  forward_issued_ = true;
+  forward_from_ = context_.env->TruePose();
+  Decision d;
+  d.action = Action::kForward;
+  d.why = why;
+  return d;
+}
+
 Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2& goal) {
   const Environment& env = *context_.env;
   const Pose2 pose = env.TruePose();
+  // A FORWARD that did not move hit a wall the box let through (the disc is wider than it).
+  const bool bumped = forward_issued_ && Distance(pose.position(), forward_from_.position()) < 1e-9 &&
+                      std::abs(WrapAngle(pose.theta - forward_from_.theta)) < 1e-9;
+  forward_issued_ = false;
+  // Where the environment can say, a FORWARD the disc would not survive is blocked too.
+  PoseProbe probe;
+  const bool collides = env.ProbeAt(pose, 0.0, &probe) && probe.forward_collides;
+  const bool blocked = bumped || collides || collision_.ForwardBlocked(observation.scan);
+  if (!lattice_path_.empty() && Distance(lattice_target_, goal) < 1e-9) {
+    const Action next = lattice_path_.back();
+    if (next != Action::kForward || !blocked) {
+      lattice_path_.pop_back();
+      if (next == Action::kForward) return Forward("lattice path");
+      Decision d;
+      d.action = next;
+      d.why = "lattice path";
+      return d;
+    }
+  }
+  lattice_path_.clear();  // walked, for another target, or the box disagrees with the search's scans
   Decision d;
   // Turn towards the next corner of the shortest path; walk when facing it within half a turn step.
   const Point2 w = env.NextWaypoint(pose.position(), goal);
   const double error = WrapAngle(std::atan2(w.y - pose.y, w.x - pose.x) - pose.theta);
   const double half = 0.5 * DegToRad(options_.rotate_step_deg);
-  const bool blocked = collision_.ForwardBlocked(observation.scan);
   // Headings found blocked here (forgotten once the agent moves), so detours do not cycle.
   if (Distance(pose.position(), blocked_at_) > 1e-6) {
     blocked_headings_.clear();
@@ -305,24 +335,41 @@ Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2
       return d;
     }
     detour_ = false;
-    if (!blocked) {
-      d.action = Action::kForward;
-      d.why = "detour step";
-      return d;
-    }
+    if (!blocked) return Forward("detour step");
   }
-  if (std::abs(error) <= half + 1e-9 && !blocked) {
-    d.action = Action::kForward;
-    d.why = "shortest path";
-    return d;
-  }
+  if (std::abs(error) <= half + 1e-9 && !blocked) return Forward("shortest path");
   if (!blocked) {
     d.action = error > 0 ? Action::kRotateLeft : Action::kRotateRight;
     d.why = "turning to the path";
     return d;
   }
+  return Detour(pose, goal);
+}
+
+Decision OraclePolicy::Detour(const Pose2& pose, const Point2& goal) {
+  const Environment& env = *context_.env;
+  // Where the environment can probe other poses, the shortest motions the box lets through to
+  // lattice_progress_m nearer; else a one-step detour.
+  LatticeSearchOptions search;
+  search.forward_step_m = options_.forward_step_m;
+  search.rotate_step_deg = options_.rotate_step_deg;
+  const double reach = std::max(options_.stop_radius_m,
+                                env.GeodesicDistance(pose.position(), goal) - options_.lattice_progress_m);
+  const LatticePath path = SearchLatticePath(env, collision_, pose, goal, reach, search);
+  if (!path.actions.empty()) {
+    detour_ = false;
+    lattice_path_.assign(path.actions.rbegin(), path.actions.rend());
+    lattice_target_ = goal;
+    const Action next = lattice_path_.back();
+    lattice_path_.pop_back();  // a turn: FORWARD is blocked here
+    Decision d;
+    d.action = next;
+    d.why = "forward blocked: a lattice path of " + std::to_string(path.actions.size()) + " motions";
+    return d;
+  }
   // The quantised heading clips a corner: turn to the free heading whose step lands
   // geodesically closest to the goal.
+  const double half = 0.5 * DegToRad(options_.rotate_step_deg);
   const double step = DegToRad(options_.rotate_step_deg);
   const int headings = static_cast<int>(std::lround(2 * kPi / step));
   int best_k = 1;
@@ -339,6 +386,7 @@ Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2
   }
   detour_ = true;
   detour_heading_ = WrapAngle(pose.theta + best_k * step);
+  Decision d;
   d.action = best_k > 0 ? Action::kRotateLeft : Action::kRotateRight;
   d.why = "forward blocked: turning to a detour";
   return d;

@@ -20,17 +20,18 @@ LaserScanner::LaserScanner(const OccupancyMap& map, Options options) : map_(map)
   O4A_CHECK(options_.IsValid(&why), why);
 }
 
-LaserScan LaserScanner::Scan(const Pose2& pose) const {
+LaserScan LaserScanner::Scan(const Pose2& pose, double range_m) const {
+  const double range = std::min(range_m, options_.range_max_m);
   LaserScan scan;
   const double fov = DegToRad(options_.fov_deg);
   scan.angle_min = -fov / 2.0;
   scan.angle_increment = fov / (options_.beams - 1);
-  scan.range_max = options_.range_max_m;
+  scan.range_max = range;
   scan.ranges.resize(static_cast<size_t>(options_.beams));
   for (int k = 0; k < options_.beams; ++k) {
     const double a = pose.theta + scan.angle_min + k * scan.angle_increment;
-    const RayHit hit = CastRay(map_, pose.position(), a, options_.range_max_m);
-    scan.ranges[k] = static_cast<float>(std::min(hit.distance, options_.range_max_m));
+    const RayHit hit = CastRay(map_, pose.position(), a, range);
+    scan.ranges[k] = static_cast<float>(std::min(hit.distance, range));
   }
   return scan;
 }

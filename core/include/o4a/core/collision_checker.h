@@ -22,6 +22,8 @@ class CollisionChecker {
 
   bool IsBlocked(const LaserScan& scan, Action action) const;
   bool ForwardBlocked(const LaserScan& scan) const;
+  // The farthest a return inside the box can be: a scan out to this range decides ForwardBlocked.
+  double Reach() const;
 
  private:
   Options options_;

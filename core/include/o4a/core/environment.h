@@ -11,6 +11,11 @@ struct StepResult {
   bool collided = false;  // a FORWARD that did not move because of a wall
 };
 
+struct PoseProbe {
+  LaserScan scan;
+  bool forward_collides = false;  // a FORWARD from the pose would hit a wall (the agent's disc)
+};
+
 class Environment {
  public:
   virtual ~Environment() = default;
@@ -28,6 +33,15 @@ class Environment {
   virtual Point2 NextWaypoint(const Point2& from, const Point2& to) const {
     (void)from;
     return to;
+  }
+  // What the robot's laser would return at another pose, out to `range_m` (a return beyond is
+  // none), and whether a FORWARD from there would move: for oracles that plan with the robot's
+  // own collision check. False when the environment cannot say (the default).
+  virtual bool ProbeAt(const Pose2& pose, double range_m, PoseProbe* probe) const {
+    (void)pose;
+    (void)range_m;
+    (void)probe;
+    return false;
   }
 };
 

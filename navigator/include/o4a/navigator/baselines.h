@@ -67,14 +67,18 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
 
 // Follows the true shortest path: turns towards the path's next corner and walks when facing
 // it; when the laser says the quantised heading would clip a corner, turns to the free heading
-// whose step lands geodesically closest. STOPs within `stop_radius_m`. Reads the ground
-// truth of the episode context.
+// whose step lands geodesically closest — or, where the environment can probe other poses,
+// walks the shortest path of its own motions that the box lets through to lattice_progress_m
+// nearer (SearchLatticePath): the geodesic, planned for the agent's disc, may thread a gap the
+// box never passes, and one-step detours then cycle. STOPs within `stop_radius_m`. Reads the ground truth of
+// the episode context.
 class OraclePolicy : public Policy {
  public:
   struct Options {
     double forward_step_m = 0.25;
     double rotate_step_deg = 15.0;
     double stop_radius_m = 0.2;
+    double lattice_progress_m = 1.0;
     CollisionChecker::Options collision;
   };
 
@@ -92,10 +96,17 @@ class OraclePolicy : public Policy {
   Options options_;
   CollisionChecker collision_;
   EpisodeContext context_;
+  Decision Forward(const char* why);
+  Decision Detour(const Pose2& pose, const Point2& target);
+
   bool detour_ = false;
   double detour_heading_ = 0.0;
   std::vector<double> blocked_headings_;
   Point2 blocked_at_;
+  bool forward_issued_ = false;  // the last decision was FORWARD, from `forward_from_`
+  Pose2 forward_from_;
+  std::vector<Action> lattice_path_;  // what remains of it, the next motion last
+  Point2 lattice_target_;
 };
 
 // Localise to the nearest graph node by d_h, plan to the goal's node by Dijkstra, steer to a

@@ -17,7 +17,9 @@ class LaserScanner {
     bool IsValid(std::string* why) const;
   };
   LaserScanner(const OccupancyMap& map, Options options);
-  LaserScan Scan(const Pose2& pose) const;
+  LaserScan Scan(const Pose2& pose) const { return Scan(pose, options_.range_max_m); }
+  // Out to range_m at most (cheaper, for probes of what lies near).
+  LaserScan Scan(const Pose2& pose, double range_m) const;
   const Options& options() const { return options_; }
 
  private:

@@ -65,6 +65,11 @@ class Simulator : public Environment {
   Point2 NextWaypoint(const Point2& from, const Point2& to) const override {
     return world_.oracle().NextWaypoint(from, to);
   }
+  bool ProbeAt(const Pose2& pose, double range_m, PoseProbe* probe) const override {
+    probe->scan = world_.scanner().Scan(pose, range_m);
+    probe->forward_collides = ForwardCollides(pose);
+    return true;
+  }
   // Would a FORWARD from `pose` hit a wall (the agent's disc, not the scan box)?
   bool ForwardCollides(const Pose2& pose) const;
   const World& world() const { return world_; }
