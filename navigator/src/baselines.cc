@@ -348,42 +348,51 @@ Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2
 
 Decision OraclePolicy::Detour(const Pose2& pose, const Point2& goal) {
   const Environment& env = *context_.env;
-  // Where the environment can probe other poses, the shortest motions the box lets through to
-  // lattice_progress_m nearer; else a one-step detour.
-  LatticeSearchOptions search;
-  search.forward_step_m = options_.forward_step_m;
-  search.rotate_step_deg = options_.rotate_step_deg;
-  const double reach = std::max(options_.stop_radius_m,
-                                env.GeodesicDistance(pose.position(), goal) - options_.lattice_progress_m);
-  const LatticePath path = SearchLatticePath(env, collision_, pose, goal, reach, search);
-  if (!path.actions.empty()) {
-    detour_ = false;
-    lattice_path_.assign(path.actions.rbegin(), path.actions.rend());
-    lattice_target_ = goal;
-    const Action next = lattice_path_.back();
-    lattice_path_.pop_back();  // a turn: FORWARD is blocked here
-    Decision d;
-    d.action = next;
-    d.why = "forward blocked: a lattice path of " + std::to_string(path.actions.size()) + " motions";
-    return d;
-  }
   // The quantised heading clips a corner: turn to the free heading whose step lands
-  // geodesically closest to the goal.
+  // geodesically closest to the goal. Free: where the environment can probe other poses, by
+  // the box and the disc at that heading; else not yet found blocked here.
   const double half = 0.5 * DegToRad(options_.rotate_step_deg);
   const double step = DegToRad(options_.rotate_step_deg);
   const int headings = static_cast<int>(std::lround(2 * kPi / step));
-  int best_k = 1;
+  const double range = collision_.Reach() + 0.05;
+  PoseProbe probe;
+  const bool probing = env.ProbeAt(pose, range, &probe);
+  int best_k = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int k = -headings / 2 + 1; k <= headings / 2; ++k) {
     if (k == 0) continue;
     const double h = pose.theta + k * step;
-    bool known_blocked = false;
-    for (double b : blocked_headings_) known_blocked |= std::abs(WrapAngle(b - h)) < half;
-    if (known_blocked) continue;
+    bool blocked = false;
+    if (probing) {
+      env.ProbeAt({pose.x, pose.y, WrapAngle(h)}, range, &probe);
+      blocked = probe.forward_collides || collision_.ForwardBlocked(probe.scan);
+    } else {
+      for (double b : blocked_headings_) blocked |= std::abs(WrapAngle(b - h)) < half;
+    }
+    if (blocked) continue;
     const Point2 q{pose.x + options_.forward_step_m * std::cos(h), pose.y + options_.forward_step_m * std::sin(h)};
     const double g = env.GeodesicDistance(q, goal) + 1e-3 * std::abs(k);
     if (g < best) best = g, best_k = k;
   }
+  // No free step nearer the goal: the geodesic threads a gap the box does not pass, and
+  // one-step detours would go to and fro. Walk the shortest motions the box lets through.
+  if (probing && !(best < env.GeodesicDistance(pose.position(), goal))) {
+    LatticeSearchOptions search;
+    search.forward_step_m = options_.forward_step_m;
+    search.rotate_step_deg = options_.rotate_step_deg;
+    const LatticePath path = SearchLatticePath(env, collision_, pose, goal, options_.stop_radius_m, search);
+    if (!path.actions.empty()) {
+      detour_ = false;
+      lattice_path_.assign(path.actions.rbegin(), path.actions.rend());
+      lattice_target_ = goal;
+      Decision d;
+      d.action = lattice_path_.back();  // a turn: FORWARD is blocked here
+      lattice_path_.pop_back();
+      d.why = "no free step nearer: a lattice path of " + std::to_string(path.actions.size()) + " motions";
+      return d;
+    }
+  }
+  if (best_k == 0) best_k = 1;  // nothing free: turn and look again
   detour_ = true;
   detour_heading_ = WrapAngle(pose.theta + best_k * step);
   Decision d;

@@ -61,7 +61,7 @@ TEST_F(LabScanGap, TheOracleWalksRoundTheGapWithProbesOfOtherPoses) {
   const EpisodeResult r = RunEpisode(env, oracle, Spec(), EpisodeOptions{});
   EXPECT_EQ(r.status, NavStatus::kReached);
   EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);
-  EXPECT_GT(r.metrics.spl, 0.85);  // the way round is a little longer than the geodesic (2.49 m)
+  EXPECT_GT(r.metrics.spl, 0.8);  // one step into the gap, then round it: 3 m against the geodesic's 2.49
   EXPECT_LT(r.steps, 40);
   EXPECT_EQ(r.outcome.collisions, 0);
 }
