@@ -375,12 +375,15 @@ Decision OraclePolicy::Detour(const Pose2& pose, const Point2& goal) {
     if (g < best) best = g, best_k = k;
   }
   // No free step nearer the goal: the geodesic threads a gap the box does not pass, and
-  // one-step detours would go to and fro. Walk the shortest motions the box lets through.
-  if (probing && !(best < env.GeodesicDistance(pose.position(), goal))) {
+  // one-step detours would go to and fro. Walk the shortest motions the box lets through to
+  // lattice_escape_m nearer (past the gap; all the way, a far goal's search is too large).
+  const double here = env.GeodesicDistance(pose.position(), goal);
+  if (probing && !(best < here)) {
     LatticeSearchOptions search;
     search.forward_step_m = options_.forward_step_m;
     search.rotate_step_deg = options_.rotate_step_deg;
-    const LatticePath path = SearchLatticePath(env, collision_, pose, goal, options_.stop_radius_m, search);
+    const double reach = std::max(options_.stop_radius_m, here - options_.lattice_escape_m);
+    const LatticePath path = SearchLatticePath(env, collision_, pose, goal, reach, search);
     if (!path.actions.empty()) {
       detour_ = false;
       lattice_path_.assign(path.actions.rbegin(), path.actions.rend());

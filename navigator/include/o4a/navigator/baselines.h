@@ -67,17 +67,19 @@ std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const Connectivit
 
 // Follows the true shortest path: turns towards the path's next corner and walks when facing
 // it; when the laser says the quantised heading would clip a corner, turns to the free heading
-// whose step lands geodesically closest — or, where the environment can probe other poses,
-// walks from there the shortest path of its own motions that the box lets through
-// (SearchLatticePath): the geodesic, planned for the agent's disc, may thread a gap the box
-// never passes, and one-step detours then cycle. STOPs within `stop_radius_m`. Reads the
-// ground truth of the episode context.
+// whose step lands geodesically closest (free: by probes of the other headings where the
+// environment can probe other poses, else not yet found blocked here). Where no free step gets
+// nearer, the geodesic, planned for the agent's disc, threads a gap the box never passes and
+// one-step detours would cycle: with probes it walks the shortest path of its own motions that
+// the box lets through to lattice_escape_m nearer (SearchLatticePath). STOPs within
+// `stop_radius_m`. Reads the ground truth of the episode context.
 class OraclePolicy : public Policy {
  public:
   struct Options {
     double forward_step_m = 0.25;
     double rotate_step_deg = 15.0;
     double stop_radius_m = 0.2;
+    double lattice_escape_m = 2.0;  // how much nearer by the geodesic a lattice path leads
     CollisionChecker::Options collision;
   };
 
