@@ -37,6 +37,19 @@ std::vector<double> Softmax(const std::vector<float>& logits) {
   return p;
 }
 
+// The shortest path's next corner, past any closer than a map cell: from a cell's centre the
+// simulator's geodesic can name the point itself (the heading to it, atan2(0, 0), is east).
+Point2 NextCorner(const Environment& env, const Point2& from, const Point2& goal) {
+  constexpr double kNear = 0.05;
+  Point2 w = env.NextWaypoint(from, goal);
+  for (int guard = 0; guard < 4 && Distance(w, from) < kNear && Distance(w, goal) > 1e-9; ++guard) {
+    const Point2 on = env.NextWaypoint(w, goal);
+    if (Distance(on, w) < 1e-9) return goal;  // no way on from there either: head for the goal
+    w = on;
+  }
+  return w;
+}
+
 }  // namespace
 
 RandomPolicy::RandomPolicy(std::uint64_t seed, double stop_radius_m, CollisionChecker::Options collision)
@@ -318,7 +331,7 @@ Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2
   lattice_path_.clear();  // walked, for another target, or the box disagrees with the search's scans
   Decision d;
   // Turn towards the next corner of the shortest path; walk when facing it within half a turn step.
-  const Point2 w = env.NextWaypoint(pose.position(), goal);
+  const Point2 w = NextCorner(env, pose.position(), goal);
   const double error = WrapAngle(std::atan2(w.y - pose.y, w.x - pose.x) - pose.theta);
   const double half = 0.5 * DegToRad(options_.rotate_step_deg);
   // Headings found blocked here (forgotten once the agent moves), so detours do not cycle.

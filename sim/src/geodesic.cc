@@ -252,22 +252,8 @@ double DistanceField::At(const Point2& p) const {
 Point2 DistanceField::NextWaypoint(const Point2& p) const {
   Point2 via;
   double v;
-  const int cell = BestCell(p, &v, &via);
-  if (cell < 0) return p;
-  // A waypoint closer than a cell gives a heading that is noise — p itself, when p is a cell
-  // centre that sees none of its neighbours' parents: take that cell's own way on.
-  const GridGeometry& g = space_->geometry;
-  Point2 w = via;
-  for (int guard = 0; guard < 4 && o4a::Distance(w, p) < g.resolution && o4a::Distance(w, source_) > 1e-9;
-       ++guard) {
-    int cx, cy;
-    g.ToCell(w, &cx, &cy);
-    const std::int32_t parent = parent_[g.Index(cx, cy)];
-    if (parent == kSourceParent) return source_;
-    if (parent < 0) break;
-    w = g.CellCenter(parent % g.width, parent / g.width);
-  }
-  return w;
+  if (BestCell(p, &v, &via) < 0) return p;
+  return via;
 }
 
 std::vector<Point2> DistanceField::PathFrom(const Point2& p) const {

@@ -75,6 +75,25 @@ TEST_F(LabScanGap, WithoutThemItsDetoursCycleUntilTheStepLimit) {
   EXPECT_DOUBLE_EQ(r.metrics.success, 0.0);
 }
 
+// From a cell's centre the geodesic's next waypoint can be the point itself: lab_scan's seed
+// 3000 has such a start, with the goal 2.98 m to the west and in sight. The oracle headed east
+// (atan2(0, 0)), stepped, turned round, stepped back, until the step limit.
+TEST(OracleOnMaps, AWaypointAtTheAgentsOwnPositionDoesNotSendItEast) {
+  const sim::World world(sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/lab_scan.yaml"),
+                         SmallViews(), "lab_scan");
+  sim::Simulator env(world);
+  const Pose2 start{6.425, 4.125, -1.3032}, goal{3.475, 4.525, 3.1264};
+  ASSERT_LT(Distance(env.NextWaypoint(start.position(), goal.position()), start.position()),
+            1e-9);  // the case
+  OraclePolicy oracle;
+  const double d0 = world.oracle().Distance(start.position(), goal.position());
+  const EpisodeResult r = RunEpisode(env, oracle, {"easy", start, goal, d0}, EpisodeOptions{});
+  EXPECT_EQ(r.status, NavStatus::kReached);
+  EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);
+  EXPECT_GT(r.metrics.spl, 0.95);  // straight there
+  EXPECT_LT(r.steps, 40);  // 8 turns to face west, 12 steps, turns between the two headings either side
+}
+
 TEST_F(LabScanGap, TheLatticePathPassesOnlyWhereTheBoxIsFree) {
   sim::Simulator env(world_);
   const Pose2 start{8.209, 0.957, 2.996};  // one of the two spots, facing the gap

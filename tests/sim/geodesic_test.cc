@@ -64,20 +64,6 @@ TEST(Geodesic, AroundAWallMatchesTheHandComputedPath) {
   EXPECT_GT(max_y, 3.0);
 }
 
-// On lab_scan, from a cell centre with the goal 2.98 m to the west and in sight, the waypoint
-// was the point itself (the heading to it, atan2(0, 0), east): the oracle stepped east,
-// turned round, stepped back, until the step limit.
-TEST(Geodesic, TheWaypointIsNeverAFractionOfACellAway) {
-  const OccupancyMap map = LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/lab_scan.yaml");
-  const NavigableSpace space = Space(map);
-  const GeodesicOracle oracle(space);
-  const Point2 p{6.425, 4.125}, goal{3.475, 4.525};
-  const Point2 w = oracle.NextWaypoint(p, goal);
-  EXPECT_GE(Distance(w, p), 0.05);
-  EXPECT_LT(w.x, p.x);  // westwards, towards the goal
-  EXPECT_NEAR(oracle.Distance(p, goal), Distance(p, goal), 0.01);
-}
-
 TEST(Geodesic, UnreachableAndOffMapPointsAreInfinite) {
   OccupancyMap map = test::Room(6.0, 4.0);
   test::FillRect(&map, 2.5, -1.0, 3.5, 5.0, Cell::kOccupied);  // splits the room in two
