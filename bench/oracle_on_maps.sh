@@ -14,7 +14,7 @@ for map in apartment house gallery lab_scan office_loop; do
   for seed in 1000 3000; do
     [ -f "$OUT/${map}_$seed/navigation_report.json" ] && continue
     "$O4A" navigate eval --bundle "$OUT/quick/bundle" --env lab_scan --map "$map" --episodes-per-bin "${EPISODES:-200}" \
-      --seed "$seed" --methods oracle --data "$OUT/quick/data.h5" --config "$ROOT/configs/long.yaml" --no-trace \
+      --seed "$seed" --methods oracle --config "$ROOT/configs/long.yaml" --no-trace \
       --out "$OUT/${map}_$seed" > "$OUT/${map}_$seed.log" 2>&1
   done
 done

@@ -23,7 +23,7 @@ bool CollisionChecker::IsBlocked(const LaserScan& scan, Action action) const {
   return action == Action::kForward && ForwardBlocked(scan);
 }
 
-double CollisionChecker::Reach() const { return std::hypot(options_.length_m, options_.half_width_m); }
+double CollisionChecker::Reach() const { return std::hypot(options_.length_m, options_.half_width_m) + 0.05; }
 
 bool CollisionChecker::ForwardBlocked(const LaserScan& scan) const {
   for (size_t k = 0; k < scan.ranges.size(); ++k) {

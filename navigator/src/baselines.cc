@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "o4a/core/errors.h"
 #include "o4a/navigator/lattice_search.h"
@@ -313,10 +314,9 @@ Decision OraclePolicy::SteerTowards(const Observation& observation, const Point2
   const bool bumped = forward_issued_ && Distance(pose.position(), forward_from_.position()) < 1e-9 &&
                       std::abs(WrapAngle(pose.theta - forward_from_.theta)) < 1e-9;
   forward_issued_ = false;
-  // Where the environment can say, a FORWARD the disc would not survive is blocked too.
-  PoseProbe probe;
-  const bool collides = env.ProbeAt(pose, 0.0, &probe) && probe.forward_collides;
-  const bool blocked = bumped || collides || collision_.ForwardBlocked(observation.scan);
+  // Where the environment can probe, a FORWARD the disc would not survive is blocked too.
+  const std::optional<bool> free = ForwardFreeAt(env, collision_, pose);
+  const bool blocked = bumped || (free ? !*free : collision_.ForwardBlocked(observation.scan));
   if (!lattice_path_.empty() && Distance(lattice_target_, goal) < 1e-9) {
     const Action next = lattice_path_.back();
     if (next != Action::kForward || !blocked) {
@@ -367,21 +367,17 @@ Decision OraclePolicy::Detour(const Pose2& pose, const Point2& goal) {
   const double half = 0.5 * DegToRad(options_.rotate_step_deg);
   const double step = DegToRad(options_.rotate_step_deg);
   const int headings = static_cast<int>(std::lround(2 * kPi / step));
-  const double range = collision_.Reach() + 0.05;
-  PoseProbe probe;
-  const bool probing = env.ProbeAt(pose, range, &probe);
+  bool probing = false;
   int best_k = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int k = -headings / 2 + 1; k <= headings / 2; ++k) {
     if (k == 0) continue;
     const double h = pose.theta + k * step;
-    bool blocked = false;
-    if (probing) {
-      env.ProbeAt({pose.x, pose.y, WrapAngle(h)}, range, &probe);
-      blocked = probe.forward_collides || collision_.ForwardBlocked(probe.scan);
-    } else {
+    const std::optional<bool> free = ForwardFreeAt(env, collision_, {pose.x, pose.y, WrapAngle(h)});
+    probing = free.has_value();
+    bool blocked = free ? !*free : false;
+    if (!free)
       for (double b : blocked_headings_) blocked |= std::abs(WrapAngle(b - h)) < half;
-    }
     if (blocked) continue;
     const Point2 q{pose.x + options_.forward_step_m * std::cos(h), pose.y + options_.forward_step_m * std::sin(h)};
     const double g = env.GeodesicDistance(q, goal) + 1e-3 * std::abs(k);

@@ -28,13 +28,17 @@ std::uint64_t Key(const Pose2& p, int heading) {
 
 }  // namespace
 
+std::optional<bool> ForwardFreeAt(const Environment& env, const CollisionChecker& collision,
+                                  const Pose2& pose) {
+  PoseProbe probe;
+  if (!env.ProbeAt(pose, collision.Reach(), &probe)) return std::nullopt;
+  return !probe.forward_collides && !collision.ForwardBlocked(probe.scan);
+}
+
 LatticePath SearchLatticePath(const Environment& env, const CollisionChecker& collision, const Pose2& start,
                               const Point2& target, double reach_m, const LatticeSearchOptions& options) {
   LatticePath out;
-  PoseProbe probe;
-  // Just beyond the box's reach, so a return at the box's far corner is not cut off as none.
-  const double range = collision.Reach() + 0.05;
-  if (!env.ProbeAt(start, range, &probe)) return out;
+  if (!ForwardFreeAt(env, collision, start)) return out;  // the environment cannot probe
   const double turn = DegToRad(options.rotate_step_deg);
   const int turns = static_cast<int>(std::lround(2 * kPi / turn));
   // Admissible: the geodesic never exceeds a path the box lets through.
@@ -72,8 +76,7 @@ LatticePath SearchLatticePath(const Environment& env, const CollisionChecker& co
       best[key] = static_cast<int>(nodes.size()) - 1;
       open.push({cost + to_go, static_cast<int>(nodes.size()) - 1});
     };
-    if (env.ProbeAt(n.pose, range, &probe) && !probe.forward_collides &&
-        !collision.ForwardBlocked(probe.scan)) {
+    if (ForwardFreeAt(env, collision, n.pose).value_or(false)) {
       const Pose2 p{n.pose.x + options.forward_step_m * std::cos(n.pose.theta),
                     n.pose.y + options.forward_step_m * std::sin(n.pose.theta), n.pose.theta};
       relax(p, n.heading, n.cost + options.forward_step_m, Action::kForward);

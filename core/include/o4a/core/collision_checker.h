@@ -22,7 +22,8 @@ class CollisionChecker {
 
   bool IsBlocked(const LaserScan& scan, Action action) const;
   bool ForwardBlocked(const LaserScan& scan) const;
-  // The farthest a return inside the box can be: a scan out to this range decides ForwardBlocked.
+  // A scan out to this range decides ForwardBlocked: the box's far corner, and a margin so a
+  // return there is not cut off as none.
   double Reach() const;
 
  private:

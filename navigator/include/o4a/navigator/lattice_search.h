@@ -5,12 +5,18 @@
 // geodesic as its heuristic and the environment's ground truth (Environment::ProbeAt) at the
 // poses it tries. The shortest-path oracle needs it
 // where the geodesic, planned for the agent's disc, threads a gap the 0.5 m box never passes.
+#include <optional>
 #include <vector>
 
 #include "o4a/core/collision_checker.h"
 #include "o4a/core/environment.h"
 
 namespace o4a::nav {
+
+// Whether a FORWARD from `pose` is free by the box and the disc (Environment::ProbeAt); empty
+// when the environment cannot probe other poses.
+std::optional<bool> ForwardFreeAt(const Environment& env, const CollisionChecker& collision,
+                                  const Pose2& pose);
 
 struct LatticeSearchOptions {
   double forward_step_m = 0.25;
