@@ -9,6 +9,7 @@ add_library(o4a_learn
   src/graph_builder.cc
   src/heading_labels.cc
   src/models.cc
+  src/motion_consensus.cc
   src/networks.cc
   src/options.cc
   src/latent_neighbours.cc

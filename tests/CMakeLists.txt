@@ -42,7 +42,7 @@ add_test(NAME demo_quick
 set_tests_properties(demo_quick PROPERTIES TIMEOUT 600)
 
 o4a_add_test(o4a_learn_tests
-  SOURCES learn/learn_test.cc test_util.cc
+  SOURCES learn/learn_test.cc learn/motion_consensus_test.cc test_util.cc
   LIBS o4a_learn o4a_sim o4a_core)
 
 o4a_add_test(o4a_analysis_tests

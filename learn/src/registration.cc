@@ -4,44 +4,10 @@
 #include <cmath>
 
 #include "latent_neighbours.h"
+#include "motion_consensus.h"
 #include "o4a/core/pose.h"
 
 namespace o4a::learn {
-
-namespace {
-
-bool Agree(const Motion& a, const Motion& b, const RegistrationOptions& o) {
-  return std::hypot(a.x - b.x, a.y - b.y) < o.tolerance_m && std::abs(WrapAngle(a.theta - b.theta)) < o.tolerance_rad;
-}
-
-// The implied start that most others agree with (up to 256 tried), refined as the mean of
-// those that agree with it; nullopt when fewer than min_support do.
-std::optional<Motion> Mode(const std::vector<Motion>& starts, const RegistrationOptions& o) {
-  if (static_cast<int>(starts.size()) < o.min_support) return std::nullopt;
-  const size_t stride = std::max<size_t>(1, starts.size() / 256);
-  size_t best = 0;
-  int best_support = -1;
-  for (size_t c = 0; c < starts.size(); c += stride) {
-    int support = 0;
-    for (const auto& s : starts) support += Agree(starts[c], s, o);
-    if (support > best_support) {
-      best_support = support;
-      best = c;
-    }
-  }
-  if (best_support < o.min_support) return std::nullopt;
-  double x = 0, y = 0, cs = 0, sn = 0;
-  for (const auto& s : starts)
-    if (Agree(starts[best], s, o)) {
-      x += s.x;
-      y += s.y;
-      cs += std::cos(s.theta);
-      sn += std::sin(s.theta);
-    }
-  return Motion{x / best_support, y / best_support, std::atan2(sn, cs)};
-}
-
-}  // namespace
 
 TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepSizes& steps,
                                                const std::vector<Closure>& closures, const RegistrationOptions& o)
@@ -61,32 +27,22 @@ TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepS
       implied[{b, a}].push_back(start.Inverse());
   }
   for (const auto& [pair, starts] : implied)
-    if (const auto mode = Mode(starts, o)) start_of_[pair] = *mode;
+    if (const auto mode = ModeOfMotions(starts, {o.tolerance_m, o.tolerance_rad}, o.min_support))
+      start_of_[pair] = *mode;
   if (o.cycle_check) DropCycleInconsistentPairs(o);
 }
 
 void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOptions& o) {
-  // start[A][B]: B's first frame in A's, both ways round.
-  std::map<int, std::map<int, Motion>> start;
-  for (const auto& [pair, m] : start_of_) {
-    start[pair.first][pair.second] = m;
-    start[pair.second][pair.first] = m.Inverse();
-  }
-  std::vector<std::pair<int, int>> dropped;
-  for (const auto& [pair, direct] : start_of_) {
-    const auto& [a, b] = pair;
-    int agree = 0, disagree = 0;
-    for (const auto& [c, a_to_c] : start[a]) {
-      const auto c_to_b = start[c].find(b);
-      if (c == b || c_to_b == start[c].end()) continue;
-      const Motion off = direct.Inverse().Then(a_to_c.Then(c_to_b->second));  // identity when consistent
-      const bool same = std::hypot(off.x, off.y) < o.cycle_tolerance_m &&
-                        std::abs(WrapAngle(off.theta)) < o.cycle_tolerance_rad;
-      (same ? agree : disagree) += 1;
+  std::vector<Motion> centroid(chains_.traj_begin.size());
+  for (size_t t = 0; t < centroid.size(); ++t) {
+    const std::int64_t begin = chains_.traj_begin[t], end = chains_.traj_end[t];
+    for (std::int64_t f = begin; f < end; ++f) {
+      centroid[t].x += from_start_[f].x / static_cast<double>(end - begin);
+      centroid[t].y += from_start_[f].y / static_cast<double>(end - begin);
     }
-    if (disagree > agree) dropped.push_back(pair);
   }
-  // All judged on the same registrations first, then dropped: the order of the pairs does not matter.
+  const auto dropped =
+      RegistrationsAgainstConsensus(start_of_, centroid, {o.cycle_tolerance_m, o.cycle_tolerance_rad});
   for (const auto& pair : dropped) start_of_.erase(pair);
   cycle_inconsistent_ = static_cast<std::int64_t>(dropped.size());
 }

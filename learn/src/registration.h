@@ -28,10 +28,10 @@ struct RegistrationOptions {
   int min_support = 20;        // closures that must agree on a pair's transform
   double tolerance_m = 0.3;    // "agree": implied starts within about one action of each other
   double tolerance_rad = 0.17453292519943295;  // 10°
-  // Cycle consistency: a pair (A, B) is dropped when more trajectories C say otherwise than
-  // agree, C's registrations to A and to B composed landing B's start further than these from
-  // where (A, B)'s own registration puts it. It removes the registrations a stretch of
-  // look-alike places supports on its own (a corridor shifted by a door's spacing).
+  // Cycle consistency: the pairs that disagree, by more than these, with the placement of all
+  // the trajectories that most registrations agree with (motion_consensus.h) are dropped. It
+  // removes the registrations a stretch of look-alike places supports on its own (a corridor
+  // shifted by a door's spacing, a ring corridor turned half round).
   bool cycle_check = false;
   double cycle_tolerance_m = 1.0;
   double cycle_tolerance_rad = 0.2617993877991494;  // 15°
