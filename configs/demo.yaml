@@ -119,6 +119,7 @@ train_geodesic:
   turn_weight: 0           # heading-aware labels (o4a's addition, 0 = d_G, the paper): + this many steps of d_h per
                            # rotation step that faces the shortest path's point turn_lookahead_m on (docs/LEARNING.md)
   turn_lookahead_m: 0.5
+  relative_error: false    # squared error relative to the label (o4a's addition, false = Eq. 3, the paper)
   checkpoint_every: 500
   log_every: 20
 nav:

@@ -195,6 +195,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
   o.motion_closure_factor = c.GetDouble("train_geodesic.motion_closure_factor", o.motion_closure_factor);
   o.turn_weight = c.GetDouble("train_geodesic.turn_weight", o.turn_weight);
+  o.relative_error = c.GetBool("train_geodesic.relative_error", o.relative_error);
   o.turn_lookahead_m = c.GetDouble("train_geodesic.turn_lookahead_m", o.turn_lookahead_m);
   o.forward_step_m = c.GetDouble("sim.forward_step_m", o.forward_step_m);
   o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);

@@ -259,8 +259,11 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
         const BFloat16Autocast autocast(bfloat16);
         return net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt)).to(torch::kFloat32);
       }();
-      // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss.
-      const auto loss = torch::mse_loss(pred / scale, torch::from_blob(target.data(), {o.batch_size}).clone() / scale);
+      // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss, or
+      // relative to the label (plus a tenth of the scale, so that a pair at one node stays finite).
+      const auto label = torch::from_blob(target.data(), {o.batch_size}).clone();
+      const auto loss = o.relative_error ? (((pred - label) / (label + 0.1f * scale)).square().mean())
+                                         : torch::mse_loss(pred / scale, label / scale);
       optimizer.zero_grad();
       loss.backward();
       optimizer.step();

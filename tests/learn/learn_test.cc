@@ -130,6 +130,9 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_FALSE(IkRefineOptions::FromConfig(demo).registration_cycle_check);
   EXPECT_TRUE(IkRefineOptions::FromConfig(checked).registration_cycle_check);
   EXPECT_TRUE(LocalTrainOptions::FromConfig(checked).registration_cycle_check);
+  EXPECT_FALSE(GeodesicTrainOptions::FromConfig(paper).relative_error);  // Eq. 3's squared error
+  checked.Set("train_geodesic.relative_error=true");
+  EXPECT_TRUE(GeodesicTrainOptions::FromConfig(checked).relative_error);
   GraphBuildOptions bad;
   bad.odometry_check_m = -1;
   EXPECT_FALSE(bad.IsValid(&why));
@@ -390,6 +393,33 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   EXPECT_FALSE(gopt.IsValid(&why));
   EXPECT_NE(why.find("motion_closure_factor"), std::string::npos);
   gopt.motion_closure_factor = 1.0;
+  // train_geodesic.relative_error: the near pairs weigh as much as the far ones, and p+'s relative
+  // error on them falls.
+  const auto near_relative_error = [&] {
+    const auto d = g.Reversed().Dijkstra(0);  // every node's d_G to node 0
+    std::vector<float> near;
+    for (float v : d)
+      if (std::isfinite(v) && v > 0) near.push_back(v);
+    std::nth_element(near.begin(), near.begin() + near.size() / 4, near.end());
+    const float quartile = near[near.size() / 4];
+    const auto p = Models::Load(dir);
+    double sum = 0;
+    int count = 0;
+    for (std::int32_t i = 0; i < e.num; ++i) {
+      if (!(d[i] > 0 && d[i] <= quartile)) continue;
+      float predicted = 0;
+      p->Geodesic(0, e.row(i), e.row(0), 1, &predicted);
+      sum += std::abs(predicted - d[i]) / d[i];
+      ++count;
+    }
+    return sum / count;
+  };
+  TrainGeodesic(dir, e, g, gopt, false, nullptr);
+  const double squared_error_near = near_relative_error();
+  gopt.relative_error = true;
+  TrainGeodesic(dir, e, g, gopt, false, nullptr);
+  EXPECT_LT(near_relative_error(), 0.8 * squared_error_near);
+  gopt.relative_error = false;
 
   // The bundle now holds every module; Eigen and libtorch heads agree.
   const auto full = Models::Load(dir);

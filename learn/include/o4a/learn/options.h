@@ -150,6 +150,10 @@ struct GeodesicTrainOptions {
   // the shortest path's point turn_lookahead_m on costs turn_weight × the bundle's step_distance.
   double turn_weight = 0.0;
   double turn_lookahead_m = 0.5;
+  // Squared error relative to the label plus a tenth of the mean distance (o4a's addition; false
+  // = Eq. 3's squared error, the paper): near pairs, which the descent to a goal reads, then weigh
+  // as much as far ones, whose squared errors otherwise dominate on a large map.
+  bool relative_error = false;
   double forward_step_m = 0.25;  // the robot's action sizes (sim.*), to follow a path by its actions
   double rotate_step_deg = 15.0;
   int checkpoint_every = 500;
