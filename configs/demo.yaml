@@ -78,7 +78,7 @@ graph:
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
                              # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: false   # closures between trajectories that do not register: left out (true: kept unchecked)
-  cycle_check: false         # true: drop registrations the trajectories registered to both sides contradict
+  cycle_check: false         # true: drop registrations that disagree with one placement of all trajectories
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
   steps: 1000
   batch_size: 1024

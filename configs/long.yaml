@@ -16,7 +16,7 @@ train_local:
   steps: 32000             # the budget is what limits navigation (demo: 11,000 at batch 64)
   batch_size: 128
 graph:
-  cycle_check: true        # drop registrations others contradict: the house's false edges 289 -> 16 (session 21)
+  cycle_check: true        # drop registrations the others disagree with: office_loop's false edges 3,633 -> 101 (session 24)
 train_geodesic:
   steps: 48000
   motion_closure_factor: 3 # labels weigh f†'s motion closures 3 × d_h (about a quarter are near misses)

@@ -72,7 +72,7 @@ graph:
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
                              # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
   keep_unregistered: true    # closures between trajectories that do not register: kept unchecked
-  cycle_check: false         # true: drop registrations the trajectories registered to both sides contradict
+  cycle_check: false         # true: drop registrations that disagree with one placement of all trajectories
 train_ik:
   steps: 0                 # the paper trains f† only jointly with h (o4a's refinement off)
 train_fk:
