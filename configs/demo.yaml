@@ -23,6 +23,8 @@ collect:
   wall_waypoint_prob: 0.0  # waypoints drawn from the band along the walls (o4a's addition; goals lie there too)
   wall_band_m: 0.25        # the band: clearance within this of the planning margin's
   arrival_turn_prob: 0.0   # on reaching a waypoint, turn to a random heading (o4a's addition)
+  coverage_candidates: 0   # > 1: each start and waypoint the least covered of this many draws (o4a's addition)
+  coverage_cell_m: 0.5     # the cells coverage seeking counts frames in
   seed: 0
 model:
   encoder: small           # small (CPU, 64x64) | resnet18 (paper §IV-A, 96x96)

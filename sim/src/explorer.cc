@@ -1,5 +1,6 @@
 #include "o4a/sim/explorer.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <deque>
@@ -16,10 +17,13 @@ bool ExplorerOptions::IsValid(std::string* why) const {
   if (steps < 2 || !(random_action_prob >= 0 && random_action_prob <= 1) ||
       !(waypoint_min_m >= 0 && waypoint_max_m > waypoint_min_m) || !(planning_margin_m >= 0) ||
       !(heading_tolerance_deg > 0) || !(wall_waypoint_prob >= 0 && wall_waypoint_prob <= 1) ||
-      !(wall_band_m > 0) || !(arrival_turn_prob >= 0 && arrival_turn_prob <= 1)) {
+      !(wall_band_m > 0) || !(arrival_turn_prob >= 0 && arrival_turn_prob <= 1) || coverage_candidates < 0 ||
+      !(coverage_cell_m > 0)) {
     if (why)
-      *why = "explorer: steps >= 2, random_action_prob, wall_waypoint_prob and arrival_turn_prob in [0,1], "
-             "0 <= waypoint_min_m < waypoint_max_m, wall_band_m > 0";
+      *why =
+          "explorer: steps >= 2, random_action_prob, wall_waypoint_prob and arrival_turn_prob in [0,1], "
+          "0 <= waypoint_min_m < waypoint_max_m, wall_band_m > 0, "
+          "coverage_candidates >= 0, coverage_cell_m > 0";
     return false;
   }
   return true;
@@ -44,6 +48,9 @@ CollectOptions CollectOptions::FromConfig(const Config& c) {
   o.explorer.wall_waypoint_prob = c.GetDouble("collect.wall_waypoint_prob", o.explorer.wall_waypoint_prob);
   o.explorer.wall_band_m = c.GetDouble("collect.wall_band_m", o.explorer.wall_band_m);
   o.explorer.arrival_turn_prob = c.GetDouble("collect.arrival_turn_prob", o.explorer.arrival_turn_prob);
+  o.explorer.coverage_candidates =
+      static_cast<int>(c.GetInt("collect.coverage_candidates", o.explorer.coverage_candidates));
+  o.explorer.coverage_cell_m = c.GetDouble("collect.coverage_cell_m", o.explorer.coverage_cell_m);
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "collect", why);
   return o;
@@ -92,11 +99,23 @@ Point2 RandomNavigablePoint(const NavigableSpace& space, Rng& rng, const Point2*
 }  // namespace
 
 TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& planning,
-                                   const ExplorerOptions& options, Rng& rng) {
+                                   const ExplorerOptions& options, Rng& rng, const CoverageGrid* covered) {
   const NavigableSpace& start_space = planning.NavigableArea() > 0 ? planning : world.space();
   GeodesicOracle planner(start_space);
   Simulator sim(world);
-  const Point2 start = RandomNavigablePoint(start_space, rng, nullptr, 0);
+  // The collection's frames so far plus this trajectory's own.
+  CoverageGrid coverage = covered ? *covered : CoverageGrid(world.space().geometry, options.coverage_cell_m);
+  auto least_covered = [&](auto draw) {
+    Point2 best = draw();
+    float best_frames = coverage.At(best);
+    for (int k = 1; k < options.coverage_candidates; ++k) {
+      const Point2 p = draw();
+      const float frames = coverage.At(p);
+      if (frames < best_frames) best = p, best_frames = frames;
+    }
+    return best;
+  };
+  const Point2 start = least_covered([&]() { return RandomNavigablePoint(start_space, rng, nullptr, 0); });
   sim.Teleport({start.x, start.y, rng.Uniform(-kPi, kPi)});
 
   TrajectoryRecord out;
@@ -117,7 +136,9 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
     const double max_clearance = by_wall ? start_space.agent_radius + options.wall_band_m : kUnreachable;
     turned_here = false;
     for (int attempt = 0; attempt < 20; ++attempt) {
-      goal = RandomNavigablePoint(start_space, rng, &here, options.waypoint_max_m, max_clearance);
+      goal = least_covered([&]() {
+        return RandomNavigablePoint(start_space, rng, &here, options.waypoint_max_m, max_clearance);
+      });
       field = planner.FieldFrom(goal, options.waypoint_max_m * 1.5);
       const double d = field.At(here);
       if (d >= options.waypoint_min_m && d <= options.waypoint_max_m) break;
@@ -135,6 +156,7 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
     out.front.push_back(obs.front);
     out.back.push_back(obs.back);
     out.poses.push_back(pose);
+    coverage.Add(pose.position());
     if (t == options.steps - 1) {
       out.actions.push_back(kNoAction);
       break;
@@ -201,27 +223,35 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
   const Rng base = Rng(seed).Derive(streams::kCollection);
   const int threads = ThreadsOrAllCores(options.threads);
   CollectSummary summary;
-  std::deque<std::future<TrajectoryRecord>> pending;
-  int next = 0;
-  auto launch = [&]() {
-    const int k = next++;
-    pending.push_back(std::async(std::launch::async, [&, k]() {
-      Rng rng = base.Derive(static_cast<std::uint64_t>(k));
-      return ExploreTrajectory(world, planning, options.explorer, rng);
-    }));
-  };
+  const bool seeking = options.explorer.coverage_candidates > 1;
+  const int round = seeking ? kCoverageRound : options.trajectories;
+  CoverageGrid covered(world.space().geometry, options.explorer.coverage_cell_m);  // by the rounds done
   const std::int64_t total = static_cast<std::int64_t>(options.trajectories) * options.explorer.steps;
-  while (next < options.trajectories && static_cast<int>(pending.size()) < threads) launch();
-  while (!pending.empty()) {
-    TrajectoryRecord t = pending.front().get();
-    pending.pop_front();
-    if (next < options.trajectories) launch();
-    writer->Append(t);
-    summary.frames += static_cast<std::int64_t>(t.front.size());
-    ++summary.trajectories;
-    if (progress && !progress(summary.frames, total, "")) {
-      for (auto& f : pending) f.wait();
-      throw InputError("collect", "", "cancelled");
+  for (int first = 0; first < options.trajectories; first += round) {
+    const int end = std::min(options.trajectories, first + round);
+    const CoverageGrid before = covered;
+    std::deque<std::future<TrajectoryRecord>> pending;
+    int next = first;
+    auto launch = [&]() {
+      const int k = next++;
+      pending.push_back(std::async(std::launch::async, [&, k]() {
+        Rng rng = base.Derive(static_cast<std::uint64_t>(k));
+        return ExploreTrajectory(world, planning, options.explorer, rng, seeking ? &before : nullptr);
+      }));
+    };
+    while (next < end && static_cast<int>(pending.size()) < threads) launch();
+    while (!pending.empty()) {
+      TrajectoryRecord t = pending.front().get();
+      pending.pop_front();
+      if (next < end) launch();
+      writer->Append(t);
+      for (const Pose2& p : t.poses) covered.Add(p.position());
+      summary.frames += static_cast<std::int64_t>(t.front.size());
+      ++summary.trajectories;
+      if (progress && !progress(summary.frames, total, "")) {
+        for (auto& f : pending) f.wait();
+        throw InputError("collect", "", "cancelled");
+      }
     }
   }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

@@ -27,7 +27,8 @@ CollectOptions SmallCollect(int threads) {
   return c;
 }
 
-std::string Collect(const World& world, const std::string& path, std::uint64_t seed, int threads) {
+std::string Collect(const World& world, const std::string& path, std::uint64_t seed,
+                    const CollectOptions& options) {
   DatasetWriter w(path, "");
   EnvironmentInfo info;
   info.name = "env";
@@ -35,7 +36,7 @@ std::string Collect(const World& world, const std::string& path, std::uint64_t s
   info.image_width = 16;
   info.image_height = 16;
   w.BeginEnvironment(info);
-  CollectEnvironment(world, SmallCollect(threads), seed, &w, nullptr);
+  CollectEnvironment(world, options, seed, &w, nullptr);
   w.EndEnvironment();
   w.Finish();
   return path;
@@ -50,9 +51,9 @@ TEST(Explorer, DefaultOptionsAreValid) {
 TEST(Explorer, SameSeedSameBytesWhateverTheThreadCount) {
   const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
   const std::string dir = test::TempDir();
-  const DatasetReader a = DatasetReader::Open(Collect(world, dir + "/a.h5", 11, 1));
-  const DatasetReader b = DatasetReader::Open(Collect(world, dir + "/b.h5", 11, 2));
-  const DatasetReader c = DatasetReader::Open(Collect(world, dir + "/c.h5", 12, 2));
+  const DatasetReader a = DatasetReader::Open(Collect(world, dir + "/a.h5", 11, SmallCollect(1)));
+  const DatasetReader b = DatasetReader::Open(Collect(world, dir + "/b.h5", 11, SmallCollect(2)));
+  const DatasetReader c = DatasetReader::Open(Collect(world, dir + "/c.h5", 12, SmallCollect(2)));
   ASSERT_EQ(a.NumFrames(0), 120);
   EXPECT_EQ(a.Actions(0), b.Actions(0));
   std::vector<std::uint8_t> fa(120 * 16 * 16 * 3), fb(fa.size()), fc(fa.size());
@@ -61,6 +62,71 @@ TEST(Explorer, SameSeedSameBytesWhateverTheThreadCount) {
   c.ReadFrames(0, 0, 120, fc.data(), nullptr);
   EXPECT_EQ(fa, fb);
   EXPECT_NE(fa, fc);
+}
+
+TEST(Explorer, CoverageSeekingGivesTheSameBytesWhateverTheThreadCount) {
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(),
+                    "apartment");
+  CollectOptions one = SmallCollect(1);
+  one.trajectories = kCoverageRound + 2;  // a second round, which sees the first
+  one.explorer.coverage_candidates = 8;
+  CollectOptions two = one;
+  two.threads = 2;
+  const std::string dir = test::TempDir();
+  const DatasetReader a = DatasetReader::Open(Collect(world, dir + "/a.h5", 11, one));
+  const DatasetReader b = DatasetReader::Open(Collect(world, dir + "/b.h5", 11, two));
+  const DatasetReader plain = DatasetReader::Open(Collect(world, dir + "/p.h5", 11, SmallCollect(1)));
+  ASSERT_EQ(a.Trajectories(0).size(), static_cast<size_t>(kCoverageRound + 2));
+  EXPECT_EQ(a.Actions(0), b.Actions(0));
+  const std::vector<Pose2> pa = a.GroundTruthPoses(0), pb = b.GroundTruthPoses(0),
+                           pp = plain.GroundTruthPoses(0);
+  ASSERT_EQ(pa.size(), pb.size());
+  for (size_t i = 0; i < pa.size(); ++i) ASSERT_EQ(Distance(pa[i].position(), pb[i].position()), 0.0) << i;
+  int moved = 0;  // seeking draws other waypoints (the first start is the same: nothing is covered yet)
+  for (size_t i = 0; i < pp.size(); ++i) moved += Distance(pa[i].position(), pp[i].position()) > 0;
+  EXPECT_GT(moved, 10);
+}
+
+// Share of the navigable places (every 0.5 m) with no frame of `poses` within 0.5 m.
+double UncoveredShare(const World& world, const std::vector<Pose2>& poses) {
+  const NavigableSpace& space = world.space();
+  const GridGeometry& g = space.geometry;
+  int places = 0, empty = 0;
+  for (int cy = 5; cy < g.height; cy += 10)
+    for (int cx = 5; cx < g.width; cx += 10) {
+      if (!space.IsNavigable(cx, cy)) continue;
+      const Point2 c = g.CellCenter(cx, cy);
+      bool seen = false;
+      for (const Pose2& p : poses) seen = seen || Distance(p.position(), c) < 0.5;
+      ++places;
+      empty += !seen;
+    }
+  return static_cast<double>(empty) / places;
+}
+
+TEST(Explorer, CoverageSeekingLeavesFewerPlacesUnseen) {
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/office_loop.yaml"), Tiny(),
+                    "office_loop");
+  CollectOptions plain;
+  plain.trajectories = 16;
+  plain.explorer.steps = 150;
+  CollectOptions seeking = plain;
+  seeking.explorer.coverage_candidates = 4;
+  const std::string dir = test::TempDir();
+  double before = 0, after = 0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    before += UncoveredShare(
+        world, DatasetReader::Open(Collect(world, dir + "/p.h5", seed, plain)).GroundTruthPoses(0));
+    after += UncoveredShare(
+        world, DatasetReader::Open(Collect(world, dir + "/s.h5", seed, seeking)).GroundTruthPoses(0));
+  }
+  EXPECT_LT(after, 0.8 * before) << before << " -> " << after;
+
+  CollectOptions bad = plain;
+  bad.explorer.coverage_cell_m = 0;
+  std::string why;
+  EXPECT_FALSE(bad.IsValid(&why));
+  EXPECT_NE(why.find("coverage_cell_m"), std::string::npos) << why;
 }
 
 TEST(Explorer, PosesFollowTheRecordedActionsWithoutCollisions) {

@@ -1,13 +1,15 @@
 #pragma once
 // Data collection: trajectories that wander between random nearby waypoints along
 // shortest paths, with random actions mixed in (globally sub-optimal, as in the paper),
-// optionally seeking the walls and turning on the spot to cover every heading.
+// optionally seeking the walls, turning on the spot to cover every heading, and seeking the
+// places the collection has covered least.
 #include <cstdint>
 #include <string>
 
 #include "o4a/core/dataset.h"
 #include "o4a/core/progress.h"
 #include "o4a/core/rng.h"
+#include "o4a/sim/coverage_grid.h"
 #include "o4a/sim/simulator.h"
 
 namespace o4a {
@@ -29,15 +31,22 @@ struct ExplorerOptions {
   double wall_waypoint_prob = 0.0;
   double wall_band_m = 0.25;        // the band: clearance within this of the planning margin's
   double arrival_turn_prob = 0.0;
+  // Coverage seeking: each start and each waypoint is the least covered of this many random
+  // draws (0 or 1: a single draw), counting the frames of earlier rounds of the collection and the
+  // trajectory's own, per cell of coverage_cell_m.
+  int coverage_candidates = 0;
+  double coverage_cell_m = 0.5;
   bool IsValid(std::string* why) const;
 };
 
 // A planning space with the explorer's safety margin, shared by its trajectories.
 NavigableSpace PlanningSpace(const World& world, const ExplorerOptions& options);
 
-// One trajectory from a random start, reproducible from `rng`.
+// One trajectory from a random start, reproducible from `rng` (and `covered`, the frames the
+// collection holds so far, which coverage seeking avoids; none when null).
 TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& planning,
-                                   const ExplorerOptions& options, Rng& rng);
+                                   const ExplorerOptions& options, Rng& rng,
+                                   const CoverageGrid* covered = nullptr);
 
 struct CollectOptions {
   int trajectories = 10;
@@ -59,8 +68,10 @@ EnvironmentInfo MakeEnvironmentInfo(const std::string& name, const std::string& 
                                     const SimulatorOptions& options, std::uint64_t seed);
 
 // Collects `options.trajectories` trajectories into the writer's current environment.
-// Trajectory k draws from Rng(seed).Derive(kCollection).Derive(k), so the bytes do not
-// depend on the thread count.
+// Trajectory k draws from Rng(seed).Derive(kCollection).Derive(k), and with coverage seeking
+// sees the frames of the rounds of kCoverageRound trajectories before its own, so the bytes
+// do not depend on the thread count.
+constexpr int kCoverageRound = 8;
 CollectSummary CollectEnvironment(const World& world, const CollectOptions& options,
                                   std::uint64_t seed, DatasetWriter* writer,
                                   const ProgressCallback& progress);

@@ -1,0 +1,69 @@
+#!/usr/bin/python3
+"""How evenly a dataset covers the poses a navigation goal can take, from the data and the map alone.
+
+    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml [--box NAME X0 X1 Y0 Y1 ...] [--radius R]
+
+Poses are every 0.25 m of the navigable space (clearance of at least the agent radius R, 0.18 m) facing
+12 headings. A pose's cover is the dataset's frames within 0.5 m and 30 degrees of it (what
+bench/goal_coverage.py counts for an episode's goals). Prints the share of poses covered by no frame
+and by fewer than 10, the median cover, and with --box the same per box (world metres, tried in
+order; the rest is "other") with the box's frames. Reads ground-truth poses: analysis side only.
+"""
+import argparse
+
+import h5py
+import numpy as np
+from map_grid import read_grid
+from scipy.ndimage import distance_transform_edt
+from scipy.spatial import cKDTree
+
+STEP_M, RADIUS_M, HEADING_DEG, HEADINGS = 0.25, 0.5, 30.0, 12
+
+parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+parser.add_argument("data")
+parser.add_argument("map")
+parser.add_argument("--box", nargs=5, action="append", default=[], metavar=("NAME", "X0", "X1", "Y0", "Y1"))
+parser.add_argument("--radius", type=float, default=0.18, help="agent radius, m")
+args = parser.parse_args()
+boxes = [(b[0], *map(float, b[1:])) for b in args.box]
+
+with h5py.File(args.data, "r") as f:
+    poses = np.concatenate([env["gt/pose"][:] for env in f["envs"].values()])
+image, res, origin = read_grid(args.map)
+clearance = distance_transform_edt(image >= 100) * res  # metres to the nearest occupied or unknown cell
+stride = max(1, int(round(STEP_M / res)))
+rows, cols = np.nonzero(clearance[::stride, ::stride] >= args.radius)
+rows, cols = rows * stride, cols * stride
+xy = np.stack([origin[0] + (cols + 0.5) * res, origin[1] + (image.shape[0] - 1 - rows + 0.5) * res], axis=1)
+
+tree = cKDTree(poses[:, :2])
+headings = np.arange(HEADINGS) * 2 * np.pi / HEADINGS - np.pi
+cover = np.zeros((len(xy), HEADINGS), dtype=int)
+for i, near in enumerate(tree.query_ball_point(xy, RADIUS_M)):
+    theta = poses[near, 2]
+    off = np.abs((theta[None, :] - headings[:, None] + np.pi) % (2 * np.pi) - np.pi)
+    cover[i] = (off < np.radians(HEADING_DEG)).sum(axis=1)
+
+
+def box_of(x, y):
+    for name, x0, x1, y0, y1 in boxes:
+        if x0 <= x <= x1 and y0 <= y <= y1:
+            return name
+    return "other"
+
+
+def line(label, c, frames=None):
+    extra = "" if frames is None else f", {frames} frames"
+    return (f"{label}: {c.size} poses, none {np.mean(c == 0):.3f}, fewer than 10 {np.mean(c < 10):.3f}, "
+            f"median {np.median(c):.0f}{extra}")
+
+
+print(f"{args.data}: {len(poses)} frames; {len(xy)} places x {HEADINGS} headings on {args.map}")
+print(line("all", cover))
+if boxes:
+    pose_box = np.array([box_of(x, y) for x, y in xy])
+    frame_box = np.array([box_of(x, y) for x, y in poses[:, :2]])
+    for name in [b[0] for b in boxes] + ["other"]:
+        m = pose_box == name
+        if m.any():
+            print(line(name, cover[m], int((frame_box == name).sum())))

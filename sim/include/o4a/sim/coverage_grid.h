@@ -1,0 +1,27 @@
+#pragma once
+// Frames per coarse cell of a map: where a collection has already been, so that a
+// coverage-seeking explorer can start and aim where the data is thinnest (the goals the
+// dataset covers least are where navigation fails; BENCHMARKS.md, sessions 17, 22, 24).
+#include <vector>
+
+#include "o4a/core/grid_geometry.h"
+#include "o4a/core/pose.h"
+
+namespace o4a::sim {
+
+class CoverageGrid {
+ public:
+  // Cells of `cell_m` metres over the extent of `map`.
+  CoverageGrid(const GridGeometry& map, double cell_m);
+  void Add(const Point2& p, float frames = 1.0f);
+  // Frames counted in p's cell; 0 outside the map.
+  float At(const Point2& p) const;
+  const GridGeometry& geometry() const { return geometry_; }
+
+ private:
+  int CellOf(const Point2& p) const;  // -1 outside
+  GridGeometry geometry_;
+  std::vector<float> frames_;
+};
+
+}  // namespace o4a::sim
