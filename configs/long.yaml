@@ -13,7 +13,7 @@ collect:
   wall_waypoint_prob: 0.5  # half the waypoints along the walls, where goals lie too
   arrival_turn_prob: 1     # look around at every waypoint
   coverage_candidates: 4   # start and aim where the data is thinnest: office_loop's poses with fewer than 10
-                           # frames 0.139 -> 0.084, its east corridor's 0.272 -> 0.047 (session 25)
+                           # frames 0.089 -> 0.031, its east corridor's 0.272 -> 0.047 (session 25)
 train_local:
   steps: 32000             # the budget is what limits navigation (demo: 11,000 at batch 64)
   batch_size: 128
