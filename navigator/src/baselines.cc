@@ -367,14 +367,14 @@ Decision OraclePolicy::Detour(const Pose2& pose, const Point2& goal) {
   const double half = 0.5 * DegToRad(options_.rotate_step_deg);
   const double step = DegToRad(options_.rotate_step_deg);
   const int headings = static_cast<int>(std::lround(2 * kPi / step));
-  bool probing = false;
+  bool probing = false;  // whether the environment can probe other poses (then the lattice search can run)
   int best_k = 0;
   double best = std::numeric_limits<double>::infinity();
   for (int k = -headings / 2 + 1; k <= headings / 2; ++k) {
     if (k == 0) continue;
     const double h = pose.theta + k * step;
     const std::optional<bool> free = ForwardFreeAt(env, collision_, {pose.x, pose.y, WrapAngle(h)});
-    probing = free.has_value();
+    probing |= free.has_value();
     bool blocked = free ? !*free : false;
     if (!free)
       for (double b : blocked_headings_) blocked |= std::abs(WrapAngle(b - h)) < half;
