@@ -1,39 +1,43 @@
 #!/usr/bin/python3
 """How evenly a dataset covers the poses a navigation goal can take, from the data and the map alone.
 
-    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml [--box NAME X0 X1 Y0 Y1 ...] [--radius R]
+    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml [--box NAME X0 X1 Y0 Y1 ...]
 
-Poses are every 0.25 m of the navigable space the data reaches (clearance of at least the agent radius R,
-0.18 m; the components that hold a frame) facing 12 headings. A pose's cover is the dataset's frames within 0.5 m and 30 degrees of it (what
+Poses are every 0.25 m of the navigable space the data reaches (clearance of at least the dataset's agent
+radius; the components that hold a frame) facing 12 headings. A pose's cover is the dataset's frames within 0.5 m and 30 degrees of it (what
 bench/goal_coverage.py counts for an episode's goals). Prints the share of poses covered by no frame
 and by fewer than 10, the median cover, and with --box the same per box (world metres, tried in
 order; the rest is "other") with the box's frames. Reads ground-truth poses: analysis side only.
 """
 import argparse
+import sys
 
 import h5py
 import numpy as np
+from goal_coverage import HEADING_DEG, RADIUS_M
 from map_grid import read_grid
 from scipy.ndimage import distance_transform_edt, label
 from scipy.spatial import cKDTree
 
-STEP_M, RADIUS_M, HEADING_DEG, HEADINGS = 0.25, 0.5, 30.0, 12
+STEP_M, HEADINGS = 0.25, 12
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("data")
 parser.add_argument("map")
 parser.add_argument("--box", nargs=5, action="append", default=[], metavar=("NAME", "X0", "X1", "Y0", "Y1"))
-parser.add_argument("--radius", type=float, default=0.18, help="agent radius, m")
 args = parser.parse_args()
 boxes = [(b[0], *map(float, b[1:])) for b in args.box]
 
 with h5py.File(args.data, "r") as f:
-    poses = np.concatenate([env["gt/pose"][:] for env in f["envs"].values()])
+    envs = list(f["envs"].values())
+    if len(envs) != 1:
+        sys.exit(f"{args.data}: expected one environment (one map), found {len(envs)}")
+    poses, agent_radius = envs[0]["gt/pose"][:], float(envs[0].attrs["agent_radius_m"])
 image, res, origin = read_grid(args.map)
 clearance = distance_transform_edt(image > 205) * res  # metres to the nearest occupied or unknown cell (trinary)
 # Only the places the data can reach: the navigable components that hold a frame (not closed rooms
 # or a scan's outside).
-components, _ = label(clearance >= args.radius)
+components, _ = label(clearance >= agent_radius)
 frame_rows = np.clip(image.shape[0] - 1 - np.floor((poses[:, 1] - origin[1]) / res).astype(int), 0, image.shape[0] - 1)
 frame_cols = np.clip(np.floor((poses[:, 0] - origin[0]) / res).astype(int), 0, image.shape[1] - 1)
 reached = np.isin(components, np.setdiff1d(np.unique(components[frame_rows, frame_cols]), [0]))

@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """Where a method's episodes fail, by the box its goal lies in: the share of failures, and the goals'
 cover (frames within 0.5 m and 30 degrees, the episode log's goal_coverage) with the SR of the goals
-covered by 10 frames or more; with --data, the dataset's frames in each box. A goal in no box counts
+covered by 10 frames or more, and the failures' median final distance to the goal; with --data, the dataset's frames in each box. A goal in no box counts
 as "other"; boxes are tried in order.
 
 usage: failures_by_goal_box.py EPISODES.jsonl [EPISODES.jsonl ...] --box NAME X0 X1 Y0 Y1 [--box ...]
@@ -33,7 +33,7 @@ for path in args.logs:
     for line in open(path):
         e = json.loads(line)
         if e["method"] == args.method:
-            rows.setdefault(box_of(*e["goal"][:2]), []).append((e["success"], e["goal_coverage"]))
+            rows.setdefault(box_of(*e["goal"][:2]), []).append((e["success"], e["goal_coverage"], e["dtg"]))
 frames = {}
 if args.data:
     import h5py
@@ -47,6 +47,8 @@ for name in [b[0] for b in boxes] + ["other"]:
         continue
     r = np.array(rows[name], dtype=float)
     covered = r[:, 1] >= 10
-    line = (f"{name}: {len(r)} goals, failed {1 - r[:, 0].mean():.2f}, cover median {np.median(r[:, 1]):.0f}, "
+    failed = r[:, 0] < 1
+    end = f", failures end {np.median(r[failed, 2]):.1f} m from the goal (median)" if failed.any() else ""
+    line = (f"{name}: {len(r)} goals, failed {1 - r[:, 0].mean():.2f}{end}, cover median {np.median(r[:, 1]):.0f}, "
             f"SR with 10+ frames {r[covered, 0].mean() if covered.any() else float('nan'):.2f} ({covered.sum()})")
     print(line + (f", {frames.get(name, 0)} frames" if args.data else ""))

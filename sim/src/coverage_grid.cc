@@ -12,7 +12,7 @@ CoverageGrid::CoverageGrid(const GridGeometry& map, double cell_m) {
   geometry_.origin = map.origin;
   geometry_.width = static_cast<int>(std::ceil(map.width * map.resolution / cell_m));
   geometry_.height = static_cast<int>(std::ceil(map.height * map.resolution / cell_m));
-  frames_.assign(static_cast<size_t>(geometry_.width) * geometry_.height, 0.0f);
+  frames_.assign(static_cast<size_t>(geometry_.width) * geometry_.height, 0);
 }
 
 int CoverageGrid::CellOf(const Point2& p) const {
@@ -21,14 +21,14 @@ int CoverageGrid::CellOf(const Point2& p) const {
   return geometry_.Contains(cx, cy) ? geometry_.Index(cx, cy) : -1;
 }
 
-void CoverageGrid::Add(const Point2& p, float frames) {
+void CoverageGrid::Add(const Point2& p) {
   const int k = CellOf(p);
-  if (k >= 0) frames_[k] += frames;
+  if (k >= 0) ++frames_[k];
 }
 
-float CoverageGrid::At(const Point2& p) const {
+int CoverageGrid::At(const Point2& p) const {
   const int k = CellOf(p);
-  return k >= 0 ? frames_[k] : 0.0f;
+  return k >= 0 ? frames_[k] : 0;
 }
 
 }  // namespace o4a::sim

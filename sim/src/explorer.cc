@@ -107,10 +107,10 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
   CoverageGrid coverage = covered ? *covered : CoverageGrid(world.space().geometry, options.coverage_cell_m);
   auto least_covered = [&](auto draw) {
     Point2 best = draw();
-    float best_frames = coverage.At(best);
+    int best_frames = coverage.At(best);
     for (int k = 1; k < options.coverage_candidates; ++k) {
       const Point2 p = draw();
-      const float frames = coverage.At(p);
+      const int frames = coverage.At(p);
       if (frames < best_frames) best = p, best_frames = frames;
     }
     return best;
@@ -156,7 +156,7 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
     out.front.push_back(obs.front);
     out.back.push_back(obs.back);
     out.poses.push_back(pose);
-    coverage.Add(pose.position());
+    if (options.SeeksCoverage()) coverage.Add(pose.position());
     if (t == options.steps - 1) {
       out.actions.push_back(kNoAction);
       break;
@@ -223,7 +223,7 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
   const Rng base = Rng(seed).Derive(streams::kCollection);
   const int threads = ThreadsOrAllCores(options.threads);
   CollectSummary summary;
-  const bool seeking = options.explorer.coverage_candidates > 1;
+  const bool seeking = options.explorer.SeeksCoverage();
   const int round = seeking ? kCoverageRound : options.trajectories;
   CoverageGrid covered(world.space().geometry, options.explorer.coverage_cell_m);  // by the rounds done
   const std::int64_t total = static_cast<std::int64_t>(options.trajectories) * options.explorer.steps;
@@ -245,7 +245,8 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
       pending.pop_front();
       if (next < end) launch();
       writer->Append(t);
-      for (const Pose2& p : t.poses) covered.Add(p.position());
+      if (seeking)
+        for (const Pose2& p : t.poses) covered.Add(p.position());
       summary.frames += static_cast<std::int64_t>(t.front.size());
       ++summary.trajectories;
       if (progress && !progress(summary.frames, total, "")) {

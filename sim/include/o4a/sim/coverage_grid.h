@@ -13,15 +13,14 @@ class CoverageGrid {
  public:
   // Cells of `cell_m` metres over the extent of `map`.
   CoverageGrid(const GridGeometry& map, double cell_m);
-  void Add(const Point2& p, float frames = 1.0f);
+  void Add(const Point2& p);  // one frame at p
   // Frames counted in p's cell; 0 outside the map.
-  float At(const Point2& p) const;
-  const GridGeometry& geometry() const { return geometry_; }
+  int At(const Point2& p) const;
 
  private:
   int CellOf(const Point2& p) const;  // -1 outside
   GridGeometry geometry_;
-  std::vector<float> frames_;
+  std::vector<int> frames_;
 };
 
 }  // namespace o4a::sim

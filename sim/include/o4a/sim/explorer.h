@@ -36,6 +36,7 @@ struct ExplorerOptions {
   // trajectory's own, per cell of coverage_cell_m.
   int coverage_candidates = 0;
   double coverage_cell_m = 0.5;
+  bool SeeksCoverage() const { return coverage_candidates > 1; }
   bool IsValid(std::string* why) const;
 };
 
