@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """How evenly a dataset covers the poses a navigation goal can take, from the data and the map alone.
 
-    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml [--box NAME X0 X1 Y0 Y1 ...]
+    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml [--box NAME X0 X1 Y0 Y1 ...] [--facing]
 
 Poses are every 0.25 m of the navigable space the data reaches (clearance of at least the dataset's agent
 radius; the components that hold a frame) facing 12 headings. A pose's cover is the dataset's frames within 0.5 m and 30 degrees of it (what
 bench/goal_coverage.py counts for an episode's goals). Prints the share of poses covered by no frame
 and by fewer than 10, the median cover, and with --box the same per box (world metres, tried in
-order; the rest is "other") with the box's frames. Reads ground-truth poses: analysis side only.
+order; the rest is "other") with the box's frames. With --facing, each box's poses are split as
+failures_by_goal_box.py splits goals: "across" within 45 degrees of the box's short side's direction (in a
+corridor, facing a wall), "along" otherwise. Reads ground-truth poses: analysis side only.
 """
 import argparse
 import sys
@@ -25,6 +27,7 @@ parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("data")
 parser.add_argument("map")
 parser.add_argument("--box", nargs=5, action="append", default=[], metavar=("NAME", "X0", "X1", "Y0", "Y1"))
+parser.add_argument("--facing", action="store_true")
 args = parser.parse_args()
 boxes = [(b[0], *map(float, b[1:])) for b in args.box]
 
@@ -75,5 +78,12 @@ if boxes:
     frame_box = np.array([box_of(x, y) for x, y in poses[:, :2]])
     for name in [b[0] for b in boxes] + ["other"]:
         m = pose_box == name
-        if m.any():
-            print(line(name, cover[m], int((frame_box == name).sum())))
+        if not m.any():
+            continue
+        print(line(name, cover[m], int((frame_box == name).sum())))
+        if args.facing and name != "other":
+            _, x0, x1, y0, y1 = next(b for b in boxes if b[0] == name)
+            facing_y = np.abs(np.sin(headings)) > np.sin(np.radians(45))
+            across = facing_y if (x1 - x0) >= (y1 - y0) else ~facing_y
+            print(line(f"  {name} across", cover[m][:, across]))
+            print(line(f"  {name} along", cover[m][:, ~across]))
