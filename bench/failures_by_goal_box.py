@@ -66,7 +66,7 @@ if args.data:
     for x, y in poses[:, :2]:
         name = box_of(x, y)
         frames[name] = frames.get(name, 0) + 1
-for name in sorted(rows, key=lambda g: ([b[0] for b in boxes] + ["other"]).index(g.split(" ")[0])):
+for name in sorted(rows, key=lambda g: (([b[0] for b in boxes] + ["other"]).index(g.split(" ")[0]), g)):
     r = np.array(rows[name], dtype=float)
     covered = r[:, 1] >= 10
     failed = r[:, 0] < 1
