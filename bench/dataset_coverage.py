@@ -16,6 +16,7 @@ import sys
 
 import h5py
 import numpy as np
+from goal_boxes import add_box_arguments, box_of, faces_across, parse_boxes
 from goal_coverage import HEADING_DEG, RADIUS_M
 from map_grid import read_grid
 from scipy.ndimage import distance_transform_edt, label
@@ -26,10 +27,9 @@ STEP_M, HEADINGS = 0.25, 12
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("data")
 parser.add_argument("map")
-parser.add_argument("--box", nargs=5, action="append", default=[], metavar=("NAME", "X0", "X1", "Y0", "Y1"))
-parser.add_argument("--facing", action="store_true")
+add_box_arguments(parser)
 args = parser.parse_args()
-boxes = [(b[0], *map(float, b[1:])) for b in args.box]
+boxes = parse_boxes(args.box)
 
 with h5py.File(args.data, "r") as f:
     envs = list(f["envs"].values())
@@ -58,13 +58,6 @@ for i, near in enumerate(tree.query_ball_point(xy, RADIUS_M)):
     cover[i] = (off < np.radians(HEADING_DEG)).sum(axis=1)
 
 
-def box_of(x, y):
-    for name, x0, x1, y0, y1 in boxes:
-        if x0 <= x <= x1 and y0 <= y <= y1:
-            return name
-    return "other"
-
-
 def line(label, c, frames=None):
     extra = "" if frames is None else f", {frames} frames"
     return (f"{label}: {c.size} poses, none {np.mean(c == 0):.3f}, fewer than 10 {np.mean(c < 10):.3f}, "
@@ -74,16 +67,15 @@ def line(label, c, frames=None):
 print(f"{args.data}: {len(poses)} frames; {len(xy)} places x {HEADINGS} headings on {args.map}")
 print(line("all", cover))
 if boxes:
-    pose_box = np.array([box_of(x, y) for x, y in xy])
-    frame_box = np.array([box_of(x, y) for x, y in poses[:, :2]])
-    for name in [b[0] for b in boxes] + ["other"]:
+    pose_box = np.array([box_of(boxes, x, y) for x, y in xy])
+    frame_box = np.array([box_of(boxes, x, y) for x, y in poses[:, :2]])
+    for box in boxes + [("other",)]:
+        name = box[0]
         m = pose_box == name
         if not m.any():
             continue
         print(line(name, cover[m], int((frame_box == name).sum())))
         if args.facing and name != "other":
-            _, x0, x1, y0, y1 = next(b for b in boxes if b[0] == name)
-            facing_y = np.abs(np.sin(headings)) > np.sin(np.radians(45))
-            across = facing_y if (x1 - x0) >= (y1 - y0) else ~facing_y
+            across = faces_across(box, headings)
             print(line(f"  {name} across", cover[m][:, across]))
             print(line(f"  {name} along", cover[m][:, ~across]))

@@ -12,67 +12,52 @@ usage: failures_by_goal_box.py EPISODES.jsonl [EPISODES.jsonl ...] --box NAME X0
 """
 import argparse
 import json
-import math
 
 import numpy as np
+from goal_boxes import add_box_arguments, box_of, faces_across, kind_counts, parse_boxes
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("logs", nargs="+")
-parser.add_argument("--box", nargs=5, action="append", required=True, metavar=("NAME", "X0", "X1", "Y0", "Y1"))
+add_box_arguments(parser, required=True)
 parser.add_argument("--method", default="o4a")
 parser.add_argument("--data")
-parser.add_argument("--facing", action="store_true")
 args = parser.parse_args()
-boxes = [(b[0], *map(float, b[1:])) for b in args.box]
-
-
-def box_of(x, y):
-    for name, x0, x1, y0, y1 in boxes:
-        if x0 <= x <= x1 and y0 <= y <= y1:
-            return name
-    return "other"
+boxes = parse_boxes(args.box)
+names = [b[0] for b in boxes] + ["other"]
 
 
 def group_of(goal):
-    name = box_of(goal[0], goal[1])
+    """(box index, "across" / "along" / ""): the group a goal is counted in, in print order."""
+    name = box_of(boxes, goal[0], goal[1])
     if not args.facing or name == "other":
-        return name
-    _, x0, x1, y0, y1 = next(b for b in boxes if b[0] == name)
-    across_is_y = (x1 - x0) >= (y1 - y0)  # a box long in x is crossed along y
-    facing_y = abs(math.sin(goal[2])) > math.sin(math.radians(45))
-    return name + (" across" if facing_y == across_is_y else " along")
+        return names.index(name), ""
+    return names.index(name), "across" if faces_across(boxes[names.index(name)], goal[2]) else "along"
 
 
-def failure_kind(e):
-    if e["status"] == "reached":
-        return "STOP < 2 m" if e["dtg"] < 2 else "STOP >= 2 m"
-    return "passed" if e["ssr"] > 0 else "lost"
-
-
-rows, kinds = {}, {}
+episodes = {}
 for path in args.logs:
     for line in open(path):
         e = json.loads(line)
         if e["method"] == args.method:
-            group = group_of(e["goal"])
-            rows.setdefault(group, []).append((e["success"], e["goal_coverage"], e["dtg"]))
-            if not e["success"]:
-                kinds.setdefault(group, []).append(failure_kind(e))
+            episodes.setdefault(group_of(e["goal"]), []).append(e)
 frames = {}
 if args.data:
     import h5py
     with h5py.File(args.data, "r") as f:
         poses = np.concatenate([env["gt/pose"][:] for env in f["envs"].values()])
     for x, y in poses[:, :2]:
-        name = box_of(x, y)
+        name = box_of(boxes, x, y)
         frames[name] = frames.get(name, 0) + 1
-for name in sorted(rows, key=lambda g: (([b[0] for b in boxes] + ["other"]).index(g.split(" ")[0]), g)):
-    r = np.array(rows[name], dtype=float)
-    covered = r[:, 1] >= 10
-    failed = r[:, 0] < 1
-    end = f", failures end {np.median(r[failed, 2]):.1f} m from the goal (median)" if failed.any() else ""
-    line = (f"{name}: {len(r)} goals, failed {1 - r[:, 0].mean():.2f}{end}, cover median {np.median(r[:, 1]):.0f}, "
-            f"SR with 10+ frames {r[covered, 0].mean() if covered.any() else float('nan'):.2f} ({covered.sum()})")
-    print(line + (f", {frames.get(name.split(' ')[0], 0)} frames in the box" if args.data else ""))
-    if failed.any():
-        print("    failures: " + ", ".join(f"{k} {kinds[name].count(k)}" for k in ["STOP < 2 m", "STOP >= 2 m", "passed", "lost"]))
+for group in sorted(episodes):
+    es, name = episodes[group], names[group[0]]
+    success = np.array([e["success"] for e in es], dtype=float)
+    cover = np.array([e["goal_coverage"] for e in es])
+    failed = [e for e in es if not e["success"]]
+    covered = cover >= 10
+    end = f", failures end {np.median([e['dtg'] for e in failed]):.1f} m from the goal (median)" if failed else ""
+    line = (f"{' '.join([name, group[1]]).strip()}: {len(es)} goals, failed {1 - success.mean():.2f}{end}, "
+            f"cover median {np.median(cover):.0f}, "
+            f"SR with 10+ frames {success[covered].mean() if covered.any() else float('nan'):.2f} ({covered.sum()})")
+    print(line + (f", {frames.get(name, 0)} frames in the box" if args.data else ""))
+    if failed:
+        print("    failures: " + kind_counts(failed))
