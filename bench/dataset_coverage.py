@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """How evenly a dataset covers the poses a navigation goal can take, from the data and the map alone.
 
-    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml [--box NAME X0 X1 Y0 Y1 ...] [--facing]
+    /usr/bin/python3 bench/dataset_coverage.py DATA.h5 MAP.yaml|MAP_NAME [--box NAME X0 X1 Y0 Y1 ...] [--facing]
 
 Poses are every 0.25 m of the navigable space the data reaches (clearance of at least the dataset's agent
 radius; the components that hold a frame) facing 12 headings. A pose's cover is the dataset's frames within 0.5 m and 30 degrees of it (what
@@ -26,7 +26,7 @@ STEP_M, HEADINGS = 0.25, 12
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
 parser.add_argument("data")
-parser.add_argument("map")
+parser.add_argument("map", help="the map: its YAML, or a built-in map's name")
 add_box_arguments(parser)
 args = parser.parse_args()
 boxes = parse_boxes(args.box)

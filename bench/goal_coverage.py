@@ -1,7 +1,7 @@
 #!/usr/bin/python3
 """How well a dataset covers the goals of navigation episodes, and how O4A fares by coverage.
 
-    /usr/bin/python3 bench/goal_coverage.py DATA.h5 MAP.yaml EPISODES.jsonl [EPISODES.jsonl ...] [--method NAME] [--bin NAME]
+    /usr/bin/python3 bench/goal_coverage.py DATA.h5 MAP.yaml|MAP_NAME EPISODES.jsonl [EPISODES.jsonl ...] [--method NAME] [--bin NAME]
 
 For every episode's goal pose it counts the dataset frames within 0.5 m and 30 degrees (the
 views h has seen of that place, looking that way) and the goal's clearance from the walls, then
@@ -68,8 +68,9 @@ def main(argv):
 
     def row(label, m):
         vh = m & very_hard
+        sr = f"{success[m].mean():.2f}" if m.any() else "-"
         vh_sr = f"{success[vh].mean():.2f}" if vh.any() else "-"
-        print(f"| {label} | {m.mean():.3f} | {success[m].mean():.2f} | {vh.sum()} | {vh_sr} |")
+        print(f"| {label} | {m.mean():.3f} | {sr} | {vh.sum()} | {vh_sr} |")
 
     print("\n| goal coverage (frames) | share of goals | SR | very hard goals | very hard SR |\n|---|---:|---:|---:|---:|")
     for lo, hi in [(0, 0), (1, 3), (4, 9), (10, 19), (20, None)]:
