@@ -39,6 +39,14 @@ with h5py.File(sys.argv[1], "r") as f:
         assert list(g["traj_length"][:]) == [20, 20]
         assert g["gt/pose"].shape == (40, 3)
 PY
+# bench/dataset_coverage.py reads a map by its YAML or its built-in name alike, and names a map it cannot find.
+"$O4A" collect --map apartment --trajectories 2 --steps 20 --image-size 32 --seed 3 --out "$OUT/one.h5" >/dev/null 2>&1
+COVERAGE="$(dirname "$0")/../../bench/dataset_coverage.py"
+BY_NAME=$(/usr/bin/python3 "$COVERAGE" "$OUT/one.h5" apartment | tail -n +2)
+BY_YAML=$(/usr/bin/python3 "$COVERAGE" "$OUT/one.h5" "$(dirname "$0")/../../maps/apartment.yaml" | tail -n +2)
+[ -n "$BY_NAME" ] && [ "$BY_NAME" = "$BY_YAML" ] || fail "dataset_coverage.py: the map's name and its YAML disagree"
+if /usr/bin/python3 "$COVERAGE" "$OUT/one.h5" atlantis 2> "$OUT/err_cov.txt"; then fail "dataset_coverage.py took an unknown map"; fi
+grep -q "atlantis: no such map" "$OUT/err_cov.txt" || fail "dataset_coverage.py: unknown map not named"
 
 # Bad input: a clear error naming the problem, exit code 2, no crash.
 set +e
