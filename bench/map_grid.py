@@ -10,9 +10,9 @@ MAPS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "maps")
 def read_grid(yaml_path):
     """(image rows × cols uint8, resolution m, origin (x, y) m); row 0 is the top of the map.
     yaml_path may also be a built-in map's name (maps/NAME.yaml)."""
-    if not os.path.exists(yaml_path) and os.path.exists(os.path.join(MAPS, yaml_path + ".yaml")):
+    if not os.path.isfile(yaml_path) and os.path.isfile(os.path.join(MAPS, yaml_path + ".yaml")):
         yaml_path = os.path.join(MAPS, yaml_path + ".yaml")
-    if not os.path.exists(yaml_path):
+    if not os.path.isfile(yaml_path):
         sys.exit(f"{yaml_path}: no such map YAML (nor a built-in map of that name in {os.path.normpath(MAPS)})")
     keys = {}
     for line in open(yaml_path):
