@@ -9,13 +9,11 @@ import sys
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 
 graph, data = sys.argv[1:3]
-with h5py.File(data, "r") as d:
-    envs = list(d["envs"].keys())
-    if len(envs) != 1:
-        sys.exit(f"{data}: {len(envs)} environments, this script handles one")
-    pose = d["envs"][envs[0]]["gt/pose"][:]
+with one_environment(data) as env:
+    pose = env["gt/pose"][:]
 with h5py.File(graph, "r") as g:
     closure = ~g["chain"][:].astype(bool)
     edges, action = g["edges"][:][closure], g["action"][:][closure]

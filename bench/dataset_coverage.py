@@ -12,10 +12,9 @@ failures_by_goal_box.py splits goals: "across" within 45 degrees of the box's sh
 corridor, facing a wall), "along" otherwise. Reads ground-truth poses: analysis side only.
 """
 import argparse
-import sys
 
-import h5py
 import numpy as np
+from collected_data import one_environment
 from goal_boxes import add_box_arguments, box_of, faces_across, parse_boxes
 from goal_coverage import HEADING_DEG, RADIUS_M
 from map_grid import read_grid
@@ -31,11 +30,8 @@ add_box_arguments(parser)
 args = parser.parse_args()
 boxes = parse_boxes(args.box)
 
-with h5py.File(args.data, "r") as f:
-    envs = list(f["envs"].values())
-    if len(envs) != 1:
-        sys.exit(f"{args.data}: expected one environment (one map), found {len(envs)}")
-    poses, agent_radius = envs[0]["gt/pose"][:], float(envs[0].attrs["agent_radius_m"])
+with one_environment(args.data) as env:
+    poses, agent_radius = env["gt/pose"][:], float(env.attrs["agent_radius_m"])
 image, res, origin = read_grid(args.map)
 clearance = distance_transform_edt(image > 205) * res  # metres to the nearest occupied or unknown cell (trinary)
 # Only the places the data can reach: the navigable components that hold a frame (not closed rooms

@@ -13,6 +13,7 @@ import collections
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 
 NEAR_MISS_M = 0.75
 TRUE_M = 0.30  # the audit's 0.25 m plus its tolerance
@@ -22,11 +23,7 @@ parser.add_argument("graph")
 parser.add_argument("data")
 parser.add_argument("--top", type=int, default=10)
 args = parser.parse_args()
-with h5py.File(args.data, "r") as f:
-    envs = list(f["envs"].keys())
-    if len(envs) != 1:
-        raise SystemExit(f"{args.data}: {len(envs)} environments; this script reads one")
-    env = f["envs"][envs[0]]
+with one_environment(args.data) as env:
     poses = env["gt/pose"][:]
     trajectory = np.repeat(np.arange(len(env["traj_start"])), env["traj_length"][:])
 with h5py.File(args.graph, "r") as g:

@@ -14,8 +14,8 @@ Reads ground-truth poses, so it belongs to the analysis side, never to learn/.
 import json
 import sys
 
-import h5py
 import numpy as np
+from collected_data import one_environment
 from map_grid import read_grid
 
 RADIUS_M, HEADING_DEG = 0.5, 30.0
@@ -42,11 +42,8 @@ def main(argv):
     if len(argv) < 4:
         sys.exit(__doc__)
     data, map_yaml, logs = argv[1], argv[2], argv[3:]
-    with h5py.File(data, "r") as f:
-        envs = list(f["envs"])
-        if len(envs) != 1:
-            sys.exit(f"{data}: expected one environment, found {len(envs)}")
-        poses = f[f"envs/{envs[0]}/gt/pose"][:]
+    with one_environment(data) as env:
+        poses = env["gt/pose"][:]
     walls = read_map(map_yaml)
     episodes = [e for path in logs for e in map(json.loads, open(path))
                 if e["method"] == method and only_bin in (None, e["bin"])]

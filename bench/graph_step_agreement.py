@@ -12,14 +12,14 @@ import sys
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import dijkstra
 
 graph_path, data_path = sys.argv[1:3]
 with h5py.File(graph_path, "r") as g:
     edges, weights = g["edges"][:], g["weight"][:]
-with h5py.File(data_path, "r") as f:
-    env = f["envs"][list(f["envs"].keys())[0]]
+with one_environment(data_path) as env:
     poses, actions = env["gt/pose"][:], env["action"][:]
 if "--unit-weights" in sys.argv:
     weights = np.ones_like(weights)

@@ -19,6 +19,7 @@ import sys
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 from scipy.spatial import cKDTree
 
 FORWARD_M, TURN = 0.25, np.radians(15)
@@ -31,11 +32,8 @@ with h5py.File(learned, "r") as g:
     chain = g["chain"][:].astype(bool)
     chain_edges, chain_actions = g["edges"][:][chain], g["action"][:][chain]
     attrs = dict(g.attrs)
-with h5py.File(data, "r") as d:
-    envs = list(d["envs"].keys())
-    if len(envs) != 1:
-        sys.exit(f"{data}: {len(envs)} environments, this script handles one")
-    pose = d["envs"][envs[0]]["gt/pose"][:]
+with one_environment(data) as env:
+    pose = env["gt/pose"][:]
 
 
 def wrap(a):

@@ -13,6 +13,7 @@ from collections import defaultdict
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 from scipy.spatial import cKDTree
 
 
@@ -32,11 +33,7 @@ def inverse(a):
 
 
 def load(emb, data):
-    with h5py.File(data, "r") as d:
-        envs = list(d["envs"].keys())
-        if len(envs) != 1:
-            sys.exit(f"{data}: {len(envs)} environments, this script handles one")
-        g = d["envs"][envs[0]]
+    with one_environment(data) as g:
         pose, start, length = g["gt/pose"][:], g["traj_start"][:], g["traj_length"][:]
     x = h5py.File(emb, "r")["embeddings"][:]
     if len(x) != len(pose):

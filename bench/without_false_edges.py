@@ -12,10 +12,11 @@ import sys
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 
 learned, data, out = sys.argv[1:4]
-with h5py.File(data, "r") as f:
-    poses = f["envs"][list(f["envs"].keys())[0]]["gt/pose"][:]
+with one_environment(data) as env:
+    poses = env["gt/pose"][:]
 with h5py.File(learned, "r") as g, h5py.File(out, "w") as o:
     edges, chain = g["edges"][:], g["chain"][:].astype(bool)
     i, j = edges[:, 0], edges[:, 1]
