@@ -1,8 +1,8 @@
-# o4a's navigation recipe: demo.yaml with a collection that covers the goals, h trained about 1.5 hours here, and
-# a few steps on within the stop threshold (BENCHMARKS.md, session 19), and the repulsors at twice the paper's weight
-# (session 20: the house's very hard episodes thrash in its corridor at weight 1), and the graph's registrations
-# checked for cycle consistency (session 21: wormholes along that corridor were what trapped them). Only the keys
-# that differ from demo.yaml are here.
+# o4a's navigation recipe: demo.yaml with a collection that covers the goals, h trained for 32,000 steps (`train
+# all` takes about an hour here), a few steps on within the stop threshold (BENCHMARKS.md, session 19), the
+# repulsors at twice the paper's weight (session 20: the house's very hard episodes thrash in its corridor at weight
+# 1), and the graph's registrations checked for cycle consistency (session 21: wormholes along that corridor were
+# what trapped them). Only the keys that differ from demo.yaml are here.
 #   o4a collect --map apartment --config configs/long.yaml --seed 1 --out data.h5
 #   o4a train all --data data.h5 --config configs/long.yaml --out bundle/
 # bench/navigation_recipe.sh runs both and the evaluation for one map.
