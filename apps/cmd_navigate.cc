@@ -316,9 +316,10 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map, 
   return j;
 }
 
+// A mean to three significant digits (two would show 0.895 as 0.9, across a target's line), its interval to two.
 std::string Cell(const nlohmann::json& bin, const char* key) {
   if (!bin.contains(key) || bin[key].is_null()) return "–";
-  std::string s = Fmt(bin[key].get<double>(), 2);
+  std::string s = Fmt(bin[key].get<double>(), 3);
   const std::string ci = std::string(key) + "_ci95";
   if (bin.contains(ci) && !bin[ci].is_null()) s += " ± " + Fmt(bin[ci].get<double>(), 2);
   return s;

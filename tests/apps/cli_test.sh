@@ -189,6 +189,19 @@ for pots, atts in zip(o4a["potentials"], o4a["attractors"]):  # potential = attr
     assert all(p is None or p >= a - 1e-6 for p, a in zip(pots, atts)), (pots, atts)
 assert all(d > 0 for d in o4a["goal_distances"]), o4a["goal_distances"]
 PY
+/usr/bin/python3 - "$OUT/nav/navigation_report.json" "$OUT/nav/navigation_report.md" <<'PY' ||
+import json, sys
+r = json.load(open(sys.argv[1]))
+rows = {l.split("|")[1].strip(): l.split("|")[2:-1] for l in open(sys.argv[2]) if l.count("|") == 16}
+for m, cells in rows.items():  # Table I's cells: each bin's SR and SPL, then overall SR, SPL, SSR, soft-SPL, DTG, CFT
+    if m in r:
+        for cell, value in zip(cells, [r[m][b][k] for b in ("easy", "medium", "hard", "very_hard") for k in ("sr", "spl")] +
+                               [r[m]["overall"][k] for k in ("sr", "spl", "ssr", "soft_spl", "dtg", "cft")]):
+            shown = float(cell.split("±")[0])
+            assert abs(shown - value) <= 5e-3 * abs(value) + 1e-12, (m, cell, value)
+assert len([m for m in rows if m in r]) == 8, rows.keys()
+PY
+  fail "the navigation report's table does not show the JSON's means to three digits"
 # The stop-rule diagnosis reads the log: its SR is the report's, its replay table is whole.
 STOPS=$(/usr/bin/python3 "$(dirname "$0")/../../bench/stop_rule_from_log.py" "$OUT/nav/episodes.jsonl") ||
   fail "bench/stop_rule_from_log.py failed on the episode log"
