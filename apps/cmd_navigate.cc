@@ -316,7 +316,7 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map, 
   return j;
 }
 
-// A mean to three significant digits (two would show 0.895 as 0.9, across a target's line), its interval to two.
+// A mean to three significant digits (two showed 0.895 as 0.9, across a target), its interval to two.
 std::string Cell(const nlohmann::json& bin, const char* key) {
   if (!bin.contains(key) || bin[key].is_null()) return "–";
   std::string s = Fmt(bin[key].get<double>(), 3);
