@@ -14,6 +14,7 @@ import argparse
 import json
 
 import numpy as np
+from collected_data import one_environment
 from goal_boxes import add_box_arguments, box_of, faces_across, kind_counts, parse_boxes
 
 parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
@@ -42,9 +43,8 @@ for path in args.logs:
             episodes.setdefault(group_of(e["goal"]), []).append(e)
 frames = {}
 if args.data:
-    import h5py
-    with h5py.File(args.data, "r") as f:
-        poses = np.concatenate([env["gt/pose"][:] for env in f["envs"].values()])
+    with one_environment(args.data) as env:  # the boxes are one map's world metres
+        poses = env["gt/pose"][:]
     for x, y in poses[:, :2]:
         name = box_of(boxes, x, y)
         frames[name] = frames.get(name, 0) + 1

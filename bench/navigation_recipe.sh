@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # The navigation recipe on one map, end to end (BENCHMARKS.md's per-map O4A numbers): collect with
-# configs/long.yaml, `o4a train all` (about 90 min on 2 cores: run nothing else beside it), then
-# `o4a navigate eval` on seeds 1000 and 3000, 200 episodes per bin, O4A and o4a_graph.
+# configs/long.yaml, `o4a train all` (about an hour on 2 cores, 66 min with 160 trajectories: run nothing
+# else beside it), then `o4a navigate eval` on seeds 1000 and 3000, 200 episodes per bin, O4A and o4a_graph.
+# The summary it prints gives SR to three digits: two had shown office_loop's 0.895 as 0.90.
 # Usage: bench/navigation_recipe.sh BUILD_DIR MAP OUT [--set key=value …]   (--set goes to every step;
 # office_loop's row in BENCHMARKS.md is run with --set collect.trajectories=120)
 # Resumable: a step whose output is already there is skipped. EPISODES=K sets the episodes per bin.
@@ -50,6 +51,6 @@ for folder, seed in runs:
     except FileNotFoundError:
         continue  # the baselines are optional
     for method, m in report.items():
-        print(f"{name} seed {seed} {method:12s} SR " + " / ".join(f"{m[b]['sr']:.2f}" for b in bins) +
+        print(f"{name} seed {seed} {method:12s} SR " + " / ".join(f"{m[b]['sr']:.3f}" for b in bins) +
               f"  overall {m['overall']['sr']:.3f}  SPL {m['overall']['spl']:.3f}  CFT {m['overall']['cft']:.3f}")
 PY
