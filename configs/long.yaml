@@ -9,7 +9,7 @@
 base: demo.yaml
 collect:
   trajectories: 80         # 40,000 frames: goals with fewer than 10 frames' cover 0.157 (40) -> 0.079 (60) -> 0.034
-                           # (office_loop, the largest map, is collected with 120: session 26)
+                           # (office_loop, the largest map, is collected with 160: sessions 26–29)
   waypoint_max_m: 3        # shorter legs: more arrivals, so more turns in place
   wall_waypoint_prob: 0.5  # half the waypoints along the walls, where goals lie too
   arrival_turn_prob: 1     # look around at every waypoint
