@@ -4,17 +4,20 @@
 audit's default tolerance: 0.30 m, 17 degrees), and how far apart the wrong ones are. A test-side
 script: it reads the ground-truth poses of the dataset, which learn/ never does.
 
-usage: closure_precision_by_action.py GRAPH.h5 DATA.h5 [ENV]   (ENV: default the first environment)
+usage: closure_precision_by_action.py GRAPH.h5 DATA.h5   (DATA.h5: the graph's dataset, of one map)
 """
 import sys
 
 import h5py
 import numpy as np
+from collected_data import one_environment
 
+if len(sys.argv) != 3:
+    sys.exit(__doc__)
 graph_path, data_path = sys.argv[1:3]
-with h5py.File(graph_path, "r") as g, h5py.File(data_path, "r") as d:
-    env = sys.argv[3] if len(sys.argv) > 3 else sorted(d["envs"])[0]
-    poses = d[f"envs/{env}/gt/pose"][:]
+with one_environment(data_path) as env:
+    poses = env["gt/pose"][:]
+with h5py.File(graph_path, "r") as g:
     chain = g["chain"][:].astype(bool)
     edges, actions = g["edges"][:][~chain], g["action"][:][~chain]
 source, target = poses[edges[:, 0]], poses[edges[:, 1]]
