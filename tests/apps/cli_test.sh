@@ -39,17 +39,17 @@ with h5py.File(sys.argv[1], "r") as f:
         assert list(g["traj_length"][:]) == [20, 20]
         assert g["gt/pose"].shape == (40, 3)
 PY
-# bench/dataset_coverage.py reads a map by its YAML or its built-in name alike, and names a map it cannot find
+# tools/coverage.py poses reads a map by its YAML or its built-in name alike, and names a map it cannot find
 "$O4A" collect --map apartment --trajectories 2 --steps 20 --image-size 32 --seed 3 --out "$OUT/one.h5" >/dev/null 2>&1
-COVERAGE="$(dirname "$0")/../../bench/dataset_coverage.py"
-BY_NAME=$(/usr/bin/python3 "$COVERAGE" "$OUT/one.h5" apartment | tail -n +2)
-BY_YAML=$(/usr/bin/python3 "$COVERAGE" "$OUT/one.h5" "$(dirname "$0")/../../maps/apartment.yaml" | tail -n +2)
-[ -n "$BY_NAME" ] && [ "$BY_NAME" = "$BY_YAML" ] || fail "dataset_coverage.py: the map's name and its YAML disagree"
-if /usr/bin/python3 "$COVERAGE" "$OUT/one.h5" atlantis 2> "$OUT/err_cov.txt"; then fail "dataset_coverage.py took an unknown map"; fi
-grep -q "atlantis: no such map" "$OUT/err_cov.txt" || fail "dataset_coverage.py: unknown map not named"
-# ... and names a file that is not a dataset (bench/collected_data.py, shared by the scripts that read one map's data).
-if /usr/bin/python3 "$COVERAGE" "$OUT/view.png" apartment 2> "$OUT/err_cov.txt"; then fail "dataset_coverage.py took a PNG"; fi
-grep -q "view.png: not a readable HDF5 file" "$OUT/err_cov.txt" || fail "dataset_coverage.py: unreadable data not named"
+COVERAGE="$(dirname "$0")/../../tools/coverage.py"
+BY_NAME=$(/usr/bin/python3 "$COVERAGE" poses "$OUT/one.h5" apartment | tail -n +2)
+BY_YAML=$(/usr/bin/python3 "$COVERAGE" poses "$OUT/one.h5" "$(dirname "$0")/../../maps/apartment.yaml" | tail -n +2)
+[ -n "$BY_NAME" ] && [ "$BY_NAME" = "$BY_YAML" ] || fail "tools/coverage.py poses: the map's name and its YAML disagree"
+if /usr/bin/python3 "$COVERAGE" poses "$OUT/one.h5" atlantis 2> "$OUT/err_cov.txt"; then fail "tools/coverage.py took an unknown map"; fi
+grep -q "atlantis: no such map" "$OUT/err_cov.txt" || fail "tools/coverage.py: unknown map not named"
+# ... and names a file that is not a dataset (tools/common.py, shared by the tools that read one map's data).
+if /usr/bin/python3 "$COVERAGE" poses "$OUT/view.png" apartment 2> "$OUT/err_cov.txt"; then fail "tools/coverage.py took a PNG"; fi
+grep -q "view.png: not a readable HDF5 file" "$OUT/err_cov.txt" || fail "tools/coverage.py: unreadable data not named"
 
 # Bad input: a clear error naming the problem, exit code 2, no crash.
 set +e
@@ -203,9 +203,9 @@ assert len([m for m in rows if m in r]) == 8, rows.keys()
 PY
   fail "the navigation report's table does not show the JSON's means to three digits"
 # The stop-rule diagnosis reads the log: its SR is the report's, its replay table is whole.
-STOPS=$(/usr/bin/python3 "$(dirname "$0")/../../bench/stop_rule_from_log.py" "$OUT/nav/episodes.jsonl") ||
-  fail "bench/stop_rule_from_log.py failed on the episode log"
-/usr/bin/python3 - "$OUT/nav/navigation_report.json" "$STOPS" <<'PY' || fail "stop_rule_from_log.py disagrees with the report"
+STOPS=$(/usr/bin/python3 "$(dirname "$0")/../../tools/episodes.py" stop-rule "$OUT/nav/episodes.jsonl") ||
+  fail "tools/episodes.py stop-rule failed on the episode log"
+/usr/bin/python3 - "$OUT/nav/navigation_report.json" "$STOPS" <<'PY' || fail "tools/episodes.py stop-rule disagrees with the report"
 import json, re, sys
 sr = json.load(open(sys.argv[1]))["o4a"]["overall"]["sr"]
 out = sys.argv[2]
