@@ -30,7 +30,7 @@ model:
   encoder: small           # small (CPU, 64x64) | resnet18 (paper §IV-A, 96x96)
   embedding_dim: 64        # n (authors' Habitat runs: 256)
   feature_dim: 128
-  encoder_width: 16        # small encoder channels: 16, 32, 32, 32 (width 32 at half the steps was worse, BENCHMARKS.md)
+  encoder_width: 16        # small encoder channels: 16, 32, 32, 32 (width 32 at half the steps was worse)
   ik_hidden: 512           # f†: 512-512-512-5 (authors' code)
   fk_hidden: 512           # f: 4 linear layers (paper §IV-A)
   geo_hidden: 512          # p+: 6 linear layers (paper §IV-A)
@@ -38,19 +38,19 @@ model:
 train:
   seed: 0
 train_local:
-  steps: 11000            # with the rest of train all: within 15 min here (803 s, BENCHMARKS.md session 14)
+  steps: 11000            # with the rest of train all: within 15 min here (803.5 s, BENCHMARKS.md, Learning)
   batch_size: 64           # 1.7x the steps of 128 in the same time: f† held-out 0.878 -> 0.919, p+ Spearman 0.896 ->
-                           # 0.920; O4A's SR within the noise (BENCHMARKS.md session 13)
+                           # 0.920; O4A's SR within the noise (BENCHMARKS.md, demo.yaml's departures)
   learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
   lr_schedule: cosine      # constant (the paper) | cosine (to 0 over the run: more from a short CPU budget)
   margin_pos: 1.0          # m+ (paper §IV-A)
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0
   snippet_length: 9        # consecutive pairs from runs of 9 frames: 112 frames a step through h instead of 200
-                           # (2: independent pairs, the paper); O4A SR 0.26 -> 0.45 (BENCHMARKS.md session 12)
+                           # (2: independent pairs, the paper); O4A SR 0.26 -> 0.45 (BENCHMARKS.md, demo.yaml's departures)
   rank_weight: 1           # ranking within a snippet (o4a's addition, 0 = the paper): d_h(p, q) + rank_margin <= d_h(p, r)
                            # when dead reckoning puts r at least one action further from p than q; O4A SR 0.44 -> 0.53,
-                           # closure precision 0.615 -> 0.678 (BENCHMARKS.md session 14)
+                           # closure precision 0.615 -> 0.678 (BENCHMARKS.md, demo.yaml's departures)
   rank_margin: 0.5
   stop_fraction: 0.125
   hard_negative_fraction: 0.5   # pairs 2-8 steps apart, labelled by dead reckoning of the actions
@@ -71,21 +71,21 @@ train_local:
 graph:
   candidates: radius       # radius (k-d tree) | exhaustive (the paper's all pairs)
   radius: 6                # ~3 learned steps: 0.994 of the exhaustive edges at N = 5,000, 43 s at N = 20,000, and a
-                           # better p+ and navigation than 0: m+ + (m- - m+)/4 = 3.25 (BENCHMARKS.md session 11)
+                           # better p+ and navigation than 0: m+ + (m- - m+)/4 = 3.25 (BENCHMARKS.md, demo.yaml's departures)
   batch_pairs: 65536
   scoring: auto            # f†: float32 | bfloat16 (AVX512-BF16 CPUs; near ties again in float32: the same graph) | auto
   odometry_check_m: 0.5      # o4a's addition (0 = the paper): drop closures the trajectories' registration
   odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
   registration_support: 20   # closures that must agree to register two trajectories
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
-                             # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
+                             # closures; turns free): p+ nearer true geodesics, blind to heading (docs/LEARNING.md)
   keep_unregistered: false   # closures between trajectories that do not register: left out (true: kept unchecked)
   cycle_check: false         # true: drop registrations that disagree with one placement of all trajectories
 train_ik:                  # f† refined on cached embeddings (o4a's addition; 0 steps = the paper's f†)
   steps: 1000
   batch_size: 1024
   learning_rate: 1.0e-3
-  consecutive_fraction: 0.55 # (t, t+1), the recorded action (mixture: BENCHMARKS.md, registered pairs)
+  consecutive_fraction: 0.55 # (t, t+1), the recorded action (the mixture: docs/LEARNING.md)
   near_fraction: 0.15        # (t, t+k), 2 <= k <= near_max_offset, labelled by dead reckoning
   reverse_fraction: 0.1      # (t+k, t): the inverse motion (a step forward has none)
   stop_fraction: 0.05        # (t, t)
@@ -102,15 +102,15 @@ train_ik:                  # f† refined on cached embeddings (o4a's addition; 
   checkpoint_every: 250
   log_every: 20
 train_fk:
-  steps: 800              # chain edges converge sooner (error 0.65 of a step at 800, 0.62 at 1,200); keeps train all within 15 min (BENCHMARKS.md)
+  steps: 800              # chain edges converge sooner (error 0.65 of a step at 800, 0.62 at 1,200); keeps train all within 15 min
   batch_size: 512          # paper §IV-A
   learning_rate: 5.0e-4
   edges: chain             # chain: recorded actions on the chain edges | graph: every edge, f†'s action (paper); BENCHMARKS.md
   checkpoint_every: 500
   log_every: 20
 train_geodesic:
-  steps: 8000              # in bfloat16 95 s here, held-out Spearman 0.900 (2,000 float32 steps: 78 s, 0.873; BENCHMARKS.md
-                           # session 11); a CPU without AVX512-BF16 takes about 4× as long
+  steps: 8000              # in bfloat16 95 s here, held-out Spearman 0.900 (2,000 float32 steps: 78 s, 0.873;
+                           # BENCHMARKS.md, demo.yaml's departures); a CPU without AVX512-BF16 takes about 4× as long
   batch_size: 512
   learning_rate: 5.0e-4
   precision: auto          # bfloat16 matrix products where the CPU has AVX512-BF16 (3.6× faster here) | float32 | bfloat16
@@ -129,10 +129,10 @@ nav:
   repulsor_radius: 2.5     # m_r, paper §IV-A
   stop_threshold: 3.5      # STOP when d_h(x, x_g) < thresh, paper §IV-A
   distance_unit: margin    # margin: m_r, thresh as raw d_h (the paper) | step: × the bundle's step_distance / m+
-  buffer: predicted        # predicted (the authors' code keeps f(x, a); SR 0.13 vs 0.03, BENCHMARKS.md) | visited (Algorithm 1)
+  buffer: predicted        # predicted (the authors' code keeps f(x, a); SR 0.16 vs 0.03 on an early bundle, BENCHMARKS.md) | visited (Algorithm 1)
   stop_on_ik_connected: false  # also STOP when f† says (x, x_g) connected (authors' code)
   stop_on_reversed_goal: true   # also STOP near the goal seen the other way round (its views swapped; o4a's addition;
-                               # SR +0.02-0.04 on 2 × 100 episodes, BENCHMARKS.md)
+                               # office_loop, validation seed: SR 0.880 -> 0.900, BENCHMARKS.md)
   stop_descent_steps: 0    # within thresh, step on to a free waypoint f(x, a) nearer the goal in d_h by
                            # stop_descent_margin, at most this many steps an episode (o4a's addition; 0 = the paper)
   stop_descent_margin: 0.25

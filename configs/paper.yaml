@@ -72,7 +72,7 @@ graph:
   odometry_check_deg: 30     # through the closures puts further apart than this (docs/LEARNING.md)
   registration_support: 20   # closures that must agree to register two trajectories
   weights: latent            # latent: d_h (the paper; better navigation) | metric: metres (chain steps, registered
-                             # closures; turns free): p+ nearer true geodesics, blind to heading (BENCHMARKS.md)
+                             # closures; turns free): p+ nearer true geodesics, blind to heading (docs/LEARNING.md)
   keep_unregistered: true    # closures between trajectories that do not register: kept unchecked
   cycle_check: false         # true: drop registrations that disagree with one placement of all trajectories
 train_ik:
