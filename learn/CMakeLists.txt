@@ -1,6 +1,7 @@
 # Torch stays inside learn/src: public headers are torch-free (pimpl), so only these
 # translation units pay torch's compile time.
 add_library(o4a_learn
+  src/augmentation.cc
   src/bundle.cc
   src/chains.cc
   src/closure_verification.cc
@@ -8,6 +9,10 @@ add_library(o4a_learn
   src/frame_store.cc
   src/graph_builder.cc
   src/heading_labels.cc
+  src/local_batch.cc
+  src/local_validation.cc
+  src/losses.cc
+  src/mined_revisits.cc
   src/models.cc
   src/motion_consensus.cc
   src/networks.cc
@@ -20,6 +25,7 @@ add_library(o4a_learn
   src/train_ik.cc
   src/train_local.cc
   src/training_log.cc
+  src/training_loop.cc
 )
 target_include_directories(o4a_learn PUBLIC include)
 target_link_libraries(o4a_learn PUBLIC o4a_core PRIVATE o4a_torch yaml-cpp nanoflann::nanoflann Eigen3::Eigen)

@@ -2,9 +2,15 @@
 
 #include <cstring>
 
+#include "embedding_rows.h"
+#include "networks.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {
+
+torch::Tensor CameraImages(const FrameStore& store, const std::vector<std::int64_t>& idx, int camera) {
+  return ImagesToTensor(store.images.index_select(0, RowIndex(idx)).select(1, camera));
+}
 
 FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
   FrameStore s;

@@ -10,6 +10,7 @@
 #include "latent_neighbours.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
+#include "o4a/learn/ik_class.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 
@@ -43,7 +44,7 @@ constexpr float kRecheckGap = 1.0f;
 
 float TopTwoGap(const float* l) {
   float first = -INFINITY, second = -INFINITY;
-  for (int c = 0; c < 5; ++c) {
+  for (int c = 0; c < kNumIkClasses; ++c) {
     if (l[c] > first) {
       second = first;
       first = l[c];
@@ -60,24 +61,24 @@ std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a, 
                         const std::vector<std::int32_t>& i, const std::vector<std::int32_t>& j, bool bfloat16,
                         std::vector<float>* logits) {
   const int count = static_cast<int>(i.size());
-  logits->resize(static_cast<size_t>(count) * 5);
+  logits->resize(static_cast<size_t>(count) * kNumIkClasses);
   using P = Models::Precision;
   models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), i.data(), j.data(), count, logits->data(),
                                            bfloat16 ? P::kBFloat16 : P::kFloat32);
   if (!bfloat16) return 0;
   std::vector<int> ties;
   for (int k = 0; k < count; ++k)
-    if (TopTwoGap(&(*logits)[k * 5]) < kRecheckGap) ties.push_back(k);
+    if (TopTwoGap(&(*logits)[k * kNumIkClasses]) < kRecheckGap) ties.push_back(k);
   if (ties.empty()) return 0;
   std::vector<std::int32_t> ti(ties.size()), tj(ties.size());
   for (size_t t = 0; t < ties.size(); ++t) {
     ti[t] = i[ties[t]];
     tj[t] = j[ties[t]];
   }
-  std::vector<float> exact(ties.size() * 5);
+  std::vector<float> exact(ties.size() * kNumIkClasses);
   models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), ti.data(), tj.data(),
                                            static_cast<int>(ties.size()), exact.data(), P::kFloat32);
-  for (size_t t = 0; t < ties.size(); ++t) std::copy_n(&exact[t * 5], 5, &(*logits)[ties[t] * 5]);
+  for (size_t t = 0; t < ties.size(); ++t) std::copy_n(&exact[t * kNumIkClasses], kNumIkClasses, &(*logits)[ties[t] * kNumIkClasses]);
   return static_cast<std::int64_t>(ties.size());
 }
 
@@ -190,9 +191,10 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     if (count == 0) return;
     s.pairs_rescored += ScorePairs(models, half_a, half_b, cand_i, cand_j, bfloat16, &logits);
     for (int k = 0; k < count; ++k) {
-      const float* l = &logits[k * 5];
-      const int best = static_cast<int>(std::max_element(l, l + 5) - l);
-      if (best != 0) edges.push_back({cand_i[k], cand_j[k], dist(cand_i[k], cand_j[k]), static_cast<std::int8_t>(best - 1), false});
+      const int best = IkArgMax(&logits[k * kNumIkClasses]);
+      if (best != ToInt(IkClass::kNotConnected))
+        edges.push_back({cand_i[k], cand_j[k], dist(cand_i[k], cand_j[k]),
+                         static_cast<std::int8_t>(ActionOfIkClass(best)), false});
     }
     s.pairs_scored += count;
     cand_i.clear();

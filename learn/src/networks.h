@@ -4,6 +4,7 @@
 #include <torch/torch.h>
 
 #include "o4a/learn/options.h"
+#include "o4a/learn/ik_class.h"
 
 namespace o4a::learn {
 
@@ -61,7 +62,5 @@ struct GeodesicNetImpl : torch::nn::Module {
   torch::Tensor scale;
 };
 TORCH_MODULE(GeodesicNet);
-
-constexpr int kNumIkClasses = 5;  // 0 NOT_CONNECTED, 1 STOP, 2 FORWARD, 3 LEFT, 4 RIGHT
 
 }  // namespace o4a::learn

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <functional>
 #include <sstream>
 
@@ -15,19 +14,19 @@
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
+#include "o4a/learn/ik_class.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
-#include "training_log.h"
+#include "training_loop.h"
 
 namespace o4a::learn {
-
-namespace fs = std::filesystem;
 
 std::string HeadTrainSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(4);
-  s << module << ": " << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "")
-    << ", loss " << first_loss << " -> " << final_loss << ", " << samples << (module == "fk" ? " edges" : " nodes");
+  s << module << ": " << steps << " steps"
+    << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "") << ", loss " << first_loss
+    << " -> " << final_loss << ", " << samples << (module == "fk" ? " edges" : " nodes");
   if (module != "fk") s << ", " << components << " component(s)";
   s << ", " << seconds << " s";
   return s.str();
@@ -37,11 +36,13 @@ namespace {
 
 void CheckInputs(const Embeddings& e, const ConnectivityGraph& g, const BundleInfo& info) {
   if (e.dim != info.model.embedding_dim)
-    throw InputError("embeddings", "", "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
-                                           std::to_string(info.model.embedding_dim));
+    throw InputError("embeddings", "",
+                     "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
+                         std::to_string(info.model.embedding_dim));
   if (g.num_nodes() != e.num)
-    throw InputError("graph", "", "has " + std::to_string(g.num_nodes()) + " nodes but there are " +
-                                      std::to_string(e.num) + " embeddings");
+    throw InputError("graph", "",
+                     "has " + std::to_string(g.num_nodes()) + " nodes but there are " +
+                         std::to_string(e.num) + " embeddings");
 }
 
 // Calls keep(edge, action) for every edge with the action f† names for it; an edge f† calls
@@ -61,22 +62,24 @@ void ForEachIkAction(const Models& models, const Embeddings& e, const std::vecto
       bi.push_back(edges[k].source);
       bj.push_back(edges[k].target);
     }
-    logits.resize(bi.size() * 5);
+    logits.resize(bi.size() * kNumIkClasses);
     models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), bi.data(), bj.data(),
                                              static_cast<int>(bi.size()), logits.data());
     for (size_t k = start; k < end; ++k) {
-      const float* l = &logits[(k - start) * 5];
-      const int best = static_cast<int>(std::max_element(l, l + 5) - l);
-      if (best != 0) keep(edges[k], best - 1);
-      else if (edges[k].chain && edges[k].action >= 0) keep(edges[k], edges[k].action);
+      const int best = IkArgMax(&logits[(k - start) * kNumIkClasses]);
+      if (best != ToInt(IkClass::kNotConnected))
+        keep(edges[k], ActionOfIkClass(best));
+      else if (edges[k].chain && edges[k].action >= 0)
+        keep(edges[k], edges[k].action);
     }
   }
 }
 
 }  // namespace
 
-HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Embeddings& e, const ConnectivityGraph& g,
-                                        const FkTrainOptions& o, bool resume, const ProgressCallback& progress) {
+HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Embeddings& e,
+                                        const ConnectivityGraph& g, const FkTrainOptions& o, bool resume,
+                                        const ProgressCallback& progress) {
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
@@ -104,50 +107,42 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
   FkNet fk(info.model);
   torch::optim::Adam optimizer(fk->parameters(), torch::optim::AdamOptions(o.learning_rate));
   Rng rng = Rng(o.seed).Derive(streams::kTraining ^ 0xF0F0);
-  const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / "fk.pt").string();
-  const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"fk", fk.get()}};
-  Checkpoint state;
   HeadTrainSummary summary;
   summary.module = "fk";
   summary.samples = static_cast<std::int64_t>(src.size());
-  if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
-    rng.SetState(state.rng_state);
-    summary.resumed_at = state.step;
-  }
-  CsvLog log((fs::path(bundle_dir) / "logs" / "fk.csv").string(), "step,loss", resume ? state.step : -1);
-  std::vector<double> losses;
-  StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir + "/fk");
+  TrainingLoop loop({CheckpointPath(bundle_dir, "fk"), LogPath(bundle_dir, "fk"), "step,loss", o.steps,
+                     o.checkpoint_every, o.log_every, "", bundle_dir + "/fk"},
+                    {{"fk", fk.get()}}, optimizer);
+  loop.Resume(resume, &rng);
   std::vector<std::int64_t> bs(o.batch_size), bd(o.batch_size), ba(o.batch_size);
-  for (int step = state.step + 1; step <= o.steps; ++step) {
-    for (int k = 0; k < o.batch_size; ++k) {
-      const size_t pick = rng.UniformInt(src.size());
-      bs[k] = src[pick];
-      bd[k] = dst[pick];
-      ba[k] = act[pick];
-    }
-    const auto pred = fk->forward(EmbeddingRows(e, bs), torch::from_blob(ba.data(), {o.batch_size}, torch::kInt64));
-    const auto loss = torch::mse_loss(pred, EmbeddingRows(e, bd));
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
-    losses.push_back(loss.item<double>());
-    if (!std::isfinite(losses.back())) throw InputError(bundle_dir, "fk", "training diverged (loss is not finite)");
-    if (step % o.log_every == 0 || step == o.steps) log.Row(step, {losses.back()});
-    keeper.After(step, rng, losses, progress);
-  }
+  loop.Run(
+      [&](int, bool log_due) {
+        for (int k = 0; k < o.batch_size; ++k) {
+          const size_t pick = rng.UniformInt(src.size());
+          bs[k] = src[pick];
+          bd[k] = dst[pick];
+          ba[k] = act[pick];
+        }
+        const auto pred =
+            fk->forward(EmbeddingRows(e, bs), torch::from_blob(ba.data(), {o.batch_size}, torch::kInt64));
+        const auto loss = torch::mse_loss(pred, EmbeddingRows(e, bd));
+        optimizer.zero_grad();
+        loss.backward();
+        optimizer.step();
+        const double value = loss.item<double>();
+        return StepResult{value, log_due ? std::vector<double>{value} : std::vector<double>{}};
+      },
+      rng, progress);
   SaveModule(fk, ForwardKinematicsPath(bundle_dir));
   info.has_fk = true;
   WriteBundleInfo(bundle_dir, info);
-  summary.steps = o.steps;
-  summary.first_loss = HeadMean(losses, 20);
-  summary.final_loss = TailMean(losses, 20);
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  loop.Summarise(started, &summary);
   return summary;
 }
 
 std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const Embeddings& e,
-                                            const ConnectivityGraph& g, const GeodesicTrainOptions& o, bool resume,
-                                            const ProgressCallback& progress) {
+                                            const ConnectivityGraph& g, const GeodesicTrainOptions& o,
+                                            bool resume, const ProgressCallback& progress) {
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
   BundleInfo info = ReadBundleInfo(bundle_dir);
@@ -164,8 +159,9 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   heading.lookahead_m = o.turn_lookahead_m;
   heading.steps = {o.forward_step_m, DegToRad(o.rotate_step_deg)};
   if (o.turn_weight > 0 && !(info.step_distance > 0))
-    throw InputError(bundle_dir + "/bundle.yaml", "step_distance",
-                     "is missing: train_geodesic.turn_weight counts turns in steps of d_h (run o4a train ik first)");
+    throw InputError(
+        bundle_dir + "/bundle.yaml", "step_distance",
+        "is missing: train_geodesic.turn_weight counts turns in steps of d_h (run o4a train ik first)");
   const bool bfloat16 = UseBFloat16(o.precision, "train_geodesic.precision");
   std::vector<HeadTrainSummary> out;
   const int n_env = static_cast<int>(e.env_names.size());
@@ -186,9 +182,6 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
     GeodesicNet net(info.model);
     torch::optim::Adam optimizer(net->parameters(), torch::optim::AdamOptions(o.learning_rate));
     Rng rng = Rng(o.seed).Derive(streams::kTraining ^ (0x6E0 + env));
-    const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / ("geodesic_" + name + ".pt")).string();
-    const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"geodesic", net.get()}};
-    Checkpoint state;
     // Sources are re-drawn every resample_every steps from a stream of their own keyed
     // by the round, so a resumed run rebuilds exactly the sources it had. Every other one is
     // a goal: Dijkstra on the reversed graph gives every node's distance *to* it, so the
@@ -199,14 +192,18 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
     std::vector<std::vector<float>> dist;
     int round = -1;
     auto resample = [&](int r) {
-      Rng pick = Rng(o.seed + static_cast<std::uint64_t>(env)).Derive(0x5042ULL + static_cast<std::uint64_t>(r));
+      Rng pick =
+          Rng(o.seed + static_cast<std::uint64_t>(env)).Derive(0x5042ULL + static_cast<std::uint64_t>(r));
       sources.clear();
       dist.clear();
       for (int s = 0; s < o.sources; ++s) {
-        const std::int64_t src = begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
+        const std::int64_t src =
+            begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
         auto d = (s % 2 ? reversed : labels).Dijkstra(static_cast<std::int32_t>(src));
-        if (s % 2) AddTurnsTowardsGoal(labels, heading, &d);
-        else AddTurnsFromSource(reversed, static_cast<std::int32_t>(src), heading, &d);
+        if (s % 2)
+          AddTurnsTowardsGoal(labels, heading, &d);
+        else
+          AddTurnsFromSource(reversed, static_cast<std::int32_t>(src), heading, &d);
         sources.push_back(src);
         dist.emplace_back(d.begin() + begin, d.begin() + end);
       }
@@ -227,59 +224,55 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       torch::NoGradGuard no_grad;
       net->scale.fill_(count > 0 && sum > 0 ? static_cast<float>(sum / count) : 1.0f);
     }
-    if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
-      rng.SetState(state.rng_state);
-      summary.resumed_at = state.step;
-    }
-    CsvLog log((fs::path(bundle_dir) / "logs" / ("geodesic_" + name + ".csv")).string(), "step,loss",
-               resume ? state.step : -1);
-    std::vector<double> losses;
+    TrainingLoop loop(
+        {CheckpointPath(bundle_dir, "geodesic_" + name), LogPath(bundle_dir, "geodesic_" + name), "step,loss",
+         o.steps, o.checkpoint_every, o.log_every, name, bundle_dir + "/" + summary.module},
+        {{"geodesic", net.get()}}, optimizer);
+    loop.Resume(resume, &rng);
     std::vector<std::int64_t> bs(o.batch_size), bt(o.batch_size);
     std::vector<float> target(o.batch_size);
     const float scale = net->scale.item<float>();
-    StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, name, bundle_dir + "/" + summary.module);
-    for (int step = state.step + 1; step <= o.steps; ++step) {
-      if ((step - 1) / o.resample_every != round) resample((step - 1) / o.resample_every);
-      for (int k = 0; k < o.batch_size; ++k) {
-        // Only connected pairs: rejection over targets.
-        for (int attempt = 0; attempt < 32; ++attempt) {
-          const size_t s = rng.UniformInt(sources.size());
-          const std::int64_t t = static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(end - begin)));
-          if (std::isfinite(dist[s][t]) || attempt == 31) {
-            // Odd sources are goals (see resample): the pair is (node, goal).
-            const std::int64_t node = std::isfinite(dist[s][t]) ? begin + t : sources[s];  // else the trivial pair
-            bs[k] = s % 2 ? node : sources[s];
-            bt[k] = s % 2 ? sources[s] : node;
-            target[k] = std::isfinite(dist[s][t]) ? dist[s][t] : 0.0f;
-            break;
+    loop.Run(
+        [&](int step, bool log_due) {
+          if ((step - 1) / o.resample_every != round) resample((step - 1) / o.resample_every);
+          for (int k = 0; k < o.batch_size; ++k) {
+            // Only connected pairs: rejection over targets.
+            for (int attempt = 0; attempt < 32; ++attempt) {
+              const size_t s = rng.UniformInt(sources.size());
+              const std::int64_t t =
+                  static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(end - begin)));
+              if (std::isfinite(dist[s][t]) || attempt == 31) {
+                // Odd sources are goals (see resample): the pair is (node, goal).
+                const std::int64_t node =
+                    std::isfinite(dist[s][t]) ? begin + t : sources[s];  // else the trivial pair
+                bs[k] = s % 2 ? node : sources[s];
+                bt[k] = s % 2 ? sources[s] : node;
+                target[k] = std::isfinite(dist[s][t]) ? dist[s][t] : 0.0f;
+                break;
+              }
+            }
           }
-        }
-      }
-      const auto pred = [&] {
-        const BFloat16Autocast autocast(bfloat16);
-        return net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt)).to(torch::kFloat32);
-      }();
-      // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss, or
-      // relative to the label (plus a tenth of the scale, so that a pair at one node stays finite).
-      const auto label = torch::from_blob(target.data(), {o.batch_size}).clone();
-      const auto loss = o.relative_error ? (((pred - label) / (label + 0.1f * scale)).square().mean())
-                                         : torch::mse_loss(pred / scale, label / scale);
-      optimizer.zero_grad();
-      loss.backward();
-      optimizer.step();
-      losses.push_back(loss.item<double>());
-      if (!std::isfinite(losses.back())) throw InputError(bundle_dir, summary.module, "training diverged");
-      if (step % o.log_every == 0 || step == o.steps) log.Row(step, {losses.back()});
-      keeper.After(step, rng, losses, progress);
-    }
+          const auto pred = [&] {
+            const BFloat16Autocast autocast(bfloat16);
+            return net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt)).to(torch::kFloat32);
+          }();
+          // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss, or
+          // relative to the label (plus a tenth of the scale, so that a pair at one node stays finite).
+          const auto label = torch::from_blob(target.data(), {o.batch_size}).clone();
+          const auto loss = o.relative_error ? (((pred - label) / (label + 0.1f * scale)).square().mean())
+                                             : torch::mse_loss(pred / scale, label / scale);
+          optimizer.zero_grad();
+          loss.backward();
+          optimizer.step();
+          const double value = loss.item<double>();
+          return StepResult{value, log_due ? std::vector<double>{value} : std::vector<double>{}};
+        },
+        rng, progress);
     SaveModule(net, GeodesicPath(bundle_dir, name));
     if (std::find(info.geodesic_envs.begin(), info.geodesic_envs.end(), name) == info.geodesic_envs.end())
       info.geodesic_envs.push_back(name);
     WriteBundleInfo(bundle_dir, info);
-    summary.steps = o.steps;
-    summary.first_loss = HeadMean(losses, 20);
-    summary.final_loss = TailMean(losses, 20);
-    summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    loop.Summarise(started, &summary);
     out.push_back(summary);
   }
   return out;

@@ -1,36 +1,34 @@
 #include <chrono>
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 
 #include "dead_reckoning.h"
 #include "embedding_rows.h"
 #include "frame_store.h"
-#include "ik_classes.h"
+#include "ik_predictions.h"
 #include "module_io.h"
 #include "networks.h"
-#include "registration.h"
-#include "revisits.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
 #include "o4a/learn/torch_runtime.h"
 #include "o4a/learn/train_heads.h"
-#include "training_log.h"
+#include "registration.h"
+#include "revisits.h"
+#include "training_loop.h"
 
 namespace o4a::learn {
-
-namespace fs = std::filesystem;
 
 std::string IkRefineSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(3);
   s << "ik: " << steps << " steps" << (resumed_at ? " (resumed at " + std::to_string(resumed_at) + ")" : "")
-    << ", loss " << first_loss << " -> " << final_loss << "; held-out f†: action accuracy " << action_accuracy_before
-    << " -> " << action_accuracy_after << ", near pairs rejected " << near_rejection_before << " -> "
-    << near_rejection_after << ", revisits rejected " << revisit_rejection_before << " -> " << revisit_rejection_after
-    << " (" << val_pairs << " pairs; " << revisit_pairs << " training revisits)";
+    << ", loss " << first_loss << " -> " << final_loss << "; held-out f†: action accuracy "
+    << action_accuracy_before << " -> " << action_accuracy_after << ", near pairs rejected "
+    << near_rejection_before << " -> " << near_rejection_after << ", revisits rejected "
+    << revisit_rejection_before << " -> " << revisit_rejection_after << " (" << val_pairs << " pairs; "
+    << revisit_pairs << " training revisits)";
   if (registered_trajectory_pairs > 0)
     s << ", far registered pairs rejected " << registered_rejection_before << " -> "
       << registered_rejection_after << " (" << registered_pairs << " training pairs, "
@@ -53,10 +51,15 @@ LabelTolerance ToleranceOf(const IkRefineOptions& o) {
 // recorded next action), labelled from the actions alone.
 class PairSampler {
  public:
-  PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o, StepSizes steps,
-              LabelledPairs revisits, LabelledPairs registered)
-      : c_(chains), anchors_(std::move(anchors)), o_(o), steps_(steps), tolerance_(ToleranceOf(o)),
-        revisits_(std::move(revisits)), registered_(std::move(registered)) {}
+  PairSampler(const Chains& chains, std::vector<std::int64_t> anchors, const IkRefineOptions& o,
+              StepSizes steps, LabelledPairs revisits, LabelledPairs registered)
+      : c_(chains),
+        anchors_(std::move(anchors)),
+        o_(o),
+        steps_(steps),
+        tolerance_(ToleranceOf(o)),
+        revisits_(std::move(revisits)),
+        registered_(std::move(registered)) {}
 
   void Draw(Rng& rng, int count, LabelledPairs* out) const {
     for (int k = 0; k < count; ++k) {
@@ -108,7 +111,8 @@ class PairSampler {
       consecutive->Add(a, a + 1, c_.actions[a] + 1);
       for (int k = 2; k <= o_.near_max_offset; k += 3) {
         const std::int64_t j = Along(a, k);
-        if (j >= 0 && IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_, tolerance_) == 0) near->Add(a, j, 0);
+        if (j >= 0 && IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_, tolerance_) == 0)
+          near->Add(a, j, 0);
       }
     }
   }
@@ -150,32 +154,39 @@ double Accuracy(IkNet& ik, const Embeddings& e, const LabelledPairs& p) {
 
 }  // namespace
 
-IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Embeddings& e, const DatasetReader& data,
-                                        const IkRefineOptions& o, bool resume, const ProgressCallback& progress) {
+IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Embeddings& e,
+                                        const DatasetReader& data, const IkRefineOptions& o, bool resume,
+                                        const ProgressCallback& progress) {
   std::string why;
   O4A_CHECK(o.IsValid(&why), why);
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
   BundleInfo info = ReadBundleInfo(bundle_dir);
-  if (!info.has_local) throw InputError(bundle_dir, "modules", "the bundle has no f† yet (run `o4a train local`)");
+  if (!info.has_local)
+    throw InputError(bundle_dir, "modules", "the bundle has no f† yet (run `o4a train local`)");
   if (e.dim != info.model.embedding_dim)
-    throw InputError("embeddings", "", "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
-                                           std::to_string(info.model.embedding_dim));
+    throw InputError("embeddings", "",
+                     "dimension " + std::to_string(e.dim) + " differs from the bundle's " +
+                         std::to_string(info.model.embedding_dim));
   const Chains chains = LoadChains(data);
   if (chains.size() != e.num)
-    throw InputError(data.path(), "", "has " + std::to_string(chains.size()) + " frames but there are " +
-                                          std::to_string(e.num) + " embeddings (embedded from another dataset?)");
+    throw InputError(data.path(), "",
+                     "has " + std::to_string(chains.size()) + " frames but there are " +
+                         std::to_string(e.num) + " embeddings (embedded from another dataset?)");
   const StepSizes steps = StepSizesOf(data);
 
   std::vector<std::int64_t> train_anchors, val_anchors;
   for (std::int32_t t = 0; t < static_cast<std::int32_t>(chains.traj_begin.size()); ++t)
     for (std::int32_t f = chains.traj_begin[t]; f + 1 < chains.traj_end[t]; ++f)
-      if (chains.actions[f] >= 0) (chains.HeldOut(t, o.validation_fraction) ? val_anchors : train_anchors).push_back(f);
-  if (train_anchors.empty()) throw InputError(data.path(), "action", "no consecutive frame pair to refine f† on");
+      if (chains.actions[f] >= 0)
+        (chains.HeldOut(t, o.validation_fraction) ? val_anchors : train_anchors).push_back(f);
+  if (train_anchors.empty())
+    throw InputError(data.path(), "action", "no consecutive frame pair to refine f† on");
   const auto held_out = [&](std::int32_t t) { return chains.HeldOut(t, o.validation_fraction); };
   LabelledPairs revisits;
-  if (o.revisit_fraction > 0) revisits = FindRevisits(chains, e, SearchOf(o, steps), [&](std::int32_t t) { return !held_out(t); });
+  if (o.revisit_fraction > 0)
+    revisits = FindRevisits(chains, e, SearchOf(o, steps), [&](std::int32_t t) { return !held_out(t); });
   LabelledPairs val_revisits;
   {
     const LabelledPairs all = FindRevisits(chains, e, SearchOf(o, steps), held_out);
@@ -189,17 +200,19 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
   RegisteredPairs registered;
   if (o.registered_fraction > 0)
-    registered = FindRegisteredPairs(chains, e, steps, RegisteredSearchOf(o),
-                                     [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); }, held_out);
+    registered = FindRegisteredPairs(
+        chains, e, steps, RegisteredSearchOf(o),
+        [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); }, held_out);
   const auto registered_count = static_cast<std::int64_t>(registered.train.size());  // before the move below
-  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits), std::move(registered.train)),
+  const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits),
+                            std::move(registered.train)),
       validation(chains, val_anchors, o, steps, {}, {});
   LabelledPairs val_consecutive, val_near;
   validation.Validation(2000, &val_consecutive, &val_near);
 
   IkRefineSummary summary;
-  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() + val_revisits.from.size() +
-                                                registered.validation.size());
+  summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() +
+                                                val_revisits.from.size() + registered.validation.size());
   summary.registered_trajectory_pairs = registered.trajectory_pairs;
   summary.cycle_inconsistent_pairs = registered.cycle_inconsistent_pairs;
   summary.registered_pairs = registered_count;
@@ -212,32 +225,27 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
 
   torch::optim::Adam optimizer(ik->parameters(), torch::optim::AdamOptions(o.learning_rate));
   Rng rng = Rng(o.seed).Derive(streams::kTraining ^ 0x1C);
-  const std::string ckpt = (fs::path(bundle_dir) / "checkpoints" / "ik_refine.pt").string();
-  const std::vector<std::pair<std::string, torch::nn::Module*>> modules{{"ik", ik.get()}};
-  Checkpoint state;
-  if (resume && LoadCheckpoint(ckpt, modules, optimizer, &state)) {
-    rng.SetState(state.rng_state);
-    summary.resumed_at = state.step;
-  }
-  CsvLog log((fs::path(bundle_dir) / "logs" / "ik.csv").string(), "step,loss,accuracy", resume ? state.step : -1);
-  std::vector<double> losses;
-  StepKeeper keeper(ckpt, modules, optimizer, o.steps, o.checkpoint_every, "", bundle_dir + "/ik");
+  TrainingLoop loop({CheckpointPath(bundle_dir, "ik_refine"), LogPath(bundle_dir, "ik"), "step,loss,accuracy",
+                     o.steps, o.checkpoint_every, o.log_every, "", bundle_dir + "/ik"},
+                    {{"ik", ik.get()}}, optimizer);
+  loop.Resume(resume, &rng);
   ik->train();
-  for (int step = state.step + 1; step <= o.steps; ++step) {
-    LabelledPairs batch;
-    sampler.Draw(rng, o.batch_size, &batch);
-    const auto logits = ik->forward(EmbeddingRows(e, batch.from), EmbeddingRows(e, batch.to));
-    const auto labels = torch::from_blob(batch.label.data(), {o.batch_size}, torch::kInt64);
-    const auto loss = torch::nn::functional::cross_entropy(logits, labels);
-    optimizer.zero_grad();
-    loss.backward();
-    optimizer.step();
-    losses.push_back(loss.item<double>());
-    if (!std::isfinite(losses.back())) throw InputError(bundle_dir, "ik", "refinement diverged (loss is not finite)");
-    if (step % o.log_every == 0 || step == o.steps)
-      log.Row(step, {losses.back(), logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>()});
-    keeper.After(step, rng, losses, progress);
-  }
+  loop.Run(
+      [&](int, bool log_due) {
+        LabelledPairs batch;
+        sampler.Draw(rng, o.batch_size, &batch);
+        const auto logits = ik->forward(EmbeddingRows(e, batch.from), EmbeddingRows(e, batch.to));
+        const auto labels = torch::from_blob(batch.label.data(), {o.batch_size}, torch::kInt64);
+        const auto loss = torch::nn::functional::cross_entropy(logits, labels);
+        optimizer.zero_grad();
+        loss.backward();
+        optimizer.step();
+        StepResult r{loss.item<double>(), {}};
+        if (log_due)
+          r.log_row = {r.loss, logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>()};
+        return r;
+      },
+      rng, progress);
   ik->eval();
   summary.action_accuracy_after = Accuracy(ik, e, val_consecutive);
   summary.near_rejection_after = Accuracy(ik, e, val_near);
@@ -246,10 +254,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   SaveModule(ik, InverseKinematicsPath(bundle_dir));
   info.ik_refined = true;
   WriteBundleInfo(bundle_dir, info);
-  summary.steps = o.steps;
-  summary.first_loss = HeadMean(losses, 20);
-  summary.final_loss = TailMean(losses, 20);
-  summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  loop.Summarise(started, &summary);
   return summary;
 }
 

@@ -87,21 +87,6 @@ bool LoadCheckpoint(const std::string& path, const std::vector<std::pair<std::st
   return true;
 }
 
-void StepKeeper::After(int step, const Rng& rng, const std::vector<double>& losses,
-                       const std::function<bool(std::int64_t, std::int64_t, const std::string&)>& progress) {
-  if (step % checkpoint_every_ == 0 || step == steps_) {
-    Checkpoint state;
-    state.step = step;
-    rng.GetState(state.rng_state);
-    SaveCheckpoint(checkpoint_, modules_, optimizer_, state);
-  }
-  if (progress) {
-    char extra[96];
-    std::snprintf(extra, sizeof extra, "%sloss %.4g", label_.empty() ? "" : (label_ + " ").c_str(), TailMean(losses, 20));
-    if (!progress(step, steps_, extra)) throw InputError(where_, "", "training cancelled at step " + std::to_string(step));
-  }
-}
-
 double HeadMean(const std::vector<double>& v, size_t window) {
   if (v.empty()) return 0.0;
   const size_t n = std::min(window, v.size());

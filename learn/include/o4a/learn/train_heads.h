@@ -10,25 +10,18 @@
 #include "o4a/core/embeddings_file.h"
 #include "o4a/core/progress.h"
 #include "o4a/learn/options.h"
+#include "o4a/learn/training_run.h"
 
 namespace o4a::learn {
 
-struct HeadTrainSummary {
+struct HeadTrainSummary : TrainingRun {
   std::string module;          // "fk" or "geodesic/<env>"
-  int steps = 0;
-  int resumed_at = 0;
-  double first_loss = 0.0;
-  double final_loss = 0.0;
   std::int64_t samples = 0;    // fk: labelled edges; geodesic: nodes of the environment
   int components = 0;          // geodesic: weak components of the environment's graph
-  double seconds = 0.0;
   std::string BriefReport() const;
 };
 
-struct IkRefineSummary {
-  int steps = 0;
-  int resumed_at = 0;
-  double first_loss = 0.0, final_loss = 0.0;
+struct IkRefineSummary : TrainingRun {
   // Held-out trajectories, before -> after: f†'s action on consecutive frames, and the
   // share of near pairs (2..near_max_offset steps, not one action apart) it calls NOT_CONNECTED.
   double action_accuracy_before = 0.0, action_accuracy_after = 0.0;
@@ -41,7 +34,6 @@ struct IkRefineSummary {
   std::int64_t registered_trajectory_pairs = 0, registered_pairs = 0, cycle_inconsistent_pairs = 0;
   double registered_rejection_before = 0.0, registered_rejection_after = 0.0;
   std::int64_t val_pairs = 0;
-  double seconds = 0.0;
   std::string BriefReport() const;
 };
 

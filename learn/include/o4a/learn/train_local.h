@@ -8,15 +8,12 @@
 #include "o4a/core/dataset.h"
 #include "o4a/core/progress.h"
 #include "o4a/learn/options.h"
+#include "o4a/learn/training_run.h"
 
 namespace o4a::learn {
 
-struct LocalTrainSummary {
-  int steps = 0;
-  int resumed_at = 0;            // 0 when the run started fresh
+struct LocalTrainSummary : TrainingRun {
   bool already_finished = false; // resumed at its last step: bundle.yaml and the modules left untouched
-  double first_loss = 0.0;       // mean over the first logged window
-  double final_loss = 0.0;       // mean over the last logged window
   // On held-out trajectories (never trained on):
   double val_action_accuracy = 0.0;    // f† picks the recorded action for consecutive frames
   double val_connected_recall = 0.0;   // consecutive frames not called NOT_CONNECTED
@@ -30,7 +27,6 @@ struct LocalTrainSummary {
   // reckoning, the others, and the far look-alikes among those.
   std::int64_t mined_connected = 0, mined_not_connected = 0, mined_far = 0;
   std::int64_t mined_registered = 0;  // of the far ones, pairs of two registered trajectories
-  double seconds = 0.0;
   std::string BriefReport() const;
 };
 
