@@ -10,7 +10,7 @@
 #include "latent_neighbours.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
-#include "o4a/learn/ik_class.h"
+#include "o4a/core/ik_class.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "o4a/learn/ik_class.h"
+#include "o4a/core/ik_class.h"
 
 namespace o4a::learn {
 

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "ik_predictions.h"
-#include "o4a/learn/ik_class.h"
+#include "o4a/core/ik_class.h"
 
 namespace o4a::learn {
 

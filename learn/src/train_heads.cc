@@ -14,7 +14,7 @@
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
-#include "o4a/learn/ik_class.h"
+#include "o4a/core/ik_class.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 #include "training_loop.h"

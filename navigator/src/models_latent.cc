@@ -1,5 +1,5 @@
 #include "o4a/core/errors.h"
-#include "o4a/learn/ik_class.h"
+#include "o4a/core/ik_class.h"
 #include "o4a/learn/models.h"
 #include "o4a/navigator/latent_model.h"
 
@@ -25,7 +25,7 @@ class ModelsLatent : public LatentModel {
     models_->Geodesic(env_, xs, goals.data(), count, out);
   }
   std::vector<float> IkLogits(const Embedding& x, const Embedding& y) const override {
-    std::vector<float> logits(learn::kNumIkClasses);
+    std::vector<float> logits(kNumIkClasses);
     models_->InverseKinematicsLogits(x.data(), y.data(), 1, logits.data());
     return logits;
   }

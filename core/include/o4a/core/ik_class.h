@@ -6,7 +6,7 @@
 
 #include "o4a/core/pose.h"
 
-namespace o4a::learn {
+namespace o4a {
 
 enum class IkClass : int { kNotConnected = 0, kStop = 1, kForward = 2, kLeft = 3, kRight = 4 };
 constexpr int kNumIkClasses = 5;
@@ -26,4 +26,4 @@ inline int IkArgMax(const float* logits) {
 static_assert(IkClassOfAction(static_cast<int>(Action::kRotateRight)) == ToInt(IkClass::kRight));
 static_assert(kNumIkClasses == kNumActions + 1);
 
-}  // namespace o4a::learn
+}  // namespace o4a
