@@ -4,6 +4,7 @@ add_library(o4a_analysis
   src/dependencies.cc
   src/embedding_quality.cc
   src/graph_audit.cc
+  src/model_audit.cc
   src/isomap.cc
   src/neighbor_graph.cc
   src/pca.cc

@@ -3,6 +3,7 @@ add_executable(o4a
   analysis_figures.cc
   app_context.cc
   cmd_audit.cc
+  cmd_audit_model.cc
   cmd_collect.cc
   cmd_demo.cc
   demo_figures.cc

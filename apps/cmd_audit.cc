@@ -264,6 +264,7 @@ void AddAuditCommands(CLI::App& app) {
   graph->add_option("--image-pairs", args->image_pairs, "Worst edges shown as image pairs")
       ->capture_default_str();
   graph->callback([args] { RunAuditGraph(*args); });
+  AddAuditModelCommand(*audit);
 }
 
 }  // namespace o4a::app

@@ -16,6 +16,7 @@ void AddDemoCommand(CLI::App& app);
 void AddVersionCommand(CLI::App& app);
 void AddPointsCommands(CLI::App& app);
 void AddAuditCommands(CLI::App& app);
+void AddAuditModelCommand(CLI::App& audit);  // o4a audit model, beside audit graph
 void AddTopologyCommand(CLI::App& app);
 void AddNavigateCommands(CLI::App& app);
 

@@ -4,10 +4,6 @@ add_executable(o4a_sim_bench sim_bench.cc)
 target_link_libraries(o4a_sim_bench PRIVATE o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_sim_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
 
-add_executable(o4a_learning_quality learning_quality.cc)
-target_link_libraries(o4a_learning_quality PRIVATE o4a_learn o4a_sim o4a_core)
-target_compile_definitions(o4a_learning_quality PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
-
 add_executable(o4a_heads_bench heads_bench.cc)
 target_link_libraries(o4a_heads_bench PRIVATE o4a_learn o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_heads_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
@@ -20,6 +16,3 @@ add_executable(o4a_navigator_bench navigator_bench.cc)
 target_link_libraries(o4a_navigator_bench PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_navigator_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
 
-add_executable(o4a_navigation_decisions navigation_decisions.cc)
-target_link_libraries(o4a_navigation_decisions PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core)
-target_compile_definitions(o4a_navigation_decisions PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")

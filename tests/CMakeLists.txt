@@ -47,7 +47,7 @@ o4a_add_test(o4a_learn_tests
 
 o4a_add_test(o4a_analysis_tests
   SOURCES analysis/embedding_test.cc analysis/topology_test.cc analysis/graph_audit_test.cc
-          analysis/peer_crosscheck_test.cc test_util.cc
+          analysis/peer_crosscheck_test.cc analysis/model_audit_test.cc test_util.cc
   LIBS o4a_analysis o4a_core nlohmann_json::nlohmann_json)
 
 # The navigator links without o4a_sim (the deployment API needs no simulator).

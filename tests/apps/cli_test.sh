@@ -135,6 +135,22 @@ for f in topology_report.md topology_report.json fig4_pca_g.png pca_h.png isomap
   [ -s "$OUT/topology/$f" ] || fail "topology did not write $f"
 done
 /usr/bin/python3 -c "import json,sys; j=json.load(open(sys.argv[1])); assert j['isomap']['nodes']==300 and j['isomap_verdict']['topology']['expected_b1']==3, j['isomap']" "$OUT/topology/topology_report.json"
+# The model audit on the tiny bundle's own frames: every consecutive pair scored, p+ against the map's geodesics,
+# and the numbers a share or a rank correlation can be.
+"$O4A" audit model --bundle "$OUT/full" --data "$OUT/tiny.h5" --out "$OUT/model_audit" > "$OUT/model_audit.txt" 2>&1 ||
+  fail "audit model failed: $(cat "$OUT/model_audit.txt")"
+/usr/bin/python3 - "$OUT/model_audit/model_audit.json" <<'PY'
+import json, sys
+a = json.load(open(sys.argv[1]))["environments"]["apartment"]
+assert a["frames"] == 300 and a["consecutive_pairs"] == 295, a
+assert sum(map(sum, a["ik_confusion"])) <= 295 and 0.0 <= a["ik_action_accuracy"] <= 1.0, a
+assert a["geodesic_pairs"] > 1500 and -1.0 <= a["geodesic_spearman"] <= 1.0, a
+assert 0.0 <= a["geodesic_step_agreement"] <= 1.0 and a["fk_error_per_step_median"] > 0, a
+PY
+if "$O4A" audit model --bundle "$OUT/full" --data "$OUT/graph.h5" --out "$OUT/bad_model" 2> "$OUT/bad_model.txt"; then
+  fail "audit model accepted a graph as its dataset"
+fi
+grep -q "graph.h5" "$OUT/bad_model.txt" || fail "unclear audit model error: $(cat "$OUT/bad_model.txt")"
 # A graph that does not belong to the dataset is refused, naming both files.
 if "$O4A" audit graph --graph "$OUT/graph.h5" --data "$OUT/data.h5" --out "$OUT/bad" 2> "$OUT/bad.txt"; then
   fail "audit accepted a graph of another dataset"
