@@ -2,20 +2,24 @@
 # translation units pay torch's compile time.
 add_library(o4a_learn
   src/augmentation.cc
+  src/backbone.cc
   src/bundle.cc
   src/chains.cc
   src/closure_verification.cc
   src/dead_reckoning.cc
+  src/forward_kinematics.cc
   src/frame_store.cc
+  src/geodesic_regressor.cc
   src/graph_builder.cc
   src/heading_labels.cc
+  src/inverse_kinematics.cc
   src/local_batch.cc
   src/local_validation.cc
   src/losses.cc
   src/mined_revisits.cc
+  src/mlp.cc
   src/models.cc
   src/motion_consensus.cc
-  src/networks.cc
   src/options.cc
   src/latent_neighbours.cc
   src/registration.cc

@@ -3,7 +3,7 @@
 #include <cstring>
 
 #include "embedding_rows.h"
-#include "networks.h"
+#include "backbone.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "embedding_rows.h"
-#include "networks.h"
+#include "inverse_kinematics.h"
 
 namespace o4a::learn {
 

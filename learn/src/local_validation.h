@@ -7,7 +7,8 @@
 
 #include "dead_reckoning.h"
 #include "frame_store.h"
-#include "networks.h"
+#include "backbone.h"
+#include "inverse_kinematics.h"
 
 namespace o4a::learn {
 

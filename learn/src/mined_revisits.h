@@ -9,7 +9,8 @@
 
 #include "frame_store.h"
 #include "local_batch.h"
-#include "networks.h"
+#include "backbone.h"
+#include "inverse_kinematics.h"
 #include "registration.h"
 #include "revisits.h"
 

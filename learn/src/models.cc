@@ -3,7 +3,10 @@
 #include <Eigen/Dense>
 
 #include "module_io.h"
-#include "networks.h"
+#include "backbone.h"
+#include "forward_kinematics.h"
+#include "geodesic_regressor.h"
+#include "inverse_kinematics.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {

@@ -7,7 +7,7 @@
 #include "frame_store.h"
 #include "ik_predictions.h"
 #include "module_io.h"
-#include "networks.h"
+#include "inverse_kinematics.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
