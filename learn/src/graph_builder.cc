@@ -39,7 +39,7 @@ namespace {
 
 // Pairs whose two best logits are closer than this in bfloat16 are scored again in float32, so
 // that the graph is float32's: the demo's graphs at N = 2,000, 5,000 and 20,000 come out edge for
-// edge (BENCHMARKS.md, session 11), with 0.16–24 % of the pairs scored twice; a test holds it.
+// edge (BENCHMARKS.md, "Graph build speed"); a test holds it.
 constexpr float kRecheckGap = 1.0f;
 
 float TopTwoGap(const float* l) {

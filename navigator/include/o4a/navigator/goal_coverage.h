@@ -1,7 +1,7 @@
 #pragma once
 // How well a dataset covers an episode's goal: the frames recorded near the goal pose, looking
 // the same way — the views h has seen of it. O4A succeeds far less often on goals its data
-// hardly holds (BENCHMARKS.md, session 17), so the evaluation reports success by coverage.
+// hardly holds (BENCHMARKS.md, "What still fails, and why"), so the evaluation reports success by coverage.
 // Evaluation side only: it reads the dataset's true poses, which the navigator never sees.
 #include <string>
 #include <vector>

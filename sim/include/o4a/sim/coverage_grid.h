@@ -1,7 +1,7 @@
 #pragma once
 // Frames per coarse cell of a map: where a collection has already been, so that a
 // coverage-seeking explorer can start and aim where the data is thinnest (the goals the
-// dataset covers least are where navigation fails; BENCHMARKS.md, sessions 17, 22, 24).
+// dataset covers least are where navigation fails: BENCHMARKS.md, "What still fails, and why").
 #include <vector>
 
 #include "o4a/core/grid_geometry.h"

@@ -26,7 +26,7 @@ struct ExplorerOptions {
   double planning_margin_m = 0.08;  // keep this far beyond the agent radius from walls
   double heading_tolerance_deg = 8.0;
   // Coverage of the poses an episode's goal can take (any navigable cell, any heading;
-  // BENCHMARKS.md, session 17): a waypoint is drawn from the band along the walls with this
+  // the goals the data covers least fail most, BENCHMARKS.md): a waypoint is drawn from the band along the walls with this
   // probability, and on reaching one the explorer turns to a random heading with this one.
   double wall_waypoint_prob = 0.0;
   double wall_band_m = 0.25;        // the band: clearance within this of the planning margin's
