@@ -58,12 +58,12 @@ void AddGraphCommands(CLI::App& app) {
                                          : LoadConfig(args->config, {});
     for (const auto& s : args->set) config.Set(s);
     auto options = learn::GraphBuildOptions::FromConfig(config);
-    if (!args->candidates.empty()) options.candidates = args->candidates;
+    if (!args->candidates.empty()) options.candidates = learn::ParseGraphCandidates(args->candidates, "--candidates");
     options.threads = args->threads;
     const auto local = learn::LocalTrainOptions::FromConfig(config);
     const auto data = DatasetReader::Open(args->data);
     const Embeddings e = ReadEmbeddings(args->embeddings);
-    ProgressBar bar("graph " + options.candidates, std::cerr, IsTerminal(std::cerr));
+    ProgressBar bar(std::string("graph ") + learn::Name(options.candidates), std::cerr, IsTerminal(std::cerr));
     learn::GraphBuildSummary summary;
     const auto g = learn::BuildGraph(*models, e, data, options, local.margin_pos, local.margin_neg, bar.AsCallback(), &summary);
     bar.Finish();

@@ -60,7 +60,7 @@ nn::Sequential ResNet18Encoder() {
 }  // namespace
 
 BackboneNetImpl::BackboneNetImpl(const ModelOptions& o) : feature_dim(o.feature_dim) {
-  const bool small = o.encoder == "small";
+  const bool small = o.encoder == Encoder::kSmall;
   encoder = register_module("encoder", small ? SmallEncoder(o.encoder_width) : ResNet18Encoder());
   encoder_out =
       register_module("encoder_out", nn::Linear(small ? 2 * o.encoder_width * 16 : 512, o.feature_dim));

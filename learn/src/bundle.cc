@@ -26,7 +26,7 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   y << YAML::Key << "format" << YAML::Value << kBundleFormat;
   y << YAML::Key << "format_version" << YAML::Value << kBundleFormatVersion;
   y << YAML::Key << "model" << YAML::Value << YAML::BeginMap;
-  y << YAML::Key << "encoder" << YAML::Value << info.model.encoder;
+  y << YAML::Key << "encoder" << YAML::Value << Name(info.model.encoder);
   y << YAML::Key << "image_width" << YAML::Value << info.model.image_width;
   y << YAML::Key << "image_height" << YAML::Value << info.model.image_height;
   y << YAML::Key << "embedding_dim" << YAML::Value << info.model.embedding_dim;
@@ -77,7 +77,7 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
     if (version != kBundleFormatVersion)
       throw InputError(path, "format_version", "unsupported version " + std::to_string(version));
     const YAML::Node m = need(y, "model");
-    info.model.encoder = need(m, "encoder").as<std::string>();
+    info.model.encoder = ParseEncoder(need(m, "encoder").as<std::string>(), path);
     info.model.image_width = need(m, "image_width").as<int>();
     info.model.image_height = need(m, "image_height").as<int>();
     info.model.embedding_dim = need(m, "embedding_dim").as<int>();

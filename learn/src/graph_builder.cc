@@ -154,7 +154,7 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   SetBlasThreads(o.threads);   // scoring is one large GEMM per layer and batch
   TuneAllocatorForTraining();  // the scoring batches are large, fixed-size allocations
   GraphBuildSummary s;
-  s.candidates = o.candidates;
+  s.candidates = Name(o.candidates);
   s.radius = o.radius > 0 ? o.radius : DefaultCandidateRadius(margin_pos, margin_neg);
   std::vector<GraphEdge> edges;
   auto dist = [&](std::int64_t i, std::int64_t j) {
@@ -207,7 +207,7 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   };
   for (size_t env = 0; env + 1 < e.env_offsets.size(); ++env) {
     const std::int64_t begin = e.env_offsets[env], end = e.env_offsets[env + 1];
-    if (o.candidates == "exhaustive") {
+    if (o.candidates == GraphCandidates::kExhaustive) {
       for (std::int64_t i = begin; i < end; ++i) {
         for (std::int64_t j = begin; j < end; ++j)
           if (j != i) add(i, j);
@@ -233,7 +233,7 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     s.cycle_inconsistent_pairs = checked.cycle_inconsistent_pairs;
     edges.resize(static_cast<size_t>(s.chain_edges));
     edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
-    if (o.weights == "metric") {
+    if (o.weights == EdgeWeights::kMetric) {
       // Metres travelled, one step forward counting as the median d_h of one action (so p+ and
       // the navigator's thresholds keep the paper's scale): the chain's steps (turns on the spot
       // are free), a closure's registered displacement (unregistered ones kept keep d_h).

@@ -7,8 +7,44 @@
 namespace o4a::learn {
 
 namespace {
-// graph.scoring and train_geodesic.precision (UseBFloat16 in torch_runtime.h).
-bool IsPrecision(const std::string& p) { return p == "auto" || p == "float32" || p == "bfloat16"; }
+
+template <typename E>
+struct Word {
+  E value;
+  const char* name;
+};
+constexpr Word<Encoder> kEncoders[] = {{Encoder::kSmall, "small"}, {Encoder::kResNet18, "resnet18"}};
+constexpr Word<LrSchedule> kSchedules[] = {{LrSchedule::kConstant, "constant"}, {LrSchedule::kCosine, "cosine"}};
+constexpr Word<Precision> kPrecisions[] = {
+    {Precision::kAuto, "auto"}, {Precision::kFloat32, "float32"}, {Precision::kBFloat16, "bfloat16"}};
+constexpr Word<FkEdges> kFkEdges[] = {{FkEdges::kGraph, "graph"}, {FkEdges::kChain, "chain"}};
+constexpr Word<GraphCandidates> kCandidates[] = {{GraphCandidates::kRadius, "radius"},
+                                                 {GraphCandidates::kExhaustive, "exhaustive"}};
+constexpr Word<EdgeWeights> kWeights[] = {{EdgeWeights::kLatent, "latent"}, {EdgeWeights::kMetric, "metric"}};
+
+template <typename E, size_t N>
+const char* NameIn(const Word<E> (&words)[N], E value) {
+  for (const auto& w : words)
+    if (w.value == value) return w.name;
+  return "?";
+}
+
+template <typename E, size_t N>
+E Parse(const Word<E> (&words)[N], const std::string& word, const std::string& file, const std::string& field) {
+  std::string known;
+  for (const auto& w : words) {
+    if (word == w.name) return w.value;
+    known += (known.empty() ? "" : " | ") + std::string(w.name);
+  }
+  throw InputError(file, field, "is '" + word + "'; it must be " + known);
+}
+
+// The choice `key` names in the config, or `fallback` when the key is absent.
+template <typename E, size_t N>
+E Choice(const Config& c, const std::string& key, const Word<E> (&words)[N], E fallback) {
+  return c.Has(key) ? Parse(words, c.GetString(key, ""), c.source(), key) : fallback;
+}
+
 bool Fail(std::string* why, const std::string& text) {
   if (why) *why = text;
   return false;
@@ -31,8 +67,22 @@ double RevisitRadiusOf(const Config& c) {
 }
 }  // namespace
 
+const char* Name(Encoder e) { return NameIn(kEncoders, e); }
+const char* Name(LrSchedule s) { return NameIn(kSchedules, s); }
+const char* Name(Precision p) { return NameIn(kPrecisions, p); }
+const char* Name(FkEdges e) { return NameIn(kFkEdges, e); }
+const char* Name(GraphCandidates c) { return NameIn(kCandidates, c); }
+const char* Name(EdgeWeights w) { return NameIn(kWeights, w); }
+
+Encoder ParseEncoder(const std::string& word, const std::string& file) {
+  return Parse(kEncoders, word, file, "model.encoder");
+}
+
+GraphCandidates ParseGraphCandidates(const std::string& word, const std::string& option) {
+  return Parse(kCandidates, word, option, "");
+}
+
 bool ModelOptions::IsValid(std::string* why) const {
-  if (encoder != "small" && encoder != "resnet18") return Fail(why, "model.encoder must be small or resnet18");
   if (image_width < 16 || image_height < 16) return Fail(why, "model images must be at least 16 px");
   if (embedding_dim < 2 || feature_dim < 4 || encoder_width < 2 || ik_hidden < 4 || fk_hidden < 4 || geo_hidden < 4 || geo_code_dim < 2)
     return Fail(why, "model sizes must be positive");
@@ -41,7 +91,7 @@ bool ModelOptions::IsValid(std::string* why) const {
 
 ModelOptions ModelOptions::FromConfig(const Config& c) {
   ModelOptions o;
-  o.encoder = c.GetString("model.encoder", o.encoder);
+  o.encoder = Choice(c, "model.encoder", kEncoders, o.encoder);
   o.image_width = static_cast<int>(c.GetInt("sim.image_width", o.image_width));
   o.image_height = static_cast<int>(c.GetInt("sim.image_height", o.image_height));
   o.embedding_dim = static_cast<int>(c.GetInt("model.embedding_dim", o.embedding_dim));
@@ -57,7 +107,6 @@ ModelOptions ModelOptions::FromConfig(const Config& c) {
 bool LocalTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 4) return Fail(why, "train_local: steps >= 1, batch_size >= 4");
   if (!(learning_rate > 0)) return Fail(why, "train_local.learning_rate must be positive");
-  if (lr_schedule != "constant" && lr_schedule != "cosine") return Fail(why, "train_local.lr_schedule must be constant or cosine");
   if (!(margin_pos > 0 && margin_neg > margin_pos)) return Fail(why, "train_local: 0 < margin_pos < margin_neg");
   if (!(stop_fraction >= 0 && stop_fraction <= 1 && hard_negative_fraction >= 0 && hard_negative_fraction <= 1))
     return Fail(why, "train_local: fractions in [0, 1]");
@@ -83,7 +132,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.steps = static_cast<int>(c.GetInt("train_local.steps", o.steps));
   o.batch_size = static_cast<int>(c.GetInt("train_local.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_local.learning_rate", o.learning_rate);
-  o.lr_schedule = c.GetString("train_local.lr_schedule", o.lr_schedule);
+  o.lr_schedule = Choice(c, "train_local.lr_schedule", kSchedules, o.lr_schedule);
   o.margin_pos = c.GetDouble("train_local.margin_pos", o.margin_pos);
   o.margin_neg = c.GetDouble("train_local.margin_neg", o.margin_neg);
   o.ce_weight = c.GetDouble("train_local.ce_weight", o.ce_weight);
@@ -158,7 +207,6 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
 bool FkTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
     return Fail(why, "train_fk: steps, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
-  if (edges != "graph" && edges != "chain") return Fail(why, "train_fk.edges must be graph or chain, got '" + edges + "'");
   return true;
 }
 
@@ -167,7 +215,7 @@ FkTrainOptions FkTrainOptions::FromConfig(const Config& c) {
   o.steps = static_cast<int>(c.GetInt("train_fk.steps", o.steps));
   o.batch_size = static_cast<int>(c.GetInt("train_fk.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_fk.learning_rate", o.learning_rate);
-  o.edges = c.GetString("train_fk.edges", o.edges);
+  o.edges = Choice(c, "train_fk.edges", kFkEdges, o.edges);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_fk.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_fk.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -180,7 +228,6 @@ bool GeodesicTrainOptions::IsValid(std::string* why) const {
     return Fail(why, "train_geodesic: every count >= 1 and learning_rate > 0");
   if (!(turn_weight >= 0) || !(turn_lookahead_m > 0) || !(forward_step_m > 0) || !(rotate_step_deg > 0))
     return Fail(why, "train_geodesic: turn_weight >= 0, turn_lookahead_m > 0, sim's action sizes > 0");
-  if (!IsPrecision(precision)) return Fail(why, "train_geodesic.precision must be auto, float32 or bfloat16");
   if (!(motion_closure_factor >= 1)) return Fail(why, "train_geodesic.motion_closure_factor must be >= 1");
   return true;
 }
@@ -190,7 +237,7 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
   o.steps = static_cast<int>(c.GetInt("train_geodesic.steps", o.steps));
   o.batch_size = static_cast<int>(c.GetInt("train_geodesic.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_geodesic.learning_rate", o.learning_rate);
-  o.precision = c.GetString("train_geodesic.precision", o.precision);
+  o.precision = Choice(c, "train_geodesic.precision", kPrecisions, o.precision);
   o.sources = static_cast<int>(c.GetInt("train_geodesic.sources", o.sources));
   o.resample_every = static_cast<int>(c.GetInt("train_geodesic.resample_every", o.resample_every));
   o.motion_closure_factor = c.GetDouble("train_geodesic.motion_closure_factor", o.motion_closure_factor);
@@ -206,26 +253,23 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
 }
 
 bool GraphBuildOptions::IsValid(std::string* why) const {
-  if (candidates != "radius" && candidates != "exhaustive") return Fail(why, "graph.candidates must be radius or exhaustive");
   if (batch_pairs < 1) return Fail(why, "graph.batch_pairs >= 1");
-  if (!IsPrecision(scoring)) return Fail(why, "graph.scoring must be auto, float32 or bfloat16");
   if (odometry_check_m < 0 || odometry_check_deg <= 0) return Fail(why, "graph.odometry_check_m >= 0 and graph.odometry_check_deg > 0");
-  if (weights != "latent" && weights != "metric") return Fail(why, "graph.weights must be latent or metric");
-  if (weights == "metric" && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
+  if (weights == EdgeWeights::kMetric && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
   if (registration_support < 1) return Fail(why, "graph.registration_support >= 1");
   return true;
 }
 
 GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   GraphBuildOptions o;
-  o.candidates = c.GetString("graph.candidates", o.candidates);
+  o.candidates = Choice(c, "graph.candidates", kCandidates, o.candidates);
   o.radius = c.GetDouble("graph.radius", o.radius);
   o.batch_pairs = static_cast<int>(c.GetInt("graph.batch_pairs", o.batch_pairs));
-  o.scoring = c.GetString("graph.scoring", o.scoring);
+  o.scoring = Choice(c, "graph.scoring", kPrecisions, o.scoring);
   o.odometry_check_m = c.GetDouble("graph.odometry_check_m", o.odometry_check_m);
   o.odometry_check_deg = c.GetDouble("graph.odometry_check_deg", o.odometry_check_deg);
   o.registration_support = static_cast<int>(c.GetInt("graph.registration_support", o.registration_support));
-  o.weights = c.GetString("graph.weights", o.weights);
+  o.weights = Choice(c, "graph.weights", kWeights, o.weights);
   o.keep_unregistered = c.GetBool("graph.keep_unregistered", o.keep_unregistered);
   o.cycle_check = c.GetBool("graph.cycle_check", o.cycle_check);
   return Checked(o, c, "graph");

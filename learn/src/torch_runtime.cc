@@ -37,11 +37,11 @@ void SetBlasThreads(int n) {
 
 int TorchThreads() { return at::get_num_threads(); }
 
-bool UseBFloat16(const std::string& precision, const std::string& key) {
-  if (precision == "float32") return false;
+bool UseBFloat16(Precision precision, const std::string& key) {
+  if (precision == Precision::kFloat32) return false;
   __builtin_cpu_init();
   const bool supported = __builtin_cpu_supports("avx512bf16");
-  if (precision == "bfloat16" && !supported)
+  if (precision == Precision::kBFloat16 && !supported)
     throw InputError(key, "", "bfloat16 needs a CPU with AVX512-BF16; this one has none (use float32 or auto)");
   return supported;
 }

@@ -96,7 +96,7 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
     dst.push_back(ed.target);
     act.push_back(action);
   };
-  if (o.edges == "chain") {
+  if (o.edges == FkEdges::kChain) {
     for (const auto& ed : g.Edges())
       if (ed.chain && ed.action >= 0) keep(ed, ed.action);
   } else {
@@ -127,11 +127,7 @@ HeadTrainSummary TrainForwardKinematics(const std::string& bundle_dir, const Emb
         const auto pred =
             fk->forward(EmbeddingRows(e, bs), torch::from_blob(ba.data(), {o.batch_size}, torch::kInt64));
         const auto loss = torch::mse_loss(pred, EmbeddingRows(e, bd));
-        optimizer.zero_grad();
-        loss.backward();
-        optimizer.step();
-        const double value = loss.item<double>();
-        return StepResult{value, log_due ? std::vector<double>{value} : std::vector<double>{}};
+        return Descend(optimizer, loss, log_due);
       },
       rng, progress);
   SaveModule(fk, ForwardKinematicsPath(bundle_dir));
@@ -262,11 +258,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
           const auto label = torch::from_blob(target.data(), {o.batch_size}).clone();
           const auto loss = o.relative_error ? (((pred - label) / (label + 0.1f * scale)).square().mean())
                                              : torch::mse_loss(pred / scale, label / scale);
-          optimizer.zero_grad();
-          loss.backward();
-          optimizer.step();
-          const double value = loss.item<double>();
-          return StepResult{value, log_due ? std::vector<double>{value} : std::vector<double>{}};
+          return Descend(optimizer, loss, log_due);
         },
         rng, progress);
     SaveModule(net, GeodesicPath(bundle_dir, name));

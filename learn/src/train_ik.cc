@@ -237,12 +237,8 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
         const auto logits = ik->forward(EmbeddingRows(e, batch.from), EmbeddingRows(e, batch.to));
         const auto labels = torch::from_blob(batch.label.data(), {o.batch_size}, torch::kInt64);
         const auto loss = torch::nn::functional::cross_entropy(logits, labels);
-        optimizer.zero_grad();
-        loss.backward();
-        optimizer.step();
-        StepResult r{loss.item<double>(), {}};
-        if (log_due)
-          r.log_row = {r.loss, logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>()};
+        StepResult r = Descend(optimizer, loss, log_due);
+        if (log_due) r.log_row.push_back(logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>());
         return r;
       },
       rng, progress);

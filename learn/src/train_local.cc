@@ -123,7 +123,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   ik->train();
   loop.Run(
       [&](int step, bool log_due) {
-        if (o.lr_schedule == "cosine") {
+        if (o.lr_schedule == LrSchedule::kCosine) {
           // A function of the step alone, so a resumed run follows the same schedule.
           const double lr = 0.5 * o.learning_rate * (1.0 + std::cos(kPi * (step - 1) / o.steps));
           for (auto& group : optimizer.param_groups())
@@ -183,11 +183,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                                  .clone();
         const auto ce = WeightedCrossEntropy(logits, targets, weights);
         const auto loss = contrastive + static_cast<float>(o.ce_weight) * ce;
-        optimizer.zero_grad();
-        loss.backward();
-        optimizer.step();
-
-        StepResult r{loss.item<double>(), {}};
+        StepResult r = Descend(optimizer, loss, log_due);
         if (log_due) {
           const double acc = logits.slice(0, 0, B)
                                  .argmax(1)

@@ -20,6 +20,15 @@ std::string LogPath(const std::string& bundle_dir, const std::string& name) {
   return (std::filesystem::path(bundle_dir) / "logs" / (name + ".csv")).string();
 }
 
+StepResult Descend(torch::optim::Optimizer& optimizer, const torch::Tensor& loss, bool log_due) {
+  optimizer.zero_grad();
+  loss.backward();
+  optimizer.step();
+  StepResult r{loss.item<double>(), {}};
+  if (log_due) r.log_row = {r.loss};
+  return r;
+}
+
 TrainingLoop::TrainingLoop(TrainingLoopOptions options, Modules modules, torch::optim::Optimizer& optimizer)
     : o_(std::move(options)), modules_(std::move(modules)), optimizer_(optimizer) {}
 

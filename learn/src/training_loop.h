@@ -40,6 +40,10 @@ struct StepResult {
   std::vector<double> log_row;
 };
 
+// One optimiser step on `loss` (zero_grad, backward, step); its value, and the value as the log
+// row when the log is due.
+StepResult Descend(torch::optim::Optimizer& optimizer, const torch::Tensor& loss, bool log_due);
+
 class TrainingLoop {
  public:
   using Modules = std::vector<std::pair<std::string, torch::nn::Module*>>;

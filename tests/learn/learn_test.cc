@@ -114,7 +114,7 @@ TEST(LearnOptions, DefaultsAreValid) {
   EXPECT_NE(why.find("snippet_length"), std::string::npos);
   const auto paper = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/paper.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).learning_rate, 5e-4);
-  EXPECT_EQ(LocalTrainOptions::FromConfig(paper).lr_schedule, "constant");
+  EXPECT_EQ(LocalTrainOptions::FromConfig(paper).lr_schedule, LrSchedule::kConstant);
   EXPECT_EQ(IkRefineOptions::FromConfig(paper).steps, 0);  // the paper's f† only
   const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
@@ -232,7 +232,7 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   GraphBuildOptions go;
   go.radius = 10.0;
   const auto g = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &radius_summary);
-  go.candidates = "exhaustive";
+  go.candidates = GraphCandidates::kExhaustive;
   const auto gx = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &exhaustive_summary);
   EXPECT_EQ(radius_summary.chain_edges, data.TotalFrames() - 10);
   EXPECT_GT(exhaustive_summary.pairs_scored, radius_summary.pairs_scored);
@@ -244,11 +244,11 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   EXPECT_GE(common, static_cast<std::int64_t>(0.95 * ex_edges.size()));
   // bfloat16 scoring (near ties again in float32) builds float32's graph, edge for edge; a CPU
   // without AVX512-BF16 refuses it by name and "auto" falls back to float32 there.
-  go.scoring = "float32";
+  go.scoring = Precision::kFloat32;
   GraphBuildSummary float_summary;
   const auto gf = BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, &float_summary);
   EXPECT_FALSE(float_summary.bfloat16);
-  if (UseBFloat16("auto", "graph.scoring")) {
+  if (UseBFloat16(Precision::kAuto, "graph.scoring")) {
     EXPECT_TRUE(exhaustive_summary.bfloat16);
     EXPECT_GT(exhaustive_summary.pairs_rescored, 0);
     EXPECT_LT(exhaustive_summary.pairs_rescored, exhaustive_summary.pairs_scored / 4);
@@ -260,7 +260,7 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
       EXPECT_EQ(a[k].action, b[k].action);
     }
   } else {
-    go.scoring = "bfloat16";
+    go.scoring = Precision::kBFloat16;
     EXPECT_THROW(BuildGraph(*models, e, data, go, 1.0, 10.0, nullptr, nullptr), InputError);
   }
   // Some loop closures join frames that are truly one action apart (test-side ground truth).
@@ -309,7 +309,7 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   EXPECT_EQ(strict_summary.closure_edges, checked_summary.closure_edges - checked_summary.unregistered_kept);
   // Metric weights: a step forward weighs one action's median d_h, a turn nothing, a closure
   // within one trajectory its dead-reckoned (here: true) displacement in steps.
-  checked_options.weights = "metric";
+  checked_options.weights = EdgeWeights::kMetric;
   const auto metric = BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, nullptr);
   const double step = MedianStepDistance(e, data);
   int checked_weights = 0;
@@ -331,15 +331,18 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   EXPECT_LT(fs_.final_loss, fs_.first_loss);
   EXPECT_GT(fs_.samples, radius_summary.chain_edges);  // f† names the closures' actions too
   // train_fk.edges = chain: the chain edges with their recorded actions, nothing else.
-  fo.edges = "chain";
+  fo.edges = FkEdges::kChain;
   const auto chain_only = TrainForwardKinematics(dir, e, g, fo, false, nullptr);
   EXPECT_EQ(chain_only.samples, radius_summary.chain_edges);
   EXPECT_LT(chain_only.final_loss, chain_only.first_loss);
-  fo.edges = "closures";
-  std::string why;
-  EXPECT_FALSE(fo.IsValid(&why));
-  EXPECT_NE(why.find("train_fk.edges"), std::string::npos);
-  fo.edges = "graph";
+  try {
+    FkTrainOptions::FromConfig(Config::FromString("train_fk:\n  edges: closures\n", "c.yaml"));
+    ADD_FAILURE() << "train_fk.edges: closures was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("train_fk.edges"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("graph | chain"), std::string::npos) << e.what();
+  }
+  fo.edges = FkEdges::kGraph;
   GeodesicTrainOptions gopt;
   gopt.steps = 150;
   gopt.batch_size = 64;
@@ -348,20 +351,20 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   // p+ with bfloat16 matrix products trains as well, and does compute in bfloat16 (its
   // predictions differ from float32's); a CPU without AVX512-BF16 refuses it by name.
   std::vector<float> p_bf16(32), p_f32(32);
-  if (UseBFloat16("auto", "test")) {
-    gopt.precision = "bfloat16";
+  if (UseBFloat16(Precision::kAuto, "test")) {
+    gopt.precision = Precision::kBFloat16;
     const auto gb = TrainGeodesic(dir, e, g, gopt, false, nullptr);
     EXPECT_LT(gb[0].final_loss, 0.5 * gb[0].first_loss);
     Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_bf16.data());
   } else {
-    gopt.precision = "bfloat16";
+    gopt.precision = Precision::kBFloat16;
     EXPECT_THROW(TrainGeodesic(dir, e, g, gopt, false, nullptr), InputError);
   }
-  gopt.precision = "float32";
+  gopt.precision = Precision::kFloat32;
   const auto gs = TrainGeodesic(dir, e, g, gopt, false, nullptr);
   ASSERT_EQ(gs.size(), 1u);
   EXPECT_LT(gs[0].final_loss, 0.5 * gs[0].first_loss);
-  if (UseBFloat16("auto", "test")) {
+  if (UseBFloat16(Precision::kAuto, "test")) {
     Models::Load(dir)->Geodesic(0, e.row(0), e.row(32), 32, p_f32.data());
     float largest = 0;
     for (int k = 0; k < 32; ++k) largest = std::max(largest, std::abs(p_bf16[k] - p_f32[k]));
@@ -390,6 +393,7 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   TrainGeodesic(dir, e, g, gopt, false, nullptr);
   EXPECT_GT(mean_prediction(), 1.1 * plain_mean);
   gopt.motion_closure_factor = 0.5;
+  std::string why;
   EXPECT_FALSE(gopt.IsValid(&why));
   EXPECT_NE(why.find("motion_closure_factor"), std::string::npos);
   gopt.motion_closure_factor = 1.0;
@@ -892,7 +896,7 @@ TEST(Bundle, BadBundlesAreRejectedClearly) {
 
 TEST(TrainLocal, ResNet18EncoderTrainsAndLoads) {
   auto model = TinyModel();
-  model.encoder = "resnet18";
+  model.encoder = Encoder::kResNet18;
   auto o = TinyLocal(3);
   o.batch_size = 4;
   const auto data = DatasetReader::Open(DataPath());
@@ -900,7 +904,7 @@ TEST(TrainLocal, ResNet18EncoderTrainsAndLoads) {
   const auto s = TrainLocal(data, model, o, dir, "", false, nullptr);
   EXPECT_TRUE(std::isfinite(s.final_loss));
   const auto m = Models::Load(dir);
-  EXPECT_EQ(m->info().model.encoder, "resnet18");
+  EXPECT_EQ(m->info().model.encoder, Encoder::kResNet18);
   const auto x = m->Embed(data.ReadImage(0, 0, false), data.ReadImage(0, 0, true));
   EXPECT_EQ(x.size(), 16u);
 }

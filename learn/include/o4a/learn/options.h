@@ -10,8 +10,27 @@ class Config;
 
 namespace o4a::learn {
 
+// The choices of string-valued config keys; Name() gives the word a config writes, and
+// FromConfig rejects any other word, naming the key and the words it takes.
+enum class Encoder { kSmall, kResNet18 };               // model.encoder: small | resnet18
+enum class LrSchedule { kConstant, kCosine };           // train_local.lr_schedule: constant | cosine
+enum class Precision { kAuto, kFloat32, kBFloat16 };    // graph.scoring, train_geodesic.precision: auto | float32 | bfloat16
+enum class FkEdges { kGraph, kChain };                  // train_fk.edges: graph | chain
+enum class GraphCandidates { kRadius, kExhaustive };    // graph.candidates: radius | exhaustive
+enum class EdgeWeights { kLatent, kMetric };            // graph.weights: latent | metric
+const char* Name(Encoder e);
+const char* Name(LrSchedule s);
+const char* Name(Precision p);
+const char* Name(FkEdges e);
+const char* Name(GraphCandidates c);
+const char* Name(EdgeWeights w);
+// The encoder a word names (bundle.yaml's model.encoder); InputError naming `file` otherwise.
+Encoder ParseEncoder(const std::string& word, const std::string& file);
+// The candidates a word names (o4a graph build --candidates); InputError otherwise.
+GraphCandidates ParseGraphCandidates(const std::string& word, const std::string& option);
+
 struct ModelOptions {
-  std::string encoder = "small";  // "small" (CPU, 64×64) or "resnet18" (the paper's, 96×96)
+  Encoder encoder = Encoder::kSmall;  // small (CPU, 64×64) or resnet18 (the paper's, 96×96)
   int image_width = 64;
   int image_height = 64;
   int embedding_dim = 64;  // n; the authors used 256
@@ -31,7 +50,7 @@ struct LocalTrainOptions {
   double learning_rate = 5e-4;  // paper §IV-A (Adam)
   // constant (the paper) or cosine: from learning_rate down to 0 over the run, which gets
   // more out of a short CPU budget.
-  std::string lr_schedule = "constant";
+  LrSchedule lr_schedule = LrSchedule::kConstant;
   double margin_pos = 1.0;      // m+ (paper §IV-A)
   double margin_neg = 10.0;     // m- (paper §IV-A)
   double ce_weight = 1.0;
@@ -125,7 +144,7 @@ struct FkTrainOptions {
   double learning_rate = 5e-4;
   // graph: every edge with the action f† names (the paper's co-training); chain: the chain
   // edges with their recorded actions only — no f† label, none of the closures' wrong ones.
-  std::string edges = "graph";
+  FkEdges edges = FkEdges::kGraph;
   int checkpoint_every = 500;
   int log_every = 20;
   std::uint64_t seed = 0;
@@ -138,9 +157,9 @@ struct GeodesicTrainOptions {
   int steps = 3000;
   int batch_size = 512;
   double learning_rate = 5e-4;
-  // p+'s matrix products in bfloat16 ("auto": where the CPU has AVX512-BF16; "float32",
-  // "bfloat16"), with float32 weights, loss and optimiser.
-  std::string precision = "float32";
+  // p+'s matrix products in bfloat16 (auto: where the CPU has AVX512-BF16), with float32
+  // weights, loss and optimiser.
+  Precision precision = Precision::kFloat32;
   int sources = 64;          // Dijkstra sources held at once: memory O(N · sources)
   int resample_every = 250;  // steps between fresh sources
   // p+'s labels on the graph with its motion closures weighed this many times (o4a's addition;
@@ -165,14 +184,14 @@ struct GeodesicTrainOptions {
 };
 
 struct GraphBuildOptions {
-  std::string candidates = "radius";  // "radius" (k-d tree) or "exhaustive" (all ordered pairs)
+  GraphCandidates candidates = GraphCandidates::kRadius;  // radius (k-d tree) or exhaustive (all ordered pairs)
   // Latent radius for candidate pairs; <= 0 means m+ + (m- − m+) / 4 (see docs/LEARNING.md).
   double radius = 0.0;
   int batch_pairs = 65536;
-  // f†'s scoring: "float32", "bfloat16" (the hidden layers at about a third of the time on CPUs
-  // with AVX512-BF16; near ties scored again in float32, so the same graph), "auto" (bfloat16
+  // f†'s scoring: float32, bfloat16 (the hidden layers at about a third of the time on CPUs
+  // with AVX512-BF16; near ties scored again in float32, so the same graph), auto (bfloat16
   // where the CPU has it).
-  std::string scoring = "auto";
+  Precision scoring = Precision::kAuto;
   // Verifying f†'s closures against the actions (o4a's addition, docs/LEARNING.md; 0 keeps
   // every closure, the paper): drop closures that the trajectories' registration through the
   // closures (registration_support agreeing) puts more than odometry_check_m / _deg apart.
@@ -183,9 +202,9 @@ struct GraphBuildOptions {
   // Registrations that the trajectories registered to both sides contradict are dropped
   // (cycle consistency, registration.h), so their closures count as unregistered.
   bool cycle_check = false;
-  // Edge weights: "latent" d_h (the paper), or "metric" (needs the odometry check): metres
+  // Edge weights: latent d_h (the paper), or metric (needs the odometry check): metres
   // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
-  std::string weights = "latent";
+  EdgeWeights weights = EdgeWeights::kLatent;
   int threads = 0;
   bool IsValid(std::string* why) const;
   static GraphBuildOptions FromConfig(const Config& config);

@@ -2,6 +2,8 @@
 // libtorch runtime settings, behind a torch-free header.
 #include <string>
 
+#include "o4a/learn/options.h"
+
 namespace o4a::learn {
 
 std::string TorchVersion();
@@ -14,10 +16,10 @@ int TorchThreads();
 // BLAS threads for code whose time is one large GEMM at a time (the graph builder's scoring).
 // n <= 0 means all cores; a no-op when the BLAS is not OpenBLAS.
 void SetBlasThreads(int n);
-// "auto" (bfloat16 where the CPU has AVX512-BF16, where oneDNN's bfloat16 matrix products are
-// about 3× faster: `o4a_heads_bench` ik_pairs), "float32" or "bfloat16" (refused, naming `key`,
+// auto (bfloat16 where the CPU has AVX512-BF16, where oneDNN's bfloat16 matrix products are
+// about 3× faster: `o4a_heads_bench` ik_pairs), float32 or bfloat16 (refused, naming `key`,
 // on a CPU without it): whether to compute in bfloat16.
-bool UseBFloat16(const std::string& precision, const std::string& key);
+bool UseBFloat16(Precision precision, const std::string& key);
 // While alive and enabled, matrix products and convolutions run in bfloat16 (torch's CPU
 // autocast); weights, gradients and optimiser state stay float32.
 class BFloat16Autocast {
