@@ -4,6 +4,7 @@ add_library(o4a_core
   src/connectivity_graph.cc
   src/dataset.cc
   src/embeddings_file.cc
+  src/environment_slice.cc
   src/errors.cc
   src/graphml_reader.cc
   src/grid_topology.cc
