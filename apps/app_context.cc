@@ -5,6 +5,7 @@
 
 #include "o4a/analysis/topology_check.h"
 #include "o4a/core/errors.h"
+#include "o4a/learn/bundle.h"
 #include "o4a/sim/map_loader.h"
 
 #ifndef O4A_SOURCE_DIR
@@ -27,6 +28,19 @@ std::string ConfigsDir() {
 
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides) {
   Config c = Config::Load(path.empty() ? ConfigsDir() + "/demo.yaml" : path);
+  for (const auto& o : overrides) c.Set(o);
+  return c;
+}
+
+Config LoadBundleConfig(const std::string& bundle, const std::string& config_path,
+                        const std::vector<std::string>& overrides, const std::vector<std::string>& sections) {
+  Config c = config_path.empty()
+                 ? Config::FromString(learn::ReadBundleInfo(bundle).config_yaml, bundle + "/bundle.yaml")
+                 : LoadConfig(config_path, {});
+  if (!sections.empty()) {
+    const Config defaults = LoadConfig("", {});
+    for (const auto& section : sections) c.AddMissing(defaults, section);
+  }
   for (const auto& o : overrides) c.Set(o);
   return c;
 }

@@ -17,6 +17,12 @@ std::string ConfigsDir();
 // Loads `path` (default configs/demo.yaml) and applies every "key=value" of --set.
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides);
 
+// The config a command on a trained bundle runs with: the bundle's own (bundle.yaml), or
+// `config_path` when given; then the keys of `sections` it lacks, from configs/demo.yaml (bundles
+// trained before those sections existed); then every "key=value" of --set.
+Config LoadBundleConfig(const std::string& bundle, const std::string& config_path,
+                        const std::vector<std::string>& overrides, const std::vector<std::string>& sections = {});
+
 // --image-size N: square views of N pixels (0 keeps the config's size).
 void SetImageSize(Config* config, int size);
 

@@ -54,9 +54,7 @@ void AddGraphCommands(CLI::App& app) {
   build->add_option("--threads", args->threads, "Torch threads (default: all cores)");
   build->callback([args] {
     const auto models = learn::Models::Load(args->bundle);
-    Config config = args->config.empty() ? Config::FromString(models->info().config_yaml, args->bundle + "/bundle.yaml")
-                                         : LoadConfig(args->config, {});
-    for (const auto& s : args->set) config.Set(s);
+    const Config config = LoadBundleConfig(args->bundle, args->config, args->set);
     auto options = learn::GraphBuildOptions::FromConfig(config);
     if (!args->candidates.empty()) options.candidates = learn::ParseGraphCandidates(args->candidates, "--candidates");
     options.threads = args->threads;

@@ -81,15 +81,10 @@ struct MapSetup {
   std::vector<Pose2> frame_poses;  // the dataset's true poses of the environment (with --data): goal coverage
 };
 
-// The bundle's config, with the nav.* keys of configs/demo.yaml that it lacks (bundles
-// trained before the navigator existed), so --set nav.KEY works on every bundle.
-Config NavigationConfig(const NavigateRequest& args, const learn::Models& models) {
-  Config base = args.config.empty()
-                    ? Config::FromString(models.info().config_yaml, args.bundle + "/bundle.yaml")
-                    : LoadConfig(args.config, {});
-  base.AddMissing(LoadConfig("", {}), "nav");
-  for (const auto& s : args.set) base.Set(s);
-  return base;
+// The bundle's config (or --config), with the nav.* keys of configs/demo.yaml that it lacks
+// (bundles trained before the navigator existed), so --set nav.KEY works on every bundle.
+Config NavigationConfig(const NavigateRequest& args) {
+  return LoadBundleConfig(args.bundle, args.config, args.set, {"nav"});
 }
 
 std::vector<std::string> SplitMethods(const std::string& text) {
@@ -424,7 +419,7 @@ void RunNavigateEval(const NavigateRequest& request) {
   const std::vector<std::string> methods = SplitMethods(args->methods);
   learn::SetTorchThreads(1);  // episodes run in parallel instead
   std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
-  const Config base = NavigationConfig(*args, *models);
+  const Config base = NavigationConfig(*args);
   const int threads = ThreadsOrAllCores(args->threads);
   nav::EpisodeOptions eo;
   eo.max_steps = args->max_steps;
@@ -563,7 +558,7 @@ void AddNavigateCommands(CLI::App& app) {
     const MethodSpec& spec = FindMethod(args->method, "--method");
     learn::SetTorchThreads(1);
     std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
-    const Config base = NavigationConfig(*args, *models);
+    const Config base = NavigationConfig(*args);
     const std::string& method = args->method;
     std::vector<nav::TunedParameter> params;
     if (spec.family == MethodFamily::kGraphPlanner) {

@@ -97,19 +97,6 @@ void RunGeodesic(const TrainArgs& a, const Config& config, const std::string& bu
   for (const auto& s : all) std::cout << "train " << s.BriefReport() << "\n";
 }
 
-// The config a bundle was trained with, unless --config names another; `sections` that an
-// older bundle's config lacks keys of take them from configs/demo.yaml.
-Config BundleConfig(const TrainArgs& a, const std::vector<std::string>& sections = {}) {
-  Config config = a.config.empty() ? Config::FromString(learn::ReadBundleInfo(a.bundle).config_yaml, a.bundle + "/bundle.yaml")
-                                   : LoadConfig(a.config, {});
-  if (!sections.empty()) {
-    const Config defaults = LoadConfig("", {});
-    for (const auto& section : sections) config.AddMissing(defaults, section);
-  }
-  for (const auto& s : a.set) config.Set(s);
-  return config;
-}
-
 // bundle.yaml's step_distance: one action in d_h, measured on the training embeddings.
 void RecordStepDistance(const Config& config, const std::string& bundle, const Embeddings& e, const DatasetReader& data) {
   auto info = learn::ReadBundleInfo(bundle);
@@ -208,7 +195,7 @@ void AddTrainCommands(CLI::App& app) {
   ik->callback([args] {
     CheckDevice(args->device);
     // Bundles trained before train ik existed take its settings from configs/demo.yaml.
-    const Config config = BundleConfig(*args, {"train_ik"});
+    const Config config = LoadBundleConfig(args->bundle, args->config, args->set, {"train_ik"});
     const Embeddings e = ReadEmbeddings(args->embeddings);
     const auto data = DatasetReader::Open(args->data);
     RecordStepDistance(config, args->bundle, e, data);
@@ -225,7 +212,7 @@ void AddTrainCommands(CLI::App& app) {
     AddCommon(cmd, *args);
     cmd->callback([args, which] {
       CheckDevice(args->device);
-      const Config config = BundleConfig(*args);
+      const Config config = LoadBundleConfig(args->bundle, args->config, args->set);
       const Embeddings e = ReadEmbeddings(args->embeddings);
       const ConnectivityGraph g = ReadGraphH5(args->graph);
       if (which == "fk")
