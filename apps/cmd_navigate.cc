@@ -1,31 +1,29 @@
 // o4a navigate eval | calibrate: the paper's Table I on our maps, for O4A, its ablations and
 // the baselines, with every method's thresholds tunable by NLopt under the same budget.
 #include <CLI/CLI.hpp>
-#include <atomic>
 #include <fstream>
-#include <iterator>
 #include <iostream>
-#include <mutex>
+#include <iterator>
 #include <sstream>
-#include <thread>
 
 #include "app_context.h"
 #include "commands.h"
 #include "o4a/core/config.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/embeddings_file.h"
+#include "o4a/core/environment_slice.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/progress.h"
 #include "o4a/core/threads.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
-#include "o4a/navigator/baselines.h"
 #include "o4a/navigator/calibration.h"
 #include "o4a/navigator/evaluation.h"
+#include "o4a/navigator/evaluation_setup.h"
 #include "o4a/navigator/goal_coverage.h"
-#include "o4a/navigator/graph_attractor.h"
-#include "o4a/navigator/navigator.h"
+#include "o4a/navigator/methods.h"
 #include "o4a/sim/episode_sampler.h"
+#include "o4a/sim/simulator.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/plot_figure.h"
 #include "report_files.h"
@@ -35,50 +33,12 @@ namespace o4a::app {
 
 namespace {
 
-// The methods `o4a navigate` knows: one row each, so the name list, the graph they need and what
-// calibration tunes are read from one place.
-enum class MethodFamily {
-  kPotential,     // O4A's Algorithm 1 and its variants: stop threshold, repulsor radius and weight
-  kGraphPlanner,  // SPTM / ViNG: stop, reach and waypoint thresholds
-  kRandom,        // random walk with the oracle stop: nothing to tune
-  kOracle,        // ground-truth shortest path: nothing to tune
-};
-struct MethodSpec {
-  const char* name;
-  MethodFamily family;
-  bool reads_graph;  // needs graph.h5 and the nodes' embeddings at run time
-};
-constexpr MethodSpec kMethods[] = {
-    {"o4a", MethodFamily::kPotential, false},         {"random", MethodFamily::kRandom, false},
-    {"sptm", MethodFamily::kGraphPlanner, true},      {"ving", MethodFamily::kGraphPlanner, true},
-    {"no_repulsor", MethodFamily::kPotential, false}, {"no_attractor", MethodFamily::kPotential, false},
-    {"oracle", MethodFamily::kOracle, false},         {"o4a_graph", MethodFamily::kPotential, true},
-    {"ving_oracle", MethodFamily::kGraphPlanner, true},  // the paper's ViNG: the ground truth walks to the waypoints
-};
-
-std::string KnownMethods() {
-  std::string out;
-  for (const auto& m : kMethods) out += (out.empty() ? "" : ", ") + std::string(m.name);
-  return out;
-}
-
-const MethodSpec& FindMethod(const std::string& name, const std::string& option) {
-  for (const auto& m : kMethods)
-    if (name == m.name) return m;
-  throw InputError(option, name, "unknown method (known: " + KnownMethods() + ")");
-}
-
-bool NeedsGraph(const std::string& method) { return FindMethod(method, "--methods").reads_graph; }
 const std::vector<std::string> kBinNames = {"easy", "medium", "hard", "very_hard"};
 
-// Everything the methods of one map share.
+// One map's evaluation environment, with the simulator world its environments run in.
 struct MapSetup {
-  std::string map, env;
   std::unique_ptr<sim::World> world;
-  std::shared_ptr<const nav::LatentModel> latent;
-  std::shared_ptr<const nav::PlanGraph> plan;  // the environment's nodes only; built once for every episode
-  std::shared_ptr<const nav::AttractorGraph> attractor_graph;  // o4a_graph's
-  std::vector<Pose2> frame_poses;  // the dataset's true poses of the environment (with --data): goal coverage
+  nav::EvaluationEnvironment view;
 };
 
 // The bundle's config (or --config), with the nav.* keys of configs/demo.yaml that it lacks
@@ -87,75 +47,8 @@ Config NavigationConfig(const NavigateRequest& args) {
   return LoadBundleConfig(args.bundle, args.config, args.set, {"nav"});
 }
 
-std::vector<std::string> SplitMethods(const std::string& text) {
-  std::vector<std::string> out;
-  std::stringstream s(text);
-  std::string m;
-  while (std::getline(s, m, ','))
-    if (!m.empty()) out.push_back(FindMethod(m, "--methods").name);
-  if (out.empty()) throw InputError("--methods", "", "no method given");
-  return out;
-}
-
-// The keys `o4a navigate calibrate` tunes (for some method) and tuned.yaml may hold.
-const char* const kTunedKeys[] = {"nav.stop_threshold",          "nav.repulsor_radius",
-                                  "nav.repulsor_weight",         "nav.graph_stop_probability",
-                                  "nav.graph_reach_probability", "nav.graph_waypoint_hops"};
-
-// The config of one method: the base config plus its tuned keys (tuned.yaml: method → key → value).
-Config MethodConfig(const Config& base, const std::string& tuned_path, const std::string& method) {
-  Config c = base;
-  if (tuned_path.empty()) return c;
-  const Config tuned = Config::Load(tuned_path);
-  for (const std::string key : kTunedKeys) {
-    const std::string full = method + "." + key;
-    if (tuned.Has(full)) c.Override(key, std::to_string(tuned.GetDouble(full, 0.0)));
-  }
-  return c;
-}
-
-nav::GraphPolicyOptions GraphOptions(const Config& c, const std::string& method) {
-  nav::GraphPolicyOptions o;
-  o.weighted = method != "sptm";
-  o.oracle_controller = method == "ving_oracle";
-  o.waypoint_hops = static_cast<int>(std::lround(c.GetDouble("nav.graph_waypoint_hops", o.waypoint_hops)));
-  o.stop_probability = c.GetDouble("nav.graph_stop_probability", o.stop_probability);
-  o.reach_probability = c.GetDouble("nav.graph_reach_probability", o.reach_probability);
-  std::string why;
-  if (!o.IsValid(&why)) throw InputError(c.source(), "nav.graph_*", why);
-  return o;
-}
-
-// A potential method's navigator options: the config's, with the term its ablation leaves out off.
-nav::NavigatorOptions PotentialOptions(const std::string& method, const Config& c) {
-  nav::NavigatorOptions o = nav::NavigatorOptions::FromConfig(c);
-  if (method == "no_repulsor") o.repulsor = false;
-  if (method == "no_attractor") o.attractor = false;
-  return o;
-}
-
-std::unique_ptr<nav::Policy> MakePolicy(const std::string& method, const MapSetup& m, const Config& c,
-                                        std::uint64_t seed) {
-  const nav::NavigatorOptions o = PotentialOptions(method, c);
-  if (method == "o4a") return std::make_unique<nav::Navigator>(m.latent, o, "o4a");
-  if (method == "o4a_graph") {
-    if (!m.attractor_graph) throw InputError("--graph", "", "o4a_graph needs the connectivity graph and the embeddings");
-    return std::make_unique<nav::Navigator>(std::make_shared<nav::GraphAttractorModel>(m.latent, m.attractor_graph), o,
-                                            "o4a_graph");
-  }
-  if (method == "no_repulsor" || method == "no_attractor") return std::make_unique<nav::Navigator>(m.latent, o, method);
-  if (method == "random") return std::make_unique<nav::RandomPolicy>(seed, 1.0, o.collision);
-  nav::OraclePolicy::Options oracle;
-  oracle.forward_step_m = m.world->options().forward_step_m;
-  oracle.rotate_step_deg = m.world->options().rotate_step_deg;
-  oracle.collision = o.collision;
-  if (FindMethod(method, "--methods").family == MethodFamily::kGraphPlanner) {
-    if (!m.plan)
-      throw InputError("--graph", "", method + " needs the connectivity graph and the embeddings");
-    return std::make_unique<nav::GraphPolicy>(m.latent, m.plan, GraphOptions(c, method), o.collision, oracle);
-  }
-  return std::make_unique<nav::OraclePolicy>(oracle);
-}
+// tuned.yaml (method → key → value), or an empty config without --tuned.
+Config LoadTuned(const std::string& path) { return path.empty() ? Config() : Config::Load(path); }
 
 // The true poses of one environment's frames in the dataset of --data.
 std::vector<Pose2> DatasetPoses(const std::string& data_path, const std::string& env) {
@@ -182,36 +75,31 @@ std::vector<Point2> NodePositions(const std::vector<Pose2>& frames, const std::s
 
 MapSetup Setup(const std::string& map, const NavigateRequest& args,
                const std::shared_ptr<const learn::Models>& models, const Config& config,
-               const std::vector<std::string>& methods) {
+               const std::vector<nav::Method>& methods) {
   MapSetup m;
-  m.map = map;
-  m.world = MakeWorld(map, sim::SimulatorOptions::FromConfig(config));
-  m.env = !args.env.empty() ? args.env : m.world->map().name();  // the dataset's name for it
-  m.latent = nav::MakeModelsLatent(models, m.env);
-  if (!args.data.empty()) m.frame_poses = DatasetPoses(args.data, m.env);
-  if (std::none_of(methods.begin(), methods.end(), NeedsGraph)) return m;
+  const auto sim_options = sim::SimulatorOptions::FromConfig(config);
+  m.world = MakeWorld(map, sim_options);
+  nav::EvaluationEnvironment& v = m.view;
+  v.map = map;
+  v.env = !args.env.empty() ? args.env : m.world->map().name();  // the dataset's name for it
+  const sim::World* world = m.world.get();
+  v.make_environment = [world] { return std::make_unique<sim::Simulator>(*world); };
+  v.forward_step_m = world->options().forward_step_m;
+  v.rotate_step_deg = world->options().rotate_step_deg;
+  v.latent = nav::MakeModelsLatent(models, v.env);
+  if (!args.data.empty()) v.frame_poses = DatasetPoses(args.data, v.env);
+  if (!nav::ReadsGraph(methods)) return m;
   const std::string graph_path = args.graph.empty() ? args.bundle + "/graph.h5" : args.graph;
   const std::string emb_path = args.embeddings.empty() ? args.bundle + "/embeddings.h5" : args.embeddings;
   const ConnectivityGraph g = ReadGraphH5(graph_path);
   const Embeddings e = ReadEmbeddings(emb_path);
   if (g.num_nodes() != e.num) throw InputError(graph_path, "nodes", "does not match " + emb_path);
-  const auto it = std::find(e.env_names.begin(), e.env_names.end(), m.env);
-  if (it == e.env_names.end()) throw InputError(emb_path, "env", "has no environment '" + m.env + "'");
-  const std::size_t k = static_cast<std::size_t>(it - e.env_names.begin());
-  const std::int64_t first = e.env_offsets[k], last = e.env_offsets[k + 1];
-  std::vector<GraphEdge> edges;
-  for (const auto& ed : g.Edges())
-    if (ed.source >= first && ed.source < last && ed.target >= first && ed.target < last)
-      edges.push_back({static_cast<std::int32_t>(ed.source - first),
-                       static_cast<std::int32_t>(ed.target - first), ed.weight, ed.action, ed.chain});
-  const bool walks_to_nodes = std::find(methods.begin(), methods.end(), "ving_oracle") != methods.end();
-  m.plan = nav::MakePlanGraph(
-      std::make_shared<ConnectivityGraph>(static_cast<std::int32_t>(last - first), std::move(edges)),
-      std::vector<float>(e.values.begin() + first * e.dim, e.values.begin() + last * e.dim), static_cast<int>(e.dim),
-      walks_to_nodes ? NodePositions(m.frame_poses, args.data, m.env, last - first) : std::vector<Point2>{});
-  if (std::find(methods.begin(), methods.end(), "o4a_graph") != methods.end())  // the only one reading d_G
-    m.attractor_graph = nav::MakeAttractorGraph(m.plan, config.GetDouble("nav.graph_attractor_motion_factor", 1.0),
-                                                static_cast<int>(config.GetInt("nav.graph_attractor_neighbours", 1)));
+  const NodeRange nodes = EnvironmentRange(e, v.env, emb_path);
+  nav::AttachGraph(g, e, nodes,
+                   nav::Includes(methods, nav::Method::kVingOracle)
+                       ? NodePositions(v.frame_poses, args.data, v.env, nodes.size())
+                       : std::vector<Point2>{},
+                   methods, config, &v);
   return m;
 }
 
@@ -222,41 +110,6 @@ std::vector<nav::EpisodeSpec> Episodes(const sim::World& world, int per_bin, std
   std::vector<nav::EpisodeSpec> out;
   for (const auto& e : set.episodes) out.push_back({set.bins[e.bin].name, e.start, e.goal, e.geodesic_m});
   return out;
-}
-
-// Runs `episodes` with fresh policies in parallel (one simulator per worker), in order.
-std::vector<nav::EpisodeResult> RunAll(const MapSetup& m, const std::string& method, const Config& c,
-                                       const std::vector<nav::EpisodeSpec>& episodes,
-                                       const nav::EpisodeOptions& eo, int threads, std::uint64_t seed,
-                                       ProgressBar* bar, std::atomic<int>* done, std::atomic<int>* successes,
-                                       int total) {
-  std::vector<nav::EpisodeResult> results(episodes.size());
-  std::atomic<std::size_t> next{0};
-  std::atomic<int> method_done{0};  // this method's episodes: its running SR
-  std::mutex mutex;
-  std::exception_ptr failure;
-  auto worker = [&] {
-    try {
-      sim::Simulator env(*m.world);
-      for (std::size_t i; (i = next++) < episodes.size();) {
-        auto policy = MakePolicy(method, m, c, seed + i);
-        results[i] = nav::RunEpisode(env, *policy, episodes[i], eo);
-        const int d = ++*done, mine = ++method_done;
-        const int s = (*successes += static_cast<int>(results[i].metrics.success));
-        std::lock_guard<std::mutex> lock(mutex);
-        if (bar) bar->Update(d, total, method + " SR so far " + Fmt(static_cast<double>(s) / mine, 3));
-      }
-    } catch (...) {
-      std::lock_guard<std::mutex> lock(mutex);
-      if (!failure) failure = std::current_exception();
-      next = episodes.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < std::max(1, threads); ++t) pool.emplace_back(worker);
-  for (auto& t : pool) t.join();
-  if (failure) std::rethrow_exception(failure);
-  return results;
 }
 
 nlohmann::json SummaryJson(const nav::MetricSummary& s) {
@@ -416,10 +269,13 @@ std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::s
 
 void RunNavigateEval(const NavigateRequest& request) {
   const NavigateRequest* args = &request;
-  const std::vector<std::string> methods = SplitMethods(args->methods);
+  const std::vector<nav::Method> methods = nav::ParseMethods(args->methods, "--methods");
+  std::vector<std::string> names;  // the reports' keys
+  for (const auto m : methods) names.push_back(nav::MethodName(m));
   learn::SetTorchThreads(1);  // episodes run in parallel instead
   std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
   const Config base = NavigationConfig(*args);
+  const Config tuned = LoadTuned(args->tuned);
   const int threads = ThreadsOrAllCores(args->threads);
   nav::EpisodeOptions eo;
   eo.max_steps = args->max_steps;
@@ -435,33 +291,36 @@ void RunNavigateEval(const NavigateRequest& request) {
     const auto episodes = Episodes(*m.world, args->episodes_per_bin, args->seed);
     std::cerr << map << ": " << episodes.size() << " episodes per method\n";
     std::vector<int> coverage(episodes.size(), -1);  // frames of --data near each goal (-1: no --data)
-    if (!m.frame_poses.empty()) {
+    if (!m.view.frame_poses.empty()) {
       std::vector<Pose2> goals;
       for (const auto& e : episodes) goals.push_back(e.goal);
-      coverage = nav::CountCoveringFrames(m.frame_poses, goals, coverage_options);
+      coverage = nav::CountCoveringFrames(m.view.frame_poses, goals, coverage_options);
     }
     ProgressBar bar("navigate " + map, std::cerr, IsTerminal(std::cerr));
-    std::atomic<int> done{0};
+    int done = 0;  // episodes of the methods before this one
     const int total = static_cast<int>(episodes.size() * methods.size());
-    for (const auto& method : methods) {
-      std::atomic<int> successes{0};
-      const Config c = MethodConfig(base, args->tuned, method);
-      const auto results =
-          RunAll(m, method, c, episodes, eo, threads, args->seed, &bar, &done, &successes, total);
+    for (const auto method : methods) {
+      const std::string name = nav::MethodName(method);
+      const Config c = args->tuned.empty() ? base : nav::WithTuned(base, tuned, method);
+      const auto results = nav::RunEpisodes(
+          m.view, method, c, episodes, eo, threads, args->seed, [&](int mine, int successes) {
+            bar.Update(done + mine, total,
+                       name + " SR so far " + Fmt(static_cast<double>(successes) / mine, 3));
+          });
+      done += static_cast<int>(episodes.size());
       for (std::size_t i = 0; i < results.size(); ++i) {
         const auto& r = results[i];
         jsonl << EpisodeJson(r, map, coverage[i]).dump() << "\n";
-        by_method_bin[method][r.spec.bin].push_back(r.metrics);
-        by_method_bin[method]["overall"].push_back(r.metrics);
-        if (coverage[i] >= 0)
-          by_method_coverage[method][nav::CoverageBucket(coverage[i])].push_back(r.metrics);
+        by_method_bin[name][r.spec.bin].push_back(r.metrics);
+        by_method_bin[name]["overall"].push_back(r.metrics);
+        if (coverage[i] >= 0) by_method_coverage[name][nav::CoverageBucket(coverage[i])].push_back(r.metrics);
       }
     }
     bar.Finish();
   }
   jsonl.close();
   std::rename((args->out + "/episodes.jsonl.partial").c_str(), (args->out + "/episodes.jsonl").c_str());
-  for (const auto& method : methods)
+  for (const auto& method : names)
     for (const auto& [bin, metrics] : by_method_bin[method])
       report[method][bin] = SummaryJson(nav::Summarise(metrics));
   WriteJson(args->out + "/navigation_report.json", report);
@@ -470,7 +329,7 @@ void RunNavigateEval(const NavigateRequest& request) {
     coverage = {{"dataset", args->data},
                 {"radius_m", coverage_options.radius_m},
                 {"heading_deg", coverage_options.heading_deg}};
-    for (const auto& method : methods)
+    for (const auto& method : names)
       for (const auto& [bucket, metrics] : by_method_coverage[method])
         coverage["methods"][method][bucket] = SummaryJson(nav::Summarise(metrics));
     WriteJson(args->out + "/goal_coverage.json", coverage);
@@ -483,23 +342,23 @@ void RunNavigateEval(const NavigateRequest& request) {
      << "habitat-lab; CFT = share of episodes without a collision. Values are means ± 95 % confidence "
         "half-widths"
      << (args->tuned.empty() ? "" : "; thresholds from `" + args->tuned + "`") << ".\n\n"
-     << TableMarkdown(report, methods)
+     << TableMarkdown(report, names)
      << "\n## How the episodes end\n\nShares of each method's episodes (all bins; per bin in "
-        "`navigation_report.json`). A STOP 1–2 m away is a near miss of the stop rule, one further a look-alike of "
-        "the goal view; an episode out of steps that never came within 1 m is lost (thrashing, walled in or "
-        "wandering). Turns and FORWARD masked are shares of the decisions (masked: methods that score "
-        "candidates).\n\n"
-     << EndingsMarkdown(report, methods) << "\n![How the episodes end](navigation_endings.png)\n";
+        "`navigation_report.json`). A STOP 1–2 m away is a near miss of the stop rule, one further a "
+        "look-alike of the goal view; an episode out of steps that never came within 1 m is lost (thrashing, "
+        "walled in or wandering). Turns and FORWARD masked are shares of the decisions (masked: methods that "
+        "score candidates).\n\n"
+     << EndingsMarkdown(report, names) << "\n![How the episodes end](navigation_endings.png)\n";
   if (!coverage.is_null())
     md << "\n## Success by how well the data covers the goal\n\nGoals binned by the frames of `" << args->data
        << "` within " << coverage_options.radius_m << " m of the goal and " << coverage_options.heading_deg
        << "° of its heading — the views the models have seen of it (all methods, every metric: "
           "`goal_coverage.json`; per episode: `goal_coverage` in `episodes.jsonl`).\n\n"
-       << CoverageMarkdown(coverage, methods);
+       << CoverageMarkdown(coverage, names);
   md << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
-  viz::WritePng(EndingsFigure(report, methods), args->out + "/navigation_endings.png");
+  viz::WritePng(EndingsFigure(report, names), args->out + "/navigation_endings.png");
   WriteTextAtomically(args->out + "/navigation_report.md", md.str());
-  std::cout << TableMarkdown(report, methods) << "wrote " << args->out << "/navigation_report.md\n";
+  std::cout << TableMarkdown(report, names) << "wrote " << args->out << "/navigation_report.md\n";
 }
 
 void AddNavigateCommands(CLI::App& app) {
@@ -510,7 +369,8 @@ void AddNavigateCommands(CLI::App& app) {
   auto common = [&](CLI::App* c) {
     c->add_option("--bundle", args->bundle, "Model bundle (h, f†, f, p+ for each map)")->required();
     c->add_option("--map", args->maps, "Map(s) to navigate (built-in name or YAML; repeatable)")->required();
-    c->add_option("--env", args->env, "The bundle's environment name for the map (default: the map's own name)");
+    c->add_option("--env", args->env,
+                  "The bundle's environment name for the map (default: the map's own name)");
     c->add_option("--graph", args->graph, "graph.h5 for sptm, ving and o4a_graph (default: BUNDLE/graph.h5)");
     c->add_option("--embeddings", args->embeddings,
                   "embeddings.h5 of the graph's nodes (default: BUNDLE/embeddings.h5)");
@@ -528,10 +388,11 @@ void AddNavigateCommands(CLI::App& app) {
   auto* eval = nav_cmd->add_subcommand(
       "eval", "Table I: SR, SSR, SPL, soft-SPL, DTG, collisions, CFT per method and bin");
   common(eval);
-  eval->add_option("--methods", args->methods,
-                   "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph (O4A with "
-                   "the attractor read off the graph: o4a's variant, not the paper's graph-free O4A),ving_oracle "
-                   "(ViNG as the paper ran it: the ground truth walks between its waypoints; needs --data)")
+  eval->add_option(
+          "--methods", args->methods,
+          "Comma-separated: o4a,random,sptm,ving,no_repulsor,no_attractor,oracle,o4a_graph (O4A with "
+          "the attractor read off the graph: o4a's variant, not the paper's graph-free O4A),ving_oracle "
+          "(ViNG as the paper ran it: the ground truth walks between its waypoints; needs --data)")
       ->capture_default_str();
   eval->add_option("--seed", args->seed, "Episode seed (keep it apart from calibration's)")
       ->capture_default_str();
@@ -545,7 +406,8 @@ void AddNavigateCommands(CLI::App& app) {
       "calibrate",
       "Tune a method's thresholds on validation episodes with NLopt (BOBYQA), maximising mean SPL");
   common(cal);
-  cal->add_option("--method", args->method, "o4a, no_repulsor, no_attractor, o4a_graph, sptm, ving or ving_oracle")
+  cal->add_option("--method", args->method,
+                  "o4a, no_repulsor, no_attractor, o4a_graph, sptm, ving or ving_oracle")
       ->capture_default_str();
   cal->add_option("--budget", args->budget,
                   "Evaluations of the objective (each one runs every validation episode)")
@@ -555,28 +417,12 @@ void AddNavigateCommands(CLI::App& app) {
       ->required();
   cal->callback([args] {
     if (args->seed == 1000) args->seed = 2000;
-    const MethodSpec& spec = FindMethod(args->method, "--method");
+    const nav::Method method = nav::ParseMethod(args->method, "--method");
     learn::SetTorchThreads(1);
     std::shared_ptr<const learn::Models> models = learn::Models::Load(args->bundle);
     const Config base = NavigationConfig(*args);
-    const std::string& method = args->method;
-    std::vector<nav::TunedParameter> params;
-    if (spec.family == MethodFamily::kGraphPlanner) {
-      const auto o = GraphOptions(base, method);
-      params = {{"nav.graph_stop_probability", 0.1, 0.99, o.stop_probability},
-                {"nav.graph_waypoint_hops", 1, 8, static_cast<double>(o.waypoint_hops)}};
-      // The oracle controller walks to its waypoints without asking f† whether they are reachable.
-      if (!o.oracle_controller) params.push_back({"nav.graph_reach_probability", 0.5, 0.99, o.reach_probability});
-    } else if (spec.family == MethodFamily::kPotential) {
-      const auto o = PotentialOptions(method, base);
-      params = {{"nav.stop_threshold", 0.5, 10.0, o.stop_threshold},
-                {"nav.repulsor_radius", 0.5, 6.0, o.repulsor_radius}};
-      // With both terms on, their balance matters as well (the house's SR on seed 2000: 0.88 at
-      // weight 1, 0.94 at 2); with one term off, the weight only scales the potential.
-      if (o.attractor && o.repulsor) params.push_back({"nav.repulsor_weight", 0.25, 5.0, o.repulsor_weight});
-    } else {
-      throw InputError("--method", method, "has no thresholds to tune");
-    }
+    const std::vector<nav::TunedParameter> params = nav::CalibrationParameters(method, base);
+    if (params.empty()) throw InputError("--method", args->method, "has no thresholds to tune");
     const int threads = ThreadsOrAllCores(args->threads);
     std::vector<MapSetup> setups;
     std::vector<std::vector<nav::EpisodeSpec>> episodes;
@@ -587,16 +433,15 @@ void AddNavigateCommands(CLI::App& app) {
     nav::EpisodeOptions eo;
     eo.max_steps = args->max_steps;
     eo.keep_trace = false;
-    ProgressBar bar("calibrate " + method, std::cerr, IsTerminal(std::cerr));
+    ProgressBar bar("calibrate " + args->method, std::cerr, IsTerminal(std::cerr));
     int evaluation = 0;
     const auto objective = [&](const std::vector<double>& v) {
       Config c = base;
       for (std::size_t i = 0; i < params.size(); ++i) c.Override(params[i].key, std::to_string(v[i]));
       std::vector<nav::EpisodeMetrics> all;
       for (std::size_t k = 0; k < setups.size(); ++k) {
-        std::atomic<int> done{0}, successes{0};
-        for (const auto& r : RunAll(setups[k], method, c, episodes[k], eo, threads, args->seed, nullptr,
-                                    &done, &successes, static_cast<int>(episodes[k].size())))
+        for (const auto& r :
+             nav::RunEpisodes(setups[k].view, method, c, episodes[k], eo, threads, args->seed))
           all.push_back(r.metrics);
       }
       const double spl = nav::Summarise(all).spl.mean;
@@ -609,11 +454,11 @@ void AddNavigateCommands(CLI::App& app) {
     std::map<std::string, std::map<std::string, double>> tuned;
     if (std::ifstream(args->out).good()) {
       const Config old = Config::Load(args->out);
-      for (const auto& m : kMethods)
-        for (const std::string key : kTunedKeys)
+      for (const auto& m : nav::Methods())
+        for (const std::string& key : nav::TunedKeys())
           if (old.Has(m.name + ("." + key))) tuned[m.name][key] = old.GetDouble(m.name + ("." + key), 0.0);
     }
-    for (std::size_t i = 0; i < params.size(); ++i) tuned[method][params[i].key] = result.best[i];
+    for (std::size_t i = 0; i < params.size(); ++i) tuned[args->method][params[i].key] = result.best[i];
     std::ostringstream yaml;
     yaml << "# o4a navigate calibrate: thresholds per method (mean SPL on validation episodes, seed "
          << args->seed << ")\n";
