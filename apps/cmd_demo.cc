@@ -18,6 +18,7 @@
 #include "o4a/core/rng.h"
 #include "o4a/learn/models.h"
 #include "o4a/navigator/goal_coverage.h"
+#include "o4a/navigator/latent_model.h"
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
@@ -178,7 +179,7 @@ void RunDemo(const DemoArgs& a) {
 
   log.Begin("train h + f†, embed, refine f†, graph, train f, train p+");
   RunTrainingStages(data, config, bundle, a.threads, /*keep_completed=*/true);
-  const auto models = learn::Models::Load(bundle);
+  const std::shared_ptr<const learn::Models> models = learn::Models::Load(bundle);
   log.End("training", "bundle " + bundle);
 
   log.Begin("graph audit");
@@ -257,11 +258,11 @@ void RunDemo(const DemoArgs& a) {
   if (shown) {
     viz::WritePng(EpisodeStrip(*world, *shown, 8), figures + "/episode_views.png");
     PotentialOptions po;
-    const auto nav_options = nav::NavigatorOptions::FromConfig(config);
-    po.repulsor_radius = nav_options.repulsor_radius * nav_options.DistanceScale(models->info().step_distance);
     if (a.quick) po.cell_m = 0.5, po.headings = 4;
-    viz::WritePng(PotentialFieldsFigure(*world, *models, models->GeodesicIndex(world->map().name()), *shown, po),
-                  figures + "/potential_fields.png");
+    const auto latent = nav::MakeModelsLatent(models, world->map().name());
+    viz::WritePng(
+        PotentialFieldsFigure(*world, *latent, nav::NavigatorOptions::FromConfig(config), *shown, po),
+        figures + "/potential_fields.png");
   }
   log.End("figures", "learning curves, episodes, views along an episode, potential fields");
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -10,6 +11,7 @@
 
 #include "app_context.h"
 #include "o4a/core/errors.h"
+#include "o4a/navigator/potential.h"
 #include "o4a/viz/colormap.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/plot_figure.h"
@@ -129,22 +131,24 @@ Image EpisodeStrip(const sim::World& world, const EpisodeRecord& e, int frames) 
   return viz::Upscale(viz::HStack(views, 3), 2);
 }
 
-Image PotentialFieldsFigure(const sim::World& world, const learn::Models& models, int env, const EpisodeRecord& e,
+Image PotentialFieldsFigure(const sim::World& world, const nav::LatentModel& model,
+                            const nav::NavigatorOptions& navigator, const EpisodeRecord& e,
                             const PotentialOptions& o) {
   sim::Simulator sim(world);
-  const int dim = models.dim();
-  auto embed = [&](const std::vector<Pose2>& poses) {
-    std::vector<float> out(poses.size() * dim);
-    for (std::size_t i = 0; i < poses.size(); ++i) {
-      sim.Teleport(poses[i]);
-      const Observation obs = sim.Observe();
-      const auto x = models.Embed(obs.front, obs.back);
-      std::copy(x.begin(), x.end(), out.begin() + static_cast<std::ptrdiff_t>(i * dim));
-    }
-    return out;
+  const int dim = model.dim();
+  auto embed = [&](const Pose2& pose) {
+    sim.Teleport(pose);
+    const Observation obs = sim.Observe();
+    return model.Embed(obs.front, obs.back);
   };
-  const std::vector<float> goal = embed({e.goal});
-  const std::vector<float> visited = embed(e.poses);
+  const nav::Embedding goal = embed(e.goal);
+  std::deque<nav::Embedding> buffer;  // B at the end of the episode: its last |B| visited states
+  for (const auto& p : e.poses) {
+    buffer.push_back(embed(p));
+    while (static_cast<int>(buffer.size()) > navigator.buffer_size) buffer.pop_front();
+  }
+  const double repulsor_radius = navigator.repulsor_radius * navigator.DistanceScale(model.StepDistance());
+  const auto terms = nav::MakePotentialTerms(model, goal, buffer, repulsor_radius, navigator);
   const auto& space = world.space();
   const GridGeometry& g = space.geometry;
   struct Cell {
@@ -155,31 +159,29 @@ Image PotentialFieldsFigure(const sim::World& world, const learn::Models& models
   for (double y = g.origin.y + 0.5 * o.cell_m; y < g.origin.y + g.height * g.resolution; y += o.cell_m)
     for (double x = g.origin.x + 0.5 * o.cell_m; x < g.origin.x + g.width * g.resolution; x += o.cell_m) {
       if (!space.IsNavigable(Point2{x, y})) continue;
-      std::vector<Pose2> poses;
-      for (int h = 0; h < o.headings; ++h) poses.push_back({x, y, 2 * kPi * h / o.headings});
-      const std::vector<float> xs = embed(poses);
-      std::vector<float> goals(xs.size());
-      for (int h = 0; h < o.headings; ++h) std::copy(goal.begin(), goal.end(), goals.begin() + h * dim);
-      std::vector<float> attr(static_cast<std::size_t>(o.headings));
-      models.Geodesic(env, xs.data(), goals.data(), o.headings, attr.data());
-      Cell best{{x, y}, 0, 0, std::numeric_limits<double>::infinity()};
+      nav::CandidateBatch batch;  // one candidate per heading, none masked
+      batch.dim = dim;
       for (int h = 0; h < o.headings; ++h) {
-        double rep = 0;
-        for (std::size_t b = 0; b < e.poses.size(); ++b) {
-          double d2 = 0;
-          for (int k = 0; k < dim; ++k) {
-            const double d = xs[h * dim + k] - visited[b * dim + k];
-            d2 += d * d;
-          }
-          rep += std::max(0.0, o.repulsor_radius - std::sqrt(d2));
-        }
-        if (attr[h] + rep < best.total) best = {{x, y}, attr[h], rep, attr[h] + rep};
+        const nav::Embedding xh = embed({x, y, 2 * kPi * h / o.headings});
+        batch.actions.push_back(Action::kForward);
+        batch.collides.push_back(false);
+        batch.next.insert(batch.next.end(), xh.begin(), xh.end());
       }
+      Cell best{{x, y}, 0, 0, std::numeric_limits<double>::infinity()};
+      for (const auto& s : nav::ScoreCandidates(terms, batch))
+        if (s.total < best.total) best = {{x, y}, s.attractor, s.repulsor, s.total};
       cells.push_back(best);
     }
   if (cells.empty()) throw InputError("potential fields", "", "no navigable cell");
   std::vector<Image> panels;
-  const char* titles[3] = {"attractor p+(x, x_g)", "repulsors of the episode", "potential P = p+ + p-"};
+  std::string total_title = "potential P = p+ + p-";
+  if (navigator.attractor_weight != 1.0 || navigator.repulsor_weight != 1.0) {
+    char text[96];
+    std::snprintf(text, sizeof text, "potential P = %.3g p+ + %.3g p-", navigator.attractor_weight,
+                  navigator.repulsor_weight);
+    total_title = text;
+  }
+  const std::string titles[3] = {"attractor p+(x, x_g)", "repulsors of the episode", total_title};
   for (int which = 0; which < 3; ++which) {
     std::vector<double> v;
     for (const auto& c : cells) v.push_back(which == 0 ? c.attractor : which == 1 ? c.repulsor : c.total);

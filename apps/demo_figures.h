@@ -6,7 +6,8 @@
 #include <vector>
 
 #include "o4a/core/observation.h"
-#include "o4a/learn/models.h"
+#include "o4a/navigator/latent_model.h"
+#include "o4a/navigator/navigator.h"
 #include "o4a/sim/simulator.h"
 
 namespace o4a::app {
@@ -34,11 +35,13 @@ Image EpisodeStrip(const sim::World& world, const EpisodeRecord& episode, int fr
 struct PotentialOptions {
   double cell_m = 0.3;  // grid of the heatmap
   int headings = 8;     // embeddings tried per cell; the one with the lowest total potential is shown
-  double repulsor_radius = 2.5;
 };
-// Fig. 3: p+ to the episode's goal, the repulsors of its visited states, and their sum, at
-// every free cell, side by side.
-Image PotentialFieldsFigure(const sim::World& world, const learn::Models& models, int geodesic_index,
-                            const EpisodeRecord& episode, const PotentialOptions& options);
+// Fig. 3: p+ to the episode's goal, the repulsors of its visited states, and the potential
+// the navigator minimises, at every free cell, side by side. Scored by the navigator's own
+// terms with `navigator`'s weights and m_r, the buffer holding the episode's last |B| visited
+// states.
+Image PotentialFieldsFigure(const sim::World& world, const nav::LatentModel& model,
+                            const nav::NavigatorOptions& navigator, const EpisodeRecord& episode,
+                            const PotentialOptions& options);
 
 }  // namespace o4a::app

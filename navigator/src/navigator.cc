@@ -71,6 +71,19 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
   return o;
 }
 
+std::vector<std::unique_ptr<PotentialTerm>> MakePotentialTerms(const LatentModel& model,
+                                                               const Embedding& goal,
+                                                               const std::deque<Embedding>& buffer,
+                                                               double repulsor_radius,
+                                                               const NavigatorOptions& options) {
+  std::vector<std::unique_ptr<PotentialTerm>> terms;
+  terms.push_back(std::make_unique<CollisionMaskTerm>(true));
+  terms.push_back(std::make_unique<AttractorTerm>(model, goal, options.attractor_weight, options.attractor));
+  terms.push_back(
+      std::make_unique<RepulsorTerm>(buffer, repulsor_radius, options.repulsor_weight, options.repulsor));
+  return terms;
+}
+
 Navigator::Navigator(std::shared_ptr<const LatentModel> model, NavigatorOptions options, std::string name)
     : model_(std::move(model)), options_(options), name_(std::move(name)), collision_(options.collision) {
   std::string why;
@@ -79,10 +92,7 @@ Navigator::Navigator(std::shared_ptr<const LatentModel> model, NavigatorOptions 
   repulsor_radius_ = options_.repulsor_radius * unit;
   stop_threshold_ = options_.stop_threshold * unit;
   stop_descent_margin_ = options_.stop_descent_margin * unit;
-  terms_.push_back(std::make_unique<CollisionMaskTerm>(true));
-  terms_.push_back(std::make_unique<AttractorTerm>(*model_, goal_, options_.attractor_weight, options_.attractor));
-  terms_.push_back(
-      std::make_unique<RepulsorTerm>(buffer_, repulsor_radius_, options_.repulsor_weight, options_.repulsor));
+  terms_ = MakePotentialTerms(*model_, goal_, buffer_, repulsor_radius_, options_);
 }
 
 void Navigator::ResetWithGoalEmbedding(const Embedding& goal) {
@@ -191,25 +201,7 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   }
   // Algorithm 1 keeps the current state in B while scoring (B starts as {x_0}).
   if (!options_.buffer_predicted) Remember(x);
-  d.candidates.resize(batch.actions.size());
-  for (std::size_t k = 0; k < batch.actions.size(); ++k) {
-    d.candidates[k].action = batch.actions[k];
-    d.candidates[k].collides = batch.collides[k];
-  }
-  std::vector<double> scores;
-  for (const auto& term : terms_) {
-    if (!term->enabled()) continue;
-    term->Score(batch, &scores);
-    for (std::size_t k = 0; k < scores.size(); ++k) {
-      const double s = scores[k];
-      if (std::isnan(s) || (std::isinf(s) && term->name() != "collision_mask"))
-        throw NumericalError("the " + term->name() + " term is " + std::to_string(s) + " for " +
-                             std::string(ActionName(batch.actions[k])));
-      if (term->name() == "attractor") d.candidates[k].attractor = s;
-      if (term->name() == "repulsor") d.candidates[k].repulsor = s;
-      d.candidates[k].total += term->weight() * s;
-    }
-  }
+  d.candidates = ScoreCandidates(terms_, batch);
   std::size_t best = batch.actions.size();
   for (std::size_t k = 0; k < batch.actions.size(); ++k)
     if (std::isfinite(d.candidates[k].total) && (best == batch.actions.size() || d.candidates[k].total < d.candidates[best].total))

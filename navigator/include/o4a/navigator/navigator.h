@@ -6,6 +6,7 @@
 #include <deque>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "o4a/core/collision_checker.h"
 #include "o4a/navigator/latent_model.h"
@@ -49,6 +50,15 @@ struct NavigatorOptions {
   // nav.* keys of the config (configs/demo.yaml); InputError on bad values.
   static NavigatorOptions FromConfig(const Config& config);
 };
+
+// The potential's terms as the navigator weighs them (Eq. 5): the collision mask, p+ to `goal`
+// and the repulsors around `buffer` with radius m_r in d_h (after distance_unit). The terms
+// read `goal` and `buffer` when they score, so both must outlive them.
+std::vector<std::unique_ptr<PotentialTerm>> MakePotentialTerms(const LatentModel& model,
+                                                               const Embedding& goal,
+                                                               const std::deque<Embedding>& buffer,
+                                                               double repulsor_radius,
+                                                               const NavigatorOptions& options);
 
 class Navigator : public Policy {
  public:

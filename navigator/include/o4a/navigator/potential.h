@@ -9,6 +9,7 @@
 
 #include "o4a/core/pose.h"
 #include "o4a/navigator/latent_model.h"
+#include "o4a/navigator/policy.h"
 
 namespace o4a::nav {
 
@@ -68,6 +69,12 @@ class CollisionMaskTerm : public PotentialTerm {
   explicit CollisionMaskTerm(bool enabled) : PotentialTerm("collision_mask", 1.0, enabled) {}
   void Score(const CandidateBatch& batch, std::vector<double>* scores) const override;
 };
+
+// Every candidate of `batch` scored by the enabled terms: the raw attractor and repulsor, and
+// the weighted sum (+inf where masked). NumericalError when a term is NaN, or infinite other
+// than the mask.
+std::vector<CandidateScore> ScoreCandidates(const std::vector<std::unique_ptr<PotentialTerm>>& terms,
+                                            const CandidateBatch& batch);
 
 double LatentDistance(const float* a, const float* b, int dim);
 
