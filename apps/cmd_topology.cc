@@ -17,6 +17,7 @@
 #include "o4a/analysis/topology_check.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/embeddings_file.h"
+#include "o4a/core/environment_slice.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/models.h"
 #include "o4a/sim/occupancy_map.h"
@@ -144,12 +145,14 @@ void RunTopology(const TopologyRequest& request) {
     throw InputError(args->embeddings, "embeddings",
                      "has " + std::to_string(e.num) + " rows but " + args->data + " has " +
                          std::to_string(data.TotalFrames()) + " frames");
-  const std::int64_t first = data.GlobalOffset(env), count = data.NumFrames(env);
+  const NodeRange frames = EnvironmentRange(data, env);  // the embeddings' rows are the dataset's frames
+  const std::int64_t first = frames.begin, count = frames.size();
   const std::vector<Pose2> poses = data.GroundTruthPoses(env);
   PointTable h;
   h.rows = count;
   h.cols = static_cast<int>(e.dim);
-  h.values.assign(e.values.begin() + first * e.dim, e.values.begin() + (first + count) * e.dim);
+  const std::vector<float> rows = SliceRows(e, frames);
+  h.values.assign(rows.begin(), rows.end());
   PointTable positions;
   positions.rows = count;
   positions.cols = 2;
@@ -170,8 +173,7 @@ void RunTopology(const TopologyRequest& request) {
     std::shuffle(edges.begin(), edges.end(), rng);
     for (const auto& ed : edges) {
       if (graph_lines.size() >= 4000) break;
-      if (ed.source < first || ed.source >= first + count || ed.target < first || ed.target >= first + count)
-        continue;
+      if (!frames.Contains(ed.source) || !frames.Contains(ed.target)) continue;
       graph_lines.push_back({poses[ed.source - first].position(), poses[ed.target - first].position(),
                              ed.chain ? viz::Rgb{150, 150, 150} : viz::Rgb{220, 40, 40}, 1});
     }
@@ -219,7 +221,7 @@ void RunTopology(const TopologyRequest& request) {
     code.rows = count;
     code.cols = models->code_dim();
     std::vector<float> out(static_cast<std::size_t>(count) * code.cols);
-    models->GeodesicCode(g_index, e.values.data() + first * e.dim, static_cast<int>(count), out.data());
+    models->GeodesicCode(g_index, rows.data(), static_cast<int>(count), out.data());
     code.values.assign(out.begin(), out.end());
     pca_g = analysis::Pca(code, 2);
     fig4.push_back(ScatterFigure(pca_g.projected, all_colours, "PCA of g(x), the geodesic regressor's code",
