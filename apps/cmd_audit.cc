@@ -1,7 +1,6 @@
 // o4a audit graph: the graph-quality audit report of a connectivity graph against GT poses.
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <random>
 #include <sstream>
 
 #include "analysis_figures.h"
@@ -47,16 +46,19 @@ nlohmann::json DistributionJson(const analysis::Distribution& d) {
           {"mean", Number(d.mean)}};
 }
 
-Image DistortionFigure(const analysis::GraphAudit& a, const std::vector<std::pair<double, double>>& sample) {
+// The audit's own sampled pairs, so the picture shows what its numbers are over.
+Image DistortionFigure(const analysis::GraphAudit& a) {
   viz::PlotInput in;
   in.title = "Shortest-path distortion: graph distance vs true distance";
   in.notes = {"Spearman rho " + Fmt(a.spearman, 3) + " over " + std::to_string(a.distortion_pairs) +
               " pairs; fit d_G = " + Fmt(a.fit_slope, 3) + " d + " + Fmt(a.fit_intercept, 3)};
   in.x_label = a.geodesic_from_map ? "true geodesic distance (m)" : "straight-line distance (m)";
   in.y_label = "graph distance d_G (sum of d_h)";
-  for (const auto& [t, g] : sample) in.points.push_back({t, g, {40, 90, 200}, 2});
   double top = 0;
-  for (const auto& s : sample) top = std::max(top, s.first);
+  for (const auto& p : a.distortion_sample) {
+    in.points.push_back({p.true_distance, p.graph_distance, {40, 90, 200}, 2});
+    top = std::max(top, p.true_distance);
+  }
   in.series.push_back(
       {{0, top}, {a.fit_intercept, a.fit_intercept + a.fit_slope * top}, {210, 40, 40}, 2, false});
   in.legend = {{"sampled pairs", {40, 90, 200}}, {"least-squares affine fit", {210, 40, 40}}};
@@ -104,24 +106,7 @@ void RunAuditGraph(const AuditRequest& request) {
                                  std::to_string(a.num_edges) + " edges)",
                              map_note}),
                 dir + "/graph.png");
-  {
-    std::vector<std::pair<double, double>> sample;  // re-sample for the picture
-    std::mt19937 rng(args->options.seed);
-    std::uniform_int_distribution<std::int32_t> pick(0, g.num_nodes() - 1);
-    for (int s = 0; s < 16; ++s) {
-      const std::int32_t src = pick(rng);
-      const auto d = g.Dijkstra(src);
-      for (int k = 0; k < 200; ++k) {
-        const std::int32_t dst = pick(rng);
-        if (truth.env[dst] != truth.env[src] || !std::isfinite(d[dst])) continue;
-        const Point2 p = truth.poses[src].position(), q = truth.poses[dst].position();
-        const double t = geodesic ? geodesic(truth.env[src], q, p, std::numeric_limits<double>::infinity())
-                                  : Distance(p, q);
-        if (std::isfinite(t)) sample.push_back({t, d[dst]});
-      }
-    }
-    viz::WritePng(DistortionFigure(a, sample), dir + "/distortion.png");
-  }
+  viz::WritePng(DistortionFigure(a), dir + "/distortion.png");
   std::vector<std::string> pair_images;
   for (int k = 0; k < std::min<int>(args->image_pairs, static_cast<int>(a.worst_edges.size())); ++k) {
     const auto& e = a.worst_edges[k];

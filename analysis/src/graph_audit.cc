@@ -275,17 +275,19 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
       g->push_back(p.graph_distance);
     }
   };
-  std::vector<DistortionPair> pairs = sample_distortion(graph, &out.unreachable_pairs);
-  out.distortion_pairs = static_cast<std::int64_t>(pairs.size());
-  if (pairs.size() >= 3) {
+  out.distortion_sample = sample_distortion(graph, &out.unreachable_pairs);
+  out.distortion_pairs = static_cast<std::int64_t>(out.distortion_sample.size());
+  if (out.distortion_sample.size() >= 3) {
     std::vector<double> t, g;
-    columns(pairs, &t, &g);
+    columns(out.distortion_sample, &t, &g);
     out.spearman = SpearmanRho(g, t);
     const AffineFit fit = FitAffine(t, g);
     out.fit_slope = fit.slope;
     out.fit_intercept = fit.intercept;
     out.fit_rms = fit.rms_residual;
-    for (auto& p : pairs) p.residual = p.graph_distance - (fit.slope * p.true_distance + fit.intercept);
+    for (auto& p : out.distortion_sample)
+      p.residual = p.graph_distance - (fit.slope * p.true_distance + fit.intercept);
+    std::vector<DistortionPair> pairs = out.distortion_sample;
     std::sort(pairs.begin(), pairs.end(),
               [](const DistortionPair& a, const DistortionPair& b) { return std::abs(a.residual) > std::abs(b.residual); });
     pairs.resize(std::min<std::size_t>(pairs.size(), static_cast<std::size_t>(options.worst_listed)));

@@ -1,6 +1,7 @@
 // The graph audit on hand-made graphs: classes, a planted wormhole, precision and recall.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "o4a/analysis/graph_audit.h"
@@ -87,6 +88,22 @@ TEST(GraphAudit, ShortestPathDistortionSeesTheWormhole) {
   // Without its wormhole edges the broken graph is the clean one: the same ρ on the same pairs.
   EXPECT_DOUBLE_EQ(broken.spearman_without_false_edges, clean.spearman);
   EXPECT_DOUBLE_EQ(clean.spearman_without_false_edges, clean.spearman);
+}
+
+TEST(GraphAudit, TheDistortionSampleIsThePairsItsNumbersAreOver) {
+  UCorridor u;
+  std::vector<GraphEdge> both = u.chain;
+  for (int i = 0; i + 1 < 40; ++i) both.push_back({i + 1, i, 1.0f, 1, true});
+  both.push_back({3, 36, 0.3f, 0, false});
+  const GraphAudit a = AuditGraph(ConnectivityGraph(41, both), u.truth, u.geodesic, GraphAuditOptions{});
+  ASSERT_EQ(static_cast<std::int64_t>(a.distortion_sample.size()), a.distortion_pairs);
+  ASSERT_FALSE(a.worst_pairs.empty());
+  double largest = 0;
+  for (const auto& p : a.distortion_sample) {
+    EXPECT_NEAR(p.residual, p.graph_distance - (a.fit_slope * p.true_distance + a.fit_intercept), 1e-9);
+    largest = std::max(largest, std::abs(p.residual));
+  }
+  EXPECT_DOUBLE_EQ(std::abs(a.worst_pairs[0].residual), largest);
 }
 
 TEST(GraphAudit, StructureOfAGraphWithTwoCyclesAndAnIsolatedNode) {

@@ -88,6 +88,7 @@ struct GraphAudit {
   // The same with the spurious and wormhole edges removed (by ground truth): what they cost.
   double spearman_without_false_edges = 0.0;
   double fit_slope = 0.0, fit_intercept = 0.0, fit_rms = 0.0;
+  std::vector<DistortionPair> distortion_sample;  // every pair the numbers above are over, as sampled
   std::vector<DistortionPair> worst_pairs;   // largest |residual| first
   std::vector<AuditedEdge> worst_edges;      // wormholes then spurious, farthest first
   std::vector<AuditedEdge> edges;            // every edge, in graph order
