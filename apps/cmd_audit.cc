@@ -9,6 +9,7 @@
 #include "o4a/analysis/graph_audit.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/errors.h"
+#include "o4a/viz/audit_report.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/plot_figure.h"
 #include "report_files.h"
@@ -40,10 +41,8 @@ ConnectivityGraph MarkChainEdges(const ConnectivityGraph& g, const DatasetReader
   return ConnectivityGraph(g.num_nodes(), std::move(edges));
 }
 
-nlohmann::json DistributionJson(const analysis::Distribution& d) {
-  return {{"count", d.count},           {"min", Number(d.min)}, {"p10", Number(d.p10)},
-          {"median", Number(d.median)}, {"p90", Number(d.p90)}, {"max", Number(d.max)},
-          {"mean", Number(d.mean)}};
+viz::DistributionSummary Summary(const analysis::Distribution& d) {
+  return {d.count, d.min, d.p10, d.median, d.p90, d.max, d.mean};
 }
 
 // The audit's own sampled pairs, so the picture shows what its numbers are over.
@@ -65,13 +64,59 @@ Image DistortionFigure(const analysis::GraphAudit& a) {
   return viz::RenderPlot(in);
 }
 
-std::string PoseText(const Pose2& p) {
-  return "(" + Fmt(p.x, 3) + ", " + Fmt(p.y, 3) + ", " + Fmt(RadToDeg(p.theta), 3) + "°)";
+// The report of audit `a`; `pair_images` are the worst edges' view files, first to last.
+viz::GraphAuditReport Report(const AuditRequest& args, const analysis::GraphAudit& a,
+                             const analysis::NodeTruth& truth, const std::vector<std::string>& pair_images) {
+  viz::GraphAuditReport r;
+  r.graph = args.graph;
+  r.data = args.data;
+  r.map = args.map;
+  const analysis::GraphAuditOptions& o = args.options;
+  r.closure_distance_m = o.closure_distance_m;
+  r.tolerance_m = o.tolerance_m;
+  r.closure_angle_deg = o.closure_angle_deg;
+  r.tolerance_deg = o.tolerance_deg;
+  r.near_miss_distance_m = o.near_miss_distance_m;
+  r.near_miss_angle_deg = o.near_miss_angle_deg;
+  r.wormhole_geodesic_m = o.wormhole_geodesic_m;
+  r.geodesic_from_map = a.geodesic_from_map;
+  r.nodes = a.num_nodes;
+  r.edges = a.num_edges;
+  for (int c = 0; c < analysis::kNumEdgeClasses; ++c)
+    r.classes.push_back({analysis::EdgeClassName(static_cast<analysis::EdgeClass>(c)), a.class_counts[c],
+                         Summary(a.weight_by_class[c])});
+  r.true_pairs = a.true_pairs;
+  r.precision = a.precision;
+  r.recall = a.recall;
+  r.f1 = a.f1;
+  r.weak_components = a.weak_components;
+  r.strong_components = a.strong_components;
+  r.largest_strong_component = a.largest_strong;
+  r.isolated_nodes = a.isolated_nodes;
+  r.out_degree = Summary(a.out_degree);
+  r.in_degree = Summary(a.in_degree);
+  r.distortion_pairs = a.distortion_pairs;
+  r.unreachable_pairs = a.unreachable_pairs;
+  r.spearman = a.spearman;
+  r.spearman_without_false_edges = a.spearman_without_false_edges;
+  r.fit_slope = a.fit_slope;
+  r.fit_intercept = a.fit_intercept;
+  r.fit_rms_residual = a.fit_rms;
+  for (const auto& p : a.worst_pairs)
+    r.worst_pairs.push_back({p.source, p.target, p.graph_distance, p.true_distance, p.residual});
+  for (std::size_t k = 0; k < a.worst_edges.size(); ++k) {
+    const auto& e = a.worst_edges[k];
+    r.worst_edges.push_back({e.source, e.target, analysis::EdgeClassName(e.cls), e.weight, e.action,
+                             e.distance_m, e.angle_deg, e.geodesic_m, truth.poses[e.source],
+                             truth.poses[e.target],
+                             k < pair_images.size() ? pair_images[k] : std::string()});
+  }
+  return r;
 }
 
 }  // namespace
 
-void RunAuditGraph(const AuditRequest& request) {
+viz::GraphAuditReport RunAuditGraph(const AuditRequest& request) {
   const AuditRequest* args = &request;
   const DatasetReader data = DatasetReader::Open(args->data);
   bool has_chain = true;
@@ -119,107 +164,11 @@ void RunAuditGraph(const AuditRequest& request) {
     pair_images.push_back(name);
   }
 
-  // JSON.
-  nlohmann::json j;
-  j["graph"] = args->graph;
-  j["data"] = args->data;
-  j["map"] = args->map;
-  j["geodesic_from_map"] = a.geodesic_from_map;
-  j["nodes"] = a.num_nodes;
-  j["edges"] = a.num_edges;
-  for (int c = 0; c < analysis::kNumEdgeClasses; ++c) {
-    const char* name = analysis::EdgeClassName(static_cast<analysis::EdgeClass>(c));
-    j["edge_classes"][name] = a.class_counts[c];
-    j["weights_by_class"][name] = DistributionJson(a.weight_by_class[c]);
-  }
-  j["loop_closures"] = {{"precision", Number(a.precision)},
-                        {"recall", Number(a.recall)},
-                        {"f1", Number(a.f1)},
-                        {"true_pairs", a.true_pairs}};
-  j["structure"] = {
-      {"weak_components", a.weak_components},         {"strong_components", a.strong_components},
-      {"largest_strong_component", a.largest_strong}, {"isolated_nodes", a.isolated_nodes},
-      {"out_degree", DistributionJson(a.out_degree)}, {"in_degree", DistributionJson(a.in_degree)}};
-  j["distortion"] = {{"pairs", a.distortion_pairs},
-                     {"unreachable_pairs", a.unreachable_pairs},
-                     {"spearman", Number(a.spearman)},
-                     {"spearman_without_false_edges", Number(a.spearman_without_false_edges)},
-                     {"fit_slope", Number(a.fit_slope)},
-                     {"fit_intercept", Number(a.fit_intercept)},
-                     {"fit_rms_residual", Number(a.fit_rms)}};
-  for (const auto& p : a.worst_pairs)
-    j["distortion"]["worst_pairs"].push_back({{"source", p.source},
-                                              {"target", p.target},
-                                              {"graph_distance", Number(p.graph_distance)},
-                                              {"true_distance", Number(p.true_distance)},
-                                              {"residual", Number(p.residual)}});
-  for (const auto& e : a.worst_edges)
-    j["worst_edges"].push_back({{"source", e.source},
-                                {"target", e.target},
-                                {"class", analysis::EdgeClassName(e.cls)},
-                                {"weight", e.weight},
-                                {"action", e.action},
-                                {"distance_m", Number(e.distance_m)},
-                                {"angle_deg", Number(e.angle_deg)},
-                                {"geodesic_m", Number(e.geodesic_m)}});
-  WriteJson(dir + "/graph_audit.json", j);
-
-  // Markdown.
-  std::ostringstream md;
-  md << "# Graph audit\n\n"
-     << "Graph `" << args->graph << "` over the frames of `" << args->data << "`; "
-     << (world ? "true geodesics on map `" + args->map + "`"
-               : "no map given: distances are straight lines (a lower bound of geodesics)")
-     << ". A true loop closure joins poses ≤ " << args->options.closure_distance_m << " m (+"
-     << args->options.tolerance_m << ") and ≤ " << args->options.closure_angle_deg << "° (+"
-     << args->options.tolerance_deg << ") apart; a near miss ≤ " << args->options.near_miss_distance_m
-     << " m and ≤ " << args->options.near_miss_angle_deg
-     << "°; a wormhole is a spurious edge whose endpoints are > " << args->options.wormhole_geodesic_m
-     << " m apart along the free space.\n\n"
-     << "![graph](graph.png)\n\n## Edges\n\n| class | edges | share | d_h p10 | d_h median | d_h p90 "
-        "|\n|---|---:|---:|---:|---:|---:|\n";
-  for (int c = 0; c < analysis::kNumEdgeClasses; ++c) {
-    const auto& w = a.weight_by_class[c];
-    md << "| " << analysis::EdgeClassName(static_cast<analysis::EdgeClass>(c)) << " | " << a.class_counts[c]
-       << " | " << Fmt(100.0 * a.class_counts[c] / std::max<std::int64_t>(1, a.num_edges), 3) << " % | "
-       << Fmt(w.p10, 3) << " | " << Fmt(w.median, 3) << " | " << Fmt(w.p90, 3) << " |\n";
-  }
-  md << "\n**Loop closures** (non-chain edges) against the ground-truth connectivity (" << a.true_pairs
-     << " ordered pairs within tolerance that are not chain edges): precision **" << Fmt(a.precision, 3)
-     << "**, recall **" << Fmt(a.recall, 3) << "**, F1 **" << Fmt(a.f1, 3) << "**.\n\n"
-     << "## Structure\n\n| | |\n|---|---:|\n| weakly connected components | " << a.weak_components
-     << " |\n| strongly connected components | " << a.strong_components << " |\n| largest strong component | "
-     << a.largest_strong << " nodes |\n| isolated nodes | " << a.isolated_nodes
-     << " |\n| out-degree median / p90 / max | " << Fmt(a.out_degree.median) << " / " << Fmt(a.out_degree.p90)
-     << " / " << Fmt(a.out_degree.max) << " |\n| in-degree median / p90 / max | " << Fmt(a.in_degree.median)
-     << " / " << Fmt(a.in_degree.p90) << " / " << Fmt(a.in_degree.max) << " |\n\n"
-     << "## Shortest-path distortion\n\nOver " << a.distortion_pairs
-     << " sampled pairs with a directed path (" << a.unreachable_pairs
-     << " sampled pairs had none): Spearman ρ = **" << Fmt(a.spearman, 3) << "**; best affine fit d_G ≈ "
-     << Fmt(a.fit_slope, 3) << " · d + " << Fmt(a.fit_intercept, 3) << ", RMS residual " << Fmt(a.fit_rms, 3)
-     << ". Without its " << a.class_counts[static_cast<int>(analysis::EdgeClass::kSpurious)] +
-                                a.class_counts[static_cast<int>(analysis::EdgeClass::kWormhole)]
-     << " spurious and wormhole edges the graph would reach Spearman ρ = "
-     << Fmt(a.spearman_without_false_edges, 3) << " on the same pairs.\n\n![distortion](distortion.png)\n\n"
-     << "| source | target | d_G | true d | residual |\n|---:|---:|---:|---:|---:|\n";
-  for (const auto& p : a.worst_pairs)
-    md << "| " << p.source << " | " << p.target << " | " << Fmt(p.graph_distance, 4) << " | "
-       << Fmt(p.true_distance, 4) << " | " << Fmt(p.residual, 4) << " |\n";
-  md << "\n## Worst edges\n\n";
-  if (a.worst_edges.empty())
-    md << "No spurious edges.\n";
-  else
-    md << "| source | target | class | d_h | GT poses (x, y, θ) | distance | geodesic | views "
-          "|\n|---:|---:|---|---:|---|---:|---:|---|\n";
-  for (std::size_t k = 0; k < a.worst_edges.size(); ++k) {
-    const auto& e = a.worst_edges[k];
-    md << "| " << e.source << " | " << e.target << " | " << analysis::EdgeClassName(e.cls) << " | "
-       << Fmt(e.weight, 3) << " | " << PoseText(truth.poses[e.source]) << " → "
-       << PoseText(truth.poses[e.target]) << " | " << Fmt(e.distance_m, 3) << " m | " << Fmt(e.geodesic_m, 3)
-       << " m | " << (k < pair_images.size() ? "[front views](" + pair_images[k] + ")" : "") << " |\n";
-  }
-  WriteTextAtomically(dir + "/graph_audit.md", md.str());
+  const viz::GraphAuditReport report = Report(*args, a, truth, pair_images);
+  WriteJson(dir + "/graph_audit.json", viz::GraphAuditJson(report));
+  WriteTextAtomically(dir + "/graph_audit.md", viz::GraphAuditMarkdown(report));
   std::cout << a.BriefReport() << "\nwrote " << dir << "/graph_audit.md\n";
+  return report;
 }
 
 void AddAuditCommands(CLI::App& app) {

@@ -22,7 +22,9 @@
 #include "o4a/navigator/navigator.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
+#include "o4a/viz/audit_report.h"
 #include "o4a/viz/image_io.h"
+#include "o4a/viz/navigation_report.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -105,17 +107,17 @@ std::string HolesFound(const nlohmann::json& isomap_verdict) {
 }
 
 // O4A's success on the goals whose view the dataset holds 10 frames or more of, and on the
-// others (navigate eval's goal_coverage.json): where the learned models fail, in one sentence.
-std::string CoverageReading(const std::string& path) {
-  if (!JsonIsValid(path)) return "";
-  const auto cov = ReadJson(path);
-  if (!cov.contains("methods") || !cov["methods"].contains("o4a")) return "";
+// others (navigate eval's goal coverage): where the learned models fail, in one sentence.
+std::string CoverageReading(const viz::NavigationReport& report) {
+  const auto o4a = report.coverage.find("o4a");
+  if (!report.has_coverage || o4a == report.coverage.end()) return "";
   double n[2] = {0, 0}, s[2] = {0, 0};  // [0]: under 10 frames, [1]: 10 or more
-  for (const auto& [bucket, m] : cov["methods"]["o4a"].items()) {
+  for (const auto& [bucket, group] : o4a->second) {
     const auto& few = nav::CoverageBucketNames();  // "0", "1-9", then 10 frames or more
     const int k = bucket == few[0] || bucket == few[1] ? 0 : 1;
-    n[k] += m["episodes"].get<double>();
-    s[k] += m["episodes"].get<double>() * m["sr"].get<double>();
+    const viz::MeanAndCi* sr = group.Find("sr");
+    n[k] += group.episodes;
+    s[k] += group.episodes * (sr ? sr->mean : std::numeric_limits<double>::quiet_NaN());
   }
   if (n[0] == 0 || n[1] == 0) return "";
   return " Where the dataset holds 10 frames or more of the goal's view (" +
@@ -183,18 +185,20 @@ void RunDemo(const DemoArgs& a) {
   log.End("training", "bundle " + bundle);
 
   log.Begin("graph audit");
-  if (!JsonIsValid(out + "/audit/graph_audit.json")) {
+  viz::GraphAuditReport audit;
+  if (JsonIsValid(out + "/audit/graph_audit.json")) {
+    audit = viz::ReadGraphAuditReport(ReadJson(out + "/audit/graph_audit.json"));
+  } else {
     AuditRequest r;
     r.graph = bundle + "/graph.h5";
     r.data = data_path;
     r.map = map;
     r.out = out + "/audit";
-    RunAuditGraph(r);
+    audit = RunAuditGraph(r);
   }
-  const auto audit = ReadJson(out + "/audit/graph_audit.json");
-  log.End("graph audit", "loop-closure precision " + Fmt(J(audit, {"loop_closures", "precision"}), 3) + ", recall " +
-                             Fmt(J(audit, {"loop_closures", "recall"}), 3) + ", " +
-                             Fmt(J(audit, {"edge_classes", "wormhole"}), 6) + " wormholes");
+  log.End("graph audit", "loop-closure precision " + Fmt(audit.precision, 3) + ", recall " +
+                             Fmt(audit.recall, 3) + ", " +
+                             Fmt(static_cast<double>(audit.ClassEdges("wormhole")), 6) + " wormholes");
 
   log.Begin("topology report");
   if (!JsonIsValid(out + "/topology/topology_report.json")) {
@@ -213,7 +217,13 @@ void RunDemo(const DemoArgs& a) {
                           HolesFound(iso) + ", alignment RMSE " + Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
 
   log.Begin("navigation evaluation (O4A, ablations, baselines)");
-  if (!JsonIsValid(out + "/navigation/navigation_report.json")) {
+  viz::NavigationReport navigation;
+  const std::string nav_json = out + "/navigation/navigation_report.json",
+                    coverage_json = out + "/navigation/goal_coverage.json";
+  if (JsonIsValid(nav_json)) {
+    navigation = viz::ReadNavigationReport(ReadJson(nav_json),
+                                    JsonIsValid(coverage_json) ? ReadJson(coverage_json) : nlohmann::json());
+  } else {
     NavigateRequest r;
     r.bundle = bundle;
     r.maps = {map};
@@ -225,15 +235,17 @@ void RunDemo(const DemoArgs& a) {
     r.methods += ",ving_oracle";  // the paper's ViNG: its walk between waypoints is the ground truth's
     r.data = data_path;
     r.out = out + "/navigation";
-    RunNavigateEval(r);
+    navigation = RunNavigateEval(r);
   }
-  const auto nav = ReadJson(out + "/navigation/navigation_report.json");
-  log.End("navigation", "SR overall: O4A " + Fmt(J(nav, {"o4a", "overall", "sr"}), 3) + ", O4A with the graph's attractor " +
-                            Fmt(J(nav, {"o4a_graph", "overall", "sr"}), 3) + ", ViNG " +
-                            Fmt(J(nav, {"ving", "overall", "sr"}), 3) + ", ViNG walked by the ground truth " +
-                            Fmt(J(nav, {"ving_oracle", "overall", "sr"}), 3) + ", random " +
-                            Fmt(J(nav, {"random", "overall", "sr"}), 3) + ", oracle " +
-                            Fmt(J(nav, {"oracle", "overall", "sr"}), 3));
+  const auto overall = [&](const char* method, const char* metric) {
+    return navigation.Mean(method, "overall", metric);
+  };
+  log.End("navigation", "SR overall: O4A " + Fmt(overall("o4a", "sr"), 3) +
+                            ", O4A with the graph's attractor " + Fmt(overall("o4a_graph", "sr"), 3) +
+                            ", ViNG " + Fmt(overall("ving", "sr"), 3) +
+                            ", ViNG walked by the ground truth " + Fmt(overall("ving_oracle", "sr"), 3) +
+                            ", random " + Fmt(overall("random", "sr"), 3) + ", oracle " +
+                            Fmt(overall("oracle", "sr"), 3));
 
   log.Begin("figures");
   viz::WritePng(LearningCurvesFigure(bundle), figures + "/learning_curves.png");
@@ -267,16 +279,17 @@ void RunDemo(const DemoArgs& a) {
   log.End("figures", "learning curves, episodes, views along an episode, potential fields");
 
   log.Begin("index.md");
-  const double o4a_sr = J(nav, {"o4a", "overall", "sr"}), o4a_graph_sr = J(nav, {"o4a_graph", "overall", "sr"}),
-               ving_sr = J(nav, {"ving", "overall", "sr"}), ving_oracle_sr = J(nav, {"ving_oracle", "overall", "sr"}),
-               random_sr = J(nav, {"random", "overall", "sr"}), oracle_spl = J(nav, {"oracle", "overall", "spl"});
+  const double o4a_sr = overall("o4a", "sr"), o4a_graph_sr = overall("o4a_graph", "sr"),
+               ving_sr = overall("ving", "sr"), ving_oracle_sr = overall("ving_oracle", "sr"),
+               random_sr = overall("random", "sr"), oracle_spl = overall("oracle", "spl");
   std::ostringstream md;
   md << "# o4a demo on `" << map << "`" << (a.quick ? " (--quick)" : "") << "\n\n"
      << "**Reading.** From " << data.TotalFrames() << " images and actions (no poses), o4a learned an embedding whose "
-     << "connectivity graph has loop closures of precision " << Fmt(J(audit, {"loop_closures", "precision"}), 2)
-     << " and recall " << Fmt(J(audit, {"loop_closures", "recall"}), 2) << " against the ground truth, with "
-     << Fmt(J(audit, {"edge_classes", "wormhole"}), 6) << " wormhole edges; its shortest paths follow true geodesics "
-     << "with Spearman ρ " << Fmt(J(audit, {"distortion", "spearman"}), 2) << ". The Isomap of the graph, aligned to the "
+     << "connectivity graph has loop closures of precision " << Fmt(audit.precision, 2)
+     << " and recall " << Fmt(audit.recall, 2) << " against the ground truth, with "
+     << Fmt(static_cast<double>(audit.ClassEdges("wormhole")), 6)
+     << " wormhole edges; its shortest paths follow true geodesics "
+     << "with Spearman ρ " << Fmt(audit.spearman, 2) << ". The Isomap of the graph, aligned to the "
      << "map, is off by " << Fmt(J(iso, {"alignment", "rmse_m"}), 2) << " m RMSE, with " << HolesFound(iso)
      << " (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
@@ -289,7 +302,7 @@ void RunDemo(const DemoArgs& a) {
                           "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "
                           "and BENCHMARKS.md), not the harness: in the same episodes the shortest-path oracle reaches "
                           "SPL near 1, and the navigator's rules are unit-tested on an analytic model.")
-     << CoverageReading(out + "/navigation/goal_coverage.json")
+     << CoverageReading(navigation)
      << "\n\n## Stages\n\n| stage | result |\n|---|---|\n";
   for (const auto& [stage, result] : log.rows) md << "| " << stage << " | " << result << " |\n";
   md << "\n## Reports\n\n- [Graph audit](audit/graph_audit.md)\n- [Topology report](topology/topology_report.md)\n"

@@ -25,15 +25,13 @@
 #include "o4a/sim/episode_sampler.h"
 #include "o4a/sim/simulator.h"
 #include "o4a/viz/image_io.h"
-#include "o4a/viz/plot_figure.h"
+#include "o4a/viz/navigation_report.h"
 #include "report_files.h"
 #include "stages.h"
 
 namespace o4a::app {
 
 namespace {
-
-const std::vector<std::string> kBinNames = {"easy", "medium", "hard", "very_hard"};
 
 // One map's evaluation environment, with the simulator world its environments run in.
 struct MapSetup {
@@ -112,14 +110,13 @@ std::vector<nav::EpisodeSpec> Episodes(const sim::World& world, int per_bin, std
   return out;
 }
 
-nlohmann::json SummaryJson(const nav::MetricSummary& s) {
-  nlohmann::json j;
-  j["episodes"] = s.episodes;
-  for (const auto& c : nav::kMetricColumns) {
-    j[c.name] = Number((s.*c.summary).mean);
-    j[std::string(c.name) + "_ci95"] = Number((s.*c.summary).ci95);
-  }
-  return j;
+// A summary as the report holds it: every metric column of the navigator, by its JSON name.
+viz::EpisodeGroup ReportGroup(const nav::MetricSummary& s) {
+  viz::EpisodeGroup g;
+  g.episodes = s.episodes;
+  for (const auto& c : nav::kMetricColumns)
+    g.metrics.push_back({c.name, {(s.*c.summary).mean, (s.*c.summary).ci95}});
+  return g;
 }
 
 nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map, int goal_coverage) {
@@ -164,110 +161,9 @@ nlohmann::json EpisodeJson(const nav::EpisodeResult& r, const std::string& map, 
   return j;
 }
 
-// A mean to three significant digits (two showed 0.895 as 0.9, across a target), its interval to two.
-std::string Cell(const nlohmann::json& bin, const char* key) {
-  if (!bin.contains(key) || bin[key].is_null()) return "–";
-  std::string s = Fmt(bin[key].get<double>(), 3);
-  const std::string ci = std::string(key) + "_ci95";
-  if (bin.contains(ci) && !bin[ci].is_null()) s += " ± " + Fmt(bin[ci].get<double>(), 2);
-  return s;
-}
-
-// The diagnosis issue 4 asks for beside the table: how the episodes end (the shares sum to 1),
-// and how the agent moved (thrashing shows as turns; walls as FORWARD masked).
-struct EndingColumn {
-  const char* key;
-  const char* label;
-  viz::Rgb colour;
-};
-const EndingColumn kEndings[] = {{"sr", "success", {46, 160, 67}},
-                                 {"stop_near", "STOP 1-2 m away", {240, 190, 60}},
-                                 {"stop_far", "STOP > 2 m away", {214, 96, 40}},
-                                 {"missed_stop", "out of steps, passed the goal", {140, 90, 200}},
-                                 {"lost", "out of steps, never near", {150, 150, 150}}};
-
-std::string EndingsMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
-  std::ostringstream md;
-  md << "| method |";
-  for (const auto& e : kEndings) md << " " << e.label << " |";
-  md << " turns | FORWARD masked |\n|---|";
-  for (std::size_t i = 0; i < std::size(kEndings) + 2; ++i) md << "---:|";
-  md << "\n";
-  for (const auto& m : methods) {
-    const auto& o = report[m]["overall"];
-    md << "| " << m << " |";
-    for (const auto& e : kEndings) md << " " << Cell(o, e.key) << " |";
-    md << " " << Cell(o, "turn_share") << " | " << Cell(o, "forward_masked_share") << " |\n";
-  }
-  return md.str();
-}
-
-// One stacked bar per method: its episodes' shares of each ending.
-Image EndingsFigure(const nlohmann::json& report, const std::vector<std::string>& methods) {
-  viz::PlotInput in;
-  in.title = "How the episodes end";
-  in.y_label = "share of the episodes";
-  in.x_categories = methods;
-  in.width_px = std::max(480, 90 * static_cast<int>(methods.size()));
-  in.height_px = 320;
-  for (std::size_t k = 0; k < methods.size(); ++k) {
-    double y = 0;
-    for (const auto& e : kEndings) {
-      const auto& v = report[methods[k]]["overall"][e.key];
-      const double share = v.is_number() ? v.get<double>() : 0.0;
-      in.bars.push_back({static_cast<double>(k), y, y + share, 0.35, e.colour});
-      y += share;
-    }
-  }
-  for (const auto& e : kEndings) in.legend.push_back({e.label, e.colour});
-  return viz::RenderPlot(in);
-}
-
-// SR by goal coverage: rows methods, columns the coverage buckets (with their number of goals).
-std::string CoverageMarkdown(const nlohmann::json& coverage, const std::vector<std::string>& methods) {
-  const auto& buckets = nav::CoverageBucketNames();
-  const nlohmann::json& by = coverage["methods"];
-  const std::string& first = methods.front();
-  std::ostringstream md;
-  md << "| method |";
-  for (const auto& b : buckets) {
-    const int n = by[first].contains(b) ? by[first][b]["episodes"].get<int>() : 0;
-    md << " " << b << " frames (" << n << " goals) SR |";
-  }
-  md << "\n|---|";
-  for (std::size_t i = 0; i < buckets.size(); ++i) md << "---:|";
-  md << "\n";
-  for (const auto& m : methods) {
-    md << "| " << m << " |";
-    for (const auto& b : buckets) md << " " << (by[m].contains(b) ? Cell(by[m][b], "sr") : "–") << " |";
-    md << "\n";
-  }
-  return md.str();
-}
-
-std::string TableMarkdown(const nlohmann::json& report, const std::vector<std::string>& methods) {
-  std::ostringstream md;
-  md << "| method |";
-  for (const auto& b : kBinNames) md << " " << b << " SR | " << b << " SPL |";
-  md << " overall SR | SPL | SSR | soft-SPL | DTG (m) | CFT |\n|---|";
-  for (std::size_t i = 0; i < kBinNames.size() * 2 + 6; ++i) md << "---:|";
-  md << "\n";
-  for (const auto& m : methods) {
-    const auto& r = report[m];
-    md << "| " << m << " |";
-    for (const auto& b : kBinNames)
-      md << " " << (r.contains(b) ? Cell(r[b], "sr") : "–") << " | "
-         << (r.contains(b) ? Cell(r[b], "spl") : "–") << " |";
-    const auto& o = r["overall"];
-    md << " " << Cell(o, "sr") << " | " << Cell(o, "spl") << " | " << Cell(o, "ssr") << " | "
-       << Cell(o, "soft_spl") << " | " << Cell(o, "dtg") << " | " << Cell(o, "cft") << " |\n";
-  }
-  return md.str();
-}
-
 }  // namespace
 
-void RunNavigateEval(const NavigateRequest& request) {
+viz::NavigationReport RunNavigateEval(const NavigateRequest& request) {
   const NavigateRequest* args = &request;
   const std::vector<nav::Method> methods = nav::ParseMethods(args->methods, "--methods");
   std::vector<std::string> names;  // the reports' keys
@@ -282,7 +178,6 @@ void RunNavigateEval(const NavigateRequest& request) {
   eo.keep_trace = !args->no_trace;
   EnsureParentDir(args->out + "/x");
   std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
-  nlohmann::json report;
   std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin,
       by_method_coverage;
   const nav::GoalCoverageOptions coverage_options;
@@ -320,45 +215,33 @@ void RunNavigateEval(const NavigateRequest& request) {
   }
   jsonl.close();
   std::rename((args->out + "/episodes.jsonl.partial").c_str(), (args->out + "/episodes.jsonl").c_str());
+  viz::NavigationReport report;
+  report.bundle = args->bundle;
+  report.maps = args->maps;
+  report.episodes_per_bin = args->episodes_per_bin;
+  report.max_steps = args->max_steps;
+  report.seed = args->seed;
+  report.tuned = args->tuned;
+  report.methods = names;
   for (const auto& method : names)
     for (const auto& [bin, metrics] : by_method_bin[method])
-      report[method][bin] = SummaryJson(nav::Summarise(metrics));
-  WriteJson(args->out + "/navigation_report.json", report);
-  nlohmann::json coverage;  // with --data: every method's metrics by how well the dataset covers the goal
-  if (!by_method_coverage.empty()) {
-    coverage = {{"dataset", args->data},
-                {"radius_m", coverage_options.radius_m},
-                {"heading_deg", coverage_options.heading_deg}};
+      report.bins[method][bin] = ReportGroup(nav::Summarise(metrics));
+  if (!by_method_coverage.empty()) {  // with --data: the metrics by how well the dataset covers the goal
+    report.has_coverage = true;
+    report.coverage_dataset = args->data;
+    report.coverage_radius_m = coverage_options.radius_m;
+    report.coverage_heading_deg = coverage_options.heading_deg;
+    report.coverage_buckets = nav::CoverageBucketNames();
     for (const auto& method : names)
       for (const auto& [bucket, metrics] : by_method_coverage[method])
-        coverage["methods"][method][bucket] = SummaryJson(nav::Summarise(metrics));
-    WriteJson(args->out + "/goal_coverage.json", coverage);
+        report.coverage[method][bucket] = ReportGroup(nav::Summarise(metrics));
   }
-  std::ostringstream md;
-  md << "# Navigation report\n\nBundle `" << args->bundle << "`, map(s)";
-  for (const auto& m : args->maps) md << " `" << m << "`";
-  md << "; " << args->episodes_per_bin << " episodes per bin and map (seed " << args->seed << "), at most "
-     << args->max_steps << " steps. Success = STOP within 1 m (geodesic) of the goal; SPL and soft-SPL as in "
-     << "habitat-lab; CFT = share of episodes without a collision. Values are means ± 95 % confidence "
-        "half-widths"
-     << (args->tuned.empty() ? "" : "; thresholds from `" + args->tuned + "`") << ".\n\n"
-     << TableMarkdown(report, names)
-     << "\n## How the episodes end\n\nShares of each method's episodes (all bins; per bin in "
-        "`navigation_report.json`). A STOP 1–2 m away is a near miss of the stop rule, one further a "
-        "look-alike of the goal view; an episode out of steps that never came within 1 m is lost (thrashing, "
-        "walled in or wandering). Turns and FORWARD masked are shares of the decisions (masked: methods that "
-        "score candidates).\n\n"
-     << EndingsMarkdown(report, names) << "\n![How the episodes end](navigation_endings.png)\n";
-  if (!coverage.is_null())
-    md << "\n## Success by how well the data covers the goal\n\nGoals binned by the frames of `" << args->data
-       << "` within " << coverage_options.radius_m << " m of the goal and " << coverage_options.heading_deg
-       << "° of its heading — the views the models have seen of it (all methods, every metric: "
-          "`goal_coverage.json`; per episode: `goal_coverage` in `episodes.jsonl`).\n\n"
-       << CoverageMarkdown(coverage, names);
-  md << "\nEvery episode (poses, actions, potentials): `episodes.jsonl`.\n";
-  viz::WritePng(EndingsFigure(report, names), args->out + "/navigation_endings.png");
-  WriteTextAtomically(args->out + "/navigation_report.md", md.str());
-  std::cout << TableMarkdown(report, names) << "wrote " << args->out << "/navigation_report.md\n";
+  WriteJson(args->out + "/navigation_report.json", viz::NavigationReportJson(report));
+  if (report.has_coverage) WriteJson(args->out + "/goal_coverage.json", viz::GoalCoverageJson(report));
+  viz::WritePng(viz::NavigationEndingsFigure(report), args->out + "/navigation_endings.png");
+  WriteTextAtomically(args->out + "/navigation_report.md", viz::NavigationReportMarkdown(report));
+  std::cout << viz::NavigationTableMarkdown(report) << "wrote " << args->out << "/navigation_report.md\n";
+  return report;
 }
 
 void AddNavigateCommands(CLI::App& app) {

@@ -1,6 +1,5 @@
 #include "report_files.h"
 
-#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -22,14 +21,5 @@ void WriteTextAtomically(const std::string& path, const std::string& text) {
 }
 
 void WriteJson(const std::string& path, const nlohmann::json& json) { WriteTextAtomically(path, json.dump(2) + "\n"); }
-
-nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
-
-std::string Fmt(double v, int digits) {
-  if (!std::isfinite(v)) return "n/a";
-  char text[64];
-  std::snprintf(text, sizeof text, "%.*g", digits, v);
-  return text;
-}
 
 }  // namespace o4a::app

@@ -5,13 +5,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "o4a/viz/report_format.h"
+
 namespace o4a::app {
 
 void WriteTextAtomically(const std::string& path, const std::string& text);
 void WriteJson(const std::string& path, const nlohmann::json& json);
-// A finite number, or null (JSON has no NaN/Inf).
-nlohmann::json Number(double v);
-// "12.3" with `digits` significant digits, "n/a" when not finite.
-std::string Fmt(double v, int digits = 4);
+using viz::Fmt;
+using viz::Number;
 
 }  // namespace o4a::app

@@ -9,6 +9,8 @@
 #include "o4a/core/dataset.h"
 #include "o4a/analysis/isomap.h"
 #include "o4a/analysis/topology_check.h"
+#include "o4a/viz/audit_report.h"
+#include "o4a/viz/navigation_report.h"
 
 namespace o4a::app {
 
@@ -24,7 +26,7 @@ struct AuditRequest {
   analysis::GraphAuditOptions options;
   int image_pairs = 6;
 };
-void RunAuditGraph(const AuditRequest& request);
+viz::GraphAuditReport RunAuditGraph(const AuditRequest& request);
 
 // o4a topology
 struct TopologyRequest {
@@ -46,6 +48,6 @@ struct NavigateRequest {
   std::uint64_t seed = 1000;
   bool no_trace = false;
 };
-void RunNavigateEval(const NavigateRequest& request);
+viz::NavigationReport RunNavigateEval(const NavigateRequest& request);
 
 }  // namespace o4a::app

@@ -50,6 +50,10 @@ o4a_add_test(o4a_analysis_tests
           analysis/peer_crosscheck_test.cc analysis/model_audit_test.cc test_util.cc
   LIBS o4a_analysis o4a_core nlohmann_json::nlohmann_json)
 
+o4a_add_test(o4a_viz_tests
+  SOURCES viz/navigation_report_test.cc viz/audit_report_test.cc
+  LIBS o4a_viz o4a_core)
+
 # The navigator links without o4a_sim (the deployment API needs no simulator).
 o4a_add_test(o4a_navigator_tests
   SOURCES navigator/navigator_test.cc navigator/evaluation_setup_test.cc
