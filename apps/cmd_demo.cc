@@ -25,6 +25,7 @@
 #include "o4a/viz/audit_report.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/navigation_report.h"
+#include "o4a/viz/topology_report.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -90,20 +91,16 @@ struct StageLog {
   }
 };
 
-double J(const nlohmann::json& j, const std::vector<std::string>& path) {
-  const nlohmann::json* p = &j;
-  for (const auto& k : path) {
-    if (!p->contains(k)) return std::numeric_limits<double>::quiet_NaN();
-    p = &(*p)[k];
-  }
-  return p->is_number() ? p->get<double>() : std::numeric_limits<double>::quiet_NaN();
+// A number of a verdict, or NaN for one that could not be judged (its JSON holds none).
+double Judged(const viz::EmbeddingVerdict& v, double value) {
+  return v.error.empty() ? value : std::numeric_limits<double>::quiet_NaN();
 }
 
 // The topology check's holes: those found where the map's are, of the map's, and all that last.
-std::string HolesFound(const nlohmann::json& isomap_verdict) {
-  const auto count = [&](const char* key) { return Fmt(J(isomap_verdict, {"topology", key}), 3); };
-  return count("matched_obstacles") + " of the map's " + count("expected_b1") + " holes found among " +
-         count("found_b1") + " lasting hole(s)";
+std::string HolesFound(const viz::EmbeddingVerdict& v) {
+  const auto count = [&](int n) { return Fmt(Judged(v, n), 3); };
+  return count(v.matched_obstacles) + " of the map's " + count(v.expected_b1) + " holes found among " +
+         count(v.found_b1) + " lasting hole(s)";
 }
 
 // O4A's success on the goals whose view the dataset holds 10 frames or more of, and on the
@@ -201,7 +198,10 @@ void RunDemo(const DemoArgs& a) {
                              Fmt(static_cast<double>(audit.ClassEdges("wormhole")), 6) + " wormholes");
 
   log.Begin("topology report");
-  if (!JsonIsValid(out + "/topology/topology_report.json")) {
+  viz::TopologyReport topo;
+  if (JsonIsValid(out + "/topology/topology_report.json")) {
+    topo = viz::ReadTopologyReport(ReadJson(out + "/topology/topology_report.json"));
+  } else {
     TopologyRequest r;
     r.embeddings = bundle + "/embeddings.h5";
     r.bundle = bundle;
@@ -209,12 +209,11 @@ void RunDemo(const DemoArgs& a) {
     r.map = map;
     r.graph = bundle + "/graph.h5";
     r.out = out + "/topology";
-    RunTopology(r);
+    topo = RunTopology(r);
   }
-  const auto topo = ReadJson(out + "/topology/topology_report.json");
-  const auto& iso = topo["isomap_verdict"];
-  log.End("topology", std::string(topo["pass"].get<bool>() ? "PASS" : "FAIL") + ": " +
-                          HolesFound(iso) + ", alignment RMSE " + Fmt(J(iso, {"alignment", "rmse_m"}), 3) + " m");
+  const viz::EmbeddingVerdict iso = topo.verdicts.empty() ? viz::EmbeddingVerdict{} : topo.verdicts[0];
+  log.End("topology", std::string(topo.pass ? "PASS" : "FAIL") + ": " + HolesFound(iso) +
+                          ", alignment RMSE " + Fmt(Judged(iso, iso.rmse_m), 3) + " m");
 
   log.Begin("navigation evaluation (O4A, ablations, baselines)");
   viz::NavigationReport navigation;
@@ -290,8 +289,8 @@ void RunDemo(const DemoArgs& a) {
      << Fmt(static_cast<double>(audit.ClassEdges("wormhole")), 6)
      << " wormhole edges; its shortest paths follow true geodesics "
      << "with Spearman ρ " << Fmt(audit.spearman, 2) << ". The Isomap of the graph, aligned to the "
-     << "map, is off by " << Fmt(J(iso, {"alignment", "rmse_m"}), 2) << " m RMSE, with " << HolesFound(iso)
-     << " (topology " << (topo["pass"].get<bool>() ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
+     << "map, is off by " << Fmt(Judged(iso, iso.rmse_m), 2) << " m RMSE, with " << HolesFound(iso)
+     << " (topology " << (topo.pass ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
      << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3) << " % when the ground truth walks it "
      << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3) << " % for a random walk "

@@ -4,7 +4,6 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 #include <random>
-#include <sstream>
 
 #include "analysis_figures.h"
 #include "app_context.h"
@@ -22,6 +21,7 @@
 #include "o4a/learn/models.h"
 #include "o4a/sim/occupancy_map.h"
 #include "o4a/viz/image_io.h"
+#include "o4a/viz/topology_report.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -57,84 +57,44 @@ EmbeddingVerdict Judge(const std::string& name, const PointTable& embedding, con
   return v;
 }
 
-nlohmann::json VerdictJson(const EmbeddingVerdict& v) {
-  if (!v.error.empty()) return {{"error", v.error}, {"topology", {{"pass", false}}}};
-  nlohmann::json holes = nlohmann::json::array();
-  for (const auto& h : v.check.holes)
-    holes.push_back({{"birth", Number(h.bar.birth)},
-                     {"death", Number(h.bar.death)},
-                     {"persistence", Number(h.bar.Persistence())},
-                     {"x", h.map_x},
-                     {"y", h.map_y},
-                     {"matched_obstacle", h.matched_hole},
-                     {"distance_m", h.distance_m}});
-  return {{"alignment",
-           {{"scale", v.alignment.transform.scale},
-            {"rotation_deg", RadToDeg(v.alignment.transform.rotation_rad)},
-            {"reflected", v.alignment.transform.reflect},
-            {"rmse_m", Number(v.alignment.rmse_m)},
-            {"median_error_m", Number(v.alignment.median_error_m)},
-            {"diameter_m", v.alignment.diameter_m},
-            {"rmse_normalised", Number(v.alignment.rmse_normalised)}}},
-          {"quality",
-           {{"trustworthiness", Number(v.trustworthiness)},
-            {"continuity", Number(v.continuity)},
-            {"procrustes_disparity", Number(v.disparity)},
-            {"distance_spearman", Number(v.spearman)}}},
-          {"topology",
-           {{"expected_b0", v.check.expected_b0},
-            {"expected_b1", v.check.expected_b1},
-            {"found_b0", v.check.found_b0},
-            {"found_b1", v.check.found_b1},
-            {"alpha_scale_m", v.check.alpha_scale},
-            {"b0_at_scale", v.check.b0_at_scale},
-            {"b1_at_scale", v.check.b1_at_scale},
-            {"min_persistence_m", v.check.min_persistence},
-            {"matched_obstacles", v.check.matched_obstacles},
-            {"pass", v.check.pass},
-            {"holes", holes}}}};
-}
-
-void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v, const std::string& png_prefix) {
-  if (!v.error.empty()) {
-    md << "## " << v.name << "\n\n**Not judged**: " << v.error << ".\n\n";
-    return;
-  }
-  md << "## " << v.name << "\n\n"
-     << "**Topology " << (v.check.pass ? "PASS" : "FAIL") << "**: the map has b0 = " << v.check.expected_b0
-     << ", b1 = " << v.check.expected_b1 << "; the aligned embedding has " << v.check.found_b0
-     << " component(s) and " << v.check.found_b1 << " hole(s) that persist ≥ "
-     << Fmt(v.check.min_persistence, 3) << " m (a fixed fraction of the map's diagonal), matching "
-     << v.check.matched_obstacles << " of " << v.check.expected_b1
-     << " obstacles. At alpha = " << Fmt(v.check.alpha_scale, 3)
-     << " m its alpha complex has b0 = " << v.check.b0_at_scale << ", b1 = " << v.check.b1_at_scale
-     << " (every bar counted).\n\n"
-     << "| metric | value |\n|---|---:|\n"
-     << "| alignment RMSE | " << Fmt(v.alignment.rmse_m, 3) << " m ("
-     << Fmt(100 * v.alignment.rmse_normalised, 3) << " % of the " << Fmt(v.alignment.diameter_m, 3)
-     << " m diameter) |\n"
-     << "| median alignment error | " << Fmt(v.alignment.median_error_m, 3) << " m |\n"
-     << "| trustworthiness / continuity (k = 10, vs GT positions) | " << Fmt(v.trustworthiness, 4) << " / "
-     << Fmt(v.continuity, 4) << " |\n"
-     << "| Procrustes disparity vs GT | " << Fmt(v.disparity, 4) << " |\n"
-     << "| Spearman ρ of pairwise distances vs GT | " << Fmt(v.spearman, 4) << " |\n\n";
-  if (!v.check.holes.empty()) {
-    md << "| hole | birth | death | centre (map) | obstacle |\n|---:|---:|---:|---|---|\n";
-    for (std::size_t i = 0; i < v.check.holes.size(); ++i) {
-      const auto& h = v.check.holes[i];
-      md << "| " << i << " | " << Fmt(h.bar.birth, 3) << " | " << Fmt(h.bar.death, 3) << " | ("
-         << Fmt(h.map_x, 3) << ", " << Fmt(h.map_y, 3) << ") | "
-         << (h.matched_hole >= 0 ? "#" + std::to_string(h.matched_hole) : std::string("none")) << " |\n";
-    }
-    md << "\n";
-  }
-  md << "![" << v.name << " aligned](" << png_prefix << "_aligned.png) ![persistence](" << png_prefix
-     << "_persistence.png)\n\n";
+// A verdict as the report holds it; `prefix` names its figures.
+viz::EmbeddingVerdict ReportVerdict(const EmbeddingVerdict& v, const std::string& prefix) {
+  viz::EmbeddingVerdict r;
+  r.name = v.name;
+  r.figure_prefix = prefix;
+  r.error = v.error;
+  if (!v.error.empty()) return r;
+  r.scale = v.alignment.transform.scale;
+  r.rotation_deg = RadToDeg(v.alignment.transform.rotation_rad);
+  r.reflected = v.alignment.transform.reflect;
+  r.rmse_m = v.alignment.rmse_m;
+  r.median_error_m = v.alignment.median_error_m;
+  r.diameter_m = v.alignment.diameter_m;
+  r.rmse_normalised = v.alignment.rmse_normalised;
+  r.trustworthiness = v.trustworthiness;
+  r.continuity = v.continuity;
+  r.procrustes_disparity = v.disparity;
+  r.distance_spearman = v.spearman;
+  const analysis::TopologyCheck& c = v.check;
+  r.expected_b0 = c.expected_b0;
+  r.expected_b1 = c.expected_b1;
+  r.found_b0 = c.found_b0;
+  r.found_b1 = c.found_b1;
+  r.alpha_scale_m = c.alpha_scale;
+  r.b0_at_scale = c.b0_at_scale;
+  r.b1_at_scale = c.b1_at_scale;
+  r.min_persistence_m = c.min_persistence;
+  r.matched_obstacles = c.matched_obstacles;
+  r.pass = c.pass;
+  for (const auto& h : c.holes)
+    r.holes.push_back(
+        {h.bar.birth, h.bar.death, h.bar.Persistence(), h.map_x, h.map_y, h.matched_hole, h.distance_m});
+  return r;
 }
 
 }  // namespace
 
-void RunTopology(const TopologyRequest& request) {
+viz::TopologyReport RunTopology(const TopologyRequest& request) {
   const TopologyRequest* args = &request;
   const DatasetReader data = DatasetReader::Open(args->data);
   const int env = args->env.empty() ? 0 : data.FindEnvironment(args->env);
@@ -253,47 +213,38 @@ void RunTopology(const TopologyRequest& request) {
                   dir + "/" + prefixes[i] + "_persistence.png");
   }
 
-  nlohmann::json j;
-  j["embeddings"] = args->embeddings;
-  j["data"] = args->data;
-  j["env"] = env_name;
-  j["map"] = args->map;
-  j["frames"] = count;
-  j["isomap"] = {{"nodes", iso.nodes.size()},       {"components", iso.components},
-                 {"dropped", iso.dropped},          {"landmarks", iso.landmarks_used},
-                 {"seconds", iso.seconds},          {"eigenvalues", iso.eigenvalues},
-                 {"on_graph", !args->graph.empty()}};
-  j["stress"] = {{"refined", args->refine},
-                 {"initial", Number(stress.initial_stress)},
-                 {"final", Number(stress.final_stress)},
-                 {"pairs", stress.pairs}};
-  nlohmann::json map_holes = nlohmann::json::array();
-  for (const auto& mh : holes.holes)
-    map_holes.push_back({{"id", mh.id}, {"area_m2", mh.area_m2}, {"x", mh.cx}, {"y", mh.cy}});
-  j["map_holes"] = map_holes;
-  j["pca_h_explained"] = pca_h.explained_ratio;
-  if (g_index >= 0) j["pca_g_explained"] = pca_g.explained_ratio;
-  j["isomap_verdict"] = VerdictJson(verdicts[0]);
-  if (verdicts.size() > 1) j["pca_g_verdict"] = VerdictJson(verdicts[1]);
-  j["pass"] = verdicts[0].check.pass;
-  WriteJson(dir + "/topology_report.json", j);
-
-  std::ostringstream md;
-  md << "# Topology report\n\nEmbeddings `" << args->embeddings << "` of environment `" << env_name << "` ("
-     << count << " frames) against map `" << args->map << "`, which has " << holes.holes.size()
-     << " hole(s) (obstacles enclosed by the navigable space, ≥ " << sim::kMinHoleAreaM2 << " m²):";
-  for (const auto& mh : holes.holes)
-    md << " #" << mh.id << " at (" << Fmt(mh.cx, 3) << ", " << Fmt(mh.cy, 3) << "), " << Fmt(mh.area_m2, 3)
-       << " m²;";
-  md << "\n\n" << iso.BriefReport() << ".";
-  if (args->refine) md << " " << stress.BriefReport() << ".";
-  md << "\n\n";
-  for (std::size_t i = 0; i < verdicts.size(); ++i) VerdictMarkdown(md, verdicts[i], prefixes[i]);
-  if (g_index < 0) md << "The bundle has no geodesic regressor for `" << env_name << "`: no PCA of g(x).\n\n";
-  md << "## PCA renderings (paper Fig. 4)\n\n![Fig. 4](fig4_pca_g.png)\n\n![PCA of h](pca_h.png)\n";
-  WriteTextAtomically(dir + "/topology_report.md", md.str());
+  viz::TopologyReport report;
+  report.embeddings = args->embeddings;
+  report.data = args->data;
+  report.env = env_name;
+  report.map = args->map;
+  report.frames = count;
+  report.isomap_nodes = static_cast<std::int64_t>(iso.nodes.size());
+  report.isomap_components = iso.components;
+  report.isomap_dropped = iso.dropped;
+  report.isomap_landmarks = iso.landmarks_used;
+  report.isomap_seconds = iso.seconds;
+  report.isomap_eigenvalues = iso.eigenvalues;
+  report.isomap_on_graph = !args->graph.empty();
+  report.isomap_summary = iso.BriefReport();
+  report.stress_refined = args->refine;
+  report.stress_initial = stress.initial_stress;
+  report.stress_final = stress.final_stress;
+  report.stress_pairs = stress.pairs;
+  report.stress_summary = stress.BriefReport();
+  report.min_hole_area_m2 = sim::kMinHoleAreaM2;
+  for (const auto& mh : holes.holes) report.map_holes.push_back({mh.id, mh.area_m2, mh.cx, mh.cy});
+  report.pca_h_explained = pca_h.explained_ratio;
+  report.has_pca_g = g_index >= 0;
+  report.pca_g_explained = pca_g.explained_ratio;
+  for (std::size_t i = 0; i < verdicts.size(); ++i)
+    report.verdicts.push_back(ReportVerdict(verdicts[i], prefixes[i]));
+  report.pass = verdicts[0].check.pass;
+  WriteJson(dir + "/topology_report.json", viz::TopologyReportJson(report));
+  WriteTextAtomically(dir + "/topology_report.md", viz::TopologyReportMarkdown(report));
   std::cout << verdicts[0].name << ": " << verdicts[0].check.BriefReport() << "\n"
             << verdicts[0].alignment.BriefReport() << "\nwrote " << dir << "/topology_report.md\n";
+  return report;
 }
 
 void AddTopologyCommand(CLI::App& app) {

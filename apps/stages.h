@@ -11,6 +11,7 @@
 #include "o4a/analysis/topology_check.h"
 #include "o4a/viz/audit_report.h"
 #include "o4a/viz/navigation_report.h"
+#include "o4a/viz/topology_report.h"
 
 namespace o4a::app {
 
@@ -36,7 +37,7 @@ struct TopologyRequest {
   bool refine = true;
   int quality_k = 10;
 };
-void RunTopology(const TopologyRequest& request);
+viz::TopologyReport RunTopology(const TopologyRequest& request);
 
 // o4a navigate eval (and the settings calibrate shares)
 struct NavigateRequest {

@@ -51,7 +51,7 @@ o4a_add_test(o4a_analysis_tests
   LIBS o4a_analysis o4a_core nlohmann_json::nlohmann_json)
 
 o4a_add_test(o4a_viz_tests
-  SOURCES viz/navigation_report_test.cc viz/audit_report_test.cc
+  SOURCES viz/navigation_report_test.cc viz/audit_report_test.cc viz/topology_report_test.cc
   LIBS o4a_viz o4a_core)
 
 # The navigator links without o4a_sim (the deployment API needs no simulator).

@@ -6,6 +6,7 @@ add_library(o4a_viz
   src/navigation_report.cc
   src/plot_figure.cc
   src/report_format.cc
+  src/topology_report.cc
 )
 target_include_directories(o4a_viz PUBLIC include)
 target_link_libraries(o4a_viz PUBLIC o4a_core nlohmann_json::nlohmann_json PRIVATE o4a_opencv)
