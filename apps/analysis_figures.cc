@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 
 #include "app_context.h"
+#include "o4a/core/shuffle.h"
 #include "o4a/viz/colormap.h"
 #include "o4a/viz/plot_figure.h"
 
@@ -67,14 +67,14 @@ Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit, co
   std::vector<std::vector<const analysis::AuditedEdge*>> by_class(analysis::kNumEdgeClasses);
   for (const auto& e : audit.edges)
     if (truth.env[e.source] == 0 && truth.env[e.target] == 0) by_class[static_cast<int>(e.cls)].push_back(&e);
-  std::mt19937 rng(1);
+  Rng rng(1);
   std::vector<viz::MapLine> lines;
   std::vector<viz::LegendEntry> legend;
   for (int c = 0; c < analysis::kNumEdgeClasses; ++c) {
     auto& v = by_class[c];
     const std::size_t total = v.size();
     if (v.size() > kMaxPerClass[c]) {
-      std::shuffle(v.begin(), v.end(), rng);
+      Shuffle(&rng, &v);
       v.resize(kMaxPerClass[c]);
     }
     const auto cls = static_cast<analysis::EdgeClass>(c);

@@ -3,7 +3,6 @@
 // check against the map's holes, and PCA renderings of g(x) and of h (the paper's Fig. 4).
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <random>
 
 #include "analysis_figures.h"
 #include "app_context.h"
@@ -18,6 +17,7 @@
 #include "o4a/core/embeddings_file.h"
 #include "o4a/core/environment_slice.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/shuffle.h"
 #include "o4a/learn/models.h"
 #include "o4a/sim/occupancy_map.h"
 #include "o4a/viz/image_io.h"
@@ -128,9 +128,9 @@ viz::TopologyReport RunTopology(const TopologyRequest& request) {
     std::vector<std::int32_t> nodes;
     for (std::int64_t i = 0; i < count; ++i) nodes.push_back(static_cast<std::int32_t>(first + i));
     neighbours = analysis::Undirected(g).Induced(nodes);
-    std::mt19937 rng(1);
+    Rng rng(1);
     auto edges = g.Edges();
-    std::shuffle(edges.begin(), edges.end(), rng);
+    Shuffle(&rng, &edges);
     for (const auto& ed : edges) {
       if (graph_lines.size() >= 4000) break;
       if (!frames.Contains(ed.source) || !frames.Contains(ed.target)) continue;

@@ -2,7 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <vector>
+
+#include "o4a/core/shuffle.h"
 
 namespace o4a {
 namespace {
@@ -16,6 +20,25 @@ TEST(Rng, SameSeedSameSequence) {
     differs |= x != c.NextU64();
   }
   EXPECT_TRUE(differs);
+}
+
+TEST(Rng, ShuffleIsASeededPermutation) {
+  std::vector<int> a(50), b;
+  for (int i = 0; i < 50; ++i) a[i] = i;
+  b = a;
+  Rng ra(7), rb(7);
+  Shuffle(&ra, &a);
+  Shuffle(&rb, &b);
+  EXPECT_EQ(a, b);  // the same seed, the same order
+  std::vector<int> sorted = a;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < 50; ++i) EXPECT_EQ(sorted[i], i);
+  int moved = 0;
+  for (int i = 0; i < 50; ++i) moved += a[i] != i;
+  EXPECT_GT(moved, 40);
+  std::vector<int> empty;
+  Shuffle(&ra, &empty);
+  EXPECT_TRUE(empty.empty());
 }
 
 TEST(Rng, DerivedStreamsAreIndependentAndStable) {
