@@ -30,13 +30,12 @@ bool NavigatorOptions::IsValid(std::string* why) const {
   if (blocked_after < 1) return fail("nav.blocked_after must be ≥ 1");
   if (stop_descent_steps < 0) return fail("nav.stop_descent_steps must be ≥ 0");
   if (!(stop_descent_margin >= 0)) return fail("nav.stop_descent_margin must be ≥ 0");
-  if (distance_unit != "margin" && distance_unit != "step") return fail("nav.distance_unit must be margin or step");
   if (!(margin_pos > 0)) return fail("train_local.margin_pos must be positive");
   return collision.IsValid(why);
 }
 
 double NavigatorOptions::DistanceScale(double step_distance) const {
-  if (distance_unit == "margin") return 1.0;
+  if (distance_unit == DistanceUnit::kMargin) return 1.0;
   if (!(step_distance > 0) || !std::isfinite(step_distance))
     throw InputError("bundle", "step_distance",
                      "nav.distance_unit is step but the model has no recorded step distance (retrain with `o4a train "
@@ -49,7 +48,10 @@ NavigatorOptions NavigatorOptions::FromConfig(const Config& c) {
   o.buffer_size = static_cast<int>(c.GetInt("nav.buffer_size", o.buffer_size));
   o.repulsor_radius = c.GetDouble("nav.repulsor_radius", o.repulsor_radius);
   o.stop_threshold = c.GetDouble("nav.stop_threshold", o.stop_threshold);
-  o.distance_unit = c.GetString("nav.distance_unit", o.distance_unit);
+  const std::string unit = c.GetString("nav.distance_unit", "margin");
+  if (unit != "margin" && unit != "step")
+    throw InputError(c.source(), "nav.distance_unit", "must be margin or step, got '" + unit + "'");
+  o.distance_unit = unit == "step" ? DistanceUnit::kStep : DistanceUnit::kMargin;
   o.margin_pos = c.GetDouble("train_local.margin_pos", o.margin_pos);
   const std::string buffer = c.GetString("nav.buffer", o.buffer_predicted ? "predicted" : "visited");
   if (buffer != "visited" && buffer != "predicted")

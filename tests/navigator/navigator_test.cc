@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "fake_world.h"
+#include "o4a/core/config.h"
 #include "o4a/core/errors.h"
 #include "o4a/navigator/baselines.h"
 #include "o4a/navigator/calibration.h"
@@ -59,7 +60,7 @@ TEST(Navigator, StopsOnlyWithinTheThreshold) {
 TEST(Navigator, StepUnitsScaleTheThresholdsByTheLearnedStep) {
   auto model = std::make_shared<PoseLatent>();
   NavigatorOptions o;
-  o.distance_unit = "step";
+  o.distance_unit = DistanceUnit::kStep;
   o.margin_pos = 1.0;
   o.stop_threshold = 1.2;  // steps: 0.3 in this model, whose one step forward is 0.25
   o.repulsor_radius = 2.0;
@@ -72,11 +73,12 @@ TEST(Navigator, StepUnitsScaleTheThresholdsByTheLearnedStep) {
   EXPECT_EQ(nav.Decide(model->FromPose({5.2, 5, 0}), false).action, Action::kStop);
   EXPECT_NE(nav.Decide(model->FromPose({5.4, 5, 0}), false).action, Action::kStop);
   // Margin units (the paper) take the numbers as d_h whatever the model's step.
-  o.distance_unit = "margin";
+  o.distance_unit = DistanceUnit::kMargin;
   EXPECT_NEAR(Navigator(model, o).stop_threshold(), 1.2, 1e-12);
-  o.distance_unit = "metres";
-  std::string why;
-  EXPECT_FALSE(o.IsValid(&why));
+  EXPECT_EQ(NavigatorOptions::FromConfig(Config::FromString("nav:\n  distance_unit: step\n", "c.yaml")).distance_unit,
+            DistanceUnit::kStep);
+  EXPECT_THROW(NavigatorOptions::FromConfig(Config::FromString("nav:\n  distance_unit: metres\n", "c.yaml")),
+               InputError);
 }
 
 TEST(Navigator, TheIkStopRuleIsAnOption) {

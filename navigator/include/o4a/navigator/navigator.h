@@ -19,14 +19,17 @@ class Config;
 
 namespace o4a::nav {
 
+// The unit of m_r and thresh (nav.distance_unit): see NavigatorOptions::distance_unit.
+enum class DistanceUnit { kMargin, kStep };
+
 struct NavigatorOptions {
   int buffer_size = 500;          // |B| (paper §IV-A)
   double repulsor_radius = 2.5;   // m_r (paper §IV-A)
   double stop_threshold = 3.5;    // STOP when d_h(x, x_g) < thresh (paper §IV-A)
-  // The unit of m_r and thresh: "margin" takes them as d_h (the paper, whose h puts one action
-  // at m+); "step" as multiples of the model's step distance over m+, which is the same for a
+  // The unit of m_r and thresh: margin takes them as d_h (the paper, whose h puts one action
+  // at m+); step as multiples of the model's step distance over m+, which is the same for a
   // converged h and follows the scale an h trained briefly actually learned.
-  std::string distance_unit = "margin";
+  DistanceUnit distance_unit = DistanceUnit::kMargin;
   double margin_pos = 1.0;        // m+ the bundle was trained with (train_local.margin_pos)
   bool buffer_predicted = false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
   bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
