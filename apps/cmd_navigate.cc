@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
-#include <iterator>
 #include <sstream>
 
 #include "app_context.h"
