@@ -25,8 +25,8 @@ Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::Row
   return {p.nodes.data(), p.graph->num_nodes(), p.dim};
 }
 
-Action RandomOf(const std::vector<Action>& free, std::mt19937_64& rng) {
-  return free[std::uniform_int_distribution<std::size_t>(0, free.size() - 1)(rng)];
+Action RandomOf(const std::vector<Action>& free, Rng* rng) {
+  return free[static_cast<std::size_t>(rng->UniformInt(free.size()))];
 }
 
 std::vector<double> Softmax(const std::vector<float>& logits) {
@@ -71,7 +71,7 @@ Decision RandomPolicy::Act(const Observation& observation) {
     return d;
   }
   const auto free = FreeMotions(collision_, observation.scan);
-  d.action = RandomOf(free, rng_);
+  d.action = RandomOf(free, &rng_);
   d.why = "random";
   return d;
 }
@@ -189,7 +189,7 @@ Decision GraphPolicy::Act(const Observation& observation) {
   const bool walking = options_.oracle_controller && WalkingToWaypoint();
   std::int32_t u = walking ? waypoint_ : Localise(x);
   if (!std::isfinite(to_goal_[u])) {
-    d.action = RandomOf(free, rng_);
+    d.action = RandomOf(free, &rng_);
     d.why = "no plan from node " + std::to_string(u) + ": random motion";
     return d;
   }
@@ -221,7 +221,7 @@ Decision GraphPolicy::Act(const Observation& observation) {
     // f† connects the view to none of the plan's first nodes: the agent is lost (a view unlike
     // the data's, whose nearest node is elsewhere); steering towards that node thrashes between
     // two such look-alikes, so explore until a view is recognised.
-    d.action = RandomOf(free, rng_);
+    d.action = RandomOf(free, &rng_);
     d.why = "not localised (f† connects no plan node): random motion";
     return d;
   }

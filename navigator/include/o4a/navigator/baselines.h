@@ -6,12 +6,12 @@
 // SPL = 1. The ablations of O4A are Navigator options.
 #include <cstdint>
 #include <memory>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "o4a/core/collision_checker.h"
 #include "o4a/core/connectivity_graph.h"
+#include "o4a/core/rng.h"
 #include "o4a/navigator/latent_model.h"
 #include "o4a/navigator/policy.h"
 
@@ -27,7 +27,7 @@ class RandomPolicy : public Policy {
   Decision Act(const Observation& observation) override;
 
  private:
-  std::mt19937_64 rng_;
+  Rng rng_;
   double stop_radius_m_;
   CollisionChecker collision_;
   EpisodeContext context_;
@@ -140,7 +140,7 @@ class GraphPolicy : public Policy {
   CollisionChecker collision_;
   Embedding goal_;
   std::vector<float> to_goal_;  // plan cost from every node to the goal's node
-  std::mt19937_64 rng_{7};
+  Rng rng_{7};
   OraclePolicy controller_;     // the oracle controller's walk (unused with f† steering)
   EpisodeContext context_;
   std::int32_t waypoint_ = -1;  // the oracle controller's node, kept until reached
