@@ -4,9 +4,8 @@
 // decision, its attractor read off a graph of the demo's size (20,000 nodes, ~350,000 edges).
 #include <benchmark/benchmark.h>
 
-#include <random>
-
 #include "bench_bundle.h"
+#include "o4a/core/rng.h"
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/navigator.h"
 
@@ -16,17 +15,16 @@ std::shared_ptr<const o4a::nav::LatentModel> DemoLatent() {
   return o4a::nav::MakeModelsLatent(o4a::bench::DemoSizedBundle(), "apartment");
 }
 
-std::shared_ptr<o4a::nav::Navigator> FilledNavigator(int buffer,
-                                                     std::shared_ptr<const o4a::nav::LatentModel> latent = DemoLatent()) {
+std::shared_ptr<o4a::nav::Navigator> FilledNavigator(
+    int buffer, std::shared_ptr<const o4a::nav::LatentModel> latent = DemoLatent()) {
   o4a::nav::NavigatorOptions options;
   options.buffer_size = buffer;
   options.stop_threshold = 0.0;  // never stop: every call decides
   auto nav = std::make_shared<o4a::nav::Navigator>(std::move(latent), options);
-  std::mt19937 rng(1);
-  std::normal_distribution<float> g(0.0f, 1.0f);
+  o4a::Rng rng(1);
   auto random_embedding = [&] {
     o4a::nav::Embedding e(static_cast<std::size_t>(o4a::bench::DemoSizedBundle()->dim()));
-    for (auto& v : e) v = g(rng);
+    for (auto& v : e) v = static_cast<float>(rng.Normal());
     return e;
   };
   nav->ResetWithGoalEmbedding(random_embedding());
@@ -46,16 +44,16 @@ BENCHMARK(BM_Decision)->Arg(500)->Arg(1000)->Unit(benchmark::kMicrosecond);
 // A graph of the demo's size: random node embeddings, the chain, and 16 random closures a node.
 std::shared_ptr<const o4a::nav::AttractorGraph> DemoSizedAttractorGraph() {
   const int n = 20000, dim = o4a::bench::DemoSizedBundle()->dim();
-  std::mt19937 rng(3);
-  std::normal_distribution<float> g(0.0f, 1.0f);
-  std::uniform_int_distribution<int> node(0, n - 1), action(0, 3);
+  o4a::Rng rng(3);
   std::vector<float> nodes(static_cast<std::size_t>(n) * dim);
-  for (auto& v : nodes) v = g(rng);
+  for (auto& v : nodes) v = static_cast<float>(rng.Normal());
   std::vector<o4a::GraphEdge> edges;
   for (int i = 0; i < n; ++i) {
     if (i + 1 < n) edges.push_back({i, i + 1, 2.0f, 1, true});
     for (int k = 0; k < 16; ++k)
-      edges.push_back({i, node(rng), 2.0f + std::abs(g(rng)), static_cast<std::int8_t>(action(rng)), false});
+      edges.push_back({i, static_cast<std::int32_t>(rng.UniformInt(n)),
+                       2.0f + static_cast<float>(std::abs(rng.Normal())),
+                       static_cast<std::int8_t>(rng.UniformInt(4)), false});
   }
   const auto plan = o4a::nav::MakePlanGraph(std::make_shared<o4a::ConnectivityGraph>(n, std::move(edges)),
                                             std::move(nodes), dim);
@@ -91,9 +89,9 @@ void BM_StepWithBackbone(benchmark::State& state) {
   o4a::learn::SetTorchThreads(1);
   auto nav = FilledNavigator(1000);
   o4a::Image front(64, 64), back(64, 64);
-  std::mt19937 rng(2);
-  for (auto& p : front.rgb) p = static_cast<std::uint8_t>(rng());
-  for (auto& p : back.rgb) p = static_cast<std::uint8_t>(rng());
+  o4a::Rng rng(2);
+  for (auto& p : front.rgb) p = static_cast<std::uint8_t>(rng.NextU64());
+  for (auto& p : back.rgb) p = static_cast<std::uint8_t>(rng.NextU64());
   o4a::LaserScan scan;
   scan.range_max = 4.0;
   scan.angle_min = -1.5708;

@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
-#include <random>
 #include <thread>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
+#include "o4a/core/shuffle.h"
 #include "o4a/core/statistics.h"
 #include "o4a/core/threads.h"
 
@@ -25,13 +26,15 @@ double SquaredDistance(const PointTable& t, std::int64_t i, std::int64_t j) {
 
 void CheckRows(const PointTable& x, const PointTable& y) {
   if (x.rows != y.rows)
-    throw InputError("embedding quality", "rows",
-                     "the two point sets differ in length: " + std::to_string(x.rows) + " vs " + std::to_string(y.rows));
+    throw InputError(
+        "embedding quality", "rows",
+        "the two point sets differ in length: " + std::to_string(x.rows) + " vs " + std::to_string(y.rows));
 }
 
 Eigen::MatrixXd Standardised(const PointTable& t) {
-  Eigen::MatrixXd m = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-      t.values.data(), t.rows, t.cols);
+  Eigen::MatrixXd m =
+      Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+          t.values.data(), t.rows, t.cols);
   m.rowwise() -= m.colwise().mean();
   const double norm = m.norm();
   if (norm <= 0) throw InputError("procrustes", "", "a point set has zero spread");
@@ -54,12 +57,13 @@ double Trustworthiness(const PointTable& x, const PointTable& y, int k, std::int
   CheckRows(x, y);
   const std::int64_t n = x.rows;
   if (k < 1 || 2 * n - 3 * k - 1 <= 0)
-    throw InputError("trustworthiness", "k", "k = " + std::to_string(k) + " is too large for " + std::to_string(n) + " points");
+    throw InputError("trustworthiness", "k",
+                     "k = " + std::to_string(k) + " is too large for " + std::to_string(n) + " points");
   std::vector<std::int64_t> queries(static_cast<std::size_t>(n));
   std::iota(queries.begin(), queries.end(), 0);
   if (n > max_queries) {
-    std::mt19937_64 rng(seed);
-    std::shuffle(queries.begin(), queries.end(), rng);
+    Rng rng(seed);
+    Shuffle(&rng, &queries);
     queries.resize(static_cast<std::size_t>(max_queries));
   }
   const int threads = ThreadsOrAllCores(0);
@@ -78,14 +82,13 @@ double Trustworthiness(const PointTable& x, const PointTable& y, int k, std::int
         }
         dx[i] = dy[i] = -1.0;  // the point itself ranks 0
         std::iota(order.begin(), order.end(), 0);
-        std::sort(order.begin(), order.end(), [&](std::int64_t a, std::int64_t b) {
-          return dx[a] != dx[b] ? dx[a] < dx[b] : a < b;
-        });
+        std::sort(order.begin(), order.end(),
+                  [&](std::int64_t a, std::int64_t b) { return dx[a] != dx[b] ? dx[a] < dx[b] : a < b; });
         for (std::int64_t r = 0; r < n; ++r) rank_in_x[order[r]] = r;
         std::iota(order.begin(), order.end(), 0);
-        std::partial_sort(order.begin(), order.begin() + k + 1, order.end(), [&](std::int64_t a, std::int64_t b) {
-          return dy[a] != dy[b] ? dy[a] < dy[b] : a < b;
-        });
+        std::partial_sort(
+            order.begin(), order.begin() + k + 1, order.end(),
+            [&](std::int64_t a, std::int64_t b) { return dy[a] != dy[b] ? dy[a] < dy[b] : a < b; });
         for (int r = 1; r <= k; ++r) penalty[t] += std::max<std::int64_t>(0, rank_in_x[order[r]] - k);
       }
     });
@@ -98,8 +101,9 @@ double Trustworthiness(const PointTable& x, const PointTable& y, int k, std::int
 double ProcrustesDisparity(const PointTable& x, const PointTable& y) {
   CheckRows(x, y);
   if (x.cols != y.cols)
-    throw InputError("procrustes", "cols", "the point sets differ in dimension: " + std::to_string(x.cols) + " vs " +
-                                               std::to_string(y.cols));
+    throw InputError(
+        "procrustes", "cols",
+        "the point sets differ in dimension: " + std::to_string(x.cols) + " vs " + std::to_string(y.cols));
   const Eigen::MatrixXd a = Standardised(x), b = Standardised(y);
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(b.transpose() * a);
   const double s = svd.singularValues().sum();
@@ -109,13 +113,15 @@ double ProcrustesDisparity(const PointTable& x, const PointTable& y) {
 double DistanceSpearman(const PointTable& x, const PointTable& y, std::int64_t pairs, std::uint64_t seed) {
   CheckRows(x, y);
   if (x.rows < 2) throw InputError("distance correlation", "", "needs at least 2 points");
-  std::mt19937_64 rng(seed);
-  std::uniform_int_distribution<std::int64_t> pick(0, x.rows - 1);
+  Rng rng(seed);
+  const auto pick = [&] {
+    return static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(x.rows)));
+  };
   std::vector<double> a, b;
   a.reserve(static_cast<std::size_t>(pairs));
   b.reserve(static_cast<std::size_t>(pairs));
   while (static_cast<std::int64_t>(a.size()) < pairs) {
-    const std::int64_t i = pick(rng), j = pick(rng);
+    const std::int64_t i = pick(), j = pick();
     if (i == j) continue;
     a.push_back(std::sqrt(SquaredDistance(x, i, j)));
     b.push_back(std::sqrt(SquaredDistance(y, i, j)));

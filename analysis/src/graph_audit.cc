@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <nanoflann.hpp>
-#include <random>
 #include <sstream>
 #include <unordered_set>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
 #include "o4a/core/statistics.h"
 
 namespace o4a::analysis {
@@ -17,9 +17,13 @@ struct PositionCloud {
   const std::vector<Pose2>& poses;
   const std::vector<std::int32_t>& ids;  // the nodes of one environment
   std::size_t kdtree_get_point_count() const { return ids.size(); }
-  double kdtree_get_pt(std::size_t i, std::size_t d) const { return d == 0 ? poses[ids[i]].x : poses[ids[i]].y; }
+  double kdtree_get_pt(std::size_t i, std::size_t d) const {
+    return d == 0 ? poses[ids[i]].x : poses[ids[i]].y;
+  }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
 using PositionTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, PositionCloud>,
                                                          PositionCloud, 2, std::uint32_t>;
@@ -34,17 +38,25 @@ std::uint64_t PairKey(std::int32_t u, std::int32_t v) {
 
 const char* EdgeClassName(EdgeClass c) {
   switch (c) {
-    case EdgeClass::kChain: return "chain";
-    case EdgeClass::kClosure: return "closure";
-    case EdgeClass::kNearMiss: return "near_miss";
-    case EdgeClass::kSpurious: return "spurious";
-    case EdgeClass::kWormhole: return "wormhole";
+    case EdgeClass::kChain:
+      return "chain";
+    case EdgeClass::kClosure:
+      return "closure";
+    case EdgeClass::kNearMiss:
+      return "near_miss";
+    case EdgeClass::kSpurious:
+      return "spurious";
+    case EdgeClass::kWormhole:
+      return "wormhole";
   }
   return "?";
 }
 
 bool GraphAuditOptions::IsValid(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (closure_distance_m <= 0 || closure_angle_deg <= 0 || tolerance_m < 0 || tolerance_deg < 0)
     return fail("closure distance/angle must be positive and tolerances ≥ 0");
   if (near_miss_distance_m < closure_distance_m || near_miss_angle_deg < closure_angle_deg)
@@ -131,18 +143,20 @@ std::string GraphAudit::BriefReport() const {
   return s.str();
 }
 
-GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, const GeodesicFunction& geodesic,
-                      const GraphAuditOptions& options) {
+GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth,
+                      const GeodesicFunction& geodesic, const GraphAuditOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("audit options", "", why);
   const std::int32_t n = graph.num_nodes();
   if (n == 0) throw InputError("graph", "", "the graph is empty");
   if (static_cast<std::int64_t>(truth.poses.size()) != n || static_cast<std::int64_t>(truth.env.size()) != n)
-    throw InputError("graph", "nodes", "the graph has " + std::to_string(n) + " nodes but the ground truth covers " +
-                                           std::to_string(truth.poses.size()) +
-                                           " frames: graph and dataset do not belong together");
+    throw InputError("graph", "nodes",
+                     "the graph has " + std::to_string(n) + " nodes but the ground truth covers " +
+                         std::to_string(truth.poses.size()) +
+                         " frames: graph and dataset do not belong together");
   for (std::int32_t i = 0; i < n; ++i)
-    if (!std::isfinite(truth.poses[i].x) || !std::isfinite(truth.poses[i].y) || !std::isfinite(truth.poses[i].theta))
+    if (!std::isfinite(truth.poses[i].x) || !std::isfinite(truth.poses[i].y) ||
+        !std::isfinite(truth.poses[i].theta))
       throw InputError("ground truth", "pose " + std::to_string(i), "NaN or Inf");
   const double max_d = options.closure_distance_m + options.tolerance_m;
   const double max_a = options.closure_angle_deg + options.tolerance_deg;
@@ -223,7 +237,8 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
   }
   out.precision = non_chain > 0 ? static_cast<double>(closures) / non_chain : 0.0;
   out.recall = out.true_pairs > 0 ? static_cast<double>(closures) / out.true_pairs : 0.0;
-  out.f1 = out.precision + out.recall > 0 ? 2 * out.precision * out.recall / (out.precision + out.recall) : 0.0;
+  out.f1 =
+      out.precision + out.recall > 0 ? 2 * out.precision * out.recall / (out.precision + out.recall) : 0.0;
 
   // Structure.
   graph.WeakComponents(&out.weak_components);
@@ -249,14 +264,16 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
   // graph and for the graph without its spurious and wormhole edges (the same sampled pairs):
   // the difference is what the false edges cost.
   auto sample_distortion = [&](const ConnectivityGraph& g, std::int64_t* unreachable) {
-    std::mt19937_64 rng(options.seed);
-    std::uniform_int_distribution<std::int32_t> pick(0, n - 1);
+    Rng rng(options.seed);
+    const auto pick = [&] {
+      return static_cast<std::int32_t>(rng.UniformInt(static_cast<std::uint64_t>(n)));
+    };
     std::vector<DistortionPair> pairs;
     for (int s = 0; s < options.distortion_sources; ++s) {
-      const std::int32_t src = pick(rng);
+      const std::int32_t src = pick();
       const std::vector<float> dist = g.Dijkstra(src);
       for (int p = 0; p < options.distortion_pairs_per_source; ++p) {
-        const std::int32_t dst = pick(rng);
+        const std::int32_t dst = pick();
         if (dst == src || truth.env[dst] != truth.env[src]) continue;
         if (!std::isfinite(dist[dst])) {
           ++*unreachable;
@@ -269,7 +286,8 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
     }
     return pairs;
   };
-  auto columns = [](const std::vector<DistortionPair>& pairs, std::vector<double>* t, std::vector<double>* g) {
+  auto columns = [](const std::vector<DistortionPair>& pairs, std::vector<double>* t,
+                    std::vector<double>* g) {
     for (const auto& p : pairs) {
       t->push_back(p.true_distance);
       g->push_back(p.graph_distance);
@@ -288,8 +306,9 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
     for (auto& p : out.distortion_sample)
       p.residual = p.graph_distance - (fit.slope * p.true_distance + fit.intercept);
     std::vector<DistortionPair> pairs = out.distortion_sample;
-    std::sort(pairs.begin(), pairs.end(),
-              [](const DistortionPair& a, const DistortionPair& b) { return std::abs(a.residual) > std::abs(b.residual); });
+    std::sort(pairs.begin(), pairs.end(), [](const DistortionPair& a, const DistortionPair& b) {
+      return std::abs(a.residual) > std::abs(b.residual);
+    });
     pairs.resize(std::min<std::size_t>(pairs.size(), static_cast<std::size_t>(options.worst_listed)));
     out.worst_pairs = pairs;
   }
@@ -297,7 +316,8 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
     std::vector<GraphEdge> kept;
     const auto all = graph.Edges();
     for (size_t k = 0; k < all.size(); ++k)
-      if (out.edges[k].cls != EdgeClass::kSpurious && out.edges[k].cls != EdgeClass::kWormhole) kept.push_back(all[k]);
+      if (out.edges[k].cls != EdgeClass::kSpurious && out.edges[k].cls != EdgeClass::kWormhole)
+        kept.push_back(all[k]);
     std::int64_t unreachable = 0;
     const auto clean = sample_distortion(ConnectivityGraph(n, std::move(kept)), &unreachable);
     if (clean.size() >= 3) {
@@ -312,10 +332,12 @@ GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, co
   for (const auto& e : out.edges)
     if (e.cls == EdgeClass::kWormhole || e.cls == EdgeClass::kSpurious) out.worst_edges.push_back(e);
   std::sort(out.worst_edges.begin(), out.worst_edges.end(), [](const AuditedEdge& a, const AuditedEdge& b) {
-    if ((a.cls == EdgeClass::kWormhole) != (b.cls == EdgeClass::kWormhole)) return a.cls == EdgeClass::kWormhole;
+    if ((a.cls == EdgeClass::kWormhole) != (b.cls == EdgeClass::kWormhole))
+      return a.cls == EdgeClass::kWormhole;
     return a.distance_m > b.distance_m;
   });
-  out.worst_edges.resize(std::min<std::size_t>(out.worst_edges.size(), static_cast<std::size_t>(options.worst_listed)));
+  out.worst_edges.resize(
+      std::min<std::size_t>(out.worst_edges.size(), static_cast<std::size_t>(options.worst_listed)));
   for (auto& e : out.worst_edges)
     if (std::isfinite(e.distance_m)) e.geodesic_m = true_distance(e.source, e.target, kNoBound);
   return out;

@@ -1,15 +1,17 @@
 #include "o4a/analysis/isomap.h"
 
-#include <Eigen/Dense>
 #include <Spectra/SymEigsSolver.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numeric>
-#include <random>
 #include <sstream>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
+#include "o4a/core/shuffle.h"
 
 namespace o4a::analysis {
 namespace {
@@ -73,7 +75,10 @@ std::vector<std::int32_t> LargestComponent(const NeighborGraph& graph, std::int3
 }  // namespace
 
 bool IsomapOptions::IsValid(std::string* why) const {
-  auto fail = [&](const std::string& m) { if (why) *why = m; return false; };
+  auto fail = [&](const std::string& m) {
+    if (why) *why = m;
+    return false;
+  };
   if (k < 1) return fail("k must be at least 1");
   if (dims < 1 || dims > 16) return fail("dims must be in [1, 16]");
   if (landmarks < -1) return fail("landmarks must be -1 (auto), 0 (all) or a count");
@@ -107,12 +112,12 @@ IsomapResult IsomapFromGraph(const NeighborGraph& full_graph, const IsomapOption
   if (!options.IsValid(&why)) throw InputError("isomap options", "", why);
   const auto start = std::chrono::steady_clock::now();
   if (full_graph.num_nodes <= options.dims + 1)
-    throw InputError("isomap", "", "needs more than dims + 1 nodes, got " + std::to_string(full_graph.num_nodes));
+    throw InputError("isomap", "",
+                     "needs more than dims + 1 nodes, got " + std::to_string(full_graph.num_nodes));
   IsomapResult result;
   result.nodes = LargestComponent(full_graph, &result.components);
   result.dropped = full_graph.num_nodes - static_cast<std::int64_t>(result.nodes.size());
-  const NeighborGraph graph =
-      result.dropped > 0 ? full_graph.Induced(result.nodes) : full_graph;
+  const NeighborGraph graph = result.dropped > 0 ? full_graph.Induced(result.nodes) : full_graph;
   const std::int32_t n = graph.num_nodes;
   if (n <= options.dims + 1)
     throw InputError("isomap", "", "the largest component has only " + std::to_string(n) + " nodes");
@@ -123,8 +128,8 @@ IsomapResult IsomapFromGraph(const NeighborGraph& full_graph, const IsomapOption
   std::vector<std::int32_t> sources(static_cast<std::size_t>(n));
   std::iota(sources.begin(), sources.end(), 0);
   if (landmarks < n) {
-    std::mt19937_64 rng(options.seed);
-    std::shuffle(sources.begin(), sources.end(), rng);
+    Rng rng(options.seed);
+    Shuffle(&rng, &sources);
     sources.resize(static_cast<std::size_t>(landmarks));
     std::sort(sources.begin(), sources.end());
   }
@@ -150,12 +155,14 @@ IsomapResult IsomapFromGraph(const NeighborGraph& full_graph, const IsomapOption
   if (landmarks == n) {
     for (std::int32_t i = 0; i < n; ++i)
       for (int c = 0; c < d; ++c)
-        result.embedding.values[static_cast<std::size_t>(i) * d + c] = vectors(i, c) * std::sqrt(std::max(0.0, values(c)));
+        result.embedding.values[static_cast<std::size_t>(i) * d + c] =
+            vectors(i, c) * std::sqrt(std::max(0.0, values(c)));
   } else {
     // Distance-based triangulation: y = -1/2 L# (δ - δ̄), L# rows v_c / sqrt(λ_c).
     Eigen::VectorXd mean_d2 = d2.cast<double>().colwise().mean().transpose();
     Eigen::MatrixXd pinv(d, L);
-    for (int c = 0; c < d; ++c) pinv.row(c) = vectors.col(c).transpose() / std::sqrt(std::max(1e-12, values(c)));
+    for (int c = 0; c < d; ++c)
+      pinv.row(c) = vectors.col(c).transpose() / std::sqrt(std::max(1e-12, values(c)));
     Eigen::VectorXd delta(L);
     for (std::int32_t i = 0; i < n; ++i) {
       for (std::size_t a = 0; a < L; ++a) {

@@ -4,10 +4,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <random>
 #include <sstream>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
+#include "o4a/core/shuffle.h"
 #include "o4a/core/statistics.h"
 #include "o4a/core/threads.h"
 
@@ -47,7 +48,10 @@ double Stress(const PointTable& y, const std::vector<Pair>& pairs, double power)
 }  // namespace
 
 bool StressOptions::IsValid(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (landmarks < 1 || pairs_per_node < 0) return fail("landmarks must be ≥ 1 and pairs_per_node ≥ 0");
   if (robust_scale <= 0) return fail("robust_scale must be positive");
   if (max_iterations < 1) return fail("max_iterations must be ≥ 1");
@@ -57,8 +61,8 @@ bool StressOptions::IsValid(std::string* why) const {
 std::string StressSummary::BriefReport() const {
   std::ostringstream s;
   s.precision(4);
-  s << "stress refinement: " << pairs << " pairs, normalised stress " << initial_stress << " -> " << final_stress
-    << " in " << iterations << " iterations";
+  s << "stress refinement: " << pairs << " pairs, normalised stress " << initial_stress << " -> "
+    << final_stress << " in " << iterations << " iterations";
   return s.str();
 }
 
@@ -69,23 +73,23 @@ StressSummary RefineStress(const NeighborGraph& graph, PointTable* embedding, co
   if (y.cols != 2 || y.rows != graph.num_nodes)
     throw InputError("stress refinement", "", "needs a 2-D embedding with one row per graph node");
   const std::int32_t n = graph.num_nodes;
-  std::mt19937_64 rng(options.seed);
+  Rng rng(options.seed);
   std::vector<std::int32_t> sources(static_cast<std::size_t>(std::min(n, options.landmarks)));
   {
     std::vector<std::int32_t> all(static_cast<std::size_t>(n));
     for (std::int32_t i = 0; i < n; ++i) all[i] = i;
-    std::shuffle(all.begin(), all.end(), rng);
+    Shuffle(&rng, &all);
     std::copy(all.begin(), all.begin() + static_cast<std::ptrdiff_t>(sources.size()), sources.begin());
   }
   const std::vector<float> rows = ShortestPathRows(graph, sources, options.threads);
   std::vector<Pair> pairs;
   for (std::int32_t u = 0; u < n; ++u)
     for (std::int64_t k = graph.offsets[u]; k < graph.offsets[u + 1]; ++k)
-      if (graph.targets[k] > u && graph.weights[k] > 0) pairs.push_back({u, graph.targets[k], graph.weights[k]});
-  std::uniform_int_distribution<std::size_t> pick(0, sources.size() - 1);
+      if (graph.targets[k] > u && graph.weights[k] > 0)
+        pairs.push_back({u, graph.targets[k], graph.weights[k]});
   for (std::int32_t u = 0; u < n; ++u)
     for (int p = 0; p < options.pairs_per_node; ++p) {
-      const std::size_t s = pick(rng);
+      const auto s = static_cast<std::size_t>(rng.UniformInt(sources.size()));
       const float d = rows[s * n + u];
       if (std::isfinite(d) && d > 0 && sources[s] != u) pairs.push_back({u, sources[s], d});
     }

@@ -2,7 +2,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "floorplan_points.h"
 #include "o4a/analysis/alignment.h"
@@ -11,6 +10,7 @@
 #include "o4a/analysis/pca.h"
 #include "o4a/analysis/stress_refinement.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
 
 namespace o4a::analysis {
 namespace {
@@ -107,7 +107,7 @@ TEST(Isomap, BadInputIsAnInputError) {
 
 TEST(EmbeddingQuality, KnownValues) {
   const PointTable grid = test::FloorPlanPoints(300);  // no distance ties, unlike a lattice
-  PointTable moved = grid;  // rotated 30°, scaled 2, shifted: same shape
+  PointTable moved = grid;                             // rotated 30°, scaled 2, shifted: same shape
   for (std::int64_t i = 0; i < grid.rows; ++i) {
     const double x = grid.at(i, 0), y = grid.at(i, 1), c = std::cos(0.5236), s = std::sin(0.5236);
     moved.values[2 * i] = 2 * (c * x - s * y) + 3;
@@ -117,9 +117,9 @@ TEST(EmbeddingQuality, KnownValues) {
   EXPECT_NEAR(Trustworthiness(grid, moved, 5), 1.0, 1e-12);
   EXPECT_NEAR(DistanceSpearman(grid, moved, 5000), 1.0, 1e-9);
   PointTable shuffled = grid;  // a random permutation destroys every neighbourhood
-  std::mt19937 rng(3);
+  Rng rng(3);
   for (std::int64_t i = grid.rows - 1; i > 0; --i) {
-    const std::int64_t j = std::uniform_int_distribution<std::int64_t>(0, i)(rng);
+    const auto j = static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(i + 1)));
     std::swap(shuffled.values[2 * i], shuffled.values[2 * j]);
     std::swap(shuffled.values[2 * i + 1], shuffled.values[2 * j + 1]);
   }
@@ -153,9 +153,8 @@ TEST(StressRefinement, LowersTheStressOfANoisyStart) {
   const PointTable grid = Grid(15, 10, 0.5);
   const NeighborGraph graph = BuildKnnGraph(grid, 8);
   PointTable y = grid;
-  std::mt19937 rng(1);
-  std::normal_distribution<double> noise(0.0, 0.3);
-  for (double& v : y.values) v += noise(rng);
+  Rng rng(1);
+  for (double& v : y.values) v += 0.3 * rng.Normal();
   const StressSummary s = RefineStress(graph, &y, StressOptions{});
   EXPECT_LT(s.final_stress, 0.5 * s.initial_stress) << s.BriefReport();
   EXPECT_LT(AlignToMap(y, grid, AlignmentOptions{}).rmse_m, 0.1);
@@ -164,10 +163,9 @@ TEST(StressRefinement, LowersTheStressOfANoisyStart) {
 TEST(Pca, FindsTheMainAxisOfAStretchedCloud) {
   PointTable t;
   t.cols = 3;
-  std::mt19937 rng(2);
-  std::normal_distribution<double> g(0.0, 1.0);
+  Rng rng(2);
   for (int i = 0; i < 2000; ++i) {
-    const double a = 5 * g(rng), b = g(rng), c = 0.1 * g(rng);
+    const double a = 5 * rng.Normal(), b = rng.Normal(), c = 0.1 * rng.Normal();
     t.values.insert(t.values.end(), {a + b, a - b, c});
   }
   t.rows = 2000;

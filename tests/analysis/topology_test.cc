@@ -2,24 +2,24 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <random>
 
 #include "floorplan_points.h"
 #include "o4a/analysis/alpha_persistence.h"
 #include "o4a/analysis/topology_check.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/rng.h"
 
 namespace o4a::analysis {
 namespace {
 
 PointTable Annulus(int n, double r_in, double r_out, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Rng rng(seed);
   PointTable t;
   t.cols = 2;
   t.rows = n;
   for (int i = 0; i < n; ++i) {
-    const double r = std::sqrt(r_in * r_in + u(rng) * (r_out * r_out - r_in * r_in)), a = 2 * kPi * u(rng);
+    const double r = std::sqrt(r_in * r_in + rng.Uniform() * (r_out * r_out - r_in * r_in)),
+                 a = 2 * kPi * rng.Uniform();
     t.values.push_back(r * std::cos(a));
     t.values.push_back(r * std::sin(a));
   }
@@ -108,10 +108,9 @@ TEST(TopologyCheck, PassesOnPointsSampledFromTheFreeSpaceAndFailsWhenAHoleIsFill
   auto sample = [&](bool fill_first) {
     PointTable t;
     t.cols = 2;
-    std::mt19937 rng(4);
-    std::uniform_int_distribution<int> ux(0, g.width - 1), uy(0, g.height - 1);
+    Rng rng(4);
     while (t.rows < 2500) {
-      const int x = ux(rng), y = uy(rng);
+      const int x = static_cast<int>(rng.UniformInt(g.width)), y = static_cast<int>(rng.UniformInt(g.height));
       const bool in_first = x >= 15 && x < 35 && y >= 20 && y < 40;
       if (!free[g.Index(x, y)] && !(fill_first && in_first)) continue;
       if (free[g.Index(x, y)] == 0 && !in_first) continue;
