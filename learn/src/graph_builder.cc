@@ -2,15 +2,16 @@
 
 #include <algorithm>
 #include <chrono>
-#include <cstring>
 #include <cmath>
+#include <cstring>
 #include <sstream>
 
 #include "closure_verification.h"
 #include "latent_neighbours.h"
+#include "o4a/core/environment_slice.h"
 #include "o4a/core/errors.h"
-#include "o4a/core/pose.h"
 #include "o4a/core/ik_class.h"
+#include "o4a/core/pose.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 
@@ -22,8 +23,7 @@ std::string GraphBuildSummary::BriefReport() const {
   if (candidates == "radius") s << " (radius " << radius << ")";
   s << ": " << pairs_scored << " pairs scored";
   if (bfloat16) s << " (bfloat16; " << pairs_rescored << " near ties again in float32)";
-  s << ", " << chain_edges << " chain + " << closure_edges
-    << " loop-closure edges";
+  s << ", " << chain_edges << " chain + " << closure_edges << " loop-closure edges";
   if (odometry_checked)
     s << " (" << registered_trajectory_pairs << " trajectory pairs registered"
       << (cycle_inconsistent_pairs
@@ -57,14 +57,14 @@ float TopTwoGap(const float* l) {
 
 // f†'s logits of the pairs (i[k], j[k]); in bfloat16, the near ties again in float32.
 // Returns how many pairs were scored twice.
-std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a, const std::vector<float>& half_b,
-                        const std::vector<std::int32_t>& i, const std::vector<std::int32_t>& j, bool bfloat16,
-                        std::vector<float>* logits) {
+std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a,
+                        const std::vector<float>& half_b, const std::vector<std::int32_t>& i,
+                        const std::vector<std::int32_t>& j, bool bfloat16, std::vector<float>* logits) {
   const int count = static_cast<int>(i.size());
   logits->resize(static_cast<size_t>(count) * kNumIkClasses);
   using P = Models::Precision;
-  models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), i.data(), j.data(), count, logits->data(),
-                                           bfloat16 ? P::kBFloat16 : P::kFloat32);
+  models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), i.data(), j.data(), count,
+                                           logits->data(), bfloat16 ? P::kBFloat16 : P::kFloat32);
   if (!bfloat16) return 0;
   std::vector<int> ties;
   for (int k = 0; k < count; ++k)
@@ -78,7 +78,8 @@ std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a, 
   std::vector<float> exact(ties.size() * kNumIkClasses);
   models.InverseKinematicsLogitsFromHalves(half_a.data(), half_b.data(), ti.data(), tj.data(),
                                            static_cast<int>(ties.size()), exact.data(), P::kFloat32);
-  for (size_t t = 0; t < ties.size(); ++t) std::copy_n(&exact[t * kNumIkClasses], kNumIkClasses, &(*logits)[ties[t] * kNumIkClasses]);
+  for (size_t t = 0; t < ties.size(); ++t)
+    std::copy_n(&exact[t * kNumIkClasses], kNumIkClasses, &(*logits)[ties[t] * kNumIkClasses]);
   return static_cast<std::int64_t>(ties.size());
 }
 
@@ -120,8 +121,9 @@ Embeddings EmbedDataset(const Models& models, const DatasetReader& data, const P
 
 double MedianStepDistance(const Embeddings& e, const DatasetReader& data) {
   if (e.num != data.TotalFrames())
-    throw InputError(data.path(), "", "has " + std::to_string(data.TotalFrames()) + " frames but there are " +
-                                          std::to_string(e.num) + " embeddings");
+    throw InputError(data.path(), "",
+                     "has " + std::to_string(data.TotalFrames()) + " frames but there are " +
+                         std::to_string(e.num) + " embeddings");
   std::vector<double> d;
   for (int env = 0; env < static_cast<int>(data.environments().size()); ++env) {
     const std::int64_t offset = data.GlobalOffset(env);
@@ -135,7 +137,8 @@ double MedianStepDistance(const Embeddings& e, const DatasetReader& data) {
       d.push_back(std::sqrt(s));
     }
   }
-  if (d.empty()) throw InputError(data.path(), "action", "no consecutive frames to measure the step distance on");
+  if (d.empty())
+    throw InputError(data.path(), "action", "no consecutive frames to measure the step distance on");
   std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
   return d[d.size() / 2];
 }
@@ -146,9 +149,10 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   std::string why;
   O4A_CHECK(o.IsValid(&why), why);
   if (e.num != data.TotalFrames() || e.dim != models.dim())
-    throw InputError("embeddings", "", "the embeddings (" + std::to_string(e.num) + " x " + std::to_string(e.dim) +
-                                          ") do not match the dataset's " + std::to_string(data.TotalFrames()) +
-                                          " frames and the bundle's dimension " + std::to_string(models.dim()));
+    throw InputError("embeddings", "",
+                     "the embeddings (" + std::to_string(e.num) + " x " + std::to_string(e.dim) +
+                         ") do not match the dataset's " + std::to_string(data.TotalFrames()) +
+                         " frames and the bundle's dimension " + std::to_string(models.dim()));
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
   SetBlasThreads(o.threads);   // scoring is one large GEMM per layer and batch
@@ -206,7 +210,8 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     if (static_cast<int>(cand_i.size()) >= o.batch_pairs) flush();
   };
   for (size_t env = 0; env + 1 < e.env_offsets.size(); ++env) {
-    const std::int64_t begin = e.env_offsets[env], end = e.env_offsets[env + 1];
+    const NodeRange range = EnvironmentRange(e, env);
+    const std::int64_t begin = range.begin, end = range.end;
     if (o.candidates == GraphCandidates::kExhaustive) {
       for (std::int64_t i = begin; i < end; ++i) {
         for (std::int64_t j = begin; j < end; ++j)
@@ -243,7 +248,8 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
         edges[k].weight = edges[k].action == forward ? static_cast<float>(step) : 0.0f;
       for (size_t k = 0; k < checked.kept.size(); ++k)
         if (const auto& m = checked.motion[k])
-          edges[s.chain_edges + k].weight = static_cast<float>(step * std::hypot(m->x, m->y) / sizes.forward_m);
+          edges[s.chain_edges + k].weight =
+              static_cast<float>(step * std::hypot(m->x, m->y) / sizes.forward_m);
     }
   }
   ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));

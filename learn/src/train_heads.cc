@@ -7,15 +7,16 @@
 #include <sstream>
 
 #include "embedding_rows.h"
-#include "heading_labels.h"
-#include "module_io.h"
 #include "forward_kinematics.h"
 #include "geodesic_regressor.h"
+#include "heading_labels.h"
+#include "module_io.h"
+#include "o4a/core/environment_slice.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/ik_class.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/bundle.h"
-#include "o4a/core/ik_class.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
 #include "training_loop.h"
@@ -165,7 +166,8 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
   for (int env = 0; env < n_env; ++env) {
     const auto started = std::chrono::steady_clock::now();
     const std::string& name = e.env_names[env];
-    const std::int64_t begin = e.env_offsets[env], end = e.env_offsets[env + 1];
+    const NodeRange range = EnvironmentRange(e, static_cast<std::size_t>(env));
+    const std::int64_t begin = range.begin, end = range.end;
     HeadTrainSummary summary;
     summary.module = "geodesic/" + name;
     summary.samples = end - begin;
