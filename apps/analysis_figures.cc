@@ -15,11 +15,16 @@ constexpr viz::Rgb kH0{40, 90, 200}, kH1{210, 40, 40}, kGrey{120, 120, 120};
 
 viz::Rgb ClassColour(analysis::EdgeClass c) {
   switch (c) {
-    case analysis::EdgeClass::kChain: return {150, 150, 150};
-    case analysis::EdgeClass::kClosure: return {30, 160, 60};
-    case analysis::EdgeClass::kNearMiss: return {150, 100, 30};
-    case analysis::EdgeClass::kSpurious: return {220, 40, 40};
-    case analysis::EdgeClass::kWormhole: return {200, 0, 200};
+    case analysis::EdgeClass::kChain:
+      return {150, 150, 150};
+    case analysis::EdgeClass::kClosure:
+      return {30, 160, 60};
+    case analysis::EdgeClass::kNearMiss:
+      return {150, 100, 30};
+    case analysis::EdgeClass::kSpurious:
+      return {220, 40, 40};
+    case analysis::EdgeClass::kWormhole:
+      return {200, 0, 200};
   }
   return {};
 }
@@ -50,16 +55,22 @@ Image PersistenceFigure(const analysis::PersistenceDiagram& diagram, const std::
     (b.dim == 0 ? h0 : h1)++;
   }
   in.series.push_back({{0, top}, {0, top}, kGrey, 1, false});
-  if (min_persistence >= 0) in.series.push_back({{0, top - min_persistence}, {min_persistence, top}, kH1, 1, true});
-  in.notes.push_back(std::to_string(diagram.num_points) + " points; the essential component is drawn at the top");
-  in.legend = {{"H0 (components): " + std::to_string(h0) + " bars", kH0}, {"H1 (holes): " + std::to_string(h1) + " bars", kH1}};
-  if (min_persistence >= 0) in.legend.push_back({"significance: death = birth + " + std::to_string(min_persistence).substr(0, 5), kH1});
+  if (min_persistence >= 0)
+    in.series.push_back({{0, top - min_persistence}, {min_persistence, top}, kH1, 1, true});
+  in.notes.push_back(std::to_string(diagram.num_points) +
+                     " points; the essential component is drawn at the top");
+  in.legend = {{"H0 (components): " + std::to_string(h0) + " bars", kH0},
+               {"H1 (holes): " + std::to_string(h1) + " bars", kH1}};
+  if (min_persistence >= 0)
+    in.legend.push_back(
+        {"significance: death = birth + " + std::to_string(min_persistence).substr(0, 5), kH1});
   in.width_px = in.height_px = 480;
   return viz::RenderPlot(in);
 }
 
-Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit, const analysis::NodeTruth& truth,
-                  const std::string& title, const std::vector<std::string>& notes) {
+Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit,
+                  const analysis::NodeTruth& truth, const std::string& title,
+                  const std::vector<std::string>& notes) {
   // Draw order: chain, closures, near misses, then the errors on top. Very dense classes are
   // sub-sampled so the picture stays readable; the legend gives the true counts.
   // Wormholes are long and would cover the map: few of them say enough.
@@ -79,9 +90,10 @@ Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit, co
     }
     const auto cls = static_cast<analysis::EdgeClass>(c);
     for (const auto* e : v)
-      lines.push_back({truth.poses[e->source].position(), truth.poses[e->target].position(), ClassColour(cls),
-                       1});
-    std::string text = std::string(analysis::EdgeClassName(cls)) + ": " + std::to_string(audit.class_counts[c]);
+      lines.push_back(
+          {truth.poses[e->source].position(), truth.poses[e->target].position(), ClassColour(cls), 1});
+    std::string text =
+        std::string(analysis::EdgeClassName(cls)) + ": " + std::to_string(audit.class_counts[c]);
     if (total > kMaxPerClass[c]) text += " (" + std::to_string(kMaxPerClass[c]) + " drawn at random)";
     legend.push_back({text, ClassColour(cls)});
   }
@@ -106,14 +118,16 @@ Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit, co
   in.x_label = "x (m)";
   in.y_label = "y (m)";
   in.equal_aspect = true;
-  for (const auto& l : lines) in.series.push_back({{l.a.x, l.b.x}, {l.a.y, l.b.y}, l.colour, l.thickness, false});
+  for (const auto& l : lines)
+    in.series.push_back({{l.a.x, l.b.x}, {l.a.y, l.b.y}, l.colour, l.thickness, false});
   for (const auto& d : dots) in.points.push_back({d.p.x, d.p.y, d.colour, 1});
   in.legend = std::move(legend);
   return viz::RenderPlot(in);
 }
 
 Image ScatterFigure(const PointTable& points, const std::vector<viz::Rgb>& colours, const std::string& title,
-                    const std::string& x_label, const std::string& y_label, const std::vector<std::string>& notes) {
+                    const std::string& x_label, const std::string& y_label,
+                    const std::vector<std::string>& notes) {
   viz::PlotInput in;
   in.title = title;
   in.notes = notes;
@@ -121,7 +135,8 @@ Image ScatterFigure(const PointTable& points, const std::vector<viz::Rgb>& colou
   in.y_label = y_label;
   in.equal_aspect = true;
   in.width_px = in.height_px = 520;
-  for (std::int64_t i = 0; i < points.rows; ++i) in.points.push_back({points.at(i, 0), points.at(i, 1), colours[i], 2});
+  for (std::int64_t i = 0; i < points.rows; ++i)
+    in.points.push_back({points.at(i, 0), points.at(i, 1), colours[i], 2});
   in.legend = {{"coloured by ground-truth x + y", viz::Turbo(0.8)}};
   return viz::RenderPlot(in);
 }
@@ -132,7 +147,8 @@ Image PointsOverMap(const sim::World& world, const PointTable& points, const std
   viz::MapFigureInput in = MapFigureFor(world, title);
   in.notes = notes;
   in.lines = lines;
-  for (std::int64_t i = 0; i < points.rows; ++i) in.dots.push_back({{points.at(i, 0), points.at(i, 1)}, colours[i], 2});
+  for (std::int64_t i = 0; i < points.rows; ++i)
+    in.dots.push_back({{points.at(i, 0), points.at(i, 1)}, colours[i], 2});
   in.legend = legend;
   return viz::RenderMapFigure(in, 900);
 }

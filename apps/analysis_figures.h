@@ -19,12 +19,14 @@ Image PersistenceFigure(const analysis::PersistenceDiagram& diagram, const std::
 
 // The graph at ground-truth poses: chain, closures, near misses, spurious edges and wormholes
 // in distinct colours over the map (or a blank frame when `world` is null), nodes by x + y.
-Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit, const analysis::NodeTruth& truth,
-                  const std::string& title, const std::vector<std::string>& notes);
+Image GraphFigure(const sim::World* world, const analysis::GraphAudit& audit,
+                  const analysis::NodeTruth& truth, const std::string& title,
+                  const std::vector<std::string>& notes);
 
 // A scatter plot with equal axes, each point in its colour.
 Image ScatterFigure(const PointTable& points, const std::vector<viz::Rgb>& colours, const std::string& title,
-                    const std::string& x_label, const std::string& y_label, const std::vector<std::string>& notes);
+                    const std::string& x_label, const std::string& y_label,
+                    const std::vector<std::string>& notes);
 
 // Points drawn over the map in map coordinates, each in its colour.
 Image PointsOverMap(const sim::World& world, const PointTable& points, const std::vector<viz::Rgb>& colours,

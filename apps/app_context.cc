@@ -79,7 +79,7 @@ viz::MapFigureInput MapFigureFor(const sim::World& world, const std::string& tit
               : hole                                   ? viz::MapLayer::kHole
                                                        : viz::MapLayer::kTooNarrow;
         else
-          l = hole ? viz::MapLayer::kHole
+          l = hole                        ? viz::MapLayer::kHole
               : c == sim::Cell::kOccupied ? viz::MapLayer::kOccupied
                                           : viz::MapLayer::kUnknown;
       }
@@ -87,7 +87,8 @@ viz::MapFigureInput MapFigureFor(const sim::World& world, const std::string& tit
     }
   const auto& r = world.report();
   char line[256];
-  std::snprintf(line, sizeof line, "navigable %.1f m2 of %.1f m2 free, %d hole(s); %d region(s), %.1f m2 dropped",
+  std::snprintf(line, sizeof line,
+                "navigable %.1f m2 of %.1f m2 free, %d hole(s); %d region(s), %.1f m2 dropped",
                 r.navigable_area_m2, r.free_area_m2, r.holes, r.regions, r.dropped_area_m2);
   in.notes.push_back(line);
   std::snprintf(line, sizeof line, "%d x %d cells at %.3f m, agent radius %.2f m", g.width, g.height,

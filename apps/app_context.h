@@ -21,7 +21,8 @@ Config LoadConfig(const std::string& path, const std::vector<std::string>& overr
 // `config_path` when given; then the keys of `sections` it lacks, from configs/demo.yaml (bundles
 // trained before those sections existed); then every "key=value" of --set.
 Config LoadBundleConfig(const std::string& bundle, const std::string& config_path,
-                        const std::vector<std::string>& overrides, const std::vector<std::string>& sections = {});
+                        const std::vector<std::string>& overrides,
+                        const std::vector<std::string>& sections = {});
 
 // --image-size N: square views of N pixels (0 keeps the config's size).
 void SetImageSize(Config* config, int size);

@@ -108,8 +108,7 @@ viz::GraphAuditReport Report(const AuditRequest& args, const analysis::GraphAudi
     const auto& e = a.worst_edges[k];
     r.worst_edges.push_back({e.source, e.target, analysis::EdgeClassName(e.cls), e.weight, e.action,
                              e.distance_m, e.angle_deg, e.geodesic_m, truth.poses[e.source],
-                             truth.poses[e.target],
-                             k < pair_images.size() ? pair_images[k] : std::string()});
+                             truth.poses[e.target], k < pair_images.size() ? pair_images[k] : std::string()});
   }
   return r;
 }

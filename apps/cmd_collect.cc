@@ -60,7 +60,8 @@ void AddCollectCommand(CLI::App& app) {
     for (size_t m = 0; m < args->maps.size(); ++m) {
       const std::string& spec = args->maps[m];
       sim::OccupancyMap map = sim::ResolveMap(spec, MapsDir());
-      const EnvironmentInfo info = sim::MakeEnvironmentInfo(EnvName(map, names), spec, sim_options, args->seed + m);
+      const EnvironmentInfo info =
+          sim::MakeEnvironmentInfo(EnvName(map, names), spec, sim_options, args->seed + m);
       names.push_back(info.name);
       const sim::World world(std::move(map), sim_options, spec);
       writer.BeginEnvironment(info);

@@ -70,12 +70,18 @@ nlohmann::json ReadJson(const std::string& path) {
 }
 
 // --quick: the same stages on a small dataset with short trainings (about 30 s here).
-const std::vector<std::string> kQuickSettings = {
-    "collect.trajectories=4",     "collect.steps=100",           "train_local.steps=120",
-    "train_local.batch_size=64",  "train_local.checkpoint_every=40", "train_fk.steps=100",
-    "train_ik.steps=100",         "train_ik.batch_size=256",
-    "train_fk.batch_size=256",    "train_geodesic.steps=150",    "train_geodesic.batch_size=256",
-    "train_geodesic.sources=16"};
+const std::vector<std::string> kQuickSettings = {"collect.trajectories=4",
+                                                 "collect.steps=100",
+                                                 "train_local.steps=120",
+                                                 "train_local.batch_size=64",
+                                                 "train_local.checkpoint_every=40",
+                                                 "train_fk.steps=100",
+                                                 "train_ik.steps=100",
+                                                 "train_ik.batch_size=256",
+                                                 "train_fk.batch_size=256",
+                                                 "train_geodesic.steps=150",
+                                                 "train_geodesic.batch_size=256",
+                                                 "train_geodesic.sources=16"};
 
 struct StageLog {
   std::vector<std::pair<std::string, std::string>> rows;  // stage, result
@@ -119,8 +125,8 @@ std::string CoverageReading(const viz::NavigationReport& report) {
   if (n[0] == 0 || n[1] == 0) return "";
   return " Where the dataset holds 10 frames or more of the goal's view (" +
          Fmt(100 * n[1] / (n[0] + n[1]), 3) + " % of the goals), O4A succeeds in " +
-         Fmt(100 * s[1] / n[1], 3) + " % of the episodes; on the goals it hardly saw, in " + Fmt(100 * s[0] / n[0], 3) +
-         " % (`navigation/goal_coverage.json`).";
+         Fmt(100 * s[1] / n[1], 3) + " % of the episodes; on the goals it hardly saw, in " +
+         Fmt(100 * s[0] / n[0], 3) + " % (`navigation/goal_coverage.json`).";
 }
 
 void RunDemo(const DemoArgs& a) {
@@ -146,7 +152,8 @@ void RunDemo(const DemoArgs& a) {
     const auto& g = space.geometry;
     Point2 p;
     do {
-      p = {g.origin.x + rng.Uniform() * g.width * g.resolution, g.origin.y + rng.Uniform() * g.height * g.resolution};
+      p = {g.origin.x + rng.Uniform() * g.width * g.resolution,
+           g.origin.y + rng.Uniform() * g.height * g.resolution};
     } while (!space.IsNavigable(p));
     simulator.Teleport({p.x, p.y, rng.Uniform(-kPi, kPi)});
     const Observation obs = simulator.Observe();
@@ -166,8 +173,8 @@ void RunDemo(const DemoArgs& a) {
     DatasetWriter writer(data_path, config.ToYaml());
     writer.BeginEnvironment(sim::MakeEnvironmentInfo(world->map().name(), map, sim_options, a.seed));
     ProgressBar bar("collect", std::cerr, IsTerminal(std::cerr));
-    const auto summary = sim::CollectEnvironment(*world, sim::CollectOptions::FromConfig(config), a.seed, &writer,
-                                                 bar.AsCallback());
+    const auto summary = sim::CollectEnvironment(*world, sim::CollectOptions::FromConfig(config), a.seed,
+                                                 &writer, bar.AsCallback());
     bar.Finish();
     writer.EndEnvironment();
     writer.Finish();
@@ -220,8 +227,8 @@ void RunDemo(const DemoArgs& a) {
   const std::string nav_json = out + "/navigation/navigation_report.json",
                     coverage_json = out + "/navigation/goal_coverage.json";
   if (JsonIsValid(nav_json)) {
-    navigation = viz::ReadNavigationReport(ReadJson(nav_json),
-                                    JsonIsValid(coverage_json) ? ReadJson(coverage_json) : nlohmann::json());
+    navigation = viz::ReadNavigationReport(
+        ReadJson(nav_json), JsonIsValid(coverage_json) ? ReadJson(coverage_json) : nlohmann::json());
   } else {
     NavigateRequest r;
     r.bundle = bundle;
@@ -241,10 +248,9 @@ void RunDemo(const DemoArgs& a) {
   };
   log.End("navigation", "SR overall: O4A " + Fmt(overall("o4a", "sr"), 3) +
                             ", O4A with the graph's attractor " + Fmt(overall("o4a_graph", "sr"), 3) +
-                            ", ViNG " + Fmt(overall("ving", "sr"), 3) +
-                            ", ViNG walked by the ground truth " + Fmt(overall("ving_oracle", "sr"), 3) +
-                            ", random " + Fmt(overall("random", "sr"), 3) + ", oracle " +
-                            Fmt(overall("oracle", "sr"), 3));
+                            ", ViNG " + Fmt(overall("ving", "sr"), 3) + ", ViNG walked by the ground truth " +
+                            Fmt(overall("ving_oracle", "sr"), 3) + ", random " +
+                            Fmt(overall("random", "sr"), 3) + ", oracle " + Fmt(overall("oracle", "sr"), 3));
 
   log.Begin("figures");
   viz::WritePng(LearningCurvesFigure(bundle), figures + "/learning_curves.png");
@@ -283,29 +289,35 @@ void RunDemo(const DemoArgs& a) {
                random_sr = overall("random", "sr"), oracle_spl = overall("oracle", "spl");
   std::ostringstream md;
   md << "# o4a demo on `" << map << "`" << (a.quick ? " (--quick)" : "") << "\n\n"
-     << "**Reading.** From " << data.TotalFrames() << " images and actions (no poses), o4a learned an embedding whose "
-     << "connectivity graph has loop closures of precision " << Fmt(audit.precision, 2)
-     << " and recall " << Fmt(audit.recall, 2) << " against the ground truth, with "
+     << "**Reading.** From " << data.TotalFrames()
+     << " images and actions (no poses), o4a learned an embedding whose "
+     << "connectivity graph has loop closures of precision " << Fmt(audit.precision, 2) << " and recall "
+     << Fmt(audit.recall, 2) << " against the ground truth, with "
      << Fmt(static_cast<double>(audit.ClassEdges("wormhole")), 6)
      << " wormhole edges; its shortest paths follow true geodesics "
      << "with Spearman ρ " << Fmt(audit.spearman, 2) << ". The Isomap of the graph, aligned to the "
      << "map, is off by " << Fmt(Judged(iso, iso.rmse_m), 2) << " m RMSE, with " << HolesFound(iso)
      << " (topology " << (topo.pass ? "PASS" : "FAIL") << "). Navigating to goal images, O4A "
      << "succeeds in " << Fmt(100 * o4a_sr, 3) << " % of the episodes against " << Fmt(100 * ving_sr, 3)
-     << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3) << " % when the ground truth walks it "
-     << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3) << " % for a random walk "
-     << "with an oracle stop; O4A's potential with its attractor read off the graph instead of p+ (`o4a_graph`, o4a's "
-     << "variant, which needs the graph at run time) in " << Fmt(100 * o4a_graph_sr, 3) << " %; the shortest-path oracle's SPL is "
-     << Fmt(oracle_spl, 2) << ". "
-     << (o4a_sr >= 0.85 ? "This reproduces the paper's story." :
-                          "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "
-                          "and BENCHMARKS.md), not the harness: in the same episodes the shortest-path oracle reaches "
-                          "SPL near 1, and the navigator's rules are unit-tested on an analytic model.")
-     << CoverageReading(navigation)
-     << "\n\n## Stages\n\n| stage | result |\n|---|---|\n";
+     << " % for the ViNG-like graph planner (" << Fmt(100 * ving_oracle_sr, 3)
+     << " % when the ground truth walks it "
+     << "between its waypoints, as the paper ran ViNG) and " << Fmt(100 * random_sr, 3)
+     << " % for a random walk "
+     << "with an oracle stop; O4A's potential with its attractor read off the graph instead of p+ "
+        "(`o4a_graph`, o4a's "
+     << "variant, which needs the graph at run time) in " << Fmt(100 * o4a_graph_sr, 3)
+     << " %; the shortest-path oracle's SPL is " << Fmt(oracle_spl, 2) << ". "
+     << (o4a_sr >= 0.85
+             ? "This reproduces the paper's story."
+             : "O4A is far from the paper's 0.85-0.95. The learned models are the limit (see the graph audit "
+               "and BENCHMARKS.md), not the harness: in the same episodes the shortest-path oracle reaches "
+               "SPL near 1, and the navigator's rules are unit-tested on an analytic model.")
+     << CoverageReading(navigation) << "\n\n## Stages\n\n| stage | result |\n|---|---|\n";
   for (const auto& [stage, result] : log.rows) md << "| " << stage << " | " << result << " |\n";
-  md << "\n## Reports\n\n- [Graph audit](audit/graph_audit.md)\n- [Topology report](topology/topology_report.md)\n"
-     << "- [Navigation report](navigation/navigation_report.md) (Table I layout; JSON and every episode beside it)\n\n"
+  md << "\n## Reports\n\n- [Graph audit](audit/graph_audit.md)\n- [Topology "
+        "report](topology/topology_report.md)\n"
+     << "- [Navigation report](navigation/navigation_report.md) (Table I layout; JSON and every episode "
+        "beside it)\n\n"
      << "## The map and the learned graph\n\n![map](map.png)\n\n![graph](audit/graph.png)\n\n"
      << "## What the latent space learned (Fig. 4)\n\n![fig4](topology/fig4_pca_g.png)\n\n"
      << "![isomap](topology/isomap_aligned.png) ![persistence](topology/isomap_persistence.png)\n\n"
@@ -320,19 +332,23 @@ void RunDemo(const DemoArgs& a) {
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   log.End("index", out + "/index.md");
   std::cout << "\nsummary (" << Fmt(secs, 4) << " s)\n";
-  for (const auto& [stage, result] : log.rows) std::cout << "  " << stage << std::string(14 - std::min<std::size_t>(13, stage.size()), ' ') << result << "\n";
+  for (const auto& [stage, result] : log.rows)
+    std::cout << "  " << stage << std::string(14 - std::min<std::size_t>(13, stage.size()), ' ') << result
+              << "\n";
 }
 }  // namespace
 
 void AddDemoCommand(CLI::App& app) {
   auto args = std::make_shared<DemoArgs>();
-  auto* cmd = app.add_subcommand("demo", "The whole pipeline on one map into runs/demo/ (resumable): data, models, "
-                                         "graph audit, topology, navigation, figures, index.md");
+  auto* cmd = app.add_subcommand("demo",
+                                 "The whole pipeline on one map into runs/demo/ (resumable): data, models, "
+                                 "graph audit, topology, navigation, figures, index.md");
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
   cmd->add_option("--map", args->map, "Map (default: the default built-in map)");
   cmd->add_option("--config", args->config, "Config YAML (default configs/demo.yaml)");
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
-  cmd->add_option("--seed", args->seed, "Random seed of the collection and the sample views")->capture_default_str();
+  cmd->add_option("--seed", args->seed, "Random seed of the collection and the sample views")
+      ->capture_default_str();
   cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
   cmd->add_flag("--quick", args->quick, "Smaller everything, same stages (about 30 seconds)");
   cmd->callback([args] { RunDemo(*args); });

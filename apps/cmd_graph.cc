@@ -41,10 +41,12 @@ void AddGraphCommands(CLI::App& app) {
 
   auto* graph = app.add_subcommand("graph", "The connectivity graph: chain edges plus f† loop closures");
   graph->require_subcommand(1);
-  auto* build = graph->add_subcommand("build", "Build the directed graph (chain + loop closures, weights d_h)");
+  auto* build =
+      graph->add_subcommand("build", "Build the directed graph (chain + loop closures, weights d_h)");
   build->add_option("--bundle", args->bundle, "Model bundle folder")->required();
   build->add_option("--embeddings", args->embeddings, "embeddings.h5 from `o4a embed`")->required();
-  build->add_option("--data", args->data, "The dataset the embeddings came from (trajectories, actions)")->required();
+  build->add_option("--data", args->data, "The dataset the embeddings came from (trajectories, actions)")
+      ->required();
   build->add_option("--candidates", args->candidates, "radius (k-d tree, default) or exhaustive (all pairs)")
       ->check(CLI::IsMember({"radius", "exhaustive"}));
   build->add_option("--out", args->out, "Output graph.h5")->required();
@@ -56,14 +58,17 @@ void AddGraphCommands(CLI::App& app) {
     const auto models = learn::Models::Load(args->bundle);
     const Config config = LoadBundleConfig(args->bundle, args->config, args->set);
     auto options = learn::GraphBuildOptions::FromConfig(config);
-    if (!args->candidates.empty()) options.candidates = learn::ParseGraphCandidates(args->candidates, "--candidates");
+    if (!args->candidates.empty())
+      options.candidates = learn::ParseGraphCandidates(args->candidates, "--candidates");
     options.threads = args->threads;
     const auto local = learn::LocalTrainOptions::FromConfig(config);
     const auto data = DatasetReader::Open(args->data);
     const Embeddings e = ReadEmbeddings(args->embeddings);
-    ProgressBar bar(std::string("graph ") + learn::Name(options.candidates), std::cerr, IsTerminal(std::cerr));
+    ProgressBar bar(std::string("graph ") + learn::Name(options.candidates), std::cerr,
+                    IsTerminal(std::cerr));
     learn::GraphBuildSummary summary;
-    const auto g = learn::BuildGraph(*models, e, data, options, local.margin_pos, local.margin_neg, bar.AsCallback(), &summary);
+    const auto g = learn::BuildGraph(*models, e, data, options, local.margin_pos, local.margin_neg,
+                                     bar.AsCallback(), &summary);
     bar.Finish();
     EnsureParentDir(args->out);
     WriteGraphH5(g, args->out, config.ToYaml());

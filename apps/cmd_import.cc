@@ -15,7 +15,9 @@ void AddImportCommand(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   auto* one4all = imp->add_subcommand(
       "one4all", "The authors' Python layout: DIR/[env/]traj_k/{images/t.png (front|back), meta/t.json}");
-  one4all->add_option("dir", *dir, "Root folder of the one4all data")->required()->check(CLI::ExistingDirectory);
+  one4all->add_option("dir", *dir, "Root folder of the one4all data")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   one4all->add_option("--out", *out, "Output HDF5 dataset")->required();
   one4all->callback([dir, out] {
     EnsureParentDir(*out);

@@ -28,8 +28,8 @@ void ListMaps() {
     const auto& g = map.geometry();
     char size[32];
     std::snprintf(size, sizeof size, "%.0fx%.0f", g.width * g.resolution, g.height * g.resolution);
-    std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", m.name.c_str(), report.navigable_area_m2, report.free_area_m2,
-                report.holes, size, m.name == def ? "default" : "");
+    std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", m.name.c_str(), report.navigable_area_m2,
+                report.free_area_m2, report.holes, size, m.name == def ? "default" : "");
   }
 }
 
@@ -40,7 +40,9 @@ void AddMapsCommands(CLI::App& app) {
   maps->require_subcommand(1);
   auto args = std::make_shared<MapsArgs>();
 
-  maps->add_subcommand("list", "One map a line: name, navigable area (m², where the agent's centre may be), free area, holes; the default first")
+  maps->add_subcommand("list",
+                       "One map a line: name, navigable area (m², where the agent's centre may be), free "
+                       "area, holes; the default first")
       ->callback(ListMaps);
 
   auto* show = maps->add_subcommand(

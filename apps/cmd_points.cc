@@ -3,8 +3,8 @@
 #include <fstream>
 #include <iostream>
 
-#include "app_context.h"
 #include "analysis_figures.h"
+#include "app_context.h"
 #include "commands.h"
 #include "o4a/analysis/alpha_persistence.h"
 #include "o4a/analysis/isomap.h"
@@ -26,15 +26,18 @@ constexpr const char* kPointsHelp = "Points: CSV (one point a row, no header), .
 
 void AddPointsCommands(CLI::App& app) {
   auto args = std::make_shared<PointsArgs>();
-  auto* iso = app.add_subcommand("isomap", "Isomap of a point cloud: kNN geodesics + classical MDS (landmarks for large N)");
+  auto* iso = app.add_subcommand(
+      "isomap", "Isomap of a point cloud: kNN geodesics + classical MDS (landmarks for large N)");
   iso->add_option("--points", args->points, kPointsHelp)->required();
   iso->add_option("--k", args->isomap.k, "Neighbours of the kNN graph")->capture_default_str();
   iso->add_option("--dims", args->isomap.dims, "Output dimensions")->capture_default_str();
   iso->add_option("--landmarks", args->isomap.landmarks,
-                  "Landmark count (-1: all points up to 4,000, else 1,000; 0: always all)")->capture_default_str();
+                  "Landmark count (-1: all points up to 4,000, else 1,000; 0: always all)")
+      ->capture_default_str();
   iso->add_option("--seed", args->isomap.seed, "Landmark choice")->capture_default_str();
   iso->add_option("--threads", args->isomap.threads, "Threads (0: all cores)");
-  iso->add_option("--out", args->out, "Output CSV (rows of the largest component, in input order)")->required();
+  iso->add_option("--out", args->out, "Output CSV (rows of the largest component, in input order)")
+      ->required();
   iso->callback([args] {
     const PointTable points = ReadPointTable(args->points);
     ProgressBar bar("isomap", std::cerr, IsTerminal(std::cerr));
@@ -53,10 +56,12 @@ void AddPointsCommands(CLI::App& app) {
     std::cout << result.BriefReport() << "\nwrote " << args->out << "\n";
   });
 
-  auto* pers = app.add_subcommand("persistence", "Persistent H0/H1 of the 2-D alpha filtration of a point cloud");
+  auto* pers =
+      app.add_subcommand("persistence", "Persistent H0/H1 of the 2-D alpha filtration of a point cloud");
   pers->add_option("--points", args->points, std::string(kPointsHelp) + "; 2 columns")->required();
   pers->add_option("--min-persistence", args->min_persistence, "Drop bars shorter than this (alpha radius)");
-  pers->add_option("--out", args->out, "Output CSV: dim,birth,death in alpha radius units (inf for the essential bar)")
+  pers->add_option("--out", args->out,
+                   "Output CSV: dim,birth,death in alpha radius units (inf for the essential bar)")
       ->required();
   pers->add_option("--png", args->png, "Also draw the persistence diagram");
   pers->callback([args] {
@@ -65,8 +70,9 @@ void AddPointsCommands(CLI::App& app) {
     options.min_persistence = args->min_persistence;
     const auto diagram = analysis::AlphaPersistence2D(points, options);
     std::string csv = "dim,birth,death\n";
-    for (const auto& b : diagram.bars) csv += std::to_string(b.dim) + "," + Fmt(b.birth, 10) + "," +
-                                              (std::isinf(b.death) ? std::string("inf") : Fmt(b.death, 10)) + "\n";
+    for (const auto& b : diagram.bars)
+      csv += std::to_string(b.dim) + "," + Fmt(b.birth, 10) + "," +
+             (std::isinf(b.death) ? std::string("inf") : Fmt(b.death, 10)) + "\n";
     WriteTextAtomically(args->out, csv);
     if (!args->png.empty()) {
       EnsureParentDir(args->png);

@@ -39,7 +39,8 @@ Pose2 ParsePose(const std::string& text) {
 void AddRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   auto* cmd = app.add_subcommand("render", "Render the front|back views at a pose, side by side");
-  cmd->add_option("--map", args->map, "Built-in name, random:seed=S,area=A, or a map_server YAML")->required();
+  cmd->add_option("--map", args->map, "Built-in name, random:seed=S,area=A, or a map_server YAML")
+      ->required();
   cmd->add_option("--pose", args->pose, "X,Y,THETA_DEG in the map frame (metres, degrees CCW from +x)")
       ->required();
   cmd->add_option("--out", args->out, "Output PNG")->required();

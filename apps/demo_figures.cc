@@ -58,7 +58,8 @@ Image LearningCurvesFigure(const std::string& bundle) {
   for (auto& p : panels) {
     Image padded(p.width, h);
     std::fill(padded.rgb.begin(), padded.rgb.end(), 255);
-    for (int v = 0; v < p.height; ++v) std::copy(p.pixel(0, v), p.pixel(0, v) + 3 * p.width, padded.pixel(0, v));
+    for (int v = 0; v < p.height; ++v)
+      std::copy(p.pixel(0, v), p.pixel(0, v) + 3 * p.width, padded.pixel(0, v));
     p = padded;
   }
   return viz::HStack(panels, 8);
@@ -96,10 +97,11 @@ std::vector<EpisodeRecord> ReadEpisodes(const std::string& path) {
 Image EpisodeFigure(const sim::World& world, const EpisodeRecord& e) {
   viz::MapFigureInput in = MapFigureFor(world, e.method + " on a " + e.bin + " episode: " + e.status);
   double travelled = 0;
-  for (std::size_t i = 0; i + 1 < e.poses.size(); ++i) travelled += Distance(e.poses[i].position(), e.poses[i + 1].position());
+  for (std::size_t i = 0; i + 1 < e.poses.size(); ++i)
+    travelled += Distance(e.poses[i].position(), e.poses[i + 1].position());
   char note[200];
-  std::snprintf(note, sizeof note, "d0 %.2f m, %d steps, %.2f m travelled, SPL %.2f, %d collisions", e.d0, e.steps,
-                travelled, e.spl, e.collisions);
+  std::snprintf(note, sizeof note, "d0 %.2f m, %d steps, %.2f m travelled, SPL %.2f, %d collisions", e.d0,
+                e.steps, travelled, e.spl, e.collisions);
   in.notes = {note};
   const viz::Rgb path_colour{30, 110, 220}, shortest{30, 160, 60}, start{250, 160, 0}, goal{220, 30, 30};
   const auto field = world.oracle().FieldFrom(e.goal.position());
@@ -112,13 +114,17 @@ Image EpisodeFigure(const sim::World& world, const EpisodeRecord& e) {
     if (k >= 0 && k < static_cast<int>(e.poses.size())) in.dots.push_back({e.poses[k].position(), hit, 4});
   in.dots.push_back({e.start.position(), start, 6});
   in.dots.push_back({e.goal.position(), goal, 6});
-  in.legend = {{"path taken", path_colour}, {"shortest path", shortest}, {"start", start}, {"goal", goal},
+  in.legend = {{"path taken", path_colour},
+               {"shortest path", shortest},
+               {"start", start},
+               {"goal", goal},
                {"collision (" + std::to_string(e.collisions) + ")", hit}};
   return viz::RenderMapFigure(in, 700);
 }
 
 Image EpisodeStrip(const sim::World& world, const EpisodeRecord& e, int frames) {
-  if (e.poses.empty()) throw InputError("episodes.jsonl", "poses", "the episode has no trace (run without --no-trace)");
+  if (e.poses.empty())
+    throw InputError("episodes.jsonl", "poses", "the episode has no trace (run without --no-trace)");
   sim::Simulator sim(world);
   std::vector<Image> views;
   for (int k = 0; k < frames; ++k) {
@@ -188,8 +194,8 @@ Image PotentialFieldsFigure(const sim::World& world, const nav::LatentModel& mod
     const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
     const auto colours = viz::TurboColours(v);
     viz::MapFigureInput in = MapFigureFor(world, std::string("Fig. 3: ") + titles[which]);
-    in.notes = {"best of " + std::to_string(o.headings) + " headings per " + std::to_string(o.cell_m).substr(0, 4) +
-                " m cell; goal in red, visited path in white"};
+    in.notes = {"best of " + std::to_string(o.headings) + " headings per " +
+                std::to_string(o.cell_m).substr(0, 4) + " m cell; goal in red, visited path in white"};
     for (std::size_t i = 0; i < cells.size(); ++i) in.rects.push_back({cells[i].c, o.cell_m, colours[i]});
     for (std::size_t i = 0; i + 1 < e.poses.size(); ++i)
       in.lines.push_back({e.poses[i].position(), e.poses[i + 1].position(), {255, 255, 255}, 2});

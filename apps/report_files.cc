@@ -17,9 +17,12 @@ void WriteTextAtomically(const std::string& path, const std::string& text) {
     out << text;
     if (!out) throw InputError(path, "", "write failed (disk full?)");
   }
-  if (std::rename(partial.c_str(), path.c_str()) != 0) throw InputError(path, "", "cannot rename the finished file");
+  if (std::rename(partial.c_str(), path.c_str()) != 0)
+    throw InputError(path, "", "cannot rename the finished file");
 }
 
-void WriteJson(const std::string& path, const nlohmann::json& json) { WriteTextAtomically(path, json.dump(2) + "\n"); }
+void WriteJson(const std::string& path, const nlohmann::json& json) {
+  WriteTextAtomically(path, json.dump(2) + "\n");
+}
 
 }  // namespace o4a::app

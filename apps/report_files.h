@@ -1,9 +1,8 @@
 #pragma once
 // Writing report files: text written atomically (temp file, rename) so a crash never leaves
 // a half report, and JSON with non-finite numbers as null.
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "o4a/viz/report_format.h"
 

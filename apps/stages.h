@@ -5,10 +5,10 @@
 #include <vector>
 
 #include "o4a/analysis/graph_audit.h"
-#include "o4a/core/config.h"
-#include "o4a/core/dataset.h"
 #include "o4a/analysis/isomap.h"
 #include "o4a/analysis/topology_check.h"
+#include "o4a/core/config.h"
+#include "o4a/core/dataset.h"
 #include "o4a/viz/audit_report.h"
 #include "o4a/viz/navigation_report.h"
 #include "o4a/viz/topology_report.h"
@@ -18,8 +18,8 @@ namespace o4a::app {
 // o4a train all: local, embed, ik, graph, fk, geodesic into `bundle`. With keep_completed, a
 // stage whose output is in the bundle and reads back is kept, and interrupted stages
 // continue from their checkpoints.
-void RunTrainingStages(const DatasetReader& data, const Config& config, const std::string& bundle, int threads,
-                       bool keep_completed);
+void RunTrainingStages(const DatasetReader& data, const Config& config, const std::string& bundle,
+                       int threads, bool keep_completed);
 
 // o4a audit graph
 struct AuditRequest {

@@ -22,8 +22,8 @@ inline std::shared_ptr<const o4a::learn::Models> DemoSizedBundle() {
     fs::remove_all(dir);
     fs::create_directories(dir);
     o4a::sim::SimulatorOptions so;
-    const o4a::sim::World world(o4a::sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so,
-                                "apartment");
+    const o4a::sim::World world(
+        o4a::sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so, "apartment");
     {
       o4a::DatasetWriter w(dir + "/data.h5", "");
       w.BeginEnvironment(o4a::sim::MakeEnvironmentInfo("apartment", "apartment", so, 1));
@@ -41,7 +41,8 @@ inline std::shared_ptr<const o4a::learn::Models> DemoSizedBundle() {
     o4a::learn::TrainLocal(data, o4a::learn::ModelOptions{}, lo, dir, "", false, nullptr);
     auto m = o4a::learn::Models::Load(dir);
     const auto e = o4a::learn::EmbedDataset(*m, data, nullptr);
-    const auto g = o4a::learn::BuildGraph(*m, e, data, o4a::learn::GraphBuildOptions{}, 1.0, 10.0, nullptr, nullptr);
+    const auto g =
+        o4a::learn::BuildGraph(*m, e, data, o4a::learn::GraphBuildOptions{}, 1.0, 10.0, nullptr, nullptr);
     o4a::learn::FkTrainOptions fo;
     fo.steps = 1;
     o4a::learn::TrainForwardKinematics(dir, e, g, fo, false, nullptr);

@@ -1,6 +1,7 @@
 // f and p+ heads: o4a's Models path (Eigen matrix-vector for ≤ 8 rows, libtorch above)
-// vs libtorch alone, same weights, by batch size (one thread); f†'s pair scoring by precision. Navigation evaluates a handful of candidates per step, graph building and
-// training evaluate thousands. Builds a bundle with the demo model sizes on the fly.
+// vs libtorch alone, same weights, by batch size (one thread); f†'s pair scoring by precision. Navigation
+// evaluates a handful of candidates per step, graph building and training evaluate thousands. Builds a bundle
+// with the demo model sizes on the fly.
 #include <benchmark/benchmark.h>
 
 #include "bench_bundle.h"
@@ -52,20 +53,52 @@ void BM_IkPairScoring(benchmark::State& state) {
   std::vector<std::int32_t> i(pairs), j(pairs);
   for (int k = 0; k < pairs; ++k) i[k] = k % nodes, j[k] = (k * 7 + 3) % nodes;
   for (int warm = 0; warm < 3; ++warm)  // the first calls grow the heap and BLAS buffers
-    m.InverseKinematicsLogitsFromHalves(a.data(), b.data(), i.data(), j.data(), pairs, logits.data(), kPrecision);
+    m.InverseKinematicsLogitsFromHalves(a.data(), b.data(), i.data(), j.data(), pairs, logits.data(),
+                                        kPrecision);
   for (auto _ : state) {
-    m.InverseKinematicsLogitsFromHalves(a.data(), b.data(), i.data(), j.data(), pairs, logits.data(), kPrecision);
+    m.InverseKinematicsLogitsFromHalves(a.data(), b.data(), i.data(), j.data(), pairs, logits.data(),
+                                        kPrecision);
     benchmark::DoNotOptimize(logits.data());
   }
   state.SetItemsProcessed(state.iterations() * pairs);
 }
 
-BENCHMARK(BM_IkPairScoring<o4a::learn::Models::Precision::kFloat32>)->Name("ik_pairs/float32")->Arg(65536)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_IkPairScoring<o4a::learn::Models::Precision::kBFloat16>)->Name("ik_pairs/bfloat16")->Arg(65536)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ForwardKinematics<false>)->Name("fk/models(eigen<=8,torch>8)")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_ForwardKinematics<true>)->Name("fk/torch")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Geodesic<false>)->Name("geodesic/models(eigen<=8,torch>8)")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_Geodesic<true>)->Name("geodesic/torch")->Arg(1)->Arg(3)->Arg(64)->Arg(1024)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_IkPairScoring<o4a::learn::Models::Precision::kFloat32>)
+    ->Name("ik_pairs/float32")
+    ->Arg(65536)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_IkPairScoring<o4a::learn::Models::Precision::kBFloat16>)
+    ->Name("ik_pairs/bfloat16")
+    ->Arg(65536)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ForwardKinematics<false>)
+    ->Name("fk/models(eigen<=8,torch>8)")
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(64)
+    ->Arg(1024)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForwardKinematics<true>)
+    ->Name("fk/torch")
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(64)
+    ->Arg(1024)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Geodesic<false>)
+    ->Name("geodesic/models(eigen<=8,torch>8)")
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(64)
+    ->Arg(1024)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_Geodesic<true>)
+    ->Name("geodesic/torch")
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(64)
+    ->Arg(1024)
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 

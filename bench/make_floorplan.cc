@@ -16,7 +16,8 @@ int main(int argc, char** argv) {
     const long long n = std::stoll(argv[i]);
     const o4a::PointTable p = o4a::test::FloorPlanPoints(n);
     o4a::WritePointTableNpy(p, dir + "/floor_N" + argv[i] + "_2d.npy");
-    if (n <= 20000) o4a::WritePointTableNpy(o4a::test::LiftFloorPlan(p), dir + "/floor_N" + argv[i] + "_10d.npy");
+    if (n <= 20000)
+      o4a::WritePointTableNpy(o4a::test::LiftFloorPlan(p), dir + "/floor_N" + argv[i] + "_10d.npy");
   }
   return 0;
 }

@@ -30,11 +30,13 @@ int main(int argc, char** argv) {
     //    trained (the sim.* keys of the bundle's config).
     const auto sim_options =
         o4a::sim::SimulatorOptions::FromConfig(o4a::Config::FromString(models->info().config_yaml, bundle));
-    const o4a::sim::World world(o4a::sim::ResolveMap(map, std::string(O4A_SOURCE_DIR) + "/maps"), sim_options, map);
+    const o4a::sim::World world(o4a::sim::ResolveMap(map, std::string(O4A_SOURCE_DIR) + "/maps"), sim_options,
+                                map);
     o4a::sim::Simulator robot(world);
 
     // 3. The navigator with the paper's settings, using this environment's geodesic regressor.
-    o4a::nav::Navigator navigator(o4a::nav::MakeModelsLatent(models, world.map().name()), o4a::nav::NavigatorOptions{});
+    o4a::nav::Navigator navigator(o4a::nav::MakeModelsLatent(models, world.map().name()),
+                                  o4a::nav::NavigatorOptions{});
 
     // 4. The goal: the two views at the goal pose of an "easy" episode (1.5-3 m away).
     o4a::sim::EpisodeSamplerOptions episodes;
@@ -50,8 +52,8 @@ int main(int argc, char** argv) {
     for (int step = 0; step < max_steps; ++step) {
       const o4a::Observation now = robot.Observe();
       const o4a::nav::Decision d = navigator.Act(now.front, now.back, now.scan);
-      std::printf("step %3d  %-12s d_h(goal) %6.2f  %s\n", step, std::string(o4a::ActionName(d.action)).c_str(),
-                  d.goal_distance, d.why.c_str());
+      std::printf("step %3d  %-12s d_h(goal) %6.2f  %s\n", step,
+                  std::string(o4a::ActionName(d.action)).c_str(), d.goal_distance, d.why.c_str());
       if (d.status == o4a::nav::NavStatus::kReached) {
         const o4a::Pose2 p = robot.TruePose();
         std::printf("stopped at (%.2f, %.2f), %.2f m from the goal\n", p.x, p.y,

@@ -33,6 +33,9 @@ o4a_add_test(o4a_torch_smoke_test
   SOURCES smoke/torch_smoke_test.cc
   LIBS o4a_torch o4a_learn Ceres::ceres)
 
+# The tree is laid out as .clang-format says.
+add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${O4A_SOURCE_DIR})
+
 # End-to-end: the CLI on tiny inputs, and h5py reading what we write.
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/cli)

@@ -41,7 +41,8 @@ double Rms(const Matrix2Xd& a, const Matrix2Xd& b) { return std::sqrt((a - b).sq
 Eigen::MatrixXd TrimmedUmeyama(const Matrix2Xd& src, const Matrix2Xd& dst) {
   Eigen::MatrixXd t = Eigen::umeyama(src, dst, true);
   for (int round = 0; round < 5; ++round) {
-    const Eigen::VectorXd err = ((t.block(0, 0, 2, 2) * src).colwise() + t.block(0, 2, 2, 1).col(0) - dst).colwise().norm();
+    const Eigen::VectorXd err =
+        ((t.block(0, 0, 2, 2) * src).colwise() + t.block(0, 2, 2, 1).col(0) - dst).colwise().norm();
     std::vector<double> e(err.data(), err.data() + err.size());
     const double cut = 2.5 * Quantile(e, 0.5) + 1e-12;
     std::vector<Eigen::Index> keep;
@@ -77,20 +78,23 @@ std::array<double, 2> Similarity2::Apply(double x, double y) const {
 std::string AlignmentResult::BriefReport() const {
   std::ostringstream s;
   s.precision(4);
-  s << "alignment: scale " << transform.scale << ", rotation " << transform.rotation_rad * 180.0 / M_PI << " deg"
-    << (transform.reflect ? ", reflected" : "") << "; RMSE " << rmse_m << " m (" << 100.0 * rmse_normalised
-    << " % of the " << diameter_m << " m diameter), median error " << median_error_m << " m";
+  s << "alignment: scale " << transform.scale << ", rotation " << transform.rotation_rad * 180.0 / M_PI
+    << " deg" << (transform.reflect ? ", reflected" : "") << "; RMSE " << rmse_m << " m ("
+    << 100.0 * rmse_normalised << " % of the " << diameter_m << " m diameter), median error "
+    << median_error_m << " m";
   return s.str();
 }
 
-AlignmentResult AlignToMap(const PointTable& embedding, const PointTable& truth, const AlignmentOptions& options) {
+AlignmentResult AlignToMap(const PointTable& embedding, const PointTable& truth,
+                           const AlignmentOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("alignment options", "", why);
   if (embedding.cols != 2 || truth.cols != 2)
     throw InputError("alignment", "cols", "needs 2-D embedding and 2-D ground truth");
   if (embedding.rows != truth.rows)
-    throw InputError("alignment", "rows", "embedding has " + std::to_string(embedding.rows) +
-                                              " points, ground truth " + std::to_string(truth.rows));
+    throw InputError("alignment", "rows",
+                     "embedding has " + std::to_string(embedding.rows) + " points, ground truth " +
+                         std::to_string(truth.rows));
   if (embedding.rows < 3) throw InputError("alignment", "rows", "needs at least 3 points");
   const Matrix2Xd dst = Columns(truth, false);
 

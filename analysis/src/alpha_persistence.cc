@@ -33,9 +33,9 @@ struct UnionFind {
 };
 
 struct Edge {
-  double value;              // squared alpha
-  std::int32_t u, v;         // vertex ids
-  std::int32_t f1, f2;       // incident faces (dual vertices); the outside is num_faces
+  double value;         // squared alpha
+  std::int32_t u, v;    // vertex ids
+  std::int32_t f1, f2;  // incident faces (dual vertices); the outside is num_faces
 };
 
 }  // namespace
@@ -67,8 +67,8 @@ std::string PersistenceDiagram::BriefReport() const {
   s.precision(4);
   int h0 = 0, h1 = 0;
   for (const auto& b : bars) (b.dim == 0 ? h0 : h1)++;
-  s << "alpha persistence: " << num_points << " points, " << num_triangles << " triangles, " << h0 << " H0 and "
-    << h1 << " H1 bars";
+  s << "alpha persistence: " << num_points << " points, " << num_triangles << " triangles, " << h0
+    << " H0 and " << h1 << " H1 bars";
   const auto holes = Holes();
   for (std::size_t i = 0; i < std::min<std::size_t>(3, holes.size()); ++i)
     s << (i ? ", " : "; longest holes ") << "[" << holes[i].birth << ", " << holes[i].death << ")";
@@ -80,7 +80,8 @@ PersistenceDiagram AlphaPersistence2D(const PointTable& points, const Persistenc
   std::string why;
   if (!options.IsValid(&why)) throw InputError("persistence options", "", why);
   if (points.cols != 2)
-    throw InputError("persistence", "cols", "alpha persistence needs 2-D points, got " + std::to_string(points.cols) + " columns");
+    throw InputError("persistence", "cols",
+                     "alpha persistence needs 2-D points, got " + std::to_string(points.cols) + " columns");
   if (points.rows < 3) throw InputError("persistence", "rows", "needs at least 3 points");
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::pair<Point, std::int32_t>> input;
@@ -89,7 +90,8 @@ PersistenceDiagram AlphaPersistence2D(const PointTable& points, const Persistenc
     input.push_back({Point(points.at(i, 0), points.at(i, 1)), static_cast<std::int32_t>(i)});
   Delaunay dt;
   dt.insert(input.begin(), input.end());  // spatially sorted insertion; duplicates merged
-  if (dt.dimension() < 2) throw InputError("persistence", "", "the points are collinear: no 2-D alpha complex");
+  if (dt.dimension() < 2)
+    throw InputError("persistence", "", "the points are collinear: no 2-D alpha complex");
 
   // Renumber the vertices that survived duplicate merging, and the finite faces.
   std::int32_t nv = 0;
@@ -117,15 +119,16 @@ PersistenceDiagram AlphaPersistence2D(const PointTable& points, const Persistenc
     double value = 0.25 * CGAL::squared_distance(p, q);
     bool gabriel = true;
     double coface_min = std::numeric_limits<double>::infinity();
-    for (const auto& [face, opposite] : {std::make_pair(f, f->vertex(i)), std::make_pair(g, g->vertex(g->index(f)))}) {
+    for (const auto& [face, opposite] :
+         {std::make_pair(f, f->vertex(i)), std::make_pair(g, g->vertex(g->index(f)))}) {
       if (dt.is_infinite(face)) continue;
       coface_min = std::min(coface_min, face_value[face->info()]);
       const Point& o = opposite->point();
       if ((p.x() - o.x()) * (q.x() - o.x()) + (p.y() - o.y()) * (q.y() - o.y()) < 0) gabriel = false;
     }
     if (!gabriel) value = coface_min;  // attached: enters with its first triangle
-    edges.push_back({value, f->vertex(Delaunay::cw(i))->info(), f->vertex(Delaunay::ccw(i))->info(), f->info(),
-                     g->info()});
+    edges.push_back({value, f->vertex(Delaunay::cw(i))->info(), f->vertex(Delaunay::ccw(i))->info(),
+                     f->info(), g->info()});
   }
   std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.value < b.value; });
 

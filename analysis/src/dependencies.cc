@@ -11,8 +11,8 @@ namespace o4a::analysis {
 
 std::string DependencyVersions() {
   std::ostringstream s;
-  s << "Ceres " << CERES_VERSION_STRING << ", CGAL " << CGAL_VERSION_STR << ", nanoflann 0x"
-    << std::hex << NANOFLANN_VERSION << std::dec << ", GUDHI (header-only), Spectra (header-only)";
+  s << "Ceres " << CERES_VERSION_STRING << ", CGAL " << CGAL_VERSION_STR << ", nanoflann 0x" << std::hex
+    << NANOFLANN_VERSION << std::dec << ", GUDHI (header-only), Spectra (header-only)";
   return s.str();
 }
 

@@ -10,7 +10,8 @@
 namespace o4a::analysis {
 
 bool ModelAuditOptions::IsValid(std::string* why) const {
-  if (geodesic_pairs < 1 || step_pairs < 1) return *why = "geodesic_pairs and step_pairs must be positive", false;
+  if (geodesic_pairs < 1 || step_pairs < 1)
+    return *why = "geodesic_pairs and step_pairs must be positive", false;
   if (!(min_step_change_m >= 0)) return *why = "min_step_change_m must be >= 0", false;
   return true;
 }
@@ -39,8 +40,9 @@ double SquaredDistance(const float* a, const float* b, int dim) {
 
 }  // namespace
 
-ModelAudit AuditModel(const LearnedHeads& heads, const std::vector<float>& x, const std::vector<std::int8_t>& actions,
-                      const std::vector<Pose2>& poses, const std::function<double(Point2, Point2)>& true_geodesic,
+ModelAudit AuditModel(const LearnedHeads& heads, const std::vector<float>& x,
+                      const std::vector<std::int8_t>& actions, const std::vector<Pose2>& poses,
+                      const std::function<double(Point2, Point2)>& true_geodesic,
                       const ModelAuditOptions& options) {
   std::string why;
   O4A_CHECK(options.IsValid(&why), why);
@@ -92,7 +94,8 @@ ModelAudit AuditModel(const LearnedHeads& heads, const std::vector<float>& x, co
   Rng rng(options.seed);
   std::vector<double> predicted, truth;
   for (int k = 0; k < options.geodesic_pairs; ++k) {
-    const auto s = static_cast<std::int64_t>(rng.UniformInt(n)), t = static_cast<std::int64_t>(rng.UniformInt(n));
+    const auto s = static_cast<std::int64_t>(rng.UniformInt(n)),
+               t = static_cast<std::int64_t>(rng.UniformInt(n));
     const double d = true_geodesic(poses[s].position(), poses[t].position());
     if (!std::isfinite(d)) continue;
     predicted.push_back(heads.geodesic(at(s), at(t)));
@@ -104,11 +107,13 @@ ModelAudit AuditModel(const LearnedHeads& heads, const std::vector<float>& x, co
   int agree = 0, agree_f = 0;
   std::vector<float> next(dim);
   for (int k = 0; k < 10 * options.step_pairs && a.step_pairs < options.step_pairs; ++k) {
-    const auto t = static_cast<std::int64_t>(rng.UniformInt(n - 1)), goal = static_cast<std::int64_t>(rng.UniformInt(n));
+    const auto t = static_cast<std::int64_t>(rng.UniformInt(n - 1)),
+               goal = static_cast<std::int64_t>(rng.UniformInt(n));
     if (actions[t] != static_cast<int>(Action::kForward)) continue;
     const double before = true_geodesic(poses[t].position(), poses[goal].position());
     const double after = true_geodesic(poses[t + 1].position(), poses[goal].position());
-    if (!std::isfinite(before) || !std::isfinite(after) || std::abs(after - before) < options.min_step_change_m)
+    if (!std::isfinite(before) || !std::isfinite(after) ||
+        std::abs(after - before) < options.min_step_change_m)
       continue;
     const float p_now = heads.geodesic(at(t), at(goal)), p_next = heads.geodesic(at(t + 1), at(goal));
     agree += (p_next < p_now) == (after < before);

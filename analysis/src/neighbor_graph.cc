@@ -19,10 +19,12 @@ struct TableCloud {
   std::size_t kdtree_get_point_count() const { return static_cast<std::size_t>(t.rows); }
   double kdtree_get_pt(std::size_t i, std::size_t d) const { return t.values[i * t.cols + d]; }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, TableCloud>, TableCloud,
-                                                   -1, std::uint32_t>;
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, TableCloud>,
+                                                   TableCloud, -1, std::uint32_t>;
 
 struct Arc {
   std::int32_t u, v;
@@ -97,7 +99,9 @@ NeighborGraph NeighborGraph::Induced(const std::vector<std::int32_t>& nodes) con
 NeighborGraph BuildKnnGraph(const PointTable& points, int k) {
   O4A_CHECK(k >= 1, "k must be positive");
   const std::int32_t n = static_cast<std::int32_t>(points.rows);
-  if (n <= k) throw InputError("points", "k", "k = " + std::to_string(k) + " needs more than k points, got " + std::to_string(n));
+  if (n <= k)
+    throw InputError("points", "k",
+                     "k = " + std::to_string(k) + " needs more than k points, got " + std::to_string(n));
   TableCloud cloud{points};
   KdTree tree(points.cols, cloud, nanoflann::KDTreeSingleIndexAdaptorParams(16));
   tree.buildIndex();
@@ -114,10 +118,12 @@ NeighborGraph BuildKnnGraph(const PointTable& points, int k) {
         for (std::size_t j = 0; j < found && written < k; ++j) {
           if (static_cast<std::int32_t>(idx[j]) == i) continue;  // the point itself
           arcs[static_cast<std::size_t>(i) * k + written++] = {i, static_cast<std::int32_t>(idx[j]),
-                                                              static_cast<float>(std::sqrt(d2[j]))};
+                                                               static_cast<float>(std::sqrt(d2[j]))};
         }
         // A duplicate of i may have displaced i itself from the k + 1; pad with the last.
-        for (; written < k; ++written) arcs[static_cast<std::size_t>(i) * k + written] = arcs[static_cast<std::size_t>(i) * k + written - 1];
+        for (; written < k; ++written)
+          arcs[static_cast<std::size_t>(i) * k + written] =
+              arcs[static_cast<std::size_t>(i) * k + written - 1];
       }
     });
   for (auto& th : pool) th.join();
@@ -166,7 +172,8 @@ std::vector<float> ShortestPathRows(const NeighborGraph& graph, const std::vecto
       const std::size_t d = ++done;
       if (progress && (d % 64 == 0 || d == sources.size())) {
         std::lock_guard<std::mutex> lock(progress_mutex);
-        if (!progress(static_cast<std::int64_t>(d), static_cast<std::int64_t>(sources.size()), "")) cancelled = true;
+        if (!progress(static_cast<std::int64_t>(d), static_cast<std::int64_t>(sources.size()), ""))
+          cancelled = true;
       }
     }
   };

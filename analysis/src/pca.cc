@@ -8,8 +8,9 @@ namespace o4a::analysis {
 
 PcaResult Pca(const PointTable& points, int components) {
   if (components < 1 || components > points.cols)
-    throw InputError("pca", "components", "asked for " + std::to_string(components) + " components of " +
-                                              std::to_string(points.cols) + "-D points");
+    throw InputError("pca", "components",
+                     "asked for " + std::to_string(components) + " components of " +
+                         std::to_string(points.cols) + "-D points");
   if (points.rows < 2) throw InputError("pca", "rows", "needs at least 2 points");
   using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   RowMatrix x = Eigen::Map<const RowMatrix>(points.values.data(), points.rows, points.cols);

@@ -12,7 +12,8 @@
 
 namespace o4a::analysis {
 
-MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry& geometry, double min_hole_area_m2) {
+MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry& geometry,
+                      double min_hole_area_m2) {
   const int w = geometry.width, h = geometry.height;
   O4A_CHECK(free.size() == static_cast<std::size_t>(w) * h, "mask size differs from the geometry");
   MapHoles out;
@@ -25,10 +26,12 @@ MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry&
   std::vector<char> touches_border(obstacles.sizes.size(), 0);
   for (int x = 0; x < w; ++x)
     for (int y : {0, h - 1})
-      if (obstacles.label[geometry.Index(x, y)] >= 0) touches_border[obstacles.label[geometry.Index(x, y)]] = 1;
+      if (obstacles.label[geometry.Index(x, y)] >= 0)
+        touches_border[obstacles.label[geometry.Index(x, y)]] = 1;
   for (int y = 0; y < h; ++y)
     for (int x : {0, w - 1})
-      if (obstacles.label[geometry.Index(x, y)] >= 0) touches_border[obstacles.label[geometry.Index(x, y)]] = 1;
+      if (obstacles.label[geometry.Index(x, y)] >= 0)
+        touches_border[obstacles.label[geometry.Index(x, y)]] = 1;
   std::vector<double> sx(obstacles.sizes.size(), 0), sy(obstacles.sizes.size(), 0);
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
@@ -41,8 +44,10 @@ MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry&
   std::vector<int> keep(obstacles.sizes.size(), -1);
   std::vector<std::size_t> order;
   for (std::size_t l = 0; l < obstacles.sizes.size(); ++l)
-    if (!touches_border[l] && obstacles.sizes[l] * geometry.CellArea() >= min_hole_area_m2) order.push_back(l);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return obstacles.sizes[a] > obstacles.sizes[b]; });
+    if (!touches_border[l] && obstacles.sizes[l] * geometry.CellArea() >= min_hole_area_m2)
+      order.push_back(l);
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return obstacles.sizes[a] > obstacles.sizes[b]; });
   for (std::size_t k = 0; k < order.size(); ++k) {
     const std::size_t l = order[k];
     keep[l] = static_cast<int>(k);
@@ -67,10 +72,11 @@ bool TopologyCheckOptions::IsValid(std::string* why) const {
 std::string TopologyCheck::BriefReport() const {
   std::ostringstream s;
   s.precision(3);
-  s << "topology " << (pass ? "PASS" : "FAIL") << ": expected b0 = " << expected_b0 << ", b1 = " << expected_b1
-    << "; found b0 = " << found_b0 << ", b1 = " << found_b1 << " (bars persisting >= " << min_persistence << " m), "
-    << matched_obstacles << " of " << expected_b1 << " obstacles matched; at alpha " << alpha_scale << " m b0 = "
-    << b0_at_scale << ", b1 = " << b1_at_scale;
+  s << "topology " << (pass ? "PASS" : "FAIL") << ": expected b0 = " << expected_b0
+    << ", b1 = " << expected_b1 << "; found b0 = " << found_b0 << ", b1 = " << found_b1
+    << " (bars persisting >= " << min_persistence << " m), " << matched_obstacles << " of " << expected_b1
+    << " obstacles matched; at alpha " << alpha_scale << " m b0 = " << b0_at_scale
+    << ", b1 = " << b1_at_scale;
   return s.str();
 }
 
@@ -78,7 +84,8 @@ TopologyCheck CheckTopology(const MapHoles& map, const PointTable& aligned, cons
                             const TopologyCheckOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("topology options", "", why);
-  if (aligned.cols != 2 || aligned.rows < 3) throw InputError("topology check", "", "needs ≥ 3 aligned 2-D points");
+  if (aligned.cols != 2 || aligned.rows < 3)
+    throw InputError("topology check", "", "needs ≥ 3 aligned 2-D points");
   TopologyCheck out;
   out.expected_b0 = 1;
   out.expected_b1 = static_cast<int>(map.holes.size());
@@ -90,14 +97,17 @@ TopologyCheck CheckTopology(const MapHoles& map, const PointTable& aligned, cons
   std::vector<double> spacing(static_cast<std::size_t>(nn.num_nodes), 0.0);
   for (std::int32_t u = 0; u < nn.num_nodes; ++u) {
     double best = std::numeric_limits<double>::infinity();
-    for (std::int64_t k = nn.offsets[u]; k < nn.offsets[u + 1]; ++k) best = std::min<double>(best, nn.weights[k]);
+    for (std::int64_t k = nn.offsets[u]; k < nn.offsets[u + 1]; ++k)
+      best = std::min<double>(best, nn.weights[k]);
     spacing[u] = best;
   }
   out.alpha_scale = std::max(options.scale_factor * Quantile(spacing, 0.5), diagram.alpha_connected_95);
   for (const auto& bar : diagram.bars) {
     if (bar.Persistence() < out.min_persistence) continue;
-    if (bar.dim == 0) ++out.found_b0;
-    else out.alpha_scale = std::max(out.alpha_scale, bar.birth);
+    if (bar.dim == 0)
+      ++out.found_b0;
+    else
+      out.alpha_scale = std::max(out.alpha_scale, bar.birth);
   }
   out.b0_at_scale = diagram.BettiAt(0, out.alpha_scale);
   out.b1_at_scale = diagram.BettiAt(1, out.alpha_scale);

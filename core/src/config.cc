@@ -53,8 +53,7 @@ T As(const YAML::Node& root, const std::string& key, const T& fallback, const st
   try {
     return node.as<T>();
   } catch (const YAML::Exception&) {
-    throw InputError(source, key, std::string("expected ") + type_name + ", got '" +
-                                      YAML::Dump(node) + "'");
+    throw InputError(source, key, std::string("expected ") + type_name + ", got '" + YAML::Dump(node) + "'");
   }
 }
 
@@ -62,8 +61,7 @@ T As(const YAML::Node& root, const std::string& key, const T& fallback, const st
 
 Config::Config() : impl_(std::make_unique<Impl>()), source_("<defaults>") {}
 Config::~Config() = default;
-Config::Config(const Config& other)
-    : impl_(std::make_unique<Impl>()), source_(other.source_) {
+Config::Config(const Config& other) : impl_(std::make_unique<Impl>()), source_(other.source_) {
   impl_->root = YAML::Clone(other.impl_->root);
 }
 Config& Config::operator=(const Config& other) {
@@ -100,8 +98,10 @@ void ForEachLeaf(const YAML::Node& source, const std::string& section, const Wri
   if (!from.IsDefined() || !from.IsMap()) return;
   for (const auto& kv : from) {
     const std::string key = section + "." + kv.first.as<std::string>();
-    if (kv.second.IsMap()) ForEachLeaf(source, key, write);
-    else write(key, YAML::Dump(kv.second));
+    if (kv.second.IsMap())
+      ForEachLeaf(source, key, write);
+    else
+      write(key, YAML::Dump(kv.second));
   }
 }
 
@@ -134,8 +134,10 @@ Config Config::Load(const std::string& path, int depth) {
   };
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
-    if (kv.second.IsMap()) ForEachLeaf(root, key, write);
-    else write(key, YAML::Dump(kv.second));
+    if (kv.second.IsMap())
+      ForEachLeaf(root, key, write);
+    else
+      write(key, YAML::Dump(kv.second));
   }
   return c;
 }
@@ -153,11 +155,9 @@ Config Config::FromString(const std::string& yaml_text, const std::string& sourc
 
 void Config::Set(const std::string& assignment) {
   const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0)
-    throw InputError("--set", assignment, "expected key=value");
+  if (eq == std::string::npos || eq == 0) throw InputError("--set", assignment, "expected key=value");
   const std::string key = assignment.substr(0, eq);
-  if (!Has(key))
-    throw InputError("--set", key, "no such key in config " + source_ + " (check the spelling)");
+  if (!Has(key)) throw InputError("--set", key, "no such key in config " + source_ + " (check the spelling)");
   Override(key, assignment.substr(eq + 1));
 }
 
@@ -177,7 +177,6 @@ void Config::Override(const std::string& key, const std::string& value) {
   }
   node[parts.back()] = parsed;
 }
-
 
 void Config::AddMissing(const Config& defaults, const std::string& section) {
   ForEachLeaf(defaults.impl_->root, section, [this](const std::string& key, const std::string& value) {
@@ -204,8 +203,7 @@ bool Config::GetBool(const std::string& key, bool fallback) const {
 std::string Config::GetString(const std::string& key, const std::string& fallback) const {
   return As<std::string>(impl_->root, key, fallback, source_, "a string");
 }
-std::vector<double> Config::GetDoubleList(const std::string& key,
-                                          const std::vector<double>& fallback) const {
+std::vector<double> Config::GetDoubleList(const std::string& key, const std::vector<double>& fallback) const {
   return As<std::vector<double>>(impl_->root, key, fallback, source_, "a list of numbers");
 }
 

@@ -61,7 +61,8 @@ ConnectivityGraph ConnectivityGraph::Reversed(bool unit_weights) const {
 ConnectivityGraph ConnectivityGraph::WithMotionClosuresWeighed(double factor) const {
   std::vector<GraphEdge> edges = Edges();
   for (auto& e : edges)
-    if (!e.chain && e.action != static_cast<std::int8_t>(Action::kStop)) e.weight *= static_cast<float>(factor);
+    if (!e.chain && e.action != static_cast<std::int8_t>(Action::kStop))
+      e.weight *= static_cast<float>(factor);
   return ConnectivityGraph(num_nodes_, std::move(edges));
 }
 
@@ -87,8 +88,10 @@ std::vector<float> ConnectivityGraph::Dijkstra(std::int32_t source) const {
   return dist;
 }
 
-std::int64_t ConnectivityGraph::NextEdgeTowards(const std::vector<float>& to, std::int32_t u, bool unit_weights) const {
-  O4A_CHECK(static_cast<std::int32_t>(to.size()) == num_nodes_ && u >= 0 && u < num_nodes_, "NextEdgeTowards: bad node");
+std::int64_t ConnectivityGraph::NextEdgeTowards(const std::vector<float>& to, std::int32_t u,
+                                                bool unit_weights) const {
+  O4A_CHECK(static_cast<std::int32_t>(to.size()) == num_nodes_ && u >= 0 && u < num_nodes_,
+            "NextEdgeTowards: bad node");
   std::int64_t best_edge = -1;
   double best = std::numeric_limits<double>::infinity();
   for (std::int64_t k = offsets_[u]; k < offsets_[u + 1]; ++k) {
@@ -112,7 +115,8 @@ std::vector<std::int32_t> ConnectivityGraph::WeakComponents(std::int32_t* count)
       const std::int32_t a = find(u), b = find(targets_[k]);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);
     }
-  std::vector<std::int32_t> label(static_cast<size_t>(num_nodes_), -1), root_label(static_cast<size_t>(num_nodes_), -1);
+  std::vector<std::int32_t> label(static_cast<size_t>(num_nodes_), -1),
+      root_label(static_cast<size_t>(num_nodes_), -1);
   std::int32_t n = 0;
   for (std::int32_t u = 0; u < num_nodes_; ++u) {
     const std::int32_t r = find(u);
@@ -160,7 +164,8 @@ ConnectivityGraph ReadGraphH5(const std::string& path) {
   if (f.ReadIntAttribute("/", "format_version") != kGraphVersion)
     throw InputError(path, "/@format_version", "unsupported graph version");
   const std::int64_t n = f.ReadIntAttribute("/", "num_nodes");
-  if (n <= 0 || n > std::numeric_limits<std::int32_t>::max()) throw InputError(path, "/@num_nodes", "must be positive");
+  if (n <= 0 || n > std::numeric_limits<std::int32_t>::max())
+    throw InputError(path, "/@num_nodes", "must be positive");
   std::vector<std::int64_t> dims;
   const auto st = f.Read<std::int32_t>("/edges", &dims);
   if (dims.size() != 2 || dims[1] != 2) throw InputError(path, "/edges", "expected shape [M,2]");

@@ -18,8 +18,7 @@ struct DatasetWriter::Open {
   std::vector<std::int64_t> traj_begin, traj_length;
 };
 
-DatasetWriter::DatasetWriter(const std::string& path, const std::string& config_yaml,
-                             int deflate_level)
+DatasetWriter::DatasetWriter(const std::string& path, const std::string& config_yaml, int deflate_level)
     : path_(path),
       partial_path_(path + ".partial"),
       deflate_level_(deflate_level),
@@ -51,14 +50,14 @@ void DatasetWriter::BeginEnvironment(const EnvironmentInfo& info) {
   file_.CreateGroup(g);
   file_.CreateGroup(g + "/gt");
   const std::vector<std::int64_t> image_row{info.image_height, info.image_width, 3};
-  open_.reset(new Open{
-      info,
-      file_.CreateAppender<std::uint8_t>(g + "/front", image_row, kImageChunkRows, deflate_level_),
-      file_.CreateAppender<std::uint8_t>(g + "/back", image_row, kImageChunkRows, deflate_level_),
-      file_.CreateAppender<std::int8_t>(g + "/action", {}, 4096, 0),
-      file_.CreateAppender<double>(g + "/gt/pose", {3}, 4096, 0),
-      {},
-      {}});
+  open_.reset(
+      new Open{info,
+               file_.CreateAppender<std::uint8_t>(g + "/front", image_row, kImageChunkRows, deflate_level_),
+               file_.CreateAppender<std::uint8_t>(g + "/back", image_row, kImageChunkRows, deflate_level_),
+               file_.CreateAppender<std::int8_t>(g + "/action", {}, 4096, 0),
+               file_.CreateAppender<double>(g + "/gt/pose", {3}, 4096, 0),
+               {},
+               {}});
   env_names_.push_back(info.name);
 }
 
@@ -127,8 +126,8 @@ DatasetReader DatasetReader::Open(const std::string& path) {
   DatasetReader r(H5File::OpenRead(path));
   H5File& f = r.file_;
   if (!f.HasAttribute("/", "format") || f.ReadStringAttribute("/", "format") != kDatasetFormat)
-    throw InputError(path, "/@format", std::string("not an o4a dataset (expected format '") +
-                                           kDatasetFormat + "')");
+    throw InputError(path, "/@format",
+                     std::string("not an o4a dataset (expected format '") + kDatasetFormat + "')");
   const std::int64_t version = f.ReadIntAttribute("/", "format_version");
   if (version != kDatasetFormatVersion)
     throw InputError(path, "/@format_version",
@@ -168,8 +167,9 @@ DatasetReader DatasetReader::Open(const std::string& path) {
     const auto back = f.Shape(g + "/back");
     const std::vector<std::int64_t> want{info.image_height, info.image_width, 3};
     if (front.size() != 4 || std::vector<std::int64_t>(front.begin() + 1, front.end()) != want)
-      throw InputError(path, g + "/front", "expected shape [N," + std::to_string(want[0]) + "," +
-                                               std::to_string(want[1]) + ",3]");
+      throw InputError(
+          path, g + "/front",
+          "expected shape [N," + std::to_string(want[0]) + "," + std::to_string(want[1]) + ",3]");
     if (back != front) throw InputError(path, g + "/back", "shape differs from front");
     const std::int64_t n = front[0];
     if (f.Shape(g + "/action") != std::vector<std::int64_t>{n})
@@ -227,16 +227,15 @@ std::vector<std::int8_t> DatasetReader::Actions(int env) const {
   return actions;
 }
 
-void DatasetReader::ReadFrames(int env, std::int64_t begin, std::int64_t count,
-                               std::uint8_t* front, std::uint8_t* back) const {
+void DatasetReader::ReadFrames(int env, std::int64_t begin, std::int64_t count, std::uint8_t* front,
+                               std::uint8_t* back) const {
   if (front) file_.ReadRows<std::uint8_t>(Group(env) + "/front", begin, count, front);
   if (back) file_.ReadRows<std::uint8_t>(Group(env) + "/back", begin, count, back);
 }
 
 Image DatasetReader::ReadImage(int env, std::int64_t frame, bool back_camera) const {
   Image img(envs_[env].image_width, envs_[env].image_height);
-  file_.ReadRows<std::uint8_t>(Group(env) + (back_camera ? "/back" : "/front"), frame, 1,
-                               img.rgb.data());
+  file_.ReadRows<std::uint8_t>(Group(env) + (back_camera ? "/back" : "/front"), frame, 1, img.rgb.data());
   return img;
 }
 

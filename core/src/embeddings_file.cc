@@ -36,7 +36,8 @@ Embeddings ReadEmbeddings(const std::string& path) {
   Embeddings e;
   std::vector<std::int64_t> dims;
   e.values = f.Read<float>("/embeddings", &dims);
-  if (dims.size() != 2 || dims[0] <= 0 || dims[1] <= 0) throw InputError(path, "/embeddings", "expected shape [N,D]");
+  if (dims.size() != 2 || dims[0] <= 0 || dims[1] <= 0)
+    throw InputError(path, "/embeddings", "expected shape [N,D]");
   e.num = dims[0];
   e.dim = dims[1];
   for (size_t i = 0; i < e.values.size(); ++i)
@@ -51,8 +52,10 @@ Embeddings ReadEmbeddings(const std::string& path) {
     if (comma == std::string::npos) break;
     pos = comma + 1;
   }
-  if (e.env_offsets.size() != e.env_names.size() + 1 || e.env_offsets.front() != 0 || e.env_offsets.back() != e.num)
-    throw InputError(path, "/env_offsets", "must start at 0, end at N and have one entry per environment plus one");
+  if (e.env_offsets.size() != e.env_names.size() + 1 || e.env_offsets.front() != 0 ||
+      e.env_offsets.back() != e.num)
+    throw InputError(path, "/env_offsets",
+                     "must start at 0, end at N and have one entry per environment plus one");
   for (size_t i = 1; i < e.env_offsets.size(); ++i)
     if (e.env_offsets[i] < e.env_offsets[i - 1]) throw InputError(path, "/env_offsets", "must not decrease");
   return e;

@@ -6,8 +6,7 @@
 namespace o4a {
 
 namespace {
-std::string Compose(const std::string& source, const std::string& field,
-                    const std::string& problem) {
+std::string Compose(const std::string& source, const std::string& field, const std::string& problem) {
   std::string text = source;
   if (!field.empty()) text += " [" + field + "]";
   return text + ": " + problem;

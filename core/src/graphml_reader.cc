@@ -35,8 +35,7 @@ struct Parse {
   std::string error;
 
   void Fail(const std::string& message) {
-    if (error.empty())
-      error = "line " + std::to_string(XML_GetCurrentLineNumber(parser)) + ": " + message;
+    if (error.empty()) error = "line " + std::to_string(XML_GetCurrentLineNumber(parser)) + ": " + message;
     XML_StopParser(parser, XML_FALSE);
   }
 };
@@ -136,7 +135,8 @@ ConnectivityGraph ReadGraphML(const std::string& path, bool* has_chain) {
       char* end = nullptr;
       const long long f = std::strtoll(p.node_frame_text[id].c_str(), &end, 10);
       if (end == p.node_frame_text[id].c_str() || f < 0 || f >= n)
-        throw InputError(path, "node " + id, "frame '" + p.node_frame_text[id] + "' is not in [0, " + std::to_string(n) + ")");
+        throw InputError(path, "node " + id,
+                         "frame '" + p.node_frame_text[id] + "' is not in [0, " + std::to_string(n) + ")");
       k = static_cast<std::int32_t>(f);
       if (taken[k]) throw InputError(path, "node " + id, "frame " + std::to_string(k) + " appears twice");
       taken[k] = 1;
@@ -156,11 +156,13 @@ ConnectivityGraph ReadGraphML(const std::string& path, bool* has_chain) {
     if (auto w = e.data.find("weight"); w != e.data.end()) {
       g.weight = std::strtof(w->second.c_str(), nullptr);
       if (!std::isfinite(g.weight) || g.weight < 0)
-        throw InputError(path, "edge " + e.source + " -> " + e.target, "weight '" + w->second + "' is not a finite non-negative number");
+        throw InputError(path, "edge " + e.source + " -> " + e.target,
+                         "weight '" + w->second + "' is not a finite non-negative number");
     } else {
       g.weight = 1.0f;
     }
-    if (auto a = e.data.find("action"); a != e.data.end()) g.action = static_cast<std::int8_t>(std::atoi(a->second.c_str()));
+    if (auto a = e.data.find("action"); a != e.data.end())
+      g.action = static_cast<std::int8_t>(std::atoi(a->second.c_str()));
     if (auto c = e.data.find("chain"); c != e.data.end()) {
       chain_seen = true;
       g.chain = c->second == "true" || c->second == "1" || c->second == "True";

@@ -19,22 +19,47 @@ void SilenceHdf5() {
 }
 
 enum TypeCode { kU8, kI8, kI32, kI64, kF32, kF64 };
-template <typename T> constexpr int CodeOf();
-template <> constexpr int CodeOf<std::uint8_t>() { return kU8; }
-template <> constexpr int CodeOf<std::int8_t>() { return kI8; }
-template <> constexpr int CodeOf<std::int32_t>() { return kI32; }
-template <> constexpr int CodeOf<std::int64_t>() { return kI64; }
-template <> constexpr int CodeOf<float>() { return kF32; }
-template <> constexpr int CodeOf<double>() { return kF64; }
+template <typename T>
+constexpr int CodeOf();
+template <>
+constexpr int CodeOf<std::uint8_t>() {
+  return kU8;
+}
+template <>
+constexpr int CodeOf<std::int8_t>() {
+  return kI8;
+}
+template <>
+constexpr int CodeOf<std::int32_t>() {
+  return kI32;
+}
+template <>
+constexpr int CodeOf<std::int64_t>() {
+  return kI64;
+}
+template <>
+constexpr int CodeOf<float>() {
+  return kF32;
+}
+template <>
+constexpr int CodeOf<double>() {
+  return kF64;
+}
 
 hid_t NativeType(int code) {
   switch (code) {
-    case kU8: return H5T_NATIVE_UINT8;
-    case kI8: return H5T_NATIVE_INT8;
-    case kI32: return H5T_NATIVE_INT32;
-    case kI64: return H5T_NATIVE_INT64;
-    case kF32: return H5T_NATIVE_FLOAT;
-    default: return H5T_NATIVE_DOUBLE;
+    case kU8:
+      return H5T_NATIVE_UINT8;
+    case kI8:
+      return H5T_NATIVE_INT8;
+    case kI32:
+      return H5T_NATIVE_INT32;
+    case kI64:
+      return H5T_NATIVE_INT64;
+    case kF32:
+      return H5T_NATIVE_FLOAT;
+    default:
+      return H5T_NATIVE_DOUBLE;
   }
 }
 bool IsFloat(int code) { return code == kF32 || code == kF64; }
@@ -52,13 +77,26 @@ class Handle {
   ~Handle() {
     if (id_ >= 0) {
       switch (H5Iget_type(id_)) {
-        case H5I_DATASET: H5Dclose(id_); break;
-        case H5I_DATASPACE: H5Sclose(id_); break;
-        case H5I_GROUP: H5Gclose(id_); break;
-        case H5I_ATTR: H5Aclose(id_); break;
-        case H5I_DATATYPE: H5Tclose(id_); break;
-        case H5I_GENPROP_LST: H5Pclose(id_); break;
-        default: break;
+        case H5I_DATASET:
+          H5Dclose(id_);
+          break;
+        case H5I_DATASPACE:
+          H5Sclose(id_);
+          break;
+        case H5I_GROUP:
+          H5Gclose(id_);
+          break;
+        case H5I_ATTR:
+          H5Aclose(id_);
+          break;
+        case H5I_DATATYPE:
+          H5Tclose(id_);
+          break;
+        case H5I_GENPROP_LST:
+          H5Pclose(id_);
+          break;
+        default:
+          break;
       }
     }
   }
@@ -69,8 +107,7 @@ class Handle {
   hid_t id_;
 };
 
-void Check(herr_t status, const std::string& file, const std::string& object,
-           const std::string& what) {
+void Check(herr_t status, const std::string& file, const std::string& object, const std::string& what) {
   if (status < 0) throw InputError(file, object, "HDF5 failed to " + what);
 }
 
@@ -79,8 +116,7 @@ std::vector<hsize_t> ToH(const std::vector<std::int64_t>& v) {
 }
 
 Handle OpenDataset(hid_t file, const std::string& path, const std::string& name) {
-  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0)
-    throw InputError(path, name, "missing dataset");
+  if (H5Lexists(file, name.c_str(), H5P_DEFAULT) <= 0) throw InputError(path, name, "missing dataset");
   Handle d(H5Dopen2(file, name.c_str(), H5P_DEFAULT));
   if (!d.ok()) throw InputError(path, name, "cannot open dataset (file truncated or corrupt?)");
   return d;
@@ -119,9 +155,7 @@ H5File H5File::OpenRead(const std::string& path) {
   return H5File(path, id);
 }
 
-H5File::H5File(H5File&& other) noexcept : path_(std::move(other.path_)), id_(other.id_) {
-  other.id_ = -1;
-}
+H5File::H5File(H5File&& other) noexcept : path_(std::move(other.path_)), id_(other.id_) { other.id_ = -1; }
 H5File& H5File::operator=(H5File&& other) noexcept {
   if (this != &other) {
     if (id_ >= 0) H5Fclose(id_);
@@ -149,8 +183,7 @@ bool H5File::Exists(const std::string& object) const {
   while (pos != std::string::npos) {
     const size_t next = object.find('/', pos + 1);
     partial = object.substr(0, next);
-    if (!partial.empty() && partial != "/" && H5Lexists(id_, partial.c_str(), H5P_DEFAULT) <= 0)
-      return false;
+    if (!partial.empty() && partial != "/" && H5Lexists(id_, partial.c_str(), H5P_DEFAULT) <= 0) return false;
     pos = next;
   }
   return true;
@@ -171,15 +204,14 @@ std::vector<std::string> H5File::ListGroup(const std::string& group) const {
   Check(H5Gget_info(g.get(), &info), path_, group, "read the group");
   std::vector<std::string> names;
   for (hsize_t i = 0; i < info.nlinks; ++i) {
-    const ssize_t len = H5Lget_name_by_idx(g.get(), ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i,
-                                           nullptr, 0, H5P_DEFAULT);
+    const ssize_t len =
+        H5Lget_name_by_idx(g.get(), ".", H5_INDEX_CRT_ORDER, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     // Creation order is only tracked when enabled; fall back to name order.
     const H5_index_t index = len >= 0 ? H5_INDEX_CRT_ORDER : H5_INDEX_NAME;
     const ssize_t n = H5Lget_name_by_idx(g.get(), ".", index, H5_ITER_INC, i, nullptr, 0, H5P_DEFAULT);
     if (n < 0) throw InputError(path_, group, "cannot list group");
     std::string name(static_cast<size_t>(n), '\0');
-    H5Lget_name_by_idx(g.get(), ".", index, H5_ITER_INC, i, name.data(), name.size() + 1,
-                       H5P_DEFAULT);
+    H5Lget_name_by_idx(g.get(), ".", index, H5_ITER_INC, i, name.data(), name.size() + 1, H5P_DEFAULT);
     names.push_back(name);
   }
   return names;
@@ -196,8 +228,8 @@ std::vector<std::int64_t> H5File::Shape(const std::string& dataset) const {
 }
 
 template <typename T>
-void H5File::Write(const std::string& dataset, const std::vector<std::int64_t>& dims,
-                   const T* data, const WriteOptions& options) {
+void H5File::Write(const std::string& dataset, const std::vector<std::int64_t>& dims, const T* data,
+                   const WriteOptions& options) {
   const auto hdims = ToH(dims);
   Handle space(H5Screate_simple(static_cast<int>(hdims.size()), hdims.data(), nullptr));
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
@@ -210,12 +242,12 @@ void H5File::Write(const std::string& dataset, const std::vector<std::int64_t>& 
   }
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
-  Handle d(H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(), lcpl.get(),
-                      dcpl.get(), H5P_DEFAULT));
+  Handle d(H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(), lcpl.get(), dcpl.get(),
+                      H5P_DEFAULT));
   if (!d.ok()) throw InputError(path_, dataset, "cannot create dataset (exists already?)");
   if (total > 0)
-    Check(H5Dwrite(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_,
-          dataset, "write (disk full?)");
+    Check(H5Dwrite(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_, dataset,
+          "write (disk full?)");
 }
 
 template <typename T>
@@ -227,15 +259,14 @@ std::vector<T> H5File::Read(const std::string& dataset, std::vector<std::int64_t
   for (auto s : shape) total *= s;
   std::vector<T> out(static_cast<size_t>(total));
   if (total > 0)
-    Check(H5Dread(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()),
-          path_, dataset, "read (file truncated or corrupt?)");
+    Check(H5Dread(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), path_,
+          dataset, "read (file truncated or corrupt?)");
   if (dims) *dims = shape;
   return out;
 }
 
 template <typename T>
-void H5File::ReadRows(const std::string& dataset, std::int64_t begin, std::int64_t count,
-                      T* out) const {
+void H5File::ReadRows(const std::string& dataset, std::int64_t begin, std::int64_t count, T* out) const {
   Handle d = OpenDataset(id_, path_, dataset);
   CheckElementType(d.get(), CodeOf<T>(), path_, dataset);
   const auto shape = Shape(dataset);
@@ -248,13 +279,12 @@ void H5File::ReadRows(const std::string& dataset, std::int64_t begin, std::int64
   extent[0] = static_cast<hsize_t>(count);
   H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
   Handle mem(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr));
-  Check(H5Dread(d.get(), NativeType(CodeOf<T>()), mem.get(), space.get(), H5P_DEFAULT, out), path_,
-        dataset, "read rows (file truncated or corrupt?)");
+  Check(H5Dread(d.get(), NativeType(CodeOf<T>()), mem.get(), space.get(), H5P_DEFAULT, out), path_, dataset,
+        "read rows (file truncated or corrupt?)");
 }
 
 template <typename T>
-H5File::Appender H5File::CreateAppender(const std::string& dataset,
-                                        const std::vector<std::int64_t>& row_dims,
+H5File::Appender H5File::CreateAppender(const std::string& dataset, const std::vector<std::int64_t>& row_dims,
                                         std::int64_t chunk_rows, int deflate_level) {
   std::vector<hsize_t> dims{0}, maxdims{H5S_UNLIMITED}, chunk{static_cast<hsize_t>(chunk_rows)};
   for (auto r : row_dims) {
@@ -268,19 +298,26 @@ H5File::Appender H5File::CreateAppender(const std::string& dataset,
   if (deflate_level > 0) H5Pset_deflate(dcpl.get(), deflate_level);
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
-  const hid_t d = H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(),
-                             lcpl.get(), dcpl.get(), H5P_DEFAULT);
+  const hid_t d = H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(), lcpl.get(),
+                             dcpl.get(), H5P_DEFAULT);
   if (d < 0) throw InputError(path_, dataset, "cannot create dataset");
   return Appender(path_, dataset, d, row_dims, CodeOf<T>());
 }
 
 H5File::Appender::Appender(std::string file, std::string name, std::int64_t id,
                            std::vector<std::int64_t> row_dims, int type_code)
-    : file_(std::move(file)), name_(std::move(name)), id_(id), row_dims_(std::move(row_dims)),
+    : file_(std::move(file)),
+      name_(std::move(name)),
+      id_(id),
+      row_dims_(std::move(row_dims)),
       type_code_(type_code) {}
 H5File::Appender::Appender(Appender&& o) noexcept
-    : file_(std::move(o.file_)), name_(std::move(o.name_)), id_(o.id_),
-      row_dims_(std::move(o.row_dims_)), type_code_(o.type_code_), rows_(o.rows_) {
+    : file_(std::move(o.file_)),
+      name_(std::move(o.name_)),
+      id_(o.id_),
+      row_dims_(std::move(o.row_dims_)),
+      type_code_(o.type_code_),
+      rows_(o.rows_) {
   o.id_ = -1;
 }
 H5File::Appender::~Appender() {
@@ -300,13 +337,12 @@ void H5File::Appender::Append(const T* rows, std::int64_t count) {
   extent[0] = static_cast<hsize_t>(count);
   H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
   Handle mem(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr));
-  Check(H5Dwrite(id_, NativeType(type_code_), mem.get(), space.get(), H5P_DEFAULT, rows), file_,
-        name_, "append (disk full?)");
+  Check(H5Dwrite(id_, NativeType(type_code_), mem.get(), space.get(), H5P_DEFAULT, rows), file_, name_,
+        "append (disk full?)");
   rows_ += count;
 }
 
-void H5File::WriteAttribute(const std::string& object, const std::string& name,
-                            const std::string& value) {
+void H5File::WriteAttribute(const std::string& object, const std::string& name, const std::string& value) {
   // Variable-length UTF-8, which h5py reads back as str.
   Handle obj = OpenObject(id_, path_, object);
   Handle type(H5Tcopy(H5T_C_S1));
@@ -327,11 +363,10 @@ void WriteScalarAttribute(hid_t file, const std::string& path, const std::string
   Handle obj = OpenObject(file, path, object);
   Handle space(H5Screate(H5S_SCALAR));
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
-  Handle attr(H5Acreate2(obj.get(), name.c_str(), NativeType(CodeOf<T>()), space.get(),
-                         H5P_DEFAULT, H5P_DEFAULT));
+  Handle attr(
+      H5Acreate2(obj.get(), name.c_str(), NativeType(CodeOf<T>()), space.get(), H5P_DEFAULT, H5P_DEFAULT));
   if (!attr.ok()) throw InputError(path, object + "@" + name, "cannot create attribute");
-  Check(H5Awrite(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name,
-        "write attribute");
+  Check(H5Awrite(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name, "write attribute");
 }
 
 Handle OpenAttribute(hid_t file, const std::string& path, const std::string& object,
@@ -353,14 +388,12 @@ T ReadScalarAttribute(hid_t file, const std::string& path, const std::string& ob
   if (cls != H5T_INTEGER && cls != H5T_FLOAT)
     throw InputError(path, object + "@" + name, "attribute is not a number");
   T value{};
-  Check(H5Aread(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name,
-        "read attribute");
+  Check(H5Aread(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name, "read attribute");
   return value;
 }
 }  // namespace
 
-void H5File::WriteAttribute(const std::string& object, const std::string& name,
-                            std::int64_t value) {
+void H5File::WriteAttribute(const std::string& object, const std::string& name, std::int64_t value) {
   WriteScalarAttribute(id_, path_, object, name, value);
 }
 void H5File::WriteAttribute(const std::string& object, const std::string& name, double value) {
@@ -391,8 +424,7 @@ std::string H5File::ReadStringAttribute(const std::string& object, const std::st
   }
   const size_t size = H5Tget_size(type.get());
   std::string value(size, '\0');
-  Check(H5Aread(attr.get(), type.get(), value.data()), path_, object + "@" + name,
-        "read attribute");
+  Check(H5Aread(attr.get(), type.get(), value.data()), path_, object + "@" + name, "read attribute");
   while (!value.empty() && value.back() == '\0') value.pop_back();
   return value;
 }
@@ -416,15 +448,13 @@ void WriteH5Atomically(const std::string& path, const std::function<void(H5File&
   if (ec) throw InputError(path, "", "cannot move the finished file into place: " + ec.message());
 }
 
-#define O4A_INSTANTIATE(T)                                                                    \
-  template void H5File::Write<T>(const std::string&, const std::vector<std::int64_t>&,       \
-                                 const T*, const WriteOptions&);                              \
-  template std::vector<T> H5File::Read<T>(const std::string&, std::vector<std::int64_t>*)    \
-      const;                                                                                  \
-  template void H5File::ReadRows<T>(const std::string&, std::int64_t, std::int64_t, T*)      \
-      const;                                                                                  \
-  template H5File::Appender H5File::CreateAppender<T>(                                        \
-      const std::string&, const std::vector<std::int64_t>&, std::int64_t, int);               \
+#define O4A_INSTANTIATE(T)                                                                                  \
+  template void H5File::Write<T>(const std::string&, const std::vector<std::int64_t>&, const T*,            \
+                                 const WriteOptions&);                                                      \
+  template std::vector<T> H5File::Read<T>(const std::string&, std::vector<std::int64_t>*) const;            \
+  template void H5File::ReadRows<T>(const std::string&, std::int64_t, std::int64_t, T*) const;              \
+  template H5File::Appender H5File::CreateAppender<T>(const std::string&, const std::vector<std::int64_t>&, \
+                                                      std::int64_t, int);                                   \
   template void H5File::Appender::Append<T>(const T*, std::int64_t);
 O4A_INSTANTIATE(std::uint8_t)
 O4A_INSTANTIATE(std::int8_t)

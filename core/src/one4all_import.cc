@@ -77,8 +77,8 @@ ImportSummary ImportOne4AllDirectory(const std::string& dir, const std::string& 
   if (!fs::is_directory(root)) throw InputError(dir, "", "not a directory");
   std::vector<std::pair<std::string, fs::path>> envs;
   if (HasTrajectories(root)) {
-    envs.push_back({root.filename().empty() ? root.parent_path().filename().string()
-                                            : root.filename().string(), root});
+    envs.push_back(
+        {root.filename().empty() ? root.parent_path().filename().string() : root.filename().string(), root});
   } else {
     std::vector<fs::path> subdirs;
     for (const auto& e : fs::directory_iterator(root))
@@ -92,7 +92,8 @@ ImportSummary ImportOne4AllDirectory(const std::string& dir, const std::string& 
   std::int64_t total = 0;
   for (const auto& [name, path] : envs)
     for (const auto& t : NumberedEntries(path, std::regex("traj_(\\d+)"), true))
-      total += static_cast<std::int64_t>(NumberedEntries(t / "images", std::regex("(\\d+)\\.png"), false).size());
+      total +=
+          static_cast<std::int64_t>(NumberedEntries(t / "images", std::regex("(\\d+)\\.png"), false).size());
 
   DatasetWriter writer(out_path, "imported_from: " + dir + "\n");
   ImportSummary summary;

@@ -1,8 +1,8 @@
 #include "o4a/core/point_table.h"
 
-#include <cmath>
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -42,9 +42,9 @@ PointTable ReadCsv(const std::string& path) {
     }
     if (t.rows == 0) t.cols = cols;
     if (cols != t.cols)
-      throw InputError(path, "line " + std::to_string(line_no),
-                       "has " + std::to_string(cols) + " columns, the first row has " +
-                           std::to_string(t.cols));
+      throw InputError(
+          path, "line " + std::to_string(line_no),
+          "has " + std::to_string(cols) + " columns, the first row has " + std::to_string(t.cols));
     ++t.rows;
   }
   return t;
@@ -105,9 +105,13 @@ PointTable ReadNpy(const std::string& path) {
   if (dims.size() != 2)
     throw InputError(path, "shape", "expected a 2-D array (points × coordinates), got " + shape);
   int size = 0;
-  if (descr == "<f8" || descr == "<i8") size = 8;
-  else if (descr == "<f4" || descr == "<i4") size = 4;
-  else throw InputError(path, "descr", "unsupported dtype '" + descr + "' (use float64, float32, int32 or int64)");
+  if (descr == "<f8" || descr == "<i8")
+    size = 8;
+  else if (descr == "<f4" || descr == "<i4")
+    size = 4;
+  else
+    throw InputError(path, "descr",
+                     "unsupported dtype '" + descr + "' (use float64, float32, int32 or int64)");
   PointTable t;
   t.rows = dims[0];
   t.cols = static_cast<int>(dims[1]);
@@ -118,10 +122,23 @@ PointTable ReadNpy(const std::string& path) {
   t.values.resize(count);
   for (std::size_t i = 0; i < count; ++i) {
     const char* p = raw.data() + i * size;
-    if (descr == "<f8") { double v; std::memcpy(&v, p, 8); t.values[i] = v; }
-    else if (descr == "<f4") { float v; std::memcpy(&v, p, 4); t.values[i] = v; }
-    else if (descr == "<i8") { std::int64_t v; std::memcpy(&v, p, 8); t.values[i] = static_cast<double>(v); }
-    else { std::int32_t v; std::memcpy(&v, p, 4); t.values[i] = v; }
+    if (descr == "<f8") {
+      double v;
+      std::memcpy(&v, p, 8);
+      t.values[i] = v;
+    } else if (descr == "<f4") {
+      float v;
+      std::memcpy(&v, p, 4);
+      t.values[i] = v;
+    } else if (descr == "<i8") {
+      std::int64_t v;
+      std::memcpy(&v, p, 8);
+      t.values[i] = static_cast<double>(v);
+    } else {
+      std::int32_t v;
+      std::memcpy(&v, p, 4);
+      t.values[i] = v;
+    }
   }
   return t;
 }
@@ -190,8 +207,8 @@ void WritePointTableCsv(const PointTable& table, const std::string& path) {
 }
 
 void WritePointTableNpy(const PointTable& table, const std::string& path) {
-  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" +
-                       std::to_string(table.rows) + ", " + std::to_string(table.cols) + "), }";
+  std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (" + std::to_string(table.rows) +
+                       ", " + std::to_string(table.cols) + "), }";
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
   WriteAtomically(path, std::ios::binary, [&](std::ofstream& out) {

@@ -14,10 +14,14 @@ double Distance(const Point2& a, const Point2& b) { return std::hypot(a.x - b.x,
 
 std::string_view ActionName(Action a) {
   switch (a) {
-    case Action::kStop: return "STOP";
-    case Action::kForward: return "FORWARD";
-    case Action::kRotateLeft: return "ROTATE_LEFT";
-    case Action::kRotateRight: return "ROTATE_RIGHT";
+    case Action::kStop:
+      return "STOP";
+    case Action::kForward:
+      return "FORWARD";
+    case Action::kRotateLeft:
+      return "ROTATE_LEFT";
+    case Action::kRotateRight:
+      return "ROTATE_RIGHT";
   }
   return "?";
 }

@@ -62,8 +62,7 @@ ProgressCallback ProgressBar::AsCallback() {
 }
 
 void ProgressBar::Print(bool final_line) {
-  const double elapsed =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
   const double rate = elapsed > 0 ? static_cast<double>(done_) / elapsed : 0.0;
   const double frac = total_ > 0 ? static_cast<double>(done_) / static_cast<double>(total_) : 0.0;
   const double eta = rate > 0 ? static_cast<double>(total_ - done_) / rate : -1.0;
@@ -71,12 +70,11 @@ void ProgressBar::Print(bool final_line) {
   std::string bar(kWidth, ' ');
   for (int i = 0; i < static_cast<int>(frac * kWidth + 0.5) && i < kWidth; ++i) bar[i] = '#';
   char line[256];
-  std::snprintf(line, sizeof line, "%-14s [%s] %3.0f%% %lld/%lld %.1f/s %s %s", label_.c_str(),
-                bar.c_str(), 100.0 * frac, static_cast<long long>(done_),
-                static_cast<long long>(total_), rate,
-                final_line ? ("in " + FormatDuration(elapsed)).c_str()
-                           : ("ETA " + FormatDuration(eta)).c_str(),
-                extra_.c_str());
+  std::snprintf(
+      line, sizeof line, "%-14s [%s] %3.0f%% %lld/%lld %.1f/s %s %s", label_.c_str(), bar.c_str(),
+      100.0 * frac, static_cast<long long>(done_), static_cast<long long>(total_), rate,
+      final_line ? ("in " + FormatDuration(elapsed)).c_str() : ("ETA " + FormatDuration(eta)).c_str(),
+      extra_.c_str());
   if (is_terminal_) {
     out_ << "\r\033[K" << line;
     if (final_line) out_ << '\n';

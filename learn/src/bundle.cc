@@ -72,7 +72,8 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
   };
   BundleInfo info;
   try {
-    if (need(y, "format").as<std::string>() != kBundleFormat) throw InputError(path, "format", "not an o4a bundle");
+    if (need(y, "format").as<std::string>() != kBundleFormat)
+      throw InputError(path, "format", "not an o4a bundle");
     const int version = need(y, "format_version").as<int>();
     if (version != kBundleFormatVersion)
       throw InputError(path, "format_version", "unsupported version " + std::to_string(version));

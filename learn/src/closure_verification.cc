@@ -7,8 +7,9 @@
 
 namespace o4a::learn {
 
-OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>& closures, const Chains& chains,
-                                                   const StepSizes& steps, const OdometryCheck& check) {
+OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>& closures,
+                                                   const Chains& chains, const StepSizes& steps,
+                                                   const OdometryCheck& check) {
   OdometryCheckResult out;
   std::vector<Closure> as_classes;
   as_classes.reserve(closures.size());
@@ -22,8 +23,9 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
   for (const auto& c : closures) {
     const auto m = registration.Relative(c.source, c.target);
     if (!m) ++out.unregistered;
-    const bool keep = m ? std::hypot(m->x, m->y) <= check.max_m && std::abs(WrapAngle(m->theta)) <= check.max_rad
-                        : check.keep_unregistered;
+    const bool keep =
+        m ? std::hypot(m->x, m->y) <= check.max_m && std::abs(WrapAngle(m->theta)) <= check.max_rad
+          : check.keep_unregistered;
     if (m && !keep) ++out.inconsistent;
     if (keep) {
       out.kept.push_back(c);

@@ -28,21 +28,34 @@ Motion Motion::Then(const Motion& next) const {
 
 Motion MotionOfClass(int ik_class, const StepSizes& steps) {
   switch (ik_class) {
-    case 2: return {steps.forward_m, 0, 0};
-    case 3: return {0, 0, steps.rotate_rad};
-    case 4: return {0, 0, -steps.rotate_rad};
-    default: return {};
+    case 2:
+      return {steps.forward_m, 0, 0};
+    case 3:
+      return {0, 0, steps.rotate_rad};
+    case 4:
+      return {0, 0, -steps.rotate_rad};
+    default:
+      return {};
   }
 }
 
-Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j, const StepSizes& steps) {
+Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j,
+                        const StepSizes& steps) {
   Motion m;
   for (std::int64_t t = a; t < j; ++t) {
     switch (actions[t]) {
-      case 1: m.x += steps.forward_m * std::cos(m.theta); m.y += steps.forward_m * std::sin(m.theta); break;
-      case 2: m.theta += steps.rotate_rad; break;
-      case 3: m.theta -= steps.rotate_rad; break;
-      default: break;
+      case 1:
+        m.x += steps.forward_m * std::cos(m.theta);
+        m.y += steps.forward_m * std::sin(m.theta);
+        break;
+      case 2:
+        m.theta += steps.rotate_rad;
+        break;
+      case 3:
+        m.theta -= steps.rotate_rad;
+        break;
+      default:
+        break;
     }
   }
   m.theta = WrapAngle(m.theta);
@@ -51,7 +64,8 @@ Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a,
 
 int IkClassOf(const Motion& m, const StepSizes& steps, const LabelTolerance& tolerance) {
   // Exact motions of STOP, FORWARD, LEFT, RIGHT; normalised residuals pick the nearest.
-  const double targets[4][3] = {{0, 0, 0}, {steps.forward_m, 0, 0}, {0, 0, steps.rotate_rad}, {0, 0, -steps.rotate_rad}};
+  const double targets[4][3] = {
+      {0, 0, 0}, {steps.forward_m, 0, 0}, {0, 0, steps.rotate_rad}, {0, 0, -steps.rotate_rad}};
   int best = 0;
   double best_score = 1.0;
   for (int k = 0; k < 4; ++k) {

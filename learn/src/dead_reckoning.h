@@ -29,7 +29,8 @@ struct Motion {
 Motion MotionOfClass(int ik_class, const StepSizes& steps);
 
 // Integrates actions[a .. j-1] (a <= j, the same trajectory).
-Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j, const StepSizes& steps);
+Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a, std::int64_t j,
+                        const StepSizes& steps);
 
 // How far a motion may be from an action's exact motion and still count as that action.
 struct LabelTolerance {

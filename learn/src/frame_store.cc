@@ -2,8 +2,8 @@
 
 #include <cstring>
 
-#include "embedding_rows.h"
 #include "backbone.h"
+#include "embedding_rows.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {
@@ -24,8 +24,9 @@ FrameStore LoadFrames(const DatasetReader& data, int width, int height) {
     const auto& info = data.environments()[e];
     if (info.image_width != width || info.image_height != height)
       throw InputError(data.path(), "/envs/" + info.name,
-                       "images are " + std::to_string(info.image_width) + "x" + std::to_string(info.image_height) +
-                           " but the model expects " + std::to_string(width) + "x" + std::to_string(height) +
+                       "images are " + std::to_string(info.image_width) + "x" +
+                           std::to_string(info.image_height) + " but the model expects " +
+                           std::to_string(width) + "x" + std::to_string(height) +
                            " (set sim.image_width/height or collect at that size)");
     const std::int64_t offset = s.env_offsets[e], count = data.NumFrames(e);
     // Read in blocks to bound the temporary buffers.

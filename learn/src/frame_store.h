@@ -11,7 +11,7 @@
 namespace o4a::learn {
 
 struct FrameStore : Chains {
-  torch::Tensor images;                 // uint8 [N, 2, H, W, 3]
+  torch::Tensor images;  // uint8 [N, 2, H, W, 3]
   int height = 0, width = 0;
 };
 

@@ -12,7 +12,9 @@ namespace {
 Motion EdgeMotion(std::int8_t action, const StepSizes& s) { return MotionOfClass(action + 1, s); }
 
 // The turn, in rotation steps, that faces a point given in the frame's own coordinates.
-double TurnsToFace(const Motion& m, const StepSizes& s) { return std::abs(std::atan2(m.y, m.x)) / s.rotate_rad; }
+double TurnsToFace(const Motion& m, const StepSizes& s) {
+  return std::abs(std::atan2(m.y, m.x)) / s.rotate_rad;
+}
 
 bool FarEnough(const Motion& m, const HeadingLabelOptions& o) {
   return std::hypot(m.x, m.y) >= o.lookahead_m - 1e-6;
@@ -20,7 +22,8 @@ bool FarEnough(const Motion& m, const HeadingLabelOptions& o) {
 
 }  // namespace
 
-void AddTurnsTowardsGoal(const ConnectivityGraph& g, const HeadingLabelOptions& o, std::vector<float>* to_goal) {
+void AddTurnsTowardsGoal(const ConnectivityGraph& g, const HeadingLabelOptions& o,
+                         std::vector<float>* to_goal) {
   if (o.turn_cost <= 0) return;
   std::vector<float>& d = *to_goal;
   const std::int32_t n = g.num_nodes();
@@ -70,8 +73,10 @@ void AddTurnsFromSource(const ConnectivityGraph& reversed, std::int32_t source, 
     if (t == source || k < 0) continue;
     const std::int32_t p = reversed.targets()[k];
     at[t] = at[p].Then(EdgeMotion(reversed.actions()[k], o.steps));
-    if (turns[p]) turns[t] = turns[p];
-    else if (FarEnough(at[t], o)) turns[t] = static_cast<float>(TurnsToFace(at[t], o.steps));
+    if (turns[p])
+      turns[t] = turns[p];
+    else if (FarEnough(at[t], o))
+      turns[t] = static_cast<float>(TurnsToFace(at[t], o.steps));
   }
   for (const std::int32_t t : order)
     if (turns[t]) d[t] += static_cast<float>(o.turn_cost) * *turns[t];

@@ -22,7 +22,8 @@ struct HeadingLabelOptions {
 
 // `to_goal[u]` = d_G(u, goal) for every node (Dijkstra on the reversed graph); `g` the graph.
 // Adds to every finite entry the turns that face u's path to the goal.
-void AddTurnsTowardsGoal(const ConnectivityGraph& g, const HeadingLabelOptions& o, std::vector<float>* to_goal);
+void AddTurnsTowardsGoal(const ConnectivityGraph& g, const HeadingLabelOptions& o,
+                         std::vector<float>* to_goal);
 
 // `from_source[t]` = d_G(source, t) for every node (Dijkstra on `g`); `reversed` = g.Reversed().
 // Adds to every finite entry the turns at the source that face its path to t.

@@ -15,10 +15,12 @@ struct EmbeddingCloud {
   size_t kdtree_get_point_count() const { return static_cast<size_t>(count); }
   float kdtree_get_pt(size_t i, size_t d) const { return e.row(begin + static_cast<std::int64_t>(i))[d]; }
   template <class Box>
-  bool kdtree_get_bbox(Box&) const { return false; }
+  bool kdtree_get_bbox(Box&) const {
+    return false;
+  }
 };
-using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, EmbeddingCloud>, EmbeddingCloud, -1,
-                                                   std::uint32_t>;
+using KdTree = nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<float, EmbeddingCloud>,
+                                                   EmbeddingCloud, -1, std::uint32_t>;
 
 }  // namespace
 

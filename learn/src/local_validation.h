@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
+#include "backbone.h"
 #include "dead_reckoning.h"
 #include "frame_store.h"
-#include "backbone.h"
 #include "inverse_kinematics.h"
 
 namespace o4a::learn {

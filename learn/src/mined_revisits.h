@@ -7,10 +7,10 @@
 #include <cstdint>
 #include <functional>
 
-#include "frame_store.h"
-#include "local_batch.h"
 #include "backbone.h"
+#include "frame_store.h"
 #include "inverse_kinematics.h"
+#include "local_batch.h"
 #include "registration.h"
 #include "revisits.h"
 

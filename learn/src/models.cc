@@ -2,11 +2,11 @@
 
 #include <Eigen/Dense>
 
-#include "module_io.h"
 #include "backbone.h"
 #include "forward_kinematics.h"
 #include "geodesic_regressor.h"
 #include "inverse_kinematics.h"
+#include "module_io.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {
@@ -71,7 +71,8 @@ std::unique_ptr<Models> Models::Load(const std::string& dir) {
   std::unique_ptr<Models> m(new Models());
   Impl& p = *m->impl_;
   p.info = ReadBundleInfo(dir);
-  if (!p.info.has_local) throw InputError(dir + "/bundle.yaml", "modules.local", "the bundle has no trained backbone yet");
+  if (!p.info.has_local)
+    throw InputError(dir + "/bundle.yaml", "modules.local", "the bundle has no trained backbone yet");
   torch::NoGradGuard no_grad;
   p.backbone = BackboneNet(p.info.model);
   LoadModule(p.backbone, BackbonePath(dir));
@@ -120,9 +121,10 @@ std::vector<float> Models::Embed(const Image& front, const Image& back) const {
   const auto& m = impl_->info.model;
   if (front.width != m.image_width || front.height != m.image_height || back.width != m.image_width ||
       back.height != m.image_height)
-    throw InputError("observation", "", "image size " + std::to_string(front.width) + "x" + std::to_string(front.height) +
-                                            " differs from the bundle's " + std::to_string(m.image_width) + "x" +
-                                            std::to_string(m.image_height));
+    throw InputError("observation", "",
+                     "image size " + std::to_string(front.width) + "x" + std::to_string(front.height) +
+                         " differs from the bundle's " + std::to_string(m.image_width) + "x" +
+                         std::to_string(m.image_height));
   std::vector<float> x(static_cast<size_t>(dim()));
   Embed(front.rgb.data(), back.rgb.data(), 1, x.data());
   return x;
@@ -185,7 +187,8 @@ void Models::ForwardKinematics(const float* x, const std::int8_t* actions, int c
     O4A_CHECK(actions[k] >= 0 && actions[k] < 4, "action id out of range");
     in(k, n + actions[k]) = 1.0f;
   }
-  Eigen::Map<RowMatrix>(out, count, n) = impl_->fk_eigen->Forward(in) + Eigen::Map<const RowMatrix>(x, count, n);
+  Eigen::Map<RowMatrix>(out, count, n) =
+      impl_->fk_eigen->Forward(in) + Eigen::Map<const RowMatrix>(x, count, n);
 }
 
 void Models::Geodesic(int env, const float* xs, const float* xt, int count, float* out) const {
@@ -204,13 +207,15 @@ void Models::Geodesic(int env, const float* xs, const float* xt, int count, floa
 
 void Models::GeodesicCode(int env, const float* x, int count, float* out) const {
   O4A_CHECK(env >= 0 && env < static_cast<int>(impl_->geodesic.size()), "unknown geodesic regressor");
-  Eigen::Map<RowMatrix>(out, count, code_dim()) = impl_->geo_code_eigen[env].Forward(Eigen::Map<const RowMatrix>(x, count, dim()));
+  Eigen::Map<RowMatrix>(out, count, code_dim()) =
+      impl_->geo_code_eigen[env].Forward(Eigen::Map<const RowMatrix>(x, count, dim()));
 }
 
 void Models::ForwardKinematicsTorch(const float* x, const std::int8_t* actions, int count, float* out) const {
   torch::NoGradGuard no_grad;
   std::vector<std::int64_t> a(actions, actions + count);
-  const auto y = impl_->fk->forward(Wrap(x, count, dim()), torch::from_blob(a.data(), {count}, torch::kInt64)).contiguous();
+  const auto y = impl_->fk->forward(Wrap(x, count, dim()), torch::from_blob(a.data(), {count}, torch::kInt64))
+                     .contiguous();
   std::memcpy(out, y.data_ptr<float>(), sizeof(float) * count * dim());
 }
 

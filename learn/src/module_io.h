@@ -30,14 +30,16 @@ void LoadModule(ModuleHolder& module, const std::string& path) {
     torch::load(module, path);
   } catch (const c10::Error& e) {
     std::string what = e.what_without_backtrace();
-    throw InputError(path, "", "cannot load module (not a module file, or truncated): " + what.substr(0, 200));
+    throw InputError(path, "",
+                     "cannot load module (not a module file, or truncated): " + what.substr(0, 200));
   }
   const auto loaded = module->named_parameters();
   for (const auto& [name, sizes] : expected) {
     const auto* p = loaded.find(name);
     if (p == nullptr || p->sizes().vec() != sizes)
-      throw InputError(path, name, "weights do not match the shapes bundle.yaml describes (was it edited, or "
-                                   "mixed with another bundle?)");
+      throw InputError(path, name,
+                       "weights do not match the shapes bundle.yaml describes (was it edited, or "
+                       "mixed with another bundle?)");
   }
 }
 

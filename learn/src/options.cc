@@ -14,7 +14,8 @@ struct Word {
   const char* name;
 };
 constexpr Word<Encoder> kEncoders[] = {{Encoder::kSmall, "small"}, {Encoder::kResNet18, "resnet18"}};
-constexpr Word<LrSchedule> kSchedules[] = {{LrSchedule::kConstant, "constant"}, {LrSchedule::kCosine, "cosine"}};
+constexpr Word<LrSchedule> kSchedules[] = {{LrSchedule::kConstant, "constant"},
+                                           {LrSchedule::kCosine, "cosine"}};
 constexpr Word<Precision> kPrecisions[] = {
     {Precision::kAuto, "auto"}, {Precision::kFloat32, "float32"}, {Precision::kBFloat16, "bfloat16"}};
 constexpr Word<FkEdges> kFkEdges[] = {{FkEdges::kGraph, "graph"}, {FkEdges::kChain, "chain"}};
@@ -30,7 +31,8 @@ const char* NameIn(const Word<E> (&words)[N], E value) {
 }
 
 template <typename E, size_t N>
-E Parse(const Word<E> (&words)[N], const std::string& word, const std::string& file, const std::string& field) {
+E Parse(const Word<E> (&words)[N], const std::string& word, const std::string& file,
+        const std::string& field) {
   std::string known;
   for (const auto& w : words) {
     if (word == w.name) return w.value;
@@ -84,7 +86,8 @@ GraphCandidates ParseGraphCandidates(const std::string& word, const std::string&
 
 bool ModelOptions::IsValid(std::string* why) const {
   if (image_width < 16 || image_height < 16) return Fail(why, "model images must be at least 16 px");
-  if (embedding_dim < 2 || feature_dim < 4 || encoder_width < 2 || ik_hidden < 4 || fk_hidden < 4 || geo_hidden < 4 || geo_code_dim < 2)
+  if (embedding_dim < 2 || feature_dim < 4 || encoder_width < 2 || ik_hidden < 4 || fk_hidden < 4 ||
+      geo_hidden < 4 || geo_code_dim < 2)
     return Fail(why, "model sizes must be positive");
   return true;
 }
@@ -107,23 +110,34 @@ ModelOptions ModelOptions::FromConfig(const Config& c) {
 bool LocalTrainOptions::IsValid(std::string* why) const {
   if (steps < 1 || batch_size < 4) return Fail(why, "train_local: steps >= 1, batch_size >= 4");
   if (!(learning_rate > 0)) return Fail(why, "train_local.learning_rate must be positive");
-  if (!(margin_pos > 0 && margin_neg > margin_pos)) return Fail(why, "train_local: 0 < margin_pos < margin_neg");
-  if (!(stop_fraction >= 0 && stop_fraction <= 1 && hard_negative_fraction >= 0 && hard_negative_fraction <= 1))
+  if (!(margin_pos > 0 && margin_neg > margin_pos))
+    return Fail(why, "train_local: 0 < margin_pos < margin_neg");
+  if (!(stop_fraction >= 0 && stop_fraction <= 1 && hard_negative_fraction >= 0 &&
+        hard_negative_fraction <= 1))
     return Fail(why, "train_local: fractions in [0, 1]");
   if (hard_negative_min_offset < 2 || hard_negative_max_offset < hard_negative_min_offset)
     return Fail(why, "train_local: 2 <= hard_negative_min_offset <= hard_negative_max_offset");
   if (snippet_length < 2 || batch_size % (snippet_length - 1) != 0)
     return Fail(why, "train_local: snippet_length >= 2 and batch_size a multiple of snippet_length - 1");
-  if (!(rank_weight >= 0 && rank_margin >= 0)) return Fail(why, "train_local: rank_weight and rank_margin >= 0");
-  if (rank_weight > 0 && snippet_length < 3) return Fail(why, "train_local.rank_weight > 0 needs snippet_length >= 3");
-  if (!(revisit_fraction >= 0 && revisit_fraction <= 1)) return Fail(why, "train_local.revisit_fraction in [0, 1]");
+  if (!(rank_weight >= 0 && rank_margin >= 0))
+    return Fail(why, "train_local: rank_weight and rank_margin >= 0");
+  if (rank_weight > 0 && snippet_length < 3)
+    return Fail(why, "train_local.rank_weight > 0 needs snippet_length >= 3");
+  if (!(revisit_fraction >= 0 && revisit_fraction <= 1))
+    return Fail(why, "train_local.revisit_fraction in [0, 1]");
   if (!(revisit_label_weight >= 0)) return Fail(why, "train_local.revisit_label_weight >= 0");
-  if (!(revisit_far_m > 0 && revisit_radius > 0 && label_tolerance_m > 0 && label_tolerance_deg > 0) || mine_every < 1)
-    return Fail(why, "train_local: revisit_far_m, mine_every, the revisit radius and label tolerances must be positive");
-  if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_local.validation_fraction in [0, 0.5)");
-  if (checkpoint_every < 1 || log_every < 1) return Fail(why, "train_local: checkpoint_every, log_every >= 1");
+  if (!(revisit_far_m > 0 && revisit_radius > 0 && label_tolerance_m > 0 && label_tolerance_deg > 0) ||
+      mine_every < 1)
+    return Fail(
+        why,
+        "train_local: revisit_far_m, mine_every, the revisit radius and label tolerances must be positive");
+  if (!(validation_fraction >= 0 && validation_fraction < 0.5))
+    return Fail(why, "train_local.validation_fraction in [0, 0.5)");
+  if (checkpoint_every < 1 || log_every < 1)
+    return Fail(why, "train_local: checkpoint_every, log_every >= 1");
   if (mine_registered && (!(registered_far_m > 0) || registration_support < 2))
-    return Fail(why, "train_local.mine_registered needs train_ik.registered_far_m > 0 and registration_support >= 2");
+    return Fail(
+        why, "train_local.mine_registered needs train_ik.registered_far_m > 0 and registration_support >= 2");
   return true;
 }
 
@@ -141,8 +155,10 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.rank_margin = c.GetDouble("train_local.rank_margin", o.rank_margin);
   o.stop_fraction = c.GetDouble("train_local.stop_fraction", o.stop_fraction);
   o.hard_negative_fraction = c.GetDouble("train_local.hard_negative_fraction", o.hard_negative_fraction);
-  o.hard_negative_min_offset = static_cast<int>(c.GetInt("train_local.hard_negative_min_offset", o.hard_negative_min_offset));
-  o.hard_negative_max_offset = static_cast<int>(c.GetInt("train_local.hard_negative_max_offset", o.hard_negative_max_offset));
+  o.hard_negative_min_offset =
+      static_cast<int>(c.GetInt("train_local.hard_negative_min_offset", o.hard_negative_min_offset));
+  o.hard_negative_max_offset =
+      static_cast<int>(c.GetInt("train_local.hard_negative_max_offset", o.hard_negative_max_offset));
   o.revisit_fraction = c.GetDouble("train_local.revisit_fraction", o.revisit_fraction);
   o.revisit_far_m = c.GetDouble("train_local.revisit_far_m", o.revisit_far_m);
   o.revisit_label_weight = c.GetDouble("train_local.revisit_label_weight", o.revisit_label_weight);
@@ -153,7 +169,8 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.mine_registered = c.GetBool("train_local.mine_registered", o.mine_registered);
   o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
-  o.registration_support = static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
+  o.registration_support =
+      static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
   o.registration_cycle_check = c.GetBool("train_ik.registration_cycle_check", o.registration_cycle_check);
   o.augment = c.GetBool("train_local.augment", o.augment);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
@@ -165,17 +182,22 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
 
 bool IkRefineOptions::IsValid(std::string* why) const {
   if (steps < 0 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
-    return Fail(why, "train_ik: steps >= 0, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
-  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction, revisit_fraction, registered_fraction})
+    return Fail(why,
+                "train_ik: steps >= 0, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
+  for (double f : {consecutive_fraction, near_fraction, reverse_fraction, stop_fraction, revisit_fraction,
+                   registered_fraction})
     if (!(f >= 0 && f <= 1)) return Fail(why, "train_ik: fractions in [0, 1]");
-  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction + revisit_fraction + registered_fraction >
+  if (consecutive_fraction + near_fraction + reverse_fraction + stop_fraction + revisit_fraction +
+          registered_fraction >
       1.0 + 1e-9)
     return Fail(why, "train_ik: the fractions must sum to at most 1 (the rest are random pairs)");
   if (near_max_offset < 2) return Fail(why, "train_ik.near_max_offset >= 2");
   if (!(registered_far_m > 0) || registration_support < 2)
     return Fail(why, "train_ik: registered_far_m > 0 and registration_support >= 2");
-  if (!(label_tolerance_m > 0 && label_tolerance_deg > 0)) return Fail(why, "train_ik: label tolerances must be positive");
-  if (!(validation_fraction >= 0 && validation_fraction < 0.5)) return Fail(why, "train_ik.validation_fraction in [0, 0.5)");
+  if (!(label_tolerance_m > 0 && label_tolerance_deg > 0))
+    return Fail(why, "train_ik: label tolerances must be positive");
+  if (!(validation_fraction >= 0 && validation_fraction < 0.5))
+    return Fail(why, "train_ik.validation_fraction in [0, 0.5)");
   return true;
 }
 
@@ -192,7 +214,8 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.revisit_radius = RevisitRadiusOf(c);
   o.registered_fraction = c.GetDouble("train_ik.registered_fraction", o.registered_fraction);
   o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
-  o.registration_support = static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
+  o.registration_support =
+      static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));
   o.registration_cycle_check = c.GetBool("train_ik.registration_cycle_check", o.registration_cycle_check);
   o.near_max_offset = static_cast<int>(c.GetInt("train_ik.near_max_offset", o.near_max_offset));
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
@@ -254,8 +277,10 @@ GeodesicTrainOptions GeodesicTrainOptions::FromConfig(const Config& c) {
 
 bool GraphBuildOptions::IsValid(std::string* why) const {
   if (batch_pairs < 1) return Fail(why, "graph.batch_pairs >= 1");
-  if (odometry_check_m < 0 || odometry_check_deg <= 0) return Fail(why, "graph.odometry_check_m >= 0 and graph.odometry_check_deg > 0");
-  if (weights == EdgeWeights::kMetric && odometry_check_m <= 0) return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
+  if (odometry_check_m < 0 || odometry_check_deg <= 0)
+    return Fail(why, "graph.odometry_check_m >= 0 and graph.odometry_check_deg > 0");
+  if (weights == EdgeWeights::kMetric && odometry_check_m <= 0)
+    return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
   if (registration_support < 1) return Fail(why, "graph.registration_support >= 1");
   return true;
 }

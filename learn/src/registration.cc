@@ -10,7 +10,8 @@
 namespace o4a::learn {
 
 TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepSizes& steps,
-                                               const std::vector<Closure>& closures, const RegistrationOptions& o)
+                                               const std::vector<Closure>& closures,
+                                               const RegistrationOptions& o)
     : chains_(chains), from_start_(static_cast<size_t>(chains.size())) {
   for (size_t t = 0; t < chains.traj_begin.size(); ++t)
     for (std::int64_t f = chains.traj_begin[t]; f + 1 < chains.traj_end[t]; ++f)
@@ -20,7 +21,8 @@ TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepS
     const int a = chains.trajectory[c.from], b = chains.trajectory[c.to];
     if (a == b) continue;
     // P_to = P_from · M(class): B's start in A's frame is R_from · M · R_to⁻¹.
-    const Motion start = from_start_[c.from].Then(MotionOfClass(c.ik_class, steps)).Then(from_start_[c.to].Inverse());
+    const Motion start =
+        from_start_[c.from].Then(MotionOfClass(c.ik_class, steps)).Then(from_start_[c.to].Inverse());
     if (a < b)
       implied[{a, b}].push_back(start);
     else

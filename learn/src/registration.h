@@ -25,8 +25,8 @@ struct Closure {
 };
 
 struct RegistrationOptions {
-  int min_support = 20;        // closures that must agree on a pair's transform
-  double tolerance_m = 0.3;    // "agree": implied starts within about one action of each other
+  int min_support = 20;      // closures that must agree on a pair's transform
+  double tolerance_m = 0.3;  // "agree": implied starts within about one action of each other
   double tolerance_rad = 0.17453292519943295;  // 10°
   // Cycle consistency: the pairs that disagree, by more than these, with the placement of all
   // the trajectories that most registrations agree with (motion_consensus.h) are dropped. It
@@ -52,19 +52,19 @@ class TrajectoryRegistration {
 
  private:
   const Chains& chains_;
-  std::vector<Motion> from_start_;                    // each frame's pose in its trajectory's first frame
-  std::map<std::pair<int, int>, Motion> start_of_;    // (A < B) -> B's first frame in A's first frame
+  std::vector<Motion> from_start_;                  // each frame's pose in its trajectory's first frame
+  std::map<std::pair<int, int>, Motion> start_of_;  // (A < B) -> B's first frame in A's first frame
   std::int64_t cycle_inconsistent_ = 0;
   void DropCycleInconsistentPairs(const RegistrationOptions& options);
 };
 
 // f†'s classes (0 NOT_CONNECTED … 4 RIGHT) for the pairs (from[k], to[k]).
-using PairClassifier =
-    std::function<std::vector<int>(const std::vector<std::int64_t>& from, const std::vector<std::int64_t>& to)>;
+using PairClassifier = std::function<std::vector<int>(const std::vector<std::int64_t>& from,
+                                                      const std::vector<std::int64_t>& to)>;
 
 struct RegisteredSearch {
-  double radius = 3.25;  // candidate pairs within this d_h
-  double far_m = 0.75;   // registered further apart than this: NOT_CONNECTED
+  double radius = 3.25;              // candidate pairs within this d_h
+  double far_m = 0.75;               // registered further apart than this: NOT_CONNECTED
   RegistrationOptions registration;  // how the trajectories are registered
 };
 
@@ -72,9 +72,9 @@ struct RegisteredSearch {
 RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check);
 
 struct RegisteredPairs {
-  LabelledPairs train;       // pairs of two kept trajectories
-  LabelledPairs validation;  // pairs with a held-out trajectory (at most 4,000)
-  std::int64_t trajectory_pairs = 0;  // pairs of trajectories registered
+  LabelledPairs train;                        // pairs of two kept trajectories
+  LabelledPairs validation;                   // pairs with a held-out trajectory (at most 4,000)
+  std::int64_t trajectory_pairs = 0;          // pairs of trajectories registered
   std::int64_t cycle_inconsistent_pairs = 0;  // registrations the cycle check dropped
 };
 

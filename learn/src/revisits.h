@@ -7,8 +7,8 @@
 #include <limits>
 #include <vector>
 
-#include "dead_reckoning.h"
 #include "chains.h"
+#include "dead_reckoning.h"
 #include "o4a/core/embeddings_file.h"
 
 namespace o4a::learn {
@@ -27,8 +27,8 @@ struct LabelledPairs {
 };
 
 struct RevisitSearch {
-  int min_offset = 8;   // pairs more than this many steps apart
-  double radius = 3.25; // within this d_h
+  int min_offset = 8;    // pairs more than this many steps apart
+  double radius = 3.25;  // within this d_h
   StepSizes steps;
   LabelTolerance tolerance;
 };

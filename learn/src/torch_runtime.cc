@@ -2,10 +2,9 @@
 
 #include <ATen/Parallel.h>
 #include <ATen/autocast_mode.h>
-#include <torch/version.h>
-
 #include <dlfcn.h>
 #include <malloc.h>
+#include <torch/version.h>
 
 #include "o4a/core/errors.h"
 #include "o4a/core/threads.h"
@@ -42,7 +41,8 @@ bool UseBFloat16(Precision precision, const std::string& key) {
   __builtin_cpu_init();
   const bool supported = __builtin_cpu_supports("avx512bf16");
   if (precision == Precision::kBFloat16 && !supported)
-    throw InputError(key, "", "bfloat16 needs a CPU with AVX512-BF16; this one has none (use float32 or auto)");
+    throw InputError(key, "",
+                     "bfloat16 needs a CPU with AVX512-BF16; this one has none (use float32 or auto)");
   return supported;
 }
 

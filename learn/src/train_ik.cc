@@ -6,8 +6,8 @@
 #include "embedding_rows.h"
 #include "frame_store.h"
 #include "ik_predictions.h"
-#include "module_io.h"
 #include "inverse_kinematics.h"
+#include "module_io.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"
@@ -238,7 +238,8 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
         const auto labels = torch::from_blob(batch.label.data(), {o.batch_size}, torch::kInt64);
         const auto loss = torch::nn::functional::cross_entropy(logits, labels);
         StepResult r = Descend(optimizer, loss, log_due);
-        if (log_due) r.log_row.push_back(logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>());
+        if (log_due)
+          r.log_row.push_back(logits.argmax(1).eq(labels).to(torch::kFloat32).mean().item<double>());
         return r;
       },
       rng, progress);

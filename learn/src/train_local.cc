@@ -5,15 +5,15 @@
 #include <sstream>
 
 #include "augmentation.h"
+#include "backbone.h"
 #include "dead_reckoning.h"
 #include "frame_store.h"
+#include "inverse_kinematics.h"
 #include "local_batch.h"
 #include "local_validation.h"
 #include "losses.h"
 #include "mined_revisits.h"
 #include "module_io.h"
-#include "backbone.h"
-#include "inverse_kinematics.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/pose.h"
 #include "o4a/core/rng.h"

@@ -40,7 +40,8 @@ void CsvLog::Row(int step, const std::vector<double>& values) {
   out_.flush();
 }
 
-void SaveCheckpoint(const std::string& path, const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
+void SaveCheckpoint(const std::string& path,
+                    const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
                     torch::optim::Optimizer& optimizer, const Checkpoint& state) {
   fs::create_directories(fs::path(path).parent_path());
   torch::serialize::OutputArchive archive;
@@ -61,7 +62,8 @@ void SaveCheckpoint(const std::string& path, const std::vector<std::pair<std::st
   fs::rename(tmp, path);
 }
 
-bool LoadCheckpoint(const std::string& path, const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
+bool LoadCheckpoint(const std::string& path,
+                    const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
                     torch::optim::Optimizer& optimizer, Checkpoint* state) {
   if (!fs::exists(path)) return false;
   try {
@@ -81,8 +83,9 @@ bool LoadCheckpoint(const std::string& path, const std::vector<std::pair<std::st
     state->step = static_cast<int>(step.item<std::int64_t>());
     for (int i = 0; i < 5; ++i) state->rng_state[i] = static_cast<std::uint64_t>(rng[i].item<std::int64_t>());
   } catch (const c10::Error& e) {
-    throw InputError(path, "", std::string("checkpoint does not fit this model: ") +
-                                   std::string(e.what_without_backtrace()).substr(0, 300));
+    throw InputError(path, "",
+                     std::string("checkpoint does not fit this model: ") +
+                         std::string(e.what_without_backtrace()).substr(0, 300));
   }
   return true;
 }

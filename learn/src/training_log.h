@@ -28,10 +28,12 @@ struct Checkpoint {
 };
 
 // `modules` are saved under their names; the optimiser under "optimizer".
-void SaveCheckpoint(const std::string& path, const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
+void SaveCheckpoint(const std::string& path,
+                    const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
                     torch::optim::Optimizer& optimizer, const Checkpoint& state);
 // Returns false when there is no checkpoint; InputError when it does not fit.
-bool LoadCheckpoint(const std::string& path, const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
+bool LoadCheckpoint(const std::string& path,
+                    const std::vector<std::pair<std::string, torch::nn::Module*>>& modules,
                     torch::optim::Optimizer& optimizer, Checkpoint* state);
 
 // Mean of the first and last `window` values of a loss series.

@@ -21,7 +21,8 @@ std::vector<Action> FreeMotions(const CollisionChecker& c, const LaserScan& scan
   return out;
 }
 
-Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> NodeMatrix(const PlanGraph& p) {
+Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> NodeMatrix(
+    const PlanGraph& p) {
   return {p.nodes.data(), p.graph->num_nodes(), p.dim};
 }
 
@@ -63,7 +64,8 @@ void RandomPolicy::Reset(const Observation&, const EpisodeContext& context) {
 
 Decision RandomPolicy::Act(const Observation& observation) {
   Decision d;
-  d.goal_distance = context_.env->GeodesicDistance(context_.env->TruePose().position(), context_.goal.position());
+  d.goal_distance =
+      context_.env->GeodesicDistance(context_.env->TruePose().position(), context_.goal.position());
   if (d.goal_distance <= stop_radius_m_) {
     d.action = Action::kStop;
     d.status = NavStatus::kReached;
@@ -85,15 +87,18 @@ bool GraphPolicyOptions::IsValid(std::string* why) const {
   return true;
 }
 
-std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
-                                               int dim, std::vector<Point2> node_positions) {
+std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph,
+                                               std::vector<float> nodes, int dim,
+                                               std::vector<Point2> node_positions) {
   if (graph->num_nodes() == 0) throw InputError("graph", "", "the graph is empty");
   if (nodes.size() != static_cast<std::size_t>(graph->num_nodes()) * dim)
-    throw InputError("graph", "nodes", "the node embeddings do not match the graph (" + std::to_string(graph->num_nodes()) +
-                                           " nodes of dimension " + std::to_string(dim) + " expected)");
+    throw InputError("graph", "nodes",
+                     "the node embeddings do not match the graph (" + std::to_string(graph->num_nodes()) +
+                         " nodes of dimension " + std::to_string(dim) + " expected)");
   if (!node_positions.empty() && node_positions.size() != static_cast<std::size_t>(graph->num_nodes()))
-    throw InputError("graph", "positions", "the node positions do not match the graph (" +
-                                               std::to_string(graph->num_nodes()) + " nodes)");
+    throw InputError(
+        "graph", "positions",
+        "the node positions do not match the graph (" + std::to_string(graph->num_nodes()) + " nodes)");
   auto plan = std::make_shared<PlanGraph>();
   plan->node_positions = std::move(node_positions);
   plan->reversed_hops = graph->Reversed(/*unit_weights=*/true);
@@ -112,7 +117,8 @@ std::int32_t PlanGraph::NearestNode(const float* x) const { return NearestNodesO
 std::vector<std::int32_t> PlanGraph::NearestNodesOfEach(const float* xs, int count, int k) const {
   const std::int32_t n = graph->num_nodes();
   const auto kept = static_cast<std::size_t>(std::min(std::max(k, 1), n));
-  const Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> points(xs, count, dim);
+  const Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>> points(
+      xs, count, dim);
   const Eigen::Map<const Eigen::VectorXf> norms(squared_norms.data(), n);
   // ‖node‖² − 2 node·x for every node and point (‖x‖² does not change the order).
   const Eigen::MatrixXf d = (-2.0f * (NodeMatrix(*this) * points.transpose())).colwise() + norms;
@@ -145,7 +151,8 @@ GraphPolicy::GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_p
   if (!options_.IsValid(&why)) throw InputError("graph policy options", "", why);
   O4A_CHECK(plan_->nodes.size() == static_cast<std::size_t>(plan_->graph->num_nodes()) * model_->dim(),
             "plan graph built for another embedding size");
-  if (options_.oracle_controller && plan_->node_positions.size() != static_cast<std::size_t>(plan_->graph->num_nodes()))
+  if (options_.oracle_controller &&
+      plan_->node_positions.size() != static_cast<std::size_t>(plan_->graph->num_nodes()))
     throw InputError("graph policy options", "oracle_controller",
                      "the oracle controller needs the true position of every graph node (" +
                          std::to_string(plan_->graph->num_nodes()) + "), got " +
@@ -242,7 +249,8 @@ bool GraphPolicy::WalkingToWaypoint() const {
 }
 
 bool GraphPolicy::NearNode(std::int32_t v) const {
-  return Distance(context_.env->TruePose().position(), plan_->node_positions[v]) <= controller_.options().forward_step_m;
+  return Distance(context_.env->TruePose().position(), plan_->node_positions[v]) <=
+         controller_.options().forward_step_m;
 }
 
 Decision GraphPolicy::OracleWaypointStep(const Observation& observation, std::int32_t u, bool keep) {
@@ -379,7 +387,8 @@ Decision OraclePolicy::Detour(const Pose2& pose, const Point2& goal) {
     if (!free)
       for (double b : blocked_headings_) blocked |= std::abs(WrapAngle(b - h)) < half;
     if (blocked) continue;
-    const Point2 q{pose.x + options_.forward_step_m * std::cos(h), pose.y + options_.forward_step_m * std::sin(h)};
+    const Point2 q{pose.x + options_.forward_step_m * std::cos(h),
+                   pose.y + options_.forward_step_m * std::sin(h)};
     const double g = env.GeodesicDistance(q, goal) + 1e-3 * std::abs(k);
     if (g < best) best = g, best_k = k;
   }

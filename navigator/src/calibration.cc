@@ -1,8 +1,7 @@
 #include "o4a/navigator/calibration.h"
 
-#include <nlopt.hpp>
-
 #include <limits>
+#include <nlopt.hpp>
 #include <sstream>
 
 #include "o4a/core/errors.h"
@@ -32,7 +31,8 @@ CalibrationResult Calibrate(const std::vector<TunedParameter>& parameters,
   if (parameters.empty()) throw InputError("calibration", "", "no parameters to tune");
   for (const auto& p : parameters)
     if (!(p.lower < p.upper) || p.initial < p.lower || p.initial > p.upper)
-      throw InputError("calibration", p.key, "bounds must satisfy lower < upper and contain the initial value");
+      throw InputError("calibration", p.key,
+                       "bounds must satisfy lower < upper and contain the initial value");
   CalibrationResult result;
   const unsigned n = static_cast<unsigned>(parameters.size());
   // BOBYQA models the objective with a quadratic and needs two or more parameters; COBYLA

@@ -5,8 +5,8 @@
 namespace o4a::navigator {
 
 std::string DependencyVersions() {
-  return "NLopt " + std::to_string(nlopt::version_major()) + "." +
-         std::to_string(nlopt::version_minor()) + "." + std::to_string(nlopt::version_bugfix());
+  return "NLopt " + std::to_string(nlopt::version_major()) + "." + std::to_string(nlopt::version_minor()) +
+         "." + std::to_string(nlopt::version_bugfix());
 }
 
 }  // namespace o4a::navigator

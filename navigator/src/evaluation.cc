@@ -6,7 +6,8 @@
 
 namespace o4a::nav {
 
-EpisodeResult RunEpisode(Environment& env, Policy& policy, const EpisodeSpec& spec, const EpisodeOptions& options) {
+EpisodeResult RunEpisode(Environment& env, Policy& policy, const EpisodeSpec& spec,
+                         const EpisodeOptions& options) {
   EpisodeResult r;
   r.spec = spec;
   r.method = policy.name();

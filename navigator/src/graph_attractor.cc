@@ -10,7 +10,8 @@ namespace o4a::nav {
 std::shared_ptr<const AttractorGraph> MakeAttractorGraph(std::shared_ptr<const PlanGraph> plan,
                                                          double motion_closure_factor, int neighbours) {
   if (!(motion_closure_factor >= 1))
-    throw InputError("nav.graph_attractor_motion_factor", std::to_string(motion_closure_factor), "must be >= 1");
+    throw InputError("nav.graph_attractor_motion_factor", std::to_string(motion_closure_factor),
+                     "must be >= 1");
   if (neighbours < 1)
     throw InputError("nav.graph_attractor_neighbours", std::to_string(neighbours), "must be >= 1");
   auto out = std::make_shared<AttractorGraph>();
@@ -24,8 +25,9 @@ GraphAttractorModel::GraphAttractorModel(std::shared_ptr<const LatentModel> base
                                          std::shared_ptr<const AttractorGraph> graph)
     : base_(std::move(base)), graph_(std::move(graph)) {
   if (graph_->plan->dim != base_->dim())
-    throw InputError("graph", "nodes", "the node embeddings have dimension " + std::to_string(graph_->plan->dim) +
-                                           ", the model " + std::to_string(base_->dim()));
+    throw InputError("graph", "nodes",
+                     "the node embeddings have dimension " + std::to_string(graph_->plan->dim) +
+                         ", the model " + std::to_string(base_->dim()));
 }
 
 void GraphAttractorModel::Attractor(const float* xs, int count, const Embedding& goal, float* out) const {

@@ -12,16 +12,23 @@ namespace o4a::nav {
 
 const char* NavStatusName(NavStatus s) {
   switch (s) {
-    case NavStatus::kRunning: return "running";
-    case NavStatus::kReached: return "reached";
-    case NavStatus::kTimeout: return "timeout";
-    case NavStatus::kBlocked: return "blocked";
+    case NavStatus::kRunning:
+      return "running";
+    case NavStatus::kReached:
+      return "reached";
+    case NavStatus::kTimeout:
+      return "timeout";
+    case NavStatus::kBlocked:
+      return "blocked";
   }
   return "?";
 }
 
 bool NavigatorOptions::IsValid(std::string* why) const {
-  auto fail = [&](const char* m) { if (why) *why = m; return false; };
+  auto fail = [&](const char* m) {
+    if (why) *why = m;
+    return false;
+  };
   if (buffer_size < 0) return fail("nav.buffer_size must be ≥ 0");
   if (!(repulsor_radius > 0)) return fail("nav.repulsor_radius must be positive");
   if (!(stop_threshold >= 0)) return fail("nav.stop_threshold must be ≥ 0");
@@ -37,9 +44,10 @@ bool NavigatorOptions::IsValid(std::string* why) const {
 double NavigatorOptions::DistanceScale(double step_distance) const {
   if (distance_unit == DistanceUnit::kMargin) return 1.0;
   if (!(step_distance > 0) || !std::isfinite(step_distance))
-    throw InputError("bundle", "step_distance",
-                     "nav.distance_unit is step but the model has no recorded step distance (retrain with `o4a train "
-                     "all`, or run `o4a train ik`; or set nav.distance_unit=margin)");
+    throw InputError(
+        "bundle", "step_distance",
+        "nav.distance_unit is step but the model has no recorded step distance (retrain with `o4a train "
+        "all`, or run `o4a train ik`; or set nav.distance_unit=margin)");
   return step_distance / margin_pos;
 }
 
@@ -111,12 +119,15 @@ void Navigator::Reset(const Image& goal_front, const Image& goal_back) {
   ResetWithGoalEmbedding(model_->Embed(goal_front, goal_back));
   if (options_.stop_on_reversed_goal) reversed_goal_ = model_->Embed(goal_back, goal_front);
   for (float v : reversed_goal_)
-    if (!std::isfinite(v)) throw NumericalError("the reversed goal embedding has NaN/Inf: the backbone is broken");
+    if (!std::isfinite(v))
+      throw NumericalError("the reversed goal embedding has NaN/Inf: the backbone is broken");
 }
 
 void Navigator::Reset(const Observation& goal, const EpisodeContext&) { Reset(goal.front, goal.back); }
 
-Decision Navigator::Act(const Observation& observation) { return Act(observation.front, observation.back, observation.scan); }
+Decision Navigator::Act(const Observation& observation) {
+  return Act(observation.front, observation.back, observation.scan);
+}
 
 Decision Navigator::Act(const Image& front, const Image& back, const LaserScan& scan) {
   return Decide(model_->Embed(front, back), collision_.ForwardBlocked(scan));
@@ -206,7 +217,8 @@ Decision Navigator::Decide(const Embedding& x, bool forward_blocked) {
   d.candidates = ScoreCandidates(terms_, batch);
   std::size_t best = batch.actions.size();
   for (std::size_t k = 0; k < batch.actions.size(); ++k)
-    if (std::isfinite(d.candidates[k].total) && (best == batch.actions.size() || d.candidates[k].total < d.candidates[best].total))
+    if (std::isfinite(d.candidates[k].total) &&
+        (best == batch.actions.size() || d.candidates[k].total < d.candidates[best].total))
       best = k;
   // Walled in: FORWARD has been blocked for a full turn (or nothing is free at all). Keep
   // rotating, and say so.

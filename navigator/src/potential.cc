@@ -25,7 +25,8 @@ void RepulsorTerm::Score(const CandidateBatch& batch, std::vector<double>* score
   scores->assign(batch.actions.size(), 0.0);
   for (std::size_t k = 0; k < batch.actions.size(); ++k) {
     double sum = 0;
-    for (const auto& b : buffer_) sum += std::max(0.0, radius_ - LatentDistance(batch.row(k), b.data(), batch.dim));
+    for (const auto& b : buffer_)
+      sum += std::max(0.0, radius_ - LatentDistance(batch.row(k), b.data(), batch.dim));
     (*scores)[k] = sum;
   }
 }

@@ -9,7 +9,9 @@
 namespace o4a::sim {
 
 std::vector<DifficultyBin> PaperBins() {
-  return {{"easy", 1.5, 3.0}, {"medium", 3.0, 5.0}, {"hard", 5.0, 10.0},
+  return {{"easy", 1.5, 3.0},
+          {"medium", 3.0, 5.0},
+          {"hard", 5.0, 10.0},
           {"very_hard", 10.0, std::numeric_limits<double>::infinity()}};
 }
 
@@ -32,8 +34,7 @@ std::string EpisodeSet::BriefReport() const {
   return s.str();
 }
 
-EpisodeSet SampleEpisodes(const World& world, const EpisodeSamplerOptions& options,
-                          std::uint64_t seed) {
+EpisodeSet SampleEpisodes(const World& world, const EpisodeSamplerOptions& options, std::uint64_t seed) {
   std::string why;
   O4A_CHECK(options.IsValid(&why), why);
   const NavigableSpace& space = world.space();

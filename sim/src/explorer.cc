@@ -58,7 +58,8 @@ CollectOptions CollectOptions::FromConfig(const Config& c) {
 
 std::string CollectSummary::BriefReport() const {
   std::ostringstream s;
-  s << trajectories << " trajectories, " << frames << " frames, " << seconds << " s (" << (seconds > 0 ? frames / seconds : 0) << " frames/s)";
+  s << trajectories << " trajectories, " << frames << " frames, " << seconds << " s ("
+    << (seconds > 0 ? frames / seconds : 0) << " frames/s)";
   return s.str();
 }
 
@@ -213,9 +214,8 @@ EnvironmentInfo MakeEnvironmentInfo(const std::string& name, const std::string& 
   return info;
 }
 
-CollectSummary CollectEnvironment(const World& world, const CollectOptions& options,
-                                  std::uint64_t seed, DatasetWriter* writer,
-                                  const ProgressCallback& progress) {
+CollectSummary CollectEnvironment(const World& world, const CollectOptions& options, std::uint64_t seed,
+                                  DatasetWriter* writer, const ProgressCallback& progress) {
   std::string why;
   O4A_CHECK(options.IsValid(&why), why);
   const auto started = std::chrono::steady_clock::now();

@@ -154,7 +154,9 @@ DistanceField GeodesicOracle::FieldFrom(const Point2& source, double max_distanc
   return field;
 }
 
-double GeodesicOracle::Distance(const Point2& from, const Point2& to) const { return CachedField(to)->At(from); }
+double GeodesicOracle::Distance(const Point2& from, const Point2& to) const {
+  return CachedField(to)->At(from);
+}
 
 Point2 GeodesicOracle::NextWaypoint(const Point2& from, const Point2& to) const {
   return CachedField(to)->NextWaypoint(from);
@@ -214,8 +216,7 @@ int DistanceField::BestCell(const Point2& p, double* value, Point2* via) const {
         if (o4a::Distance(c, p) > snap_m_ + g.resolution) continue;
         // Go straight to the cell's parent when p sees it (exact any-angle value).
         const std::int32_t parent = parent_[id];
-        const Point2 q = parent == kSourceParent ? source_
-                                                 : g.CellCenter(parent % g.width, parent / g.width);
+        const Point2 q = parent == kSourceParent ? source_ : g.CellCenter(parent % g.width, parent / g.width);
         const double gq = parent == kSourceParent ? 0.0 : dist_[parent];
         double v;
         Point2 through;

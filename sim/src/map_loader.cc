@@ -71,8 +71,7 @@ OccupancyMap LoadMapServerYaml(const std::string& yaml_path) {
   cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
   if (img.empty())
     throw InputError(image_path.string(), "", "cannot decode image (PGM, PNG or BMP expected)");
-  if (img.depth() != CV_8U)
-    throw InputError(image_path.string(), "", "only 8-bit images are supported");
+  if (img.depth() != CV_8U) throw InputError(image_path.string(), "", "only 8-bit images are supported");
 
   GridGeometry g;
   g.width = img.cols;
@@ -96,9 +95,10 @@ OccupancyMap LoadMapServerYaml(const std::string& yaml_path) {
         // Raw values: 0 free, 100 occupied, anything else unknown.
         const int v = static_cast<int>(std::lround(value));
         const double p = v <= 100 ? v / 100.0 : -1.0;
-        cell = p < 0 ? Cell::kUnknown : p > occupied_thresh ? Cell::kOccupied
-                                      : p < free_thresh     ? Cell::kFree
-                                                            : Cell::kUnknown;
+        cell = p < 0                 ? Cell::kUnknown
+               : p > occupied_thresh ? Cell::kOccupied
+               : p < free_thresh     ? Cell::kFree
+                                     : Cell::kUnknown;
       } else {
         double p = (255.0 - value) / 255.0;
         if (negate) p = 1.0 - p;
@@ -120,8 +120,7 @@ void SaveMapServerYaml(const OccupancyMap& map, const std::string& yaml_path) {
   for (int cy = 0; cy < g.height; ++cy)
     for (int cx = 0; cx < g.width; ++cx) {
       const Cell c = map.at(cx, cy);
-      img.at<std::uint8_t>(g.height - 1 - cy, cx) =
-          c == Cell::kFree ? 254 : c == Cell::kOccupied ? 0 : 205;
+      img.at<std::uint8_t>(g.height - 1 - cy, cx) = c == Cell::kFree ? 254 : c == Cell::kOccupied ? 0 : 205;
     }
   const fs::path yaml(yaml_path);
   const fs::path pgm = fs::path(yaml).replace_extension(".pgm");
@@ -137,8 +136,9 @@ void SaveMapServerYaml(const OccupancyMap& map, const std::string& yaml_path) {
 std::string DefaultMapName(const std::string& maps_dir) {
   std::ifstream in(fs::path(maps_dir) / "DEFAULT");
   std::string name;
-  if (!(in >> name)) throw InputError((fs::path(maps_dir) / "DEFAULT").string(), "",
-                                      "missing: it names the default built-in map");
+  if (!(in >> name))
+    throw InputError((fs::path(maps_dir) / "DEFAULT").string(), "",
+                     "missing: it names the default built-in map");
   return name;
 }
 

@@ -37,8 +37,8 @@ double NavigableSpace::NavigableArea() const {
   return static_cast<double>(n) * geometry.CellArea();
 }
 
-NavigableSpace ComputeNavigableSpace(const OccupancyMap& map, double agent_radius,
-                                     const std::string& source, NavigableReport* report) {
+NavigableSpace ComputeNavigableSpace(const OccupancyMap& map, double agent_radius, const std::string& source,
+                                     NavigableReport* report) {
   const GridGeometry& g = map.geometry();
   NavigableSpace space;
   space.geometry = g;

@@ -12,7 +12,7 @@ namespace o4a::sim {
 
 namespace {
 
-constexpr double kWall = 0.10;      // interior wall thickness
+constexpr double kWall = 0.10;  // interior wall thickness
 constexpr double kOuterWall = 0.15;
 constexpr double kDoor = 0.9;
 constexpr double kDoorKeepOut = 0.6;  // no wall may meet another wall this close to a door
@@ -109,8 +109,7 @@ class Planner {
 
   void Furnish() {
     for (const auto& room : rooms_) {
-      if (room.w() * room.h() < 9.0 || std::min(room.w(), room.h()) < 2.8 || !rng_.Bernoulli(0.7))
-        continue;
+      if (room.w() * room.h() < 9.0 || std::min(room.w(), room.h()) < 2.8 || !rng_.Bernoulli(0.7)) continue;
       const double fw = rng_.Uniform(0.5, std::min(1.6, room.w() - 2.0));
       const double fh = rng_.Uniform(0.5, std::min(1.6, room.h() - 2.0));
       const double cx = rng_.Uniform(room.x0 + 1.0 + fw / 2, room.x1 - 1.0 - fw / 2);

@@ -81,12 +81,24 @@ void Hsv(double h, double s, double v, float out[3]) {
   const double f = h - i, p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   double r, g, b;
   switch (i) {
-    case 0: r = v, g = t, b = p; break;
-    case 1: r = q, g = v, b = p; break;
-    case 2: r = p, g = v, b = t; break;
-    case 3: r = p, g = q, b = v; break;
-    case 4: r = t, g = p, b = v; break;
-    default: r = v, g = p, b = q; break;
+    case 0:
+      r = v, g = t, b = p;
+      break;
+    case 1:
+      r = q, g = v, b = p;
+      break;
+    case 2:
+      r = p, g = v, b = t;
+      break;
+    case 3:
+      r = p, g = q, b = v;
+      break;
+    case 4:
+      r = t, g = p, b = v;
+      break;
+    default:
+      r = v, g = p, b = q;
+      break;
   }
   out[0] = static_cast<float>(r * 255);
   out[1] = static_cast<float>(g * 255);
@@ -228,7 +240,8 @@ Renderer::ColumnSpan Renderer::WallSpan(const Pose2& pose, int u) const {
   const RayHit hit = CastRay(*map_, pose.position(), pose.theta + offset, options_.max_depth_m);
   ColumnSpan span;
   span.depth_m = std::max(hit.distance * std::cos(offset), 1e-3);
-  span.top = options_.height / 2.0 - focal_ * (options_.wall_height_m - options_.camera_height_m) / span.depth_m;
+  span.top =
+      options_.height / 2.0 - focal_ * (options_.wall_height_m - options_.camera_height_m) / span.depth_m;
   span.bottom = options_.height / 2.0 + focal_ * options_.camera_height_m / span.depth_m;
   return span;
 }
@@ -275,10 +288,11 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
     const double seg_len = 1.2;
     const double seg = std::floor(s / seg_len), local = s / seg_len - seg;
     const int line = hit.x_side ? hit.cell_x : hit.cell_y;
-    const std::uint64_t key =
-        Hash(options_.texture_seed, static_cast<std::uint64_t>(hit.x_side * 2 + (hit.before_x < hit.cell_x || hit.before_y < hit.cell_y)),
-             static_cast<std::uint64_t>(line + 100000) * 131 + static_cast<std::uint64_t>(seg + 100000),
-             static_cast<std::uint64_t>(RoomAt(hit.before_x, hit.before_y) + 1));
+    const std::uint64_t key = Hash(
+        options_.texture_seed,
+        static_cast<std::uint64_t>(hit.x_side * 2 + (hit.before_x < hit.cell_x || hit.before_y < hit.cell_y)),
+        static_cast<std::uint64_t>(line + 100000) * 131 + static_cast<std::uint64_t>(seg + 100000),
+        static_cast<std::uint64_t>(RoomAt(hit.before_x, hit.before_y) + 1));
     const Detail detail = DetailFor(key);
     const bool detail_column = detail.kind != 0 && local >= detail.u0 && local < detail.u1;
     const float wall_shade = static_cast<float>((hit.x_side ? 1.0 : 0.82) / (1.0 + 0.09 * z));
@@ -286,7 +300,7 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
 
     for (int v = 0; v < H; ++v) {
       std::uint8_t* px = out->pixel(u, v);
-      const double row = (v + 0.5) - cy;  // positive below the horizon
+      const double row = (v + 0.5) - cy;     // positive below the horizon
       const double h = cam_h - row * z / f;  // world height where this pixel meets the wall plane
       if (h >= 0.0 && h < wall_h) {
         const float* colour = wall_style.wall;
@@ -334,9 +348,15 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
         const Style& st = style_at(fx, fy);
         bool alt;
         switch (st.floor_pattern) {
-          case 0: alt = (static_cast<long>(std::floor(wx / 0.5)) + static_cast<long>(std::floor(wy / 0.5))) & 1; break;
-          case 1: alt = Fract(wy / 0.18) < 0.08 || Fract(wx / 1.1 + 0.37 * std::floor(wy / 0.18)) < 0.03; break;
-          default: alt = (static_cast<long>(std::floor(wx / 2.0)) + static_cast<long>(std::floor(wy / 2.0))) & 1; break;
+          case 0:
+            alt = (static_cast<long>(std::floor(wx / 0.5)) + static_cast<long>(std::floor(wy / 0.5))) & 1;
+            break;
+          case 1:
+            alt = Fract(wy / 0.18) < 0.08 || Fract(wx / 1.1 + 0.37 * std::floor(wy / 0.18)) < 0.03;
+            break;
+          default:
+            alt = (static_cast<long>(std::floor(wx / 2.0)) + static_cast<long>(std::floor(wy / 2.0))) & 1;
+            break;
         }
         Put(px, alt ? st.floor_b : st.floor_a, static_cast<float>(1.0 / (1.0 + 0.12 * depth)));
       } else {

@@ -31,7 +31,8 @@ inline PointTable FloorPlanPoints(std::int64_t n) {
   t.cols = 2;
   t.values.reserve(static_cast<std::size_t>(2 * n));
   for (std::uint64_t j = 0; static_cast<std::int64_t>(t.values.size()) < 2 * n; ++j) {
-    const double x = 20.0 * SplitMixUniform(kSeedPoints, 2 * j), y = 10.0 * SplitMixUniform(kSeedPoints, 2 * j + 1);
+    const double x = 20.0 * SplitMixUniform(kSeedPoints, 2 * j),
+                 y = 10.0 * SplitMixUniform(kSeedPoints, 2 * j + 1);
     bool inside = false;
     for (const auto& h : kFloorHoles) inside |= x >= h.x0 && x <= h.x1 && y >= h.y0 && y <= h.y1;
     if (inside) continue;

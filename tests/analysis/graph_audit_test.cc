@@ -1,10 +1,11 @@
 // The graph audit on hand-made graphs: classes, a planted wormhole, precision and recall.
+#include "o4a/analysis/graph_audit.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "o4a/analysis/graph_audit.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::analysis {
@@ -39,10 +40,10 @@ TEST(GraphAudit, DefaultOptionsAreValid) {
 TEST(GraphAudit, FlagsAPlantedWormholeAndCountsTrueClosures) {
   UCorridor u;
   std::vector<GraphEdge> edges = u.chain;
-  edges.push_back({40, 5, 0.5f, 0, false});    // true loop closure (same place, STOP)
-  edges.push_back({5, 40, 0.5f, 0, false});    // and back
-  edges.push_back({3, 36, 0.3f, 0, false});    // wormhole through the wall: 1.5 m apart, ~9 m around
-  edges.push_back({10, 12, 0.8f, 1, false});   // near miss: 0.5 m along the leg
+  edges.push_back({40, 5, 0.5f, 0, false});   // true loop closure (same place, STOP)
+  edges.push_back({5, 40, 0.5f, 0, false});   // and back
+  edges.push_back({3, 36, 0.3f, 0, false});   // wormhole through the wall: 1.5 m apart, ~9 m around
+  edges.push_back({10, 12, 0.8f, 1, false});  // near miss: 0.5 m along the leg
   const ConnectivityGraph graph(41, edges);
   const GraphAudit a = AuditGraph(graph, u.truth, u.geodesic, GraphAuditOptions{});
   EXPECT_EQ(a.class_counts[static_cast<int>(EdgeClass::kChain)], 39);
@@ -108,8 +109,12 @@ TEST(GraphAudit, TheDistortionSampleIsThePairsItsNumbersAreOver) {
 
 TEST(GraphAudit, StructureOfAGraphWithTwoCyclesAndAnIsolatedNode) {
   // 0→1→2→0 and 3→4→3, joined by 2→3; node 5 alone.
-  const ConnectivityGraph g(6, {{0, 1, 1, 1, true}, {1, 2, 1, 1, true}, {2, 0, 1, 1, false}, {2, 3, 1, 1, false},
-                                {3, 4, 1, 1, true}, {4, 3, 1, 1, false}});
+  const ConnectivityGraph g(6, {{0, 1, 1, 1, true},
+                                {1, 2, 1, 1, true},
+                                {2, 0, 1, 1, false},
+                                {2, 3, 1, 1, false},
+                                {3, 4, 1, 1, true},
+                                {4, 3, 1, 1, false}});
   std::int32_t count = 0;
   const auto label = StrongComponents(g, &count);
   EXPECT_EQ(count, 3);

@@ -29,8 +29,10 @@ Walk RandomWalk(int n) {
     w.x.insert(w.x.end(), {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(p.theta)});
     const auto a = static_cast<Action>(1 + rng.UniformInt(3));
     w.actions.push_back(t + 1 < n ? static_cast<std::int8_t>(a) : kNoAction);
-    if (a == Action::kForward) p = {p.x + kStep * std::cos(p.theta), p.y + kStep * std::sin(p.theta), p.theta};
-    else p.theta = WrapAngle(p.theta + (a == Action::kRotateLeft ? kTurn : -kTurn));
+    if (a == Action::kForward)
+      p = {p.x + kStep * std::cos(p.theta), p.y + kStep * std::sin(p.theta), p.theta};
+    else
+      p.theta = WrapAngle(p.theta + (a == Action::kRotateLeft ? kTurn : -kTurn));
   }
   return w;
 }

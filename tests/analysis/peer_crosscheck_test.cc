@@ -18,7 +18,9 @@ namespace {
 
 const std::string kPython = "/usr/bin/python3";
 
-std::string Script(const std::string& name) { return std::string(O4A_SOURCE_DIR) + "/tests/analysis/" + name; }
+std::string Script(const std::string& name) {
+  return std::string(O4A_SOURCE_DIR) + "/tests/analysis/" + name;
+}
 
 TEST(PeerCrossCheck, IsomapMatchesOrBeatsScikitLearnAtN2000) {
   const std::string dir = test::TempDir();
@@ -26,8 +28,8 @@ TEST(PeerCrossCheck, IsomapMatchesOrBeatsScikitLearnAtN2000) {
   const PointTable lifted = test::LiftFloorPlan(truth);
   WritePointTableNpy(truth, dir + "/truth.npy");
   WritePointTableNpy(lifted, dir + "/points.npy");
-  const std::string cmd = kPython + " " + Script("sklearn_isomap_peer.py") + " " + dir + "/points.npy " + dir +
-                          "/truth.npy 10 " + dir + "/peer.json > /dev/null";
+  const std::string cmd = kPython + " " + Script("sklearn_isomap_peer.py") + " " + dir + "/points.npy " +
+                          dir + "/truth.npy 10 " + dir + "/peer.json > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream in(dir + "/peer.json");
   const nlohmann::json peer = nlohmann::json::parse(in);
@@ -60,7 +62,8 @@ std::vector<Bar> ReadBars(const std::string& path) {
     std::getline(s, a, ',');
     std::getline(s, b, ',');
     std::getline(s, c, ',');
-    bars.push_back({std::stoi(a), std::stod(b), c == "inf" ? std::numeric_limits<double>::infinity() : std::stod(c)});
+    bars.push_back(
+        {std::stoi(a), std::stod(b), c == "inf" ? std::numeric_limits<double>::infinity() : std::stod(c)});
   }
   return bars;
 }
@@ -69,7 +72,8 @@ std::vector<Bar> Above(const std::vector<Bar>& bars, int dim, double min_persist
   std::vector<Bar> out;
   for (const auto& b : bars)
     if (b.dim == dim && b.death - b.birth > min_persistence) out.push_back(b);
-  std::sort(out.begin(), out.end(), [](const Bar& a, const Bar& b) { return a.death - a.birth > b.death - b.birth; });
+  std::sort(out.begin(), out.end(),
+            [](const Bar& a, const Bar& b) { return a.death - a.birth > b.death - b.birth; });
   return out;
 }
 
@@ -77,8 +81,8 @@ TEST(PeerCrossCheck, AlphaPersistenceEqualsGudhiAboveAThreshold) {
   const std::string dir = test::TempDir();
   const PointTable floor = test::FloorPlanPoints(5000);
   WritePointTableNpy(floor, dir + "/floor.npy");
-  const std::string cmd =
-      kPython + " " + Script("gudhi_alpha_peer.py") + " " + dir + "/floor.npy " + dir + "/gudhi.csv > /dev/null";
+  const std::string cmd = kPython + " " + Script("gudhi_alpha_peer.py") + " " + dir + "/floor.npy " + dir +
+                          "/gudhi.csv > /dev/null";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   const std::vector<Bar> gudhi = ReadBars(dir + "/gudhi.csv");
   const PersistenceDiagram ours_diagram = AlphaPersistence2D(floor);
@@ -90,8 +94,10 @@ TEST(PeerCrossCheck, AlphaPersistenceEqualsGudhiAboveAThreshold) {
       ASSERT_EQ(a.size(), b.size()) << "dim " << dim << " threshold " << threshold;
       for (std::size_t i = 0; i < a.size(); ++i) {
         EXPECT_NEAR(a[i].birth, b[i].birth, 1e-9);
-        if (std::isinf(b[i].death)) EXPECT_TRUE(std::isinf(a[i].death));
-        else EXPECT_NEAR(a[i].death, b[i].death, 1e-9);
+        if (std::isinf(b[i].death))
+          EXPECT_TRUE(std::isinf(a[i].death));
+        else
+          EXPECT_NEAR(a[i].death, b[i].death, 1e-9);
       }
     }
   EXPECT_EQ(Above(ours, 1, 0.5).size(), 2u);  // the floor's two holes

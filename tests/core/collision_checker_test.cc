@@ -34,11 +34,11 @@ TEST(CollisionChecker, BoxInFrontBlocksForwardOnly) {
 
 TEST(CollisionChecker, BoxEdges) {
   const CollisionChecker checker;
-  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(0.0, 0.55)));            // beyond 0.5 m
-  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(DegToRad(60), 0.3)));    // y = 0.26: beside the box
-  EXPECT_TRUE(checker.ForwardBlocked(SingleReturn(DegToRad(20), 0.45)));    // y = 0.154
-  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(DegToRad(25), 0.45)));   // y = 0.19
-  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(0.0, 4.0)));             // no return
+  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(0.0, 0.55)));           // beyond 0.5 m
+  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(DegToRad(60), 0.3)));   // y = 0.26: beside the box
+  EXPECT_TRUE(checker.ForwardBlocked(SingleReturn(DegToRad(20), 0.45)));   // y = 0.154
+  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(DegToRad(25), 0.45)));  // y = 0.19
+  EXPECT_FALSE(checker.ForwardBlocked(SingleReturn(0.0, 4.0)));            // no return
 }
 
 }  // namespace

@@ -22,7 +22,8 @@ TEST(Config, ReadsDottedKeysWithFallbacks) {
 
 TEST(Config, KeysThatHoldDotsAreFound) {
   // tuned.yaml's shape: method → config key → value.
-  const Config c = Config::FromString("o4a:\n  nav.stop_threshold: 5.7\n  nav.repulsor_radius: 2.4\n", "tuned");
+  const Config c =
+      Config::FromString("o4a:\n  nav.stop_threshold: 5.7\n  nav.repulsor_radius: 2.4\n", "tuned");
   EXPECT_TRUE(c.Has("o4a.nav.stop_threshold"));
   EXPECT_DOUBLE_EQ(c.GetDouble("o4a.nav.stop_threshold", 0), 5.7);
   EXPECT_DOUBLE_EQ(c.GetDouble("o4a.nav.repulsor_radius", 0), 2.4);
@@ -43,8 +44,9 @@ TEST(Config, SetOverridesExistingKeysAndRejectsTypos) {
 
 TEST(Config, AddMissingKeepsWhatIsSetAndAddsTheRest) {
   Config old = Config::FromString("train_ik:\n  steps: 5\nsim:\n  image_width: 32\n", "old");
-  const Config defaults =
-      Config::FromString("train_ik:\n  steps: 1000\n  learning_rate: 2.0e-4\n  nested:\n    k: [1, 2]\nsim:\n  hfov_deg: 90\n", "d");
+  const Config defaults = Config::FromString(
+      "train_ik:\n  steps: 1000\n  learning_rate: 2.0e-4\n  nested:\n    k: [1, 2]\nsim:\n  hfov_deg: 90\n",
+      "d");
   old.AddMissing(defaults, "train_ik");
   EXPECT_EQ(old.GetInt("train_ik.steps", 0), 5);
   EXPECT_DOUBLE_EQ(old.GetDouble("train_ik.learning_rate", 0), 2e-4);
@@ -121,9 +123,10 @@ TEST(Config, ShippedConfigsLoad) {
   EXPECT_EQ(long_recipe.GetInt("nav.stop_descent_steps", -1), 4);
   EXPECT_DOUBLE_EQ(long_recipe.GetDouble("nav.repulsor_weight", 0), 2.0);
   EXPECT_TRUE(long_recipe.GetBool("graph.cycle_check", false));
-  EXPECT_FALSE(long_recipe.GetBool("graph.keep_unregistered", true));  // demo.yaml's: the check drops their closures
-  EXPECT_EQ(long_recipe.GetInt("nav.buffer_size", 0), 500);  // nav keys it lacks: demo.yaml's
-  EXPECT_EQ(long_recipe.GetInt("train_ik.steps", 0), 1000);  // from demo.yaml
+  EXPECT_FALSE(
+      long_recipe.GetBool("graph.keep_unregistered", true));  // demo.yaml's: the check drops their closures
+  EXPECT_EQ(long_recipe.GetInt("nav.buffer_size", 0), 500);   // nav keys it lacks: demo.yaml's
+  EXPECT_EQ(long_recipe.GetInt("train_ik.steps", 0), 1000);   // from demo.yaml
 }
 
 }  // namespace

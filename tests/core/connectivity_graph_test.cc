@@ -49,7 +49,8 @@ TEST(ConnectivityGraph, DijkstraFollowsDirectedEdges) {
 }
 
 TEST(ConnectivityGraph, MotionClosuresWeighedLeaveChainAndStopClosures) {
-  // The shortcut 0 → 3 stands for a FORWARD: weighed 2 × it loses to the chain; a STOP closure keeps its weight.
+  // The shortcut 0 → 3 stands for a FORWARD: weighed 2 × it loses to the chain; a STOP closure keeps its
+  // weight.
   const auto g = ConnectivityGraph(5, {{0, 1, 1.0f, 1, true},
                                        {1, 2, 1.0f, 1, true},
                                        {2, 3, 1.0f, 2, true},

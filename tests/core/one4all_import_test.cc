@@ -28,11 +28,16 @@ void WriteTrajectory(const fs::path& env, int k, int n, int width) {
       img.col(u).setTo(u < width / 2 ? cv::Scalar(0, 0, 200 + t) : cv::Scalar(100 + t, 0, 0));
     cv::imwrite((traj / "images" / (std::to_string(t) + ".png")).string(), img);
     const double yaw = 0.3 * t;
-    nlohmann::json meta = {
-        {"pose", {{"x", 1.0 + t}, {"y", 2.0}, {"z", 0.0}, {"orientation.w", std::cos(yaw / 2)},
-                  {"orientation.x", 0.0}, {"orientation.y", 0.0}, {"orientation.z", std::sin(yaw / 2)}}},
-        {"actions", {{"0", t % 4}}},
-        {"reward", 0}};
+    nlohmann::json meta = {{"pose",
+                            {{"x", 1.0 + t},
+                             {"y", 2.0},
+                             {"z", 0.0},
+                             {"orientation.w", std::cos(yaw / 2)},
+                             {"orientation.x", 0.0},
+                             {"orientation.y", 0.0},
+                             {"orientation.z", std::sin(yaw / 2)}}},
+                           {"actions", {{"0", t % 4}}},
+                           {"reward", 0}};
     std::ofstream(traj / "meta" / (std::to_string(t) + ".json")) << meta.dump();
   }
 }
@@ -65,16 +70,19 @@ TEST(One4AllImport, ConvertsLayoutPosesAndActions) {
 TEST(One4AllImport, SingleEnvironmentFolder) {
   const fs::path root = test::TempDir();
   WriteTrajectory(root / "scene", 0, 3, 16);
-  const ImportSummary s = ImportOne4AllDirectory((root / "scene").string(), (root / "o.h5").string(), nullptr);
+  const ImportSummary s =
+      ImportOne4AllDirectory((root / "scene").string(), (root / "o.h5").string(), nullptr);
   EXPECT_EQ(s.environments, 1);
   EXPECT_EQ(DatasetReader::Open((root / "o.h5").string()).environments()[0].name, "scene");
 }
 
 TEST(One4AllImport, BadInputsNameTheFile) {
   const fs::path root = test::TempDir();
-  EXPECT_THROW(ImportOne4AllDirectory((root / "none").string(), (root / "o.h5").string(), nullptr), InputError);
+  EXPECT_THROW(ImportOne4AllDirectory((root / "none").string(), (root / "o.h5").string(), nullptr),
+               InputError);
   WriteTrajectory(root / "odd", 0, 2, 15);
-  EXPECT_THROW(ImportOne4AllDirectory((root / "odd").string(), (root / "o.h5").string(), nullptr), InputError);
+  EXPECT_THROW(ImportOne4AllDirectory((root / "odd").string(), (root / "o.h5").string(), nullptr),
+               InputError);
   WriteTrajectory(root / "nometa", 0, 2, 16);
   fs::remove(root / "nometa" / "traj_0" / "meta" / "1.json");
   try {

@@ -1,4 +1,6 @@
 // Point tables from CSV, .npy and HDF5, and GraphML graphs from o4a and from networkx.
+#include "o4a/core/point_table.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -6,7 +8,6 @@
 #include "o4a/core/connectivity_graph.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/hdf5_file.h"
-#include "o4a/core/point_table.h"
 #include "test_util.h"
 
 namespace o4a {
@@ -89,10 +90,12 @@ TEST(GraphML, RoundTripsOurOwnFiles) {
 
 TEST(GraphML, ReadsANetworkxGraph) {
   const std::string dir = test::TempDir();
-  const std::string cmd = "/usr/bin/python3 -c \"import networkx as nx; g = nx.DiGraph(); "
-                          "[g.add_node(f'v{i}', frame=i) for i in (2, 0, 1)]; "
-                          "g.add_edge('v0', 'v1', weight=0.7); g.add_edge('v2', 'v0', weight=1.25); "
-                          "nx.write_graphml(g, '" + dir + "/nx.graphml')\"";
+  const std::string cmd =
+      "/usr/bin/python3 -c \"import networkx as nx; g = nx.DiGraph(); "
+      "[g.add_node(f'v{i}', frame=i) for i in (2, 0, 1)]; "
+      "g.add_edge('v0', 'v1', weight=0.7); g.add_edge('v2', 'v0', weight=1.25); "
+      "nx.write_graphml(g, '" +
+      dir + "/nx.graphml')\"";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   bool has_chain = true;
   const ConnectivityGraph r = ReadGraphML(dir + "/nx.graphml", &has_chain);
@@ -109,11 +112,15 @@ TEST(GraphML, ReadsANetworkxGraph) {
 
 TEST(GraphML, RejectsMalformedFilesClearly) {
   const std::string dir = test::TempDir();
-  const std::string head = "<graphml><key id=\"w\" for=\"edge\" attr.name=\"weight\"/><graph edgedefault=\"directed\">";
-  WriteText(dir + "/unknown.graphml", head + "<node id=\"a\"/><edge source=\"a\" target=\"zz\"/></graph></graphml>");
+  const std::string head =
+      "<graphml><key id=\"w\" for=\"edge\" attr.name=\"weight\"/><graph edgedefault=\"directed\">";
+  WriteText(dir + "/unknown.graphml",
+            head + "<node id=\"a\"/><edge source=\"a\" target=\"zz\"/></graph></graphml>");
   WriteText(dir + "/truncated.graphml", head + "<node id=\"a\"/><edge source=\"a\"");
   WriteText(dir + "/empty.graphml", head + "</graph></graphml>");
-  WriteText(dir + "/nan.graphml", head + "<node id=\"a\"/><edge source=\"a\" target=\"a\"><data key=\"w\">nan</data></edge></graph></graphml>");
+  WriteText(dir + "/nan.graphml", head +
+                                      "<node id=\"a\"/><edge source=\"a\" target=\"a\"><data "
+                                      "key=\"w\">nan</data></edge></graph></graphml>");
   auto message = [](const std::string& path) {
     try {
       ReadGraphML(path);

@@ -2,14 +2,19 @@
 // fall, f† beats chance, the graph finds true loop closures, resume is exact, bundles
 // round-trip, and bad bundles are rejected.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <numeric>
-#include <unistd.h>
 
+#include "../../learn/src/closure_verification.h"  // internal: f†'s closures checked against the actions
+#include "../../learn/src/dead_reckoning.h"        // internal: the labels f† is refined on
+#include "../../learn/src/heading_labels.h"        // internal: p+'s heading-aware labels
+#include "../../learn/src/registration.h"          // internal: trajectories registered through closures
+#include "../../learn/src/revisits.h"              // internal: the revisits h and f† learn from
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/bundle.h"
@@ -20,11 +25,6 @@
 #include "o4a/learn/train_local.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
-#include "../../learn/src/closure_verification.h"  // internal: f†'s closures checked against the actions
-#include "../../learn/src/dead_reckoning.h"  // internal: the labels f† is refined on
-#include "../../learn/src/heading_labels.h"  // internal: p+'s heading-aware labels
-#include "../../learn/src/registration.h"   // internal: trajectories registered through closures
-#include "../../learn/src/revisits.h"       // internal: the revisits h and f† learn from
 
 namespace o4a::learn {
 namespace {
@@ -35,7 +35,8 @@ const std::string& Root() {
   static const std::string root = [] {
     const char* base = std::getenv("O4A_TEST_TMP");
     // One folder per process: ctest runs each test in its own process, in parallel.
-    const std::string dir = std::string(base ? base : "/tmp/o4a_test") + "/learn_fixture_" + std::to_string(getpid());
+    const std::string dir =
+        std::string(base ? base : "/tmp/o4a_test") + "/learn_fixture_" + std::to_string(getpid());
     fs::remove_all(dir);
     fs::create_directories(dir);
     return dir;
@@ -71,7 +72,8 @@ const std::string& DataPath() {
   static const std::string path = [] {
     sim::SimulatorOptions so;
     so.camera.width = so.camera.height = 32;
-    const sim::World world(sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so, "apartment");
+    const sim::World world(sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so,
+                           "apartment");
     const std::string p = Root() + "/data.h5";
     DatasetWriter w(p, "");
     w.BeginEnvironment(sim::MakeEnvironmentInfo("apartment", "apartment", so, 1));
@@ -119,8 +121,9 @@ TEST(LearnOptions, DefaultsAreValid) {
   const auto demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).margin_neg, 10.0);
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).radius, 6.0);
-  EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius, 3.25);  // not the graph's candidate radius
-  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).revisit_radius, 3.25);  // 0 in demo.yaml: train_ik's
+  EXPECT_DOUBLE_EQ(IkRefineOptions::FromConfig(demo).revisit_radius,
+                   3.25);  // not the graph's candidate radius
+  EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(demo).revisit_radius, 3.25);    // 0 in demo.yaml: train_ik's
   EXPECT_DOUBLE_EQ(LocalTrainOptions::FromConfig(paper).revisit_fraction, 0.0);  // no mining in the paper
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(paper).odometry_check_m, 0.0);  // every closure, the paper
   EXPECT_DOUBLE_EQ(GraphBuildOptions::FromConfig(demo).odometry_check_m,
@@ -177,7 +180,8 @@ TEST(TrainLocal, RankingWithinSnippetsOrdersLatentDistancesByTheMotion) {
   const auto ranked = TrainLocal(data, TinyModel(), o, Root() + "/local_rank10", "", false, nullptr);
   ASSERT_GT(ranked.val_rank_triples, 1000);
   EXPECT_EQ(ranked.val_rank_triples, plain.val_rank_triples);
-  EXPECT_GT(ranked.val_rank_agreement, plain.val_rank_agreement + 0.01) << ranked.BriefReport() << "\n" << plain.BriefReport();
+  EXPECT_GT(ranked.val_rank_agreement, plain.val_rank_agreement + 0.01) << ranked.BriefReport() << "\n"
+                                                                        << plain.BriefReport();
   EXPECT_GT(ranked.val_action_accuracy, 0.4) << ranked.BriefReport();
   LocalTrainOptions pairs;
   pairs.rank_weight = 1.0;  // independent pairs have no runs to rank within
@@ -240,7 +244,8 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   std::int64_t common = 0;
   const auto ex_edges = gx.Edges();
   for (const auto& ed : g.Edges())
-    for (std::int64_t k = gx.offsets()[ed.source]; k < gx.offsets()[ed.source + 1]; ++k) common += gx.targets()[k] == ed.target;
+    for (std::int64_t k = gx.offsets()[ed.source]; k < gx.offsets()[ed.source + 1]; ++k)
+      common += gx.targets()[k] == ed.target;
   EXPECT_GE(common, static_cast<std::int64_t>(0.95 * ex_edges.size()));
   // bfloat16 scoring (near ties again in float32) builds float32's graph, edge for edge; a CPU
   // without AVX512-BF16 refuses it by name and "auto" falls back to float32 there.
@@ -284,7 +289,8 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   const auto checked = BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, &checked_summary);
   EXPECT_GT(checked_summary.inconsistent_closures, 0);
   EXPECT_EQ(checked_summary.unregistered_left_out, 0);  // keep_unregistered: true by default
-  EXPECT_EQ(checked_summary.closure_edges + checked_summary.inconsistent_closures, radius_summary.closure_edges);
+  EXPECT_EQ(checked_summary.closure_edges + checked_summary.inconsistent_closures,
+            radius_summary.closure_edges);
   const auto traj = data.Trajectories(0);
   const auto trajectory_of = [&](std::int32_t f) {
     int t = 0;
@@ -317,7 +323,8 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
     if (ed.chain) {
       EXPECT_FLOAT_EQ(ed.weight, ed.action == static_cast<std::int8_t>(Action::kForward) ? step : 0.0);
     } else if (trajectory_of(ed.source) == trajectory_of(ed.target)) {
-      EXPECT_NEAR(ed.weight, step * Distance(poses[ed.source].position(), poses[ed.target].position()) / 0.25, 1e-3);
+      EXPECT_NEAR(ed.weight, step * Distance(poses[ed.source].position(), poses[ed.target].position()) / 0.25,
+                  1e-3);
       ++checked_weights;
     }
   }
@@ -718,7 +725,8 @@ std::vector<GraphEdge> AsEdges(const std::vector<Closure>& closures) {
 }
 
 bool Keeps(const std::vector<GraphEdge>& edges, std::int32_t from, std::int32_t to) {
-  return std::any_of(edges.begin(), edges.end(), [&](const GraphEdge& e) { return e.source == from && e.target == to; });
+  return std::any_of(edges.begin(), edges.end(),
+                     [&](const GraphEdge& e) { return e.source == from && e.target == to; });
 }
 
 TEST(ClosureVerification, OdometryDropsClosuresTheRegistrationPutsFarApart) {
@@ -781,7 +789,8 @@ TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
   search.radius = 1.0;
   search.far_m = 0.75;
   search.registration.min_support = 10;
-  const auto pairs = FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t) { return false; });
+  const auto pairs =
+      FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t) { return false; });
   EXPECT_EQ(pairs.trajectory_pairs, 1);
   EXPECT_TRUE(pairs.validation.from.empty());
   // Exactly the ordered cross pairs more than 0.75 m apart, with their distances.
@@ -795,7 +804,8 @@ TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
     EXPECT_NEAR(pairs.train.distance_m[k], std::abs(x[pairs.train.from[k]] - x[pairs.train.to[k]]), 1e-5);
   }
   // With B held out, its pairs are validation pairs.
-  const auto held = FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t t) { return t == 1; });
+  const auto held =
+      FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t t) { return t == 1; });
   EXPECT_TRUE(held.train.from.empty());
   EXPECT_EQ(held.validation.size(), expected);
 }
@@ -805,7 +815,7 @@ TEST(TrainLocal, MinedRevisitsTrainAndResumeExactly) {
   const std::string a = Root() + "/mined_a", b = Root() + "/mined_b";
   LocalTrainOptions o = TinyLocal(40);
   o.revisit_fraction = 0.25;
-  o.mine_every = 15;       // mined before steps 16 and 31
+  o.mine_every = 15;        // mined before steps 16 and 31
   o.revisit_radius = 20.0;  // an h of 15 steps is far from converged: a wide radius
   // Ten trajectories of 120 steps seldom come back to within 0.1 m and 5° of a pose.
   o.label_tolerance_m = 0.2;
@@ -853,9 +863,10 @@ TEST(RefineInverseKinematics, RejectsMoreNearPairsAndResumesExactly) {
   EXPECT_TRUE(ReadBundleInfo(a).ik_refined);
   EXPECT_FALSE(ReadBundleInfo(b).ik_refined);
   // Interrupted at step 230, resumed from the checkpoint of step 200: the same f†.
-  EXPECT_THROW(RefineInverseKinematics(b, e, data, o, false,
-                                       [](std::int64_t done, std::int64_t, const std::string&) { return done < 230; }),
-               InputError);
+  EXPECT_THROW(
+      RefineInverseKinematics(b, e, data, o, false,
+                              [](std::int64_t done, std::int64_t, const std::string&) { return done < 230; }),
+      InputError);
   EXPECT_EQ(RefineInverseKinematics(b, e, data, o, true, nullptr).resumed_at, 200);
   std::vector<float> la(5), lb(5);
   const int i = 3, j = 4;

@@ -41,9 +41,12 @@ class FakeWorld : public Environment {
   StepResult Step(Action a) override {
     StepResult r;
     if (a == Action::kForward) {
-      const Pose2 next{pose_.x + 0.25 * std::cos(pose_.theta), pose_.y + 0.25 * std::sin(pose_.theta), pose_.theta};
-      if (Inside(next)) pose_ = next;
-      else r.collided = true;
+      const Pose2 next{pose_.x + 0.25 * std::cos(pose_.theta), pose_.y + 0.25 * std::sin(pose_.theta),
+                       pose_.theta};
+      if (Inside(next))
+        pose_ = next;
+      else
+        r.collided = true;
     } else if (a == Action::kRotateLeft) {
       pose_.theta = WrapAngle(pose_.theta + DegToRad(15));
     } else if (a == Action::kRotateRight) {
@@ -84,10 +87,12 @@ class PoseLatent : public LatentModel {
     return FromPose(DecodePose(front));
   }
   Embedding FromPose(const Pose2& p) const {
-    return {static_cast<float>(p.x), static_cast<float>(p.y), static_cast<float>(heading_scale_ * std::cos(p.theta)),
+    return {static_cast<float>(p.x), static_cast<float>(p.y),
+            static_cast<float>(heading_scale_ * std::cos(p.theta)),
             static_cast<float>(heading_scale_ * std::sin(p.theta))};
   }
-  void Forward(const Embedding& x, const std::vector<std::int8_t>& actions, std::vector<float>* out) const override {
+  void Forward(const Embedding& x, const std::vector<std::int8_t>& actions,
+               std::vector<float>* out) const override {
     out->clear();
     const double theta = std::atan2(x[3], x[2]);
     for (auto a : actions) {

@@ -1,5 +1,7 @@
 // The O4A navigator, its baselines and the metrics, on a world with known answers. This
 // target links the navigator without o4a_sim: the deployment API needs no simulator.
+#include "o4a/navigator/navigator.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -13,7 +15,6 @@
 #include "o4a/navigator/goal_coverage.h"
 #include "o4a/navigator/graph_attractor.h"
 #include "o4a/navigator/metrics.h"
-#include "o4a/navigator/navigator.h"
 
 namespace o4a::nav {
 namespace {
@@ -75,7 +76,8 @@ TEST(Navigator, StepUnitsScaleTheThresholdsByTheLearnedStep) {
   // Margin units (the paper) take the numbers as d_h whatever the model's step.
   o.distance_unit = DistanceUnit::kMargin;
   EXPECT_NEAR(Navigator(model, o).stop_threshold(), 1.2, 1e-12);
-  EXPECT_EQ(NavigatorOptions::FromConfig(Config::FromString("nav:\n  distance_unit: step\n", "c.yaml")).distance_unit,
+  EXPECT_EQ(NavigatorOptions::FromConfig(Config::FromString("nav:\n  distance_unit: step\n", "c.yaml"))
+                .distance_unit,
             DistanceUnit::kStep);
   EXPECT_THROW(NavigatorOptions::FromConfig(Config::FromString("nav:\n  distance_unit: metres\n", "c.yaml")),
                InputError);
@@ -138,7 +140,8 @@ TEST(Navigator, StopsAtTheGoalSeenTheOtherWayRoundWhenAsked) {
   const Decision d = reversed.Decide(facing_back, false);
   EXPECT_EQ(d.action, Action::kStop);
   EXPECT_NE(d.why.find("other way round"), std::string::npos) << d.why;
-  EXPECT_NE(reversed.Decide(model->FromPose({5.05, 5, kPi / 2}), false).action, Action::kStop);  // side-on: no
+  EXPECT_NE(reversed.Decide(model->FromPose({5.05, 5, kPi / 2}), false).action,
+            Action::kStop);  // side-on: no
   // A goal given as an embedding has no views to swap: the plain rule only.
   reversed.ResetWithGoalEmbedding(model->FromPose({5, 5, 0}));
   EXPECT_NE(reversed.Decide(facing_back, false).action, Action::kStop);
@@ -158,8 +161,8 @@ TEST(Navigator, BufferHoldsVisitedOrPredictedStatesUpToItsSize) {
     predicted.Decide(x, false);
   }
   ASSERT_EQ(visited.buffer().size(), 3u);
-  EXPECT_FLOAT_EQ(visited.buffer().back()[0], 5.0f);    // the last visited state
-  EXPECT_FLOAT_EQ(visited.buffer().front()[0], 3.0f);   // the oldest ones dropped
+  EXPECT_FLOAT_EQ(visited.buffer().back()[0], 5.0f);     // the last visited state
+  EXPECT_FLOAT_EQ(visited.buffer().front()[0], 3.0f);    // the oldest ones dropped
   EXPECT_FLOAT_EQ(predicted.buffer().back()[0], 5.25f);  // f(x, FORWARD) of the last one
 }
 
@@ -245,7 +248,8 @@ TEST(Metrics, HandMadeTrajectories) {
   m = ComputeMetrics({4.0, 4.0, 0.2, 0.2, false, 0});
   EXPECT_DOUBLE_EQ(m.success, 0.0);
   EXPECT_DOUBLE_EQ(m.ssr, 1.0);
-  const MetricSummary s = Summarise({ComputeMetrics({4, 4, 0.1, 0.1, true, 0}), ComputeMetrics({4, 4, 3, 3, true, 0})});
+  const MetricSummary s =
+      Summarise({ComputeMetrics({4, 4, 0.1, 0.1, true, 0}), ComputeMetrics({4, 4, 3, 3, true, 0})});
   EXPECT_EQ(s.episodes, 2);
   EXPECT_DOUBLE_EQ(s.sr.mean, 0.5);
   EXPECT_NEAR(s.sr.ci95, 1.96 * std::sqrt(0.5 / 2), 1e-12);
@@ -315,7 +319,8 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   options.repulsor_radius = 0.6;
   Navigator o4a(model, options);
   FakeWorld world;
-  const EpisodeResult r = RunEpisode(world, o4a, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, EpisodeOptions{});
+  const EpisodeResult r =
+      RunEpisode(world, o4a, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, EpisodeOptions{});
   EXPECT_DOUBLE_EQ(r.metrics.success, 1.0);
   EXPECT_GT(r.metrics.spl, 0.8);
   ASSERT_FALSE(r.trace.empty());
@@ -326,7 +331,8 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   EXPECT_GT(r.trace.front().goal_distance, options.stop_threshold);
   EXPECT_LT(r.trace.back().goal_distance, options.stop_threshold);
   EXPECT_EQ(r.trace.back().action, Action::kStop);
-  EXPECT_EQ(r.outcome.scored_decisions, r.outcome.decisions - 1);  // every decision but the STOP scored F, L, R
+  EXPECT_EQ(r.outcome.scored_decisions,
+            r.outcome.decisions - 1);  // every decision but the STOP scored F, L, R
   EXPECT_GT(r.outcome.decisions, r.outcome.turns);
   // Without p+, nothing pulls towards the goal: it wanders until the step limit.
   NavigatorOptions o = options;
@@ -334,7 +340,8 @@ TEST(Evaluation, O4aReachesGoalsInTheFakeWorldAndTheAblationWithoutAttractorDoes
   Navigator no_attractor(model, o);
   EpisodeOptions short_run;
   short_run.max_steps = 150;
-  const EpisodeResult w = RunEpisode(world, no_attractor, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, short_run);
+  const EpisodeResult w =
+      RunEpisode(world, no_attractor, {"hard", {1, 1, 0}, {8, 7, 0.7}, std::hypot(7, 6)}, short_run);
   EXPECT_EQ(w.status, NavStatus::kTimeout);
   EXPECT_DOUBLE_EQ(w.metrics.success, 0.0);
   EXPECT_DOUBLE_EQ(w.metrics.lost + w.metrics.missed_stop, 1.0);
@@ -399,7 +406,8 @@ TEST(Baselines, PapersVingWalksToItsWaypointsByTheGroundTruthAndStopsByFDagger) 
   GraphPolicyOptions options;
   options.weighted = true;
   options.oracle_controller = true;
-  EXPECT_THROW(GraphPolicy(model, MakePlanGraph(graph, nodes, model->dim()), options), InputError);  // no positions
+  EXPECT_THROW(GraphPolicy(model, MakePlanGraph(graph, nodes, model->dim()), options),
+               InputError);  // no positions
   EXPECT_THROW(MakePlanGraph(graph, nodes, model->dim(), std::vector<Point2>(5)), InputError);
   GraphPolicy ving(model, MakePlanGraph(graph, nodes, model->dim(), positions), options);
   EXPECT_EQ(ving.name(), "ving_oracle");
@@ -411,7 +419,7 @@ TEST(Baselines, PapersVingWalksToItsWaypointsByTheGroundTruthAndStopsByFDagger) 
   ving.Reset(goal, {&world, spec.goal});
   const Decision first = ving.Act(world.Observe());
   EXPECT_EQ(first.why, "oracle controller towards node 11");  // 8 + 3 hops
-  EXPECT_NE(first.action, Action::kForward);                   // facing away: it turns first
+  EXPECT_NE(first.action, Action::kForward);                  // facing away: it turns first
   // The waypoint is kept until reached, wherever the view localises meanwhile (node 4 here).
   world.Teleport({2, 5.2, kPi});
   EXPECT_EQ(ving.Act(world.Observe()).why, "oracle controller towards node 11");
@@ -448,8 +456,9 @@ TEST(GraphAttractor, ReadsDgOffTheGraphAndWeighsMotionClosures) {
   EXPECT_FLOAT_EQ(attractor_at(1, {8.02, 5.05, 0}), 0.25f * 4);  // node 28: along the chain
   EXPECT_FLOAT_EQ(attractor_at(1, {1, 5, 0}), 0.5f);             // node 0: the closure
   EXPECT_FLOAT_EQ(attractor_at(8, {1, 5, 0}), 4.0f);             // … weighed 8 × d_h
-  EXPECT_FLOAT_EQ(attractor_at(8, {6, 5, 0}), 1.5f);             // node 20: the chain, then a STOP closure at d_h
-  EXPECT_FLOAT_EQ(attractor_at(8, {1, 8, 0}), 2 * 6.25f + 1);    // unreachable: 2 × the largest d_G (node 1) + 1
+  EXPECT_FLOAT_EQ(attractor_at(8, {6, 5, 0}), 1.5f);  // node 20: the chain, then a STOP closure at d_h
+  EXPECT_FLOAT_EQ(attractor_at(8, {1, 8, 0}),
+                  2 * 6.25f + 1);  // unreachable: 2 × the largest d_G (node 1) + 1
   // The rest of the model is the base's.
   GraphAttractorModel m(model, MakeAttractorGraph(plan, 8));
   EXPECT_EQ(m.dim(), model->dim());
@@ -473,18 +482,23 @@ namespace {
 TEST(Calibration, FindsTheMaximumWithinTheBudgetAndRespectsBounds) {
   const std::vector<TunedParameter> params = {{"a", 0, 1, 0.5}, {"b", 0, 2, 1.0}};
   int calls = 0;
-  const auto r = Calibrate(params, [&](const std::vector<double>& v) {
-    ++calls;
-    return -(v[0] - 0.3) * (v[0] - 0.3) - (v[1] - 1.7) * (v[1] - 1.7);
-  }, CalibrationOptions{30});
+  const auto r = Calibrate(
+      params,
+      [&](const std::vector<double>& v) {
+        ++calls;
+        return -(v[0] - 0.3) * (v[0] - 0.3) - (v[1] - 1.7) * (v[1] - 1.7);
+      },
+      CalibrationOptions{30});
   EXPECT_LE(calls, 30);
   EXPECT_EQ(r.evaluations, calls);
   EXPECT_NEAR(r.best[0], 0.3, 0.02);
   EXPECT_NEAR(r.best[1], 1.7, 0.02);
   // The optimum outside the box: the answer sits on the bound.
-  const auto b = Calibrate({{"c", 0, 1, 0.5}}, [](const std::vector<double>& v) { return v[0]; }, CalibrationOptions{20});
+  const auto b = Calibrate(
+      {{"c", 0, 1, 0.5}}, [](const std::vector<double>& v) { return v[0]; }, CalibrationOptions{20});
   EXPECT_NEAR(b.best[0], 1.0, 1e-6);
-  EXPECT_THROW(Calibrate({{"d", 1, 0, 0.5}}, [](const std::vector<double>&) { return 0.0; }, CalibrationOptions{}),
+  EXPECT_THROW(Calibrate(
+                   {{"d", 1, 0, 0.5}}, [](const std::vector<double>&) { return 0.0; }, CalibrationOptions{}),
                InputError);
 }
 

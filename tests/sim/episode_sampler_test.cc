@@ -22,10 +22,12 @@ TEST(EpisodeSampler, DefaultOptionsAreValidAndBinsAreThePapers) {
 TEST(EpisodeSampler, EveryEpisodeFallsInItsBinAndIsReproducible) {
   SimulatorOptions so;
   so.camera.width = so.camera.height = 16;
-  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/office_loop.yaml"), so, "office_loop");
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/office_loop.yaml"), so,
+                    "office_loop");
   EpisodeSamplerOptions o;
   o.episodes_per_bin = 12;
-  const EpisodeSet a = SampleEpisodes(world, o, 5), b = SampleEpisodes(world, o, 5), c = SampleEpisodes(world, o, 6);
+  const EpisodeSet a = SampleEpisodes(world, o, 5), b = SampleEpisodes(world, o, 5),
+                   c = SampleEpisodes(world, o, 6);
   ASSERT_EQ(a.per_bin, (std::vector<int>{12, 12, 12, 12}));
   for (const auto& e : a.episodes) {
     const auto& bin = a.bins[e.bin];

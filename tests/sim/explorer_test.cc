@@ -49,7 +49,8 @@ TEST(Explorer, DefaultOptionsAreValid) {
 }
 
 TEST(Explorer, SameSeedSameBytesWhateverTheThreadCount) {
-  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(),
+                    "apartment");
   const std::string dir = test::TempDir();
   const DatasetReader a = DatasetReader::Open(Collect(world, dir + "/a.h5", 11, SmallCollect(1)));
   const DatasetReader b = DatasetReader::Open(Collect(world, dir + "/b.h5", 11, SmallCollect(2)));
@@ -130,7 +131,8 @@ TEST(Explorer, CoverageSeekingLeavesFewerPlacesUnseen) {
 }
 
 TEST(Explorer, PosesFollowTheRecordedActionsWithoutCollisions) {
-  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(),
+                    "apartment");
   const NavigableSpace planning = PlanningSpace(world, ExplorerOptions{});
   ExplorerOptions o;
   o.steps = 300;
@@ -149,9 +151,14 @@ TEST(Explorer, PosesFollowTheRecordedActionsWithoutCollisions) {
         EXPECT_NEAR(moved, 0.25, 1e-9) << i;  // never a blocked FORWARD
         EXPECT_NEAR(turned, 0.0, 1e-12);
         break;
-      case Action::kRotateLeft: EXPECT_NEAR(turned, DegToRad(15), 1e-9); break;
-      case Action::kRotateRight: EXPECT_NEAR(turned, -DegToRad(15), 1e-9); break;
-      default: ADD_FAILURE() << "unexpected action " << int(t.actions[i]);
+      case Action::kRotateLeft:
+        EXPECT_NEAR(turned, DegToRad(15), 1e-9);
+        break;
+      case Action::kRotateRight:
+        EXPECT_NEAR(turned, -DegToRad(15), 1e-9);
+        break;
+      default:
+        ADD_FAILURE() << "unexpected action " << int(t.actions[i]);
     }
     travelled += moved;
     EXPECT_TRUE(world.space().Fits(q.position())) << i;
@@ -179,7 +186,8 @@ double NearWallFraction(const World& world, const ExplorerOptions& o, double ban
 }
 
 TEST(Explorer, WallWaypointsAndArrivalTurnsCoverTheWalls) {
-  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(), "apartment");
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), Tiny(),
+                    "apartment");
   ExplorerOptions plain;
   plain.steps = 300;
   ExplorerOptions seeking = plain;

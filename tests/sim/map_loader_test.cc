@@ -18,7 +18,8 @@ std::string WriteMap(const std::string& dir, const cv::Mat& img, const std::stri
                      const std::string& name = "m") {
   cv::imwrite(dir + "/" + name + ".pgm", img);
   std::ofstream(dir + "/" + name + ".yaml")
-      << "image: " << name << ".pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\n" << yaml_extra;
+      << "image: " << name << ".pgm\nresolution: 0.05\norigin: [0.0, 0.0, 0.0]\n"
+      << yaml_extra;
   return dir + "/" + name + ".yaml";
 }
 
@@ -56,7 +57,8 @@ TEST(MapLoader, NegateAndRawModes) {
   cv::Mat raw(10, 10, CV_8U, cv::Scalar(0));
   raw(cv::Rect(0, 0, 10, 2)).setTo(100);
   raw(cv::Rect(0, 2, 10, 1)).setTo(255);
-  const OccupancyMap r = LoadMapServerYaml(WriteMap(dir, raw, std::string(kThresholds) + "mode: raw\n", "raw"));
+  const OccupancyMap r =
+      LoadMapServerYaml(WriteMap(dir, raw, std::string(kThresholds) + "mode: raw\n", "raw"));
   EXPECT_EQ(r.at(5, 0), Cell::kFree);
   EXPECT_EQ(r.at(5, 9), Cell::kOccupied);
   EXPECT_EQ(r.at(5, 7), Cell::kUnknown);
@@ -91,7 +93,8 @@ TEST(MapLoader, ErrorsNameFileAndField) {
 
 TEST(MapLoader, EmptyFreeSpaceIsAnInputError) {
   const std::string dir = test::TempDir();
-  const OccupancyMap map = LoadMapServerYaml(WriteMap(dir, cv::Mat(40, 40, CV_8U, cv::Scalar(0)), kThresholds));
+  const OccupancyMap map =
+      LoadMapServerYaml(WriteMap(dir, cv::Mat(40, 40, CV_8U, cv::Scalar(0)), kThresholds));
   NavigableReport report;
   try {
     ComputeNavigableSpace(map, 0.18, "m.yaml", &report);
@@ -103,12 +106,12 @@ TEST(MapLoader, EmptyFreeSpaceIsAnInputError) {
 
 TEST(MapLoader, NoisyMapKeepsLargestRegionAndSpeckle) {
   const std::string dir = test::TempDir();
-  cv::Mat img(120, 200, CV_8U, cv::Scalar(205));   // grey unknown background
-  img(cv::Rect(5, 5, 120, 110)).setTo(254);         // big room 6 m × 5.5 m
-  img(cv::Rect(140, 20, 40, 40)).setTo(254);        // a separate 2 m × 2 m room
-  img.at<std::uint8_t>(60, 60) = 0;                 // furniture speckle
+  cv::Mat img(120, 200, CV_8U, cv::Scalar(205));                       // grey unknown background
+  img(cv::Rect(5, 5, 120, 110)).setTo(254);                            // big room 6 m × 5.5 m
+  img(cv::Rect(140, 20, 40, 40)).setTo(254);                           // a separate 2 m × 2 m room
+  img.at<std::uint8_t>(60, 60) = 0;                                    // furniture speckle
   for (int k = 0; k < 30; ++k) img.at<std::uint8_t>(3, 10 + k) = 254;  // a laser fan into unknown
-  img(cv::Rect(4, 5, 1, 110)).setTo(120);           // anti-aliased wall edge (grey)
+  img(cv::Rect(4, 5, 1, 110)).setTo(120);                              // anti-aliased wall edge (grey)
   const OccupancyMap map = LoadMapServerYaml(WriteMap(dir, img, kThresholds));
   NavigableReport report;
   const NavigableSpace space = ComputeNavigableSpace(map, 0.18, "m.yaml", &report);

@@ -55,7 +55,8 @@ TEST(Renderer, RowsOutsideTheSpanAreFloorAndCeiling) {
 }
 
 TEST(Renderer, DeterministicAndBackCameraIsTurnedAround) {
-  auto map = std::make_shared<const OccupancyMap>(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"));
+  auto map = std::make_shared<const OccupancyMap>(
+      LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"));
   const Renderer r(map, Renderer::Options{});
   const Pose2 p{2.0, 7.0, 0.3};
   EXPECT_EQ(r.Render(p).rgb, r.Render(p).rgb);
@@ -63,7 +64,8 @@ TEST(Renderer, DeterministicAndBackCameraIsTurnedAround) {
 }
 
 TEST(Renderer, RoomsAreFoundAndViewsOfOneRoomLookAlike) {
-  auto map = std::make_shared<const OccupancyMap>(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"));
+  auto map = std::make_shared<const OccupancyMap>(
+      LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"));
   const Renderer r(map, Renderer::Options{});
   EXPECT_GE(r.num_rooms(), 3);
   // Two nearby poses in the living room vs. the same heading in the bedroom.

@@ -59,8 +59,8 @@ TEST(Simulator, ScanMeasuresWallsAndFeedsTheCollisionChecker) {
   sim.Teleport({5.6, 2.0, 0.0});
   const Observation near = sim.Observe();
   ASSERT_EQ(near.scan.ranges.size(), 181u);
-  EXPECT_NEAR(near.scan.ranges[90], 0.4, 0.051);  // beam 90 looks straight ahead
-  EXPECT_NEAR(near.scan.ranges[180], 2.0, 0.051); // beam 180 looks left (+y)
+  EXPECT_NEAR(near.scan.ranges[90], 0.4, 0.051);   // beam 90 looks straight ahead
+  EXPECT_NEAR(near.scan.ranges[180], 2.0, 0.051);  // beam 180 looks left (+y)
   const CollisionChecker checker;
   EXPECT_TRUE(checker.ForwardBlocked(near.scan));
   sim.Teleport({3.0, 2.0, 0.0});

@@ -19,8 +19,9 @@ TEST(CeresSmoke, RecoversExponentialFit) {
   ceres::Problem problem;
   for (int i = 0; i < 20; ++i) {
     const double x = i * 0.1;
-    problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Residual, 1, 1, 1>(new Residual{x, std::exp(0.3 * x + 0.1)}),
-                             nullptr, &m, &c);
+    problem.AddResidualBlock(
+        new ceres::AutoDiffCostFunction<Residual, 1, 1, 1>(new Residual{x, std::exp(0.3 * x + 0.1)}), nullptr,
+        &m, &c);
   }
   ceres::Solver::Options options;
   ceres::Solver::Summary summary;

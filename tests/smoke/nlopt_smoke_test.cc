@@ -8,11 +8,9 @@ TEST(NloptSmoke, BobyqaFindsTheBoundedMinimum) {
   nlopt::opt opt(nlopt::LN_BOBYQA, 2);
   opt.set_lower_bounds({-1.0, -1.0});
   opt.set_upper_bounds({1.0, 0.5});
-  opt.set_min_objective(
-      [](const std::vector<double>& x, std::vector<double>&, void*) {
-        return (x[0] - 0.3) * (x[0] - 0.3) + (x[1] - 0.9) * (x[1] - 0.9);
-      },
-      nullptr);
+  opt.set_min_objective([](const std::vector<double>& x, std::vector<double>&,
+                           void*) { return (x[0] - 0.3) * (x[0] - 0.3) + (x[1] - 0.9) * (x[1] - 0.9); },
+                        nullptr);
   opt.set_xtol_rel(1e-8);
   std::vector<double> x{0.0, 0.0};
   double f = 0.0;

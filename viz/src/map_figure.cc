@@ -12,24 +12,36 @@ namespace {
 
 cv::Scalar Colour(MapLayer l) {  // BGR
   switch (l) {
-    case MapLayer::kNavigable: return {250, 250, 250};
-    case MapLayer::kUnreachable: return {235, 200, 160};
-    case MapLayer::kTooNarrow: return {200, 215, 200};
-    case MapLayer::kOccupied: return {40, 40, 40};
-    case MapLayer::kUnknown: return {150, 150, 150};
-    case MapLayer::kHole: return {60, 120, 230};
+    case MapLayer::kNavigable:
+      return {250, 250, 250};
+    case MapLayer::kUnreachable:
+      return {235, 200, 160};
+    case MapLayer::kTooNarrow:
+      return {200, 215, 200};
+    case MapLayer::kOccupied:
+      return {40, 40, 40};
+    case MapLayer::kUnknown:
+      return {150, 150, 150};
+    case MapLayer::kHole:
+      return {60, 120, 230};
   }
   return {0, 0, 0};
 }
 
 const char* Label(MapLayer l) {
   switch (l) {
-    case MapLayer::kNavigable: return "navigable (kept)";
-    case MapLayer::kUnreachable: return "free, unreachable region";
-    case MapLayer::kTooNarrow: return "free, narrower than the agent";
-    case MapLayer::kOccupied: return "occupied";
-    case MapLayer::kUnknown: return "unknown (wall)";
-    case MapLayer::kHole: return "hole (obstacle inside free space)";
+    case MapLayer::kNavigable:
+      return "navigable (kept)";
+    case MapLayer::kUnreachable:
+      return "free, unreachable region";
+    case MapLayer::kTooNarrow:
+      return "free, narrower than the agent";
+    case MapLayer::kOccupied:
+      return "occupied";
+    case MapLayer::kUnknown:
+      return "unknown (wall)";
+    case MapLayer::kHole:
+      return "hole (obstacle inside free space)";
   }
   return "";
 }
@@ -48,9 +60,12 @@ double NiceLength(double metres) {
 Image RenderMapFigure(const MapFigureInput& in, int max_side_px) {
   const GridGeometry& g = in.geometry;
   O4A_CHECK(in.layer.size() == static_cast<size_t>(g.width) * g.height, "layer size");
-  const double scale = std::max(1.0, std::floor(max_side_px / static_cast<double>(std::max(g.width, g.height))));
-  const double s = std::min(scale, std::max(1.0, max_side_px / static_cast<double>(std::max(g.width, g.height))));
-  const int map_w = static_cast<int>(std::round(g.width * s)), map_h = static_cast<int>(std::round(g.height * s));
+  const double scale =
+      std::max(1.0, std::floor(max_side_px / static_cast<double>(std::max(g.width, g.height))));
+  const double s =
+      std::min(scale, std::max(1.0, max_side_px / static_cast<double>(std::max(g.width, g.height))));
+  const int map_w = static_cast<int>(std::round(g.width * s)),
+            map_h = static_cast<int>(std::round(g.height * s));
   const int margin = 20, header = 30 + 18 * static_cast<int>(in.notes.size());
   const int legend = (6 + static_cast<int>(in.legend.size())) * 20 + 50;
   const int canvas_w = std::max(map_w + 2 * margin, 520);
@@ -109,13 +124,15 @@ Image RenderMapFigure(const MapFigureInput& in, int max_side_px) {
   for (const auto& e : in.legend) {
     const cv::Scalar c(e.colour.b, e.colour.g, e.colour.r);
     cv::rectangle(canvas, cv::Rect(margin, y - 10, 14, 14), c, cv::FILLED);
-    cv::putText(canvas, e.text, {margin + 22, y + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::putText(canvas, e.text, {margin + 22, y + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1,
+                cv::LINE_AA);
     y += 20;
   }
   cv::Mat rgb;
   cv::cvtColor(canvas(cv::Rect(0, 0, canvas.cols, std::min(canvas.rows, y + 6))), rgb, cv::COLOR_BGR2RGB);
   Image out(rgb.cols, rgb.rows);
-  for (int v = 0; v < rgb.rows; ++v) std::copy(rgb.ptr<std::uint8_t>(v), rgb.ptr<std::uint8_t>(v) + 3 * rgb.cols, out.pixel(0, v));
+  for (int v = 0; v < rgb.rows; ++v)
+    std::copy(rgb.ptr<std::uint8_t>(v), rgb.ptr<std::uint8_t>(v) + 3 * rgb.cols, out.pixel(0, v));
   return out;
 }
 

@@ -22,7 +22,8 @@ std::vector<double> Ticks(double lo, double hi) {
       break;
     }
   std::vector<double> out;
-  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step) out.push_back(std::abs(t) < 1e-12 * span ? 0.0 : t);
+  for (double t = std::ceil(lo / step) * step; t <= hi + 1e-9 * span; t += step)
+    out.push_back(std::abs(t) < 1e-12 * span ? 0.0 : t);
   return out;
 }
 
@@ -54,8 +55,10 @@ Image RenderPlot(const PlotInput& in) {
   int w = in.width_px, h = in.height_px;
   if (in.equal_aspect) {  // shrink one side so a unit has the same length on both axes
     const double sx = w / (x1 - x0), sy = h / (y1 - y0);
-    if (sx < sy) h = std::max(80, static_cast<int>(std::round((y1 - y0) * sx)));
-    else w = std::max(80, static_cast<int>(std::round((x1 - x0) * sy)));
+    if (sx < sy)
+      h = std::max(80, static_cast<int>(std::round((y1 - y0) * sx)));
+    else
+      w = std::max(80, static_cast<int>(std::round((x1 - x0) * sy)));
   }
   const int left = 84, top = 40 + 18 * static_cast<int>(in.notes.size()), right = 20, bottom = 50;
   const int legend_h = 20 * static_cast<int>(in.legend.size()) + (in.legend.empty() ? 0 : 10);
@@ -75,7 +78,8 @@ Image RenderPlot(const PlotInput& in) {
       cv::line(canvas, {x, top}, {x, top + h}, {235, 235, 235}, 1);
       char text[32];
       std::snprintf(text, sizeof text, "%g", t);
-      cv::putText(canvas, text, {x - 12, top + h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+      cv::putText(canvas, text, {x - 12, top + h + 16}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1,
+                  cv::LINE_AA);
     }
   }
   for (std::size_t i = 0; i < in.x_categories.size(); ++i) {
@@ -92,12 +96,15 @@ Image RenderPlot(const PlotInput& in) {
     std::snprintf(text, sizeof text, "%.3g", in.log_y ? std::pow(10.0, t) : t);
     int baseline = 0;
     const cv::Size size = cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, 0.4, 1, &baseline);
-    cv::putText(canvas, text, {left - 6 - size.width, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::putText(canvas, text, {left - 6 - size.width, y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 0, 0}, 1,
+                cv::LINE_AA);
   }
   for (const auto& b : in.bars) {
     if (!std::isfinite(b.x) || !std::isfinite(b.y0) || !std::isfinite(b.y1)) continue;
     const cv::Point a = px(b.x - b.half_width, b.y0), c = px(b.x + b.half_width, b.y1);
-    cv::rectangle(plot, cv::Rect(cv::Point(std::min(a.x, c.x), std::min(a.y, c.y)), cv::Point(std::max(a.x, c.x), std::max(a.y, c.y))),
+    cv::rectangle(plot,
+                  cv::Rect(cv::Point(std::min(a.x, c.x), std::min(a.y, c.y)),
+                           cv::Point(std::max(a.x, c.x), std::max(a.y, c.y))),
                   Bgr(b.colour), cv::FILLED);
   }
   for (const auto& s : in.series)
@@ -107,19 +114,21 @@ Image RenderPlot(const PlotInput& in) {
       cv::line(plot, px(s.x[i], s.y[i]), px(s.x[i + 1], s.y[i + 1]), Bgr(s.colour), s.thickness, cv::LINE_AA);
     }
   for (const auto& p : in.points)
-    if (std::isfinite(p.x) && std::isfinite(p.y)) cv::circle(plot, px(p.x, p.y), p.radius, Bgr(p.colour), cv::FILLED, cv::LINE_AA);
+    if (std::isfinite(p.x) && std::isfinite(p.y))
+      cv::circle(plot, px(p.x, p.y), p.radius, Bgr(p.colour), cv::FILLED, cv::LINE_AA);
   // Clear what spilled outside the axes, then frame them.
   canvas(cv::Rect(0, 0, canvas.cols, top)).setTo(cv::Scalar(255, 255, 255));
   canvas(cv::Rect(left + w + 1, 0, canvas.cols - left - w - 1, top + h + 1)).setTo(cv::Scalar(255, 255, 255));
   cv::rectangle(canvas, area, {0, 0, 0}, 1);
   cv::putText(canvas, in.title, {left, 22}, cv::FONT_HERSHEY_SIMPLEX, 0.6, {0, 0, 0}, 1, cv::LINE_AA);
   for (std::size_t i = 0; i < in.notes.size(); ++i)
-    cv::putText(canvas, in.notes[i], {left, 22 + 18 * static_cast<int>(i + 1)}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-                {60, 60, 60}, 1, cv::LINE_AA);
+    cv::putText(canvas, in.notes[i], {left, 22 + 18 * static_cast<int>(i + 1)}, cv::FONT_HERSHEY_SIMPLEX,
+                0.45, {60, 60, 60}, 1, cv::LINE_AA);
   cv::putText(canvas, in.x_label, {left + w / 2 - 4 * static_cast<int>(in.x_label.size()), top + h + 36},
               cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
   if (!in.y_label.empty()) {
-    cv::Mat label(20, 8 * static_cast<int>(in.y_label.size()) + 10, CV_8UC3, cv::Scalar(255, 255, 255)), rotated;
+    cv::Mat label(20, 8 * static_cast<int>(in.y_label.size()) + 10, CV_8UC3, cv::Scalar(255, 255, 255)),
+        rotated;
     cv::putText(label, in.y_label, {2, 15}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
     cv::rotate(label, rotated, cv::ROTATE_90_COUNTERCLOCKWISE);
     const int y = std::max(0, top + h / 2 - rotated.rows / 2);
@@ -129,13 +138,15 @@ Image RenderPlot(const PlotInput& in) {
   int y = top + h + bottom;
   for (const auto& e : in.legend) {
     cv::rectangle(canvas, cv::Rect(left, y - 10, 14, 14), Bgr(e.colour), cv::FILLED);
-    cv::putText(canvas, e.text, {left + 22, y + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1, cv::LINE_AA);
+    cv::putText(canvas, e.text, {left + 22, y + 2}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 0, 0}, 1,
+                cv::LINE_AA);
     y += 20;
   }
   cv::Mat rgb;
   cv::cvtColor(canvas, rgb, cv::COLOR_BGR2RGB);
   Image out(rgb.cols, rgb.rows);
-  for (int v = 0; v < rgb.rows; ++v) std::copy(rgb.ptr<std::uint8_t>(v), rgb.ptr<std::uint8_t>(v) + 3 * rgb.cols, out.pixel(0, v));
+  for (int v = 0; v < rgb.rows; ++v)
+    std::copy(rgb.ptr<std::uint8_t>(v), rgb.ptr<std::uint8_t>(v) + 3 * rgb.cols, out.pixel(0, v));
   return out;
 }
 

@@ -26,15 +26,16 @@ struct Similarity2 {
 
 struct AlignmentResult {
   Similarity2 transform;
-  PointTable aligned;       // the embedding in map coordinates
-  double rmse_m = 0.0;      // over all points
+  PointTable aligned;   // the embedding in map coordinates
+  double rmse_m = 0.0;  // over all points
   double median_error_m = 0.0;
-  double diameter_m = 0.0;  // bounding-box diagonal of the ground truth
+  double diameter_m = 0.0;       // bounding-box diagonal of the ground truth
   double rmse_normalised = 0.0;  // rmse_m / diameter_m
   std::string BriefReport() const;
 };
 
 // `embedding` and `truth` are n × 2 with matching rows.
-AlignmentResult AlignToMap(const PointTable& embedding, const PointTable& truth, const AlignmentOptions& options);
+AlignmentResult AlignToMap(const PointTable& embedding, const PointTable& truth,
+                           const AlignmentOptions& options);
 
 }  // namespace o4a::analysis

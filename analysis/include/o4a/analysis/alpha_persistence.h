@@ -14,8 +14,8 @@
 namespace o4a::analysis {
 
 struct PersistenceBar {
-  int dim = 0;          // 0 component, 1 hole
-  double birth = 0.0;   // alpha radius (the units of the points, not squared)
+  int dim = 0;         // 0 component, 1 hole
+  double birth = 0.0;  // alpha radius (the units of the points, not squared)
   double death = std::numeric_limits<double>::infinity();
   // For holes: the centre of the last triangle to fill it (a point inside the hole).
   double x = 0.0, y = 0.0;

@@ -34,11 +34,11 @@ using GeodesicFunction = std::function<double(int env, const Point2& a, const Po
 struct GraphAuditOptions {
   double closure_distance_m = 0.25;  // one action apart (DESIGN.md) ...
   double closure_angle_deg = 15.0;
-  double tolerance_m = 0.05;         // ... with a small tolerance
+  double tolerance_m = 0.05;  // ... with a small tolerance
   double tolerance_deg = 2.0;
   double near_miss_distance_m = 0.75;  // not a closure but this close: a near miss
   double near_miss_angle_deg = 45.0;
-  double wormhole_geodesic_m = 1.0;    // spurious and farther than this along the free space
+  double wormhole_geodesic_m = 1.0;  // spurious and farther than this along the free space
   int distortion_sources = 32;
   int distortion_pairs_per_source = 256;
   int worst_listed = 20;
@@ -57,10 +57,10 @@ struct AuditedEdge {
   EdgeClass cls = EdgeClass::kChain;
   float weight = 0.0f;
   std::int8_t action = -1;
-  double distance_m = 0.0;     // between the GT positions (inf across environments)
+  double distance_m = 0.0;  // between the GT positions (inf across environments)
   double angle_deg = 0.0;
-  double geodesic_m = 0.0;     // true geodesic (or the straight line without a map); for wormholes
-                               // beyond the listed ones only a lower bound (> wormhole_geodesic_m)
+  double geodesic_m = 0.0;  // true geodesic (or the straight line without a map); for wormholes
+                            // beyond the listed ones only a lower bound (> wormhole_geodesic_m)
 };
 
 struct DistortionPair {
@@ -89,15 +89,15 @@ struct GraphAudit {
   double spearman_without_false_edges = 0.0;
   double fit_slope = 0.0, fit_intercept = 0.0, fit_rms = 0.0;
   std::vector<DistortionPair> distortion_sample;  // every pair the numbers above are over, as sampled
-  std::vector<DistortionPair> worst_pairs;   // largest |residual| first
-  std::vector<AuditedEdge> worst_edges;      // wormholes then spurious, farthest first
-  std::vector<AuditedEdge> edges;            // every edge, in graph order
+  std::vector<DistortionPair> worst_pairs;        // largest |residual| first
+  std::vector<AuditedEdge> worst_edges;           // wormholes then spurious, farthest first
+  std::vector<AuditedEdge> edges;                 // every edge, in graph order
   std::string BriefReport() const;
 };
 
 // InputError when the truth does not cover the graph's nodes or holds NaN.
-GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth, const GeodesicFunction& geodesic,
-                      const GraphAuditOptions& options);
+GraphAudit AuditGraph(const ConnectivityGraph& graph, const NodeTruth& truth,
+                      const GeodesicFunction& geodesic, const GraphAuditOptions& options);
 
 // Strongly connected components (Tarjan, iterative): label per node.
 std::vector<std::int32_t> StrongComponents(const ConnectivityGraph& graph, std::int32_t* count);

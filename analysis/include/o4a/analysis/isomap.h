@@ -14,23 +14,23 @@
 namespace o4a::analysis {
 
 struct IsomapOptions {
-  int k = 10;                 // neighbours of the kNN graph (points input only)
-  int dims = 2;               // output dimensions
-  int landmarks = -1;         // -1: automatic (all points up to full_isomap_max, else auto_landmarks); 0: all
+  int k = 10;          // neighbours of the kNN graph (points input only)
+  int dims = 2;        // output dimensions
+  int landmarks = -1;  // -1: automatic (all points up to full_isomap_max, else auto_landmarks); 0: all
   int full_isomap_max = 4000;
   int auto_landmarks = 1000;
-  std::uint64_t seed = 1;     // landmark choice
-  int threads = 0;            // 0: all cores
+  std::uint64_t seed = 1;  // landmark choice
+  int threads = 0;         // 0: all cores
   bool IsValid(std::string* why) const;
 };
 
 struct IsomapResult {
-  PointTable embedding;              // one row per embedded node
-  std::vector<std::int32_t> nodes;   // input index of each embedded row (largest component)
-  std::vector<double> eigenvalues;   // of the MDS kernel, largest first
-  std::int32_t components = 0;       // of the neighbourhood graph
-  std::int64_t dropped = 0;          // nodes outside the largest component
-  int landmarks_used = 0;            // == nodes.size() for full Isomap
+  PointTable embedding;             // one row per embedded node
+  std::vector<std::int32_t> nodes;  // input index of each embedded row (largest component)
+  std::vector<double> eigenvalues;  // of the MDS kernel, largest first
+  std::int32_t components = 0;      // of the neighbourhood graph
+  std::int64_t dropped = 0;         // nodes outside the largest component
+  int landmarks_used = 0;           // == nodes.size() for full Isomap
   double seconds = 0.0;
   std::string BriefReport() const;
 };

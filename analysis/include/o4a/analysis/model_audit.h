@@ -62,8 +62,9 @@ struct ModelAudit {
 // `x`: the embeddings of `frames` consecutive dataset frames, `dim` floats each; `actions` and
 // `poses` per frame (kNoAction at a trajectory's end). `true_geodesic(a, b)`: the map's
 // geodesic distance, +inf when unreachable.
-ModelAudit AuditModel(const LearnedHeads& heads, const std::vector<float>& x, const std::vector<std::int8_t>& actions,
-                      const std::vector<Pose2>& poses, const std::function<double(Point2, Point2)>& true_geodesic,
+ModelAudit AuditModel(const LearnedHeads& heads, const std::vector<float>& x,
+                      const std::vector<std::int8_t>& actions, const std::vector<Pose2>& poses,
+                      const std::function<double(Point2, Point2)>& true_geodesic,
                       const ModelAuditOptions& options);
 
 }  // namespace o4a::analysis

@@ -8,8 +8,8 @@
 namespace o4a::analysis {
 
 struct PcaResult {
-  PointTable projected;                  // rows × components
-  std::vector<double> explained_ratio;   // variance share of each component
+  PointTable projected;                 // rows × components
+  std::vector<double> explained_ratio;  // variance share of each component
 };
 
 PcaResult Pca(const PointTable& points, int components);

@@ -11,10 +11,10 @@
 namespace o4a::analysis {
 
 struct StressOptions {
-  int landmarks = 64;            // geodesic rows sampled for long-range pairs
-  int pairs_per_node = 8;        // long-range pairs per node (to random landmarks)
-  double robust_scale = 0.1;     // Cauchy loss knee, as a fraction of the median d_ij
-  double weight_power = 1.0;     // w_ij = d_ij^-power (1: Sammon-like, local pairs weigh more)
+  int landmarks = 64;         // geodesic rows sampled for long-range pairs
+  int pairs_per_node = 8;     // long-range pairs per node (to random landmarks)
+  double robust_scale = 0.1;  // Cauchy loss knee, as a fraction of the median d_ij
+  double weight_power = 1.0;  // w_ij = d_ij^-power (1: Sammon-like, local pairs weigh more)
   int max_iterations = 30;
   std::uint64_t seed = 1;
   int threads = 0;
@@ -22,7 +22,7 @@ struct StressOptions {
 };
 
 struct StressSummary {
-  double initial_stress = 0.0;   // normalised: sqrt(Σ w (‖y_i−y_j‖−d)² / Σ w d²)
+  double initial_stress = 0.0;  // normalised: sqrt(Σ w (‖y_i−y_j‖−d)² / Σ w d²)
   double final_stress = 0.0;
   std::int64_t pairs = 0;
   int iterations = 0;

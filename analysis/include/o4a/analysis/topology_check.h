@@ -27,7 +27,8 @@ struct MapHoles {
 };
 
 // `free` is 1 where the agent can be (the navigable space), per cell of `geometry`.
-MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry& geometry, double min_hole_area_m2);
+MapHoles FindMapHoles(const std::vector<std::uint8_t>& free, const GridGeometry& geometry,
+                      double min_hole_area_m2);
 
 struct TopologyCheckOptions {
   double min_persistence_fraction = 0.03;  // significant hole: persistence ≥ this × map diameter
@@ -35,7 +36,7 @@ struct TopologyCheckOptions {
   // one scale, Betti numbers are also given at alpha = max(scale_factor × median NN spacing,
   // the radius where 95 % of the points are connected, the latest birth of a significant hole).
   double scale_factor = 3.0;
-  double match_radius_m = 1.0;             // a hole centre this close to an obstacle matches it
+  double match_radius_m = 1.0;  // a hole centre this close to an obstacle matches it
   bool IsValid(std::string* why) const;
 };
 
@@ -49,13 +50,13 @@ struct HoleMatch {
 struct TopologyCheck {
   int expected_b0 = 1;
   int expected_b1 = 0;
-  double min_persistence = 0.0;    // the significance threshold used (alpha radius, metres)
-  int found_b0 = 0;                // significant components (the essential one included)
-  int found_b1 = 0;                // significant holes
-  double alpha_scale = 0.0;        // one scale to read the shape at ...
+  double min_persistence = 0.0;          // the significance threshold used (alpha radius, metres)
+  int found_b0 = 0;                      // significant components (the essential one included)
+  int found_b1 = 0;                      // significant holes
+  double alpha_scale = 0.0;              // one scale to read the shape at ...
   int b0_at_scale = 0, b1_at_scale = 0;  // ... and all bars alive there
-  std::vector<HoleMatch> holes;    // significant holes, longest first
-  int matched_obstacles = 0;       // distinct map holes matched
+  std::vector<HoleMatch> holes;          // significant holes, longest first
+  int matched_obstacles = 0;             // distinct map holes matched
   bool pass = false;
   std::string BriefReport() const;
 };

@@ -37,8 +37,7 @@ class Config {
   long long GetInt(const std::string& key, long long fallback) const;
   bool GetBool(const std::string& key, bool fallback) const;
   std::string GetString(const std::string& key, const std::string& fallback) const;
-  std::vector<double> GetDoubleList(const std::string& key,
-                                    const std::vector<double>& fallback) const;
+  std::vector<double> GetDoubleList(const std::string& key, const std::vector<double>& fallback) const;
 
   std::string ToYaml() const;
   const std::string& source() const { return source_; }

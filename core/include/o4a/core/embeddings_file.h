@@ -9,9 +9,9 @@ namespace o4a {
 struct Embeddings {
   std::int64_t num = 0;
   std::int64_t dim = 0;
-  std::vector<float> values;                 // num × dim, row-major
+  std::vector<float> values;  // num × dim, row-major
   std::vector<std::string> env_names;
-  std::vector<std::int64_t> env_offsets;     // first row of each environment, plus num at the end
+  std::vector<std::int64_t> env_offsets;  // first row of each environment, plus num at the end
   const float* row(std::int64_t i) const { return values.data() + i * dim; }
 };
 

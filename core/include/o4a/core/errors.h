@@ -20,14 +20,13 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
-[[noreturn]] void AssertionFailed(const char* expr, const char* file, int line,
-                                  const std::string& message);
+[[noreturn]] void AssertionFailed(const char* expr, const char* file, int line, const std::string& message);
 
 }  // namespace o4a
 
 // Programmer-error check that stays on in Release builds: these guard invariants
 // whose violation would otherwise corrupt results silently.
-#define O4A_CHECK(cond, msg)                                          \
-  do {                                                                \
+#define O4A_CHECK(cond, msg)                                               \
+  do {                                                                     \
     if (!(cond)) ::o4a::AssertionFailed(#cond, __FILE__, __LINE__, (msg)); \
   } while (0)

@@ -18,10 +18,10 @@ ComponentLabels LabelComponents(const std::vector<std::uint8_t>& mask, int width
                                 int connectivity);
 
 struct GridTopology {
-  int b0 = 0;                              // components of the free space
-  int b1 = 0;                              // holes with at least min_hole_cells cells
-  std::vector<std::int64_t> hole_cells;    // size of each counted hole, largest first
-  int small_holes = 0;                     // holes below the minimum (speckle)
+  int b0 = 0;                            // components of the free space
+  int b1 = 0;                            // holes with at least min_hole_cells cells
+  std::vector<std::int64_t> hole_cells;  // size of each counted hole, largest first
+  int small_holes = 0;                   // holes below the minimum (speckle)
 };
 
 GridTopology ComputeGridTopology(const std::vector<std::uint8_t>& free, int width, int height,

@@ -36,8 +36,7 @@ class H5File {
   void Write(const std::string& dataset, const std::vector<std::int64_t>& dims, const T* data,
              const WriteOptions& options);
   template <typename T>
-  void Write(const std::string& dataset, const std::vector<std::int64_t>& dims,
-             const std::vector<T>& data) {
+  void Write(const std::string& dataset, const std::vector<std::int64_t>& dims, const std::vector<T>& data) {
     Write(dataset, dims, data.data(), WriteOptions{});
   }
   // Reads a whole dataset, checking its element type class and rank.
@@ -59,8 +58,8 @@ class H5File {
 
    private:
     friend class H5File;
-    Appender(std::string file, std::string name, std::int64_t id,
-             std::vector<std::int64_t> row_dims, int type_code);
+    Appender(std::string file, std::string name, std::int64_t id, std::vector<std::int64_t> row_dims,
+             int type_code);
     std::string file_, name_;
     std::int64_t id_ = -1;
     std::vector<std::int64_t> row_dims_;

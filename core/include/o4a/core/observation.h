@@ -14,9 +14,7 @@ struct Image {
   Image() = default;
   Image(int w, int h) : width(w), height(h), rgb(static_cast<size_t>(w) * h * 3, 0) {}
   std::uint8_t* pixel(int u, int v) { return &rgb[(static_cast<size_t>(v) * width + u) * 3]; }
-  const std::uint8_t* pixel(int u, int v) const {
-    return &rgb[(static_cast<size_t>(v) * width + u) * 3];
-  }
+  const std::uint8_t* pixel(int u, int v) const { return &rgb[(static_cast<size_t>(v) * width + u) * 3]; }
 };
 
 // Planar scan in the robot frame: beam k points at angle_min + k * angle_increment

@@ -10,8 +10,7 @@
 namespace o4a {
 
 // Called with (done, total, extra text such as a running loss). Returns false to cancel.
-using ProgressCallback = std::function<bool(std::int64_t done, std::int64_t total,
-                                            const std::string& extra)>;
+using ProgressCallback = std::function<bool(std::int64_t done, std::int64_t total, const std::string& extra)>;
 
 // A single-line bar on a terminal ("\r" updates, ≤ 10 per second); on a pipe or a log
 // file, one plain line every few seconds so CI logs stay readable.

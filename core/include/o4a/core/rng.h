@@ -16,10 +16,10 @@ class Rng {
   Rng Derive(std::uint64_t stream) const;
 
   std::uint64_t NextU64();
-  double Uniform();                          // [0, 1)
-  double Uniform(double lo, double hi);      // [lo, hi)
-  std::uint64_t UniformInt(std::uint64_t n); // [0, n), n > 0
-  double Normal();                           // standard normal
+  double Uniform();                           // [0, 1)
+  double Uniform(double lo, double hi);       // [lo, hi)
+  std::uint64_t UniformInt(std::uint64_t n);  // [0, n), n > 0
+  double Normal();                            // standard normal
   bool Bernoulli(double p) { return Uniform() < p; }
   std::uint64_t seed() const { return seed_; }
   // The full generator state, for checkpoints that must resume bit-exactly.

@@ -15,8 +15,8 @@ constexpr int kBundleFormatVersion = 1;
 struct BundleInfo {
   ModelOptions model;
   std::vector<std::string> environments;  // in dataset order
-  bool has_local = false;                  // backbone + ik
-  bool ik_refined = false;                 // f† refined on cached embeddings (train ik)
+  bool has_local = false;                 // backbone + ik
+  bool ik_refined = false;                // f† refined on cached embeddings (train ik)
   bool has_fk = false;
   std::vector<std::string> geodesic_envs;
   // Median d_h between consecutive training frames: one action in latent units (Eq. 2 aims

@@ -25,19 +25,19 @@ double MedianStepDistance(const Embeddings& embeddings, const DatasetReader& dat
 
 struct GraphBuildSummary {
   std::string candidates;
-  double radius = 0.0;             // latent radius used by the radius mode
-  std::int64_t pairs_scored = 0;   // pairs f† was evaluated on
-  bool bfloat16 = false;           // scored in bfloat16 (graph.scoring) …
-  std::int64_t pairs_rescored = 0; // … with these near ties again in float32
+  double radius = 0.0;              // latent radius used by the radius mode
+  std::int64_t pairs_scored = 0;    // pairs f† was evaluated on
+  bool bfloat16 = false;            // scored in bfloat16 (graph.scoring) …
+  std::int64_t pairs_rescored = 0;  // … with these near ties again in float32
   std::int64_t chain_edges = 0;
-  std::int64_t closure_edges = 0;  // E_p minus the chain
-  bool odometry_checked = false;              // graph.odometry_check_m > 0
-  std::int64_t inconsistent_closures = 0;     // f†'s closures left out: against the odometry
-  std::int64_t unregistered_left_out = 0;     // … between trajectories that did not register
-  std::int64_t unregistered_kept = 0;         // … the same, kept unchecked (graph.keep_unregistered)
+  std::int64_t closure_edges = 0;          // E_p minus the chain
+  bool odometry_checked = false;           // graph.odometry_check_m > 0
+  std::int64_t inconsistent_closures = 0;  // f†'s closures left out: against the odometry
+  std::int64_t unregistered_left_out = 0;  // … between trajectories that did not register
+  std::int64_t unregistered_kept = 0;      // … the same, kept unchecked (graph.keep_unregistered)
   std::int64_t registered_trajectory_pairs = 0;
   std::int64_t cycle_inconsistent_pairs = 0;  // registrations graph.cycle_check dropped
-  int components = 0;              // weakly connected
+  int components = 0;                         // weakly connected
   double seconds = 0.0;
   std::string BriefReport() const;
 };

@@ -38,8 +38,9 @@ class Models {
   enum class Precision { kFloat32, kBFloat16 };
   int ik_hidden() const;
   void InverseKinematicsHalves(const float* x, int count, float* a, float* b) const;
-  void InverseKinematicsLogitsFromHalves(const float* a, const float* b, const std::int32_t* i, const std::int32_t* j,
-                                         int count, float* logits, Precision precision = Precision::kFloat32) const;
+  void InverseKinematicsLogitsFromHalves(const float* a, const float* b, const std::int32_t* i,
+                                         const std::int32_t* j, int count, float* logits,
+                                         Precision precision = Precision::kFloat32) const;
   // f: predicted embedding after action a (0..3) from x.
   void ForwardKinematics(const float* x, const std::int8_t* actions, int count, float* out) const;
   // p+ of one environment for pairs (xs[k], xt[k]); non-negative.

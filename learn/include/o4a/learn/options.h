@@ -12,12 +12,16 @@ namespace o4a::learn {
 
 // The choices of string-valued config keys; Name() gives the word a config writes, and
 // FromConfig rejects any other word, naming the key and the words it takes.
-enum class Encoder { kSmall, kResNet18 };               // model.encoder: small | resnet18
-enum class LrSchedule { kConstant, kCosine };           // train_local.lr_schedule: constant | cosine
-enum class Precision { kAuto, kFloat32, kBFloat16 };    // graph.scoring, train_geodesic.precision: auto | float32 | bfloat16
-enum class FkEdges { kGraph, kChain };                  // train_fk.edges: graph | chain
-enum class GraphCandidates { kRadius, kExhaustive };    // graph.candidates: radius | exhaustive
-enum class EdgeWeights { kLatent, kMetric };            // graph.weights: latent | metric
+enum class Encoder { kSmall, kResNet18 };      // model.encoder: small | resnet18
+enum class LrSchedule { kConstant, kCosine };  // train_local.lr_schedule: constant | cosine
+enum class Precision {
+  kAuto,
+  kFloat32,
+  kBFloat16
+};                                      // graph.scoring, train_geodesic.precision: auto | float32 | bfloat16
+enum class FkEdges { kGraph, kChain };  // train_fk.edges: graph | chain
+enum class GraphCandidates { kRadius, kExhaustive };  // graph.candidates: radius | exhaustive
+enum class EdgeWeights { kLatent, kMetric };          // graph.weights: latent | metric
 const char* Name(Encoder e);
 const char* Name(LrSchedule s);
 const char* Name(Precision p);
@@ -51,8 +55,8 @@ struct LocalTrainOptions {
   // constant (the paper) or cosine: from learning_rate down to 0 over the run, which gets
   // more out of a short CPU budget.
   LrSchedule lr_schedule = LrSchedule::kConstant;
-  double margin_pos = 1.0;      // m+ (paper §IV-A)
-  double margin_neg = 10.0;     // m- (paper §IV-A)
+  double margin_pos = 1.0;   // m+ (paper §IV-A)
+  double margin_neg = 10.0;  // m- (paper §IV-A)
   double ce_weight = 1.0;
   // Consecutive pairs come from runs of this many consecutive frames of one trajectory, so a
   // frame through h serves two pairs (and the hard pairs inside the run): L - 1 pairs cost L
@@ -65,8 +69,8 @@ struct LocalTrainOptions {
   // d_h follows the motion, which the stop rule and the attractor read.
   double rank_weight = 0.0;
   double rank_margin = 0.5;
-  double stop_fraction = 0.125;          // (x, x') STOP pairs per anchor
-  double hard_negative_fraction = 0.5;   // same-trajectory pairs a few steps apart, for f†
+  double stop_fraction = 0.125;         // (x, x') STOP pairs per anchor
+  double hard_negative_fraction = 0.5;  // same-trajectory pairs a few steps apart, for f†
   int hard_negative_min_offset = 2;
   int hard_negative_max_offset = 8;
   // Mined revisits (o4a's addition; 0 = the paper): every mine_every steps all frames are
@@ -77,20 +81,20 @@ struct LocalTrainOptions {
   // label.
   double revisit_fraction = 0.0;
   double revisit_far_m = 1.0;
-  double revisit_label_weight = 1.0;     // their weight in f†'s cross-entropy (0: they train h only)
+  double revisit_label_weight = 1.0;  // their weight in f†'s cross-entropy (0: they train h only)
   int mine_every = 900;
-  double revisit_radius = 3.25;          // FromConfig: train_local.revisit_radius, when <= 0 train_ik's
-  double label_tolerance_m = 0.1;        // FromConfig: train_ik's
+  double revisit_radius = 3.25;    // FromConfig: train_local.revisit_radius, when <= 0 train_ik's
+  double label_tolerance_m = 0.1;  // FromConfig: train_ik's
   double label_tolerance_deg = 5.0;
   // Each mining also registers the trajectories through f†'s closures (see IkRefineOptions'
   // registered pairs) and adds the cross-trajectory pairs within revisit_radius that the
   // registration puts more than registered_far_m apart, pushed beyond m- as far look-alikes.
   bool mine_registered = false;
-  double registered_far_m = 0.75;        // FromConfig: train_ik's
-  int registration_support = 20;         // FromConfig: train_ik's
+  double registered_far_m = 0.75;         // FromConfig: train_ik's
+  int registration_support = 20;          // FromConfig: train_ik's
   bool registration_cycle_check = false;  // FromConfig: train_ik's
-  bool augment = true;                   // brightness/contrast, noise, small shifts
-  double validation_fraction = 0.05;     // every k-th trajectory is held out
+  bool augment = true;                    // brightness/contrast, noise, small shifts
+  double validation_fraction = 0.05;      // every k-th trajectory is held out
   int checkpoint_every = 200;
   int log_every = 10;
   std::uint64_t seed = 0;
@@ -115,13 +119,13 @@ struct IkRefineOptions {
   // revisit_radius (the pairs the graph builder will score), labelled by dead reckoning over
   // the actions between them: places seen twice, and look-alike places, with their true label.
   double revisit_fraction = 0.0;
-  double revisit_radius = 0.0;        // <= 0: the graph's candidate radius
+  double revisit_radius = 0.0;  // <= 0: the graph's candidate radius
   // Registered pairs: pairs of two trajectories within revisit_radius that the registration of
   // the trajectories through f†'s own closures (learn/src/registration.h) puts more than
   // registered_far_m apart — look-alike places across trajectories — as NOT_CONNECTED.
   double registered_fraction = 0.0;
   double registered_far_m = 0.75;
-  int registration_support = 20;      // closures that must agree to register two trajectories
+  int registration_support = 20;  // closures that must agree to register two trajectories
   // Drop the registrations the trajectories registered to both sides contradict, as graph.cycle_check
   // does for the graph's: a wrong registration labels the true closures it shifts NOT_CONNECTED.
   bool registration_cycle_check = false;
@@ -140,7 +144,7 @@ struct IkRefineOptions {
 
 struct FkTrainOptions {
   int steps = 2000;
-  int batch_size = 512;           // paper §IV-A
+  int batch_size = 512;  // paper §IV-A
   double learning_rate = 5e-4;
   // graph: every edge with the action f† names (the paper's co-training); chain: the chain
   // edges with their recorded actions only — no f† label, none of the closures' wrong ones.
@@ -184,7 +188,8 @@ struct GeodesicTrainOptions {
 };
 
 struct GraphBuildOptions {
-  GraphCandidates candidates = GraphCandidates::kRadius;  // radius (k-d tree) or exhaustive (all ordered pairs)
+  GraphCandidates candidates =
+      GraphCandidates::kRadius;  // radius (k-d tree) or exhaustive (all ordered pairs)
   // Latent radius for candidate pairs; <= 0 means m+ + (m- − m+) / 4 (see docs/LEARNING.md).
   double radius = 0.0;
   int batch_pairs = 65536;

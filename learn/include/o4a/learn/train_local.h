@@ -13,7 +13,7 @@
 namespace o4a::learn {
 
 struct LocalTrainSummary : TrainingRun {
-  bool already_finished = false; // resumed at its last step: bundle.yaml and the modules left untouched
+  bool already_finished = false;  // resumed at its last step: bundle.yaml and the modules left untouched
   // On held-out trajectories (never trained on):
   double val_action_accuracy = 0.0;    // f† picks the recorded action for consecutive frames
   double val_connected_recall = 0.0;   // consecutive frames not called NOT_CONNECTED
@@ -32,8 +32,8 @@ struct LocalTrainSummary : TrainingRun {
 
 // Writes backbone.pt, ik.pt and bundle.yaml into `bundle_dir`, the loss log to
 // logs/local.csv and checkpoints to checkpoints/local.pt. Resuming a finished run writes nothing.
-LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& model, const LocalTrainOptions& options,
-                             const std::string& bundle_dir, const std::string& config_yaml, bool resume,
-                             const ProgressCallback& progress);
+LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& model,
+                             const LocalTrainOptions& options, const std::string& bundle_dir,
+                             const std::string& config_yaml, bool resume, const ProgressCallback& progress);
 
 }  // namespace o4a::learn

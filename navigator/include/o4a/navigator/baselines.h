@@ -34,11 +34,12 @@ class RandomPolicy : public Policy {
 };
 
 struct GraphPolicyOptions {
-  bool weighted = false;       // false: SPTM (hop counts); true: ViNG (d_h weights)
+  bool weighted = false;  // false: SPTM (hop counts); true: ViNG (d_h weights)
   // The paper's ViNG (§IV-B: "an oracle Habitat controller"): the true shortest path walks to the
   // waypoint node's true position instead of f†'s motion; needs PlanGraph::node_positions.
   bool oracle_controller = false;
-  int waypoint_hops = 3;       // steer to the furthest node within this many hops along the plan f† calls reachable
+  int waypoint_hops =
+      3;  // steer to the furthest node within this many hops along the plan f† calls reachable
   double stop_probability = 0.5;  // STOP when f†(x, x_g) says "connected" with this probability
   // A node counts as reachable (localised to, steered to) when f† says "connected" this surely;
   // with none reachable the agent is lost and moves at random.
@@ -50,7 +51,7 @@ struct GraphPolicyOptions {
 // graph turned around (plans *to* a goal node are one Dijkstra on it), built once.
 struct PlanGraph {
   std::shared_ptr<const ConnectivityGraph> graph;
-  std::vector<float> nodes;             // num_nodes × dim embeddings
+  std::vector<float> nodes;  // num_nodes × dim embeddings
   int dim = 0;
   std::vector<float> squared_norms;     // ‖node‖², for the nearest-node searches
   ConnectivityGraph reversed_hops;      // SPTM: unit weights
@@ -62,8 +63,9 @@ struct PlanGraph {
   std::vector<std::int32_t> NearestNodesOfEach(const float* xs, int count, int k) const;
 };
 // InputError when the embeddings (or the positions, when given) do not match the graph or the graph is empty.
-std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph, std::vector<float> nodes,
-                                               int dim, std::vector<Point2> node_positions = {});
+std::shared_ptr<const PlanGraph> MakePlanGraph(std::shared_ptr<const ConnectivityGraph> graph,
+                                               std::vector<float> nodes, int dim,
+                                               std::vector<Point2> node_positions = {});
 
 // Follows the true shortest path: turns towards the path's next corner and walks when facing
 // it; when the laser says the quantised heading would clip a corner, turns to the free heading
@@ -119,8 +121,9 @@ class OraclePolicy : public Policy {
 class GraphPolicy : public Policy {
  public:
   // `controller`: the oracle controller's step sizes (its collision box is `collision`).
-  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan, GraphPolicyOptions options,
-              CollisionChecker::Options collision = {}, OraclePolicy::Options controller = {});
+  GraphPolicy(std::shared_ptr<const LatentModel> model, std::shared_ptr<const PlanGraph> plan,
+              GraphPolicyOptions options, CollisionChecker::Options collision = {},
+              OraclePolicy::Options controller = {});
   std::string name() const override {
     return std::string(options_.weighted ? "ving" : "sptm") + (options_.oracle_controller ? "_oracle" : "");
   }
@@ -131,8 +134,8 @@ class GraphPolicy : public Policy {
  private:
   // `keep`: walk on to the current waypoint (u is it); else choose one along the plan from node u.
   Decision OracleWaypointStep(const Observation& observation, std::int32_t u, bool keep);
-  bool WalkingToWaypoint() const;        // the oracle controller's waypoint: kept, not reached yet
-  bool NearNode(std::int32_t v) const;   // the agent within a step of node v (the ground truth)
+  bool WalkingToWaypoint() const;       // the oracle controller's waypoint: kept, not reached yet
+  bool NearNode(std::int32_t v) const;  // the agent within a step of node v (the ground truth)
 
   std::shared_ptr<const LatentModel> model_;
   std::shared_ptr<const PlanGraph> plan_;
@@ -141,7 +144,7 @@ class GraphPolicy : public Policy {
   Embedding goal_;
   std::vector<float> to_goal_;  // plan cost from every node to the goal's node
   Rng rng_{7};
-  OraclePolicy controller_;     // the oracle controller's walk (unused with f† steering)
+  OraclePolicy controller_;  // the oracle controller's walk (unused with f† steering)
   EpisodeContext context_;
   std::int32_t waypoint_ = -1;  // the oracle controller's node, kept until reached
   int waypoint_steps_ = 0;      // decisions spent walking to it

@@ -19,8 +19,8 @@ struct CalibrationOptions {
 };
 
 struct CalibrationResult {
-  std::vector<double> best;       // per parameter
-  double best_value = 0;          // the objective there
+  std::vector<double> best;  // per parameter
+  double best_value = 0;     // the objective there
   int evaluations = 0;
   std::vector<std::vector<double>> tried;  // every evaluated point, in order
   std::vector<double> values;

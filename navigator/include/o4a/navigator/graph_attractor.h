@@ -33,13 +33,16 @@ class GraphAttractorModel : public LatentModel {
   GraphAttractorModel(std::shared_ptr<const LatentModel> base, std::shared_ptr<const AttractorGraph> graph);
   int dim() const override { return base_->dim(); }
   Embedding Embed(const Image& front, const Image& back) const override { return base_->Embed(front, back); }
-  void Forward(const Embedding& x, const std::vector<std::int8_t>& actions, std::vector<float>* out) const override {
+  void Forward(const Embedding& x, const std::vector<std::int8_t>& actions,
+               std::vector<float>* out) const override {
     base_->Forward(x, actions, out);
   }
   // The mean d_G(node, nearest node of the goal) over the nearest nodes of x_k; nodes that
   // cannot reach the goal's node count twice the largest finite d_G, plus one.
   void Attractor(const float* xs, int count, const Embedding& goal, float* out) const override;
-  std::vector<float> IkLogits(const Embedding& x, const Embedding& y) const override { return base_->IkLogits(x, y); }
+  std::vector<float> IkLogits(const Embedding& x, const Embedding& y) const override {
+    return base_->IkLogits(x, y);
+  }
   double StepDistance() const override { return base_->StepDistance(); }
 
  private:

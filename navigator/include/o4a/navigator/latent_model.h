@@ -23,7 +23,8 @@ class LatentModel {
   virtual int dim() const = 0;
   virtual Embedding Embed(const Image& front, const Image& back) const = 0;
   // f(x, a) for each action of `actions` (Action ids), written row after row into `out`.
-  virtual void Forward(const Embedding& x, const std::vector<std::int8_t>& actions, std::vector<float>* out) const = 0;
+  virtual void Forward(const Embedding& x, const std::vector<std::int8_t>& actions,
+                       std::vector<float>* out) const = 0;
   // p+(x_k, goal) for `count` rows of `xs`.
   virtual void Attractor(const float* xs, int count, const Embedding& goal, float* out) const = 0;
   // f† logits (NOT_CONNECTED, STOP, FORWARD, LEFT, RIGHT) of the pair (x, y).
@@ -34,6 +35,7 @@ class LatentModel {
 
 // The bundle's models for one environment's geodesic regressor. InputError when the bundle
 // has no forward kinematics or no p+ for `env` (use a bundle trained on that map).
-std::unique_ptr<LatentModel> MakeModelsLatent(std::shared_ptr<const learn::Models> models, const std::string& env);
+std::unique_ptr<LatentModel> MakeModelsLatent(std::shared_ptr<const learn::Models> models,
+                                              const std::string& env);
 
 }  // namespace o4a::nav

@@ -17,22 +17,22 @@ struct EpisodeMetrics {
   double soft_spl = 0;  // max(0, 1 − dtg / d0) · d0 / max(d0, path length)
   double dtg = 0;       // final geodesic distance to the goal
   double collisions = 0;
-  double cft = 0;       // 1 when no step collided
+  double cft = 0;  // 1 when no step collided
   // How the episode ended, for the diagnosis: success and these four sum to 1.
-  double stop_near = 0;    // STOP within twice the success distance: a near miss of the stop rule
-  double stop_far = 0;     // STOP further from the goal: a look-alike of the goal view
-  double missed_stop = 0;  // out of steps after passing within the success distance
-  double lost = 0;         // out of steps, never within it: thrashing, walled in or wandering
-  double turn_share = 0;   // LEFT and RIGHT among the decisions
+  double stop_near = 0;             // STOP within twice the success distance: a near miss of the stop rule
+  double stop_far = 0;              // STOP further from the goal: a look-alike of the goal view
+  double missed_stop = 0;           // out of steps after passing within the success distance
+  double lost = 0;                  // out of steps, never within it: thrashing, walled in or wandering
+  double turn_share = 0;            // LEFT and RIGHT among the decisions
   double forward_masked_share = 0;  // FORWARD masked by the scan among the scored decisions (NaN: none)
 };
 
 struct EpisodeOutcome {
-  double start_geodesic = 0;   // d0
-  double path_length = 0;      // metres actually travelled
-  double final_geodesic = 0;   // at the end of the episode
-  double min_geodesic = 0;     // over every visited pose
-  bool stopped = false;        // the agent called STOP (vs ran out of steps)
+  double start_geodesic = 0;  // d0
+  double path_length = 0;     // metres actually travelled
+  double final_geodesic = 0;  // at the end of the episode
+  double min_geodesic = 0;    // over every visited pose
+  bool stopped = false;       // the agent called STOP (vs ran out of steps)
   int collisions = 0;
   int decisions = 0;         // actions taken, the final STOP included
   int turns = 0;             // of them LEFT or RIGHT

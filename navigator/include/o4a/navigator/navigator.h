@@ -23,15 +23,16 @@ namespace o4a::nav {
 enum class DistanceUnit { kMargin, kStep };
 
 struct NavigatorOptions {
-  int buffer_size = 500;          // |B| (paper §IV-A)
-  double repulsor_radius = 2.5;   // m_r (paper §IV-A)
-  double stop_threshold = 3.5;    // STOP when d_h(x, x_g) < thresh (paper §IV-A)
+  int buffer_size = 500;         // |B| (paper §IV-A)
+  double repulsor_radius = 2.5;  // m_r (paper §IV-A)
+  double stop_threshold = 3.5;   // STOP when d_h(x, x_g) < thresh (paper §IV-A)
   // The unit of m_r and thresh: margin takes them as d_h (the paper, whose h puts one action
   // at m+); step as multiples of the model's step distance over m+, which is the same for a
   // converged h and follows the scale an h trained briefly actually learned.
   DistanceUnit distance_unit = DistanceUnit::kMargin;
-  double margin_pos = 1.0;        // m+ the bundle was trained with (train_local.margin_pos)
-  bool buffer_predicted = false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
+  double margin_pos = 1.0;  // m+ the bundle was trained with (train_local.margin_pos)
+  bool buffer_predicted =
+      false;  // B holds the chosen f(x, a) (authors' code) instead of visited x (Algorithm 1)
   bool stop_on_ik_connected = false;  // also STOP when f† says (x, x_g) is connected (authors' code)
   // Also STOP within thresh of the goal seen the other way round: its two views swapped between
   // the cameras, embedded by Reset (o4a's addition; success asks for the place, not the heading).
@@ -42,9 +43,9 @@ struct NavigatorOptions {
   double stop_descent_margin = 0.25;
   double attractor_weight = 1.0;
   double repulsor_weight = 1.0;
-  bool attractor = true;          // off: the "without p+" ablation
-  bool repulsor = true;           // off: the "without p−" ablation
-  int blocked_after = 24;         // FORWARD blocked this many decisions in a row (a full turn): kBlocked
+  bool attractor = true;   // off: the "without p+" ablation
+  bool repulsor = true;    // off: the "without p−" ablation
+  int blocked_after = 24;  // FORWARD blocked this many decisions in a row (a full turn): kBlocked
   CollisionChecker::Options collision;
   bool IsValid(std::string* why) const;
   // What m_r and thresh are multiplied by for a model whose one action is `step_distance`
@@ -84,7 +85,7 @@ class Navigator : public Policy {
   double stop_threshold() const { return stop_threshold_; }
 
  private:
-  void Remember(const Embedding& x);  // push to B, dropping the oldest beyond |B|
+  void Remember(const Embedding& x);          // push to B, dropping the oldest beyond |B|
   double GoalDistance(const float* x) const;  // d_h to the goal, or to it reversed when nearer
   double GoalDistance(const float* x, double to_goal) const;  // the same, d_h to the goal given
   CandidateBatch Candidates(const Embedding& x, bool forward_blocked) const;  // f(x, a) for every action

@@ -35,12 +35,11 @@ struct EpisodeSamplerOptions {
 
 struct EpisodeSet {
   std::vector<DifficultyBin> bins;
-  std::vector<Episode> episodes;   // grouped by bin, in bin order
-  std::vector<int> per_bin;        // episodes found per bin
+  std::vector<Episode> episodes;  // grouped by bin, in bin order
+  std::vector<int> per_bin;       // episodes found per bin
   std::string BriefReport() const;
 };
 
-EpisodeSet SampleEpisodes(const World& world, const EpisodeSamplerOptions& options,
-                          std::uint64_t seed);
+EpisodeSet SampleEpisodes(const World& world, const EpisodeSamplerOptions& options, std::uint64_t seed);
 
 }  // namespace o4a::sim

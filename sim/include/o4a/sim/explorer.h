@@ -19,17 +19,17 @@ class Config;
 namespace o4a::sim {
 
 struct ExplorerOptions {
-  int steps = 500;                  // frames per trajectory
+  int steps = 500;  // frames per trajectory
   double random_action_prob = 0.15;
   double waypoint_min_m = 1.0;
   double waypoint_max_m = 5.0;
   double planning_margin_m = 0.08;  // keep this far beyond the agent radius from walls
   double heading_tolerance_deg = 8.0;
   // Coverage of the poses an episode's goal can take (any navigable cell, any heading;
-  // the goals the data covers least fail most, BENCHMARKS.md): a waypoint is drawn from the band along the walls with this
-  // probability, and on reaching one the explorer turns to a random heading with this one.
+  // the goals the data covers least fail most, BENCHMARKS.md): a waypoint is drawn from the band along the
+  // walls with this probability, and on reaching one the explorer turns to a random heading with this one.
   double wall_waypoint_prob = 0.0;
-  double wall_band_m = 0.25;        // the band: clearance within this of the planning margin's
+  double wall_band_m = 0.25;  // the band: clearance within this of the planning margin's
   double arrival_turn_prob = 0.0;
   // Coverage seeking: each start and each waypoint is the least covered of this many random
   // draws (0 or 1: a single draw), counting the frames of earlier rounds of the collection and the
@@ -73,8 +73,7 @@ EnvironmentInfo MakeEnvironmentInfo(const std::string& name, const std::string& 
 // sees the frames of the rounds of kCoverageRound trajectories before its own, so the bytes
 // do not depend on the thread count.
 constexpr int kCoverageRound = 8;
-CollectSummary CollectEnvironment(const World& world, const CollectOptions& options,
-                                  std::uint64_t seed, DatasetWriter* writer,
-                                  const ProgressCallback& progress);
+CollectSummary CollectEnvironment(const World& world, const CollectOptions& options, std::uint64_t seed,
+                                  DatasetWriter* writer, const ProgressCallback& progress);
 
 }  // namespace o4a::sim

@@ -36,7 +36,7 @@ class DistanceField {
   friend class GeodesicOracle;
   const NavigableSpace* space_ = nullptr;
   Point2 source_;
-  std::vector<float> dist_;        // per cell
+  std::vector<float> dist_;           // per cell
   std::vector<std::int32_t> parent_;  // parent cell, or kSourceParent
   double max_reached_ = 0.0;
   double snap_m_ = 0.3;
@@ -47,8 +47,8 @@ class DistanceField {
 class GeodesicOracle {
  public:
   struct Options {
-    double snap_m = 0.3;       // queries off the navigable space snap this far
-    int cache_fields = 8;      // Distance() keeps this many fields (by target cell)
+    double snap_m = 0.3;   // queries off the navigable space snap this far
+    int cache_fields = 8;  // Distance() keeps this many fields (by target cell)
     bool IsValid(std::string* why) const;
   };
 

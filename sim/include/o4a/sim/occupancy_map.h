@@ -36,8 +36,8 @@ class OccupancyMap {
 struct NavigableSpace {
   GridGeometry geometry;
   double agent_radius = 0.18;
-  std::vector<float> clearance;     // metres from each cell centre to the nearest wall cell
-  std::vector<std::uint8_t> mask;   // 1: navigable (largest region only)
+  std::vector<float> clearance;    // metres from each cell centre to the nearest wall cell
+  std::vector<std::uint8_t> mask;  // 1: navigable (largest region only)
 
   bool IsNavigable(int cx, int cy) const {
     return geometry.Contains(cx, cy) && mask[geometry.Index(cx, cy)] != 0;
@@ -50,16 +50,16 @@ struct NavigableSpace {
 
 struct NavigableReport {
   double free_area_m2 = 0.0;
-  double navigable_area_m2 = 0.0;        // the kept region
-  int regions = 0;                       // regions where the disc fits
-  double dropped_area_m2 = 0.0;          // in the regions not kept
-  int holes = 0;                         // obstacles enclosed by the kept region (≥ min area)
-  int speckle_holes = 0;                 // enclosed obstacles below the minimum area
+  double navigable_area_m2 = 0.0;  // the kept region
+  int regions = 0;                 // regions where the disc fits
+  double dropped_area_m2 = 0.0;    // in the regions not kept
+  int holes = 0;                   // obstacles enclosed by the kept region (≥ min area)
+  int speckle_holes = 0;           // enclosed obstacles below the minimum area
 };
 
 // Builds the navigable space; throws InputError (naming `source`) when nothing is navigable.
-NavigableSpace ComputeNavigableSpace(const OccupancyMap& map, double agent_radius,
-                                     const std::string& source, NavigableReport* report);
+NavigableSpace ComputeNavigableSpace(const OccupancyMap& map, double agent_radius, const std::string& source,
+                                     NavigableReport* report);
 
 // Minimum area for an enclosed obstacle to count as a hole of the free space.
 constexpr double kMinHoleAreaM2 = 0.25;

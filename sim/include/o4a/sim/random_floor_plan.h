@@ -11,7 +11,7 @@ namespace o4a::sim {
 
 struct RandomFloorPlanSpec {
   std::uint64_t seed = 0;
-  double area_m2 = 100.0;      // target free area
+  double area_m2 = 100.0;  // target free area
   double resolution = 0.05;
   bool IsValid(std::string* why) const;
 };

@@ -16,11 +16,11 @@ namespace o4a::sim {
 
 // Where a ray from a point first meets a wall cell.
 struct RayHit {
-  double distance = 0.0;   // metres along the ray
-  bool x_side = false;     // crossed a cell boundary at constant x
-  int cell_x = 0, cell_y = 0;          // the wall cell
-  int before_x = 0, before_y = 0;      // the last free cell on the ray
-  Point2 point;                        // where the ray meets the wall
+  double distance = 0.0;           // metres along the ray
+  bool x_side = false;             // crossed a cell boundary at constant x
+  int cell_x = 0, cell_y = 0;      // the wall cell
+  int before_x = 0, before_y = 0;  // the last free cell on the ray
+  Point2 point;                    // where the ray meets the wall
 };
 RayHit CastRay(const OccupancyMap& map, const Point2& from, double angle, double max_distance);
 
@@ -29,7 +29,7 @@ class Renderer {
   struct Options {
     int width = 64;
     int height = 64;
-    double hfov_deg = 90.0;        // paper: 90° per camera
+    double hfov_deg = 90.0;  // paper: 90° per camera
     double camera_height_m = 1.0;
     double wall_height_m = 2.5;
     double max_depth_m = 40.0;

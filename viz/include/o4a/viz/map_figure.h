@@ -12,12 +12,12 @@
 namespace o4a::viz {
 
 enum class MapLayer : std::uint8_t {
-  kNavigable = 0,   // the largest region where the agent fits
-  kUnreachable,     // the agent fits, but in a region that was dropped
-  kTooNarrow,       // free, closer to a wall than the agent radius
+  kNavigable = 0,  // the largest region where the agent fits
+  kUnreachable,    // the agent fits, but in a region that was dropped
+  kTooNarrow,      // free, closer to a wall than the agent radius
   kOccupied,
   kUnknown,
-  kHole,            // an obstacle enclosed by the navigable space
+  kHole,  // an obstacle enclosed by the navigable space
 };
 
 struct Rgb {
