@@ -14,6 +14,7 @@ add_library(o4a_learn
   src/heading_labels.cc
   src/inverse_kinematics.cc
   src/local_batch.cc
+  src/local_objective.cc
   src/local_validation.cc
   src/losses.cc
   src/mined_revisits.cc

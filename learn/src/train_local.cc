@@ -10,8 +10,8 @@
 #include "frame_store.h"
 #include "inverse_kinematics.h"
 #include "local_batch.h"
+#include "local_objective.h"
 #include "local_validation.h"
-#include "losses.h"
 #include "mined_revisits.h"
 #include "module_io.h"
 #include "o4a/core/errors.h"
@@ -118,7 +118,6 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   const RegisteredSearch registered = MakeRegisteredSearch(
       o.revisit_radius, o.registered_far_m, o.registration_support, o.registration_cycle_check);
   const bool mines = std::lround(o.revisit_fraction * o.batch_size) > 0;
-  const float m_pos = static_cast<float>(o.margin_pos), m_neg = static_cast<float>(o.margin_neg);
   backbone->train();
   ik->train();
   loop.Run(
@@ -143,55 +142,17 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
           back = augment.Apply(back, rng);
         }
         const auto x = backbone->forward(front, back);
-        const int B = batch.size, M = batch.n_mined;
-        const auto xa = x.slice(0, 0, B), xp = x.slice(0, batch.n_snippets, batch.n_snippets + B);
-        const auto xh_from = x.index_select(0, RowIndex(batch.hard_from_rows));
-        const auto xh = x.index_select(0, RowIndex(batch.hard_rows));
-        const auto xs = x.slice(0, batch.stop_row, batch.stop_row + batch.n_stop);
-        const auto xm_from = x.slice(0, batch.mined_row, batch.mined_row + M);
-        const auto xm_to = x.slice(0, batch.mined_row + M, batch.mined_row + 2 * M);
-
-        // h: Eq. 2, the ranking within snippets, the mined revisits.
-        // The hard pairs stay out of Eq. 2: frames k steps apart are within k·m+ by the triangle
-        // inequality, so pushing them to m- would fight the positives.
-        const auto mask = torch::from_blob(const_cast<float*>(batch.negative_mask.data()), {B, B}).clone();
-        auto contrastive = ContrastiveLoss(xa, xp, mask, m_pos, m_neg);
-        if (o.rank_weight > 0) {
-          const SnippetTriples t = RankTriples(store, batch.snippet_start, o.snippet_length, steps);
-          if (!t.anchor.empty()) {
-            const auto [d_near, d_far] = TripleDistances(x, t);
-            contrastive = contrastive + static_cast<float>(o.rank_weight) *
-                                            RankingLoss(d_near, d_far, static_cast<float>(o.rank_margin));
-          }
-        }
-        const auto targets = RowIndex(batch.ik_targets);
-        if (M > 0) {
-          const auto far = torch::from_blob(const_cast<float*>(batch.mined_far.data()), {M}).clone();
-          const auto connected =
-              targets.slice(0, targets.size(0) - M).ne(ToInt(IkClass::kNotConnected)).to(torch::kFloat32);
-          contrastive = contrastive + MinedRevisitLoss(xm_from, xm_to, connected, far, m_pos, m_neg);
-        }
-
-        // f†: actions for consecutive pairs, NOT_CONNECTED for the other pairs of the batch,
-        // dead reckoning's class for the hard ones, STOP for (x, x'), f†'s label for the mined.
-        const auto logits = torch::cat(
-            {ik->forward(xa, xp), ik->forward(xa, torch::roll(xp, {1}, {0})), ik->forward(xh_from, xh),
-             ik->forward(xa.slice(0, 0, batch.n_stop), xs), ik->forward(xm_from, xm_to)},
-            0);
-        const auto weights = torch::from_blob(const_cast<float*>(batch.ik_weights.data()),
-                                              {static_cast<std::int64_t>(batch.ik_weights.size())})
-                                 .clone();
-        const auto ce = WeightedCrossEntropy(logits, targets, weights);
-        const auto loss = contrastive + static_cast<float>(o.ce_weight) * ce;
-        StepResult r = Descend(optimizer, loss, log_due);
+        const LocalLoss loss = LocalObjective(ik, x, batch, store, o, steps);
+        StepResult r = Descend(optimizer, loss.total, log_due);
         if (log_due) {
-          const double acc = logits.slice(0, 0, B)
+          const int B = batch.size;
+          const double acc = loss.logits.slice(0, 0, B)
                                  .argmax(1)
-                                 .eq(targets.slice(0, 0, B))
+                                 .eq(loss.targets.slice(0, 0, B))
                                  .to(torch::kFloat32)
                                  .mean()
                                  .item<double>();
-          r.log_row = {r.loss, contrastive.item<double>(), ce.item<double>(), acc};
+          r.log_row = {r.loss, loss.contrastive.item<double>(), loss.cross_entropy.item<double>(), acc};
         }
         return r;
       },
