@@ -16,3 +16,8 @@ add_executable(o4a_navigator_bench navigator_bench.cc)
 target_link_libraries(o4a_navigator_bench PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core benchmark::benchmark)
 target_compile_definitions(o4a_navigator_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
 
+
+# One training step of each stage by phase, and the CPU's peak (torch: only this program pays for it).
+add_executable(o4a_training_step_bench training_step_bench.cc)
+target_link_libraries(o4a_training_step_bench PRIVATE o4a_learn o4a_sim o4a_core o4a_torch benchmark::benchmark)
+target_compile_definitions(o4a_training_step_bench PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")

@@ -18,6 +18,10 @@ echo "== navigation: one O4A decision (|B| = 500 / 1,000) and a whole step with 
 "$BUILD/bench/o4a_navigator_bench" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true \
   --benchmark_min_time=0.3
 
+echo "== training: one step of each stage by phase, and the CPU's matmul / conv peak (all cores, medians of 3)"
+"$BUILD/bench/o4a_training_step_bench" --benchmark_repetitions=3 --benchmark_report_aggregates_only=true \
+  --benchmark_min_time=0.5
+
 echo "== collection: 100,000 frames (200 trajectories x 500 steps, 64x64) to HDF5, all cores"
 start=$(date +%s%N)
 "$BUILD/o4a" collect --map apartment --trajectories 200 --steps 500 --image-size 64 --seed 1 \
