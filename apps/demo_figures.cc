@@ -148,9 +148,18 @@ Image PotentialFieldsFigure(const sim::World& world, const nav::LatentModel& mod
     return model.Embed(obs.front, obs.back);
   };
   const nav::Embedding goal = embed(e.goal);
-  std::deque<nav::Embedding> buffer;  // B at the end of the episode: its last |B| visited states
-  for (const auto& p : e.poses) {
-    buffer.push_back(embed(p));
+  // B at the end of the episode, as the navigator filled it: its last |B| visited states, or with
+  // nav.buffer: predicted f's prediction of each step's outcome (the action taken from each pose).
+  std::deque<nav::Embedding> buffer;
+  for (std::size_t t = 0; t < e.poses.size(); ++t) {
+    nav::Embedding x = embed(e.poses[t]);
+    if (navigator.buffer_predicted) {
+      if (t >= e.actions.size() || e.actions[t] == static_cast<int>(Action::kStop)) continue;
+      std::vector<float> next;
+      model.Forward(x, {static_cast<std::int8_t>(e.actions[t])}, &next);
+      x.assign(next.begin(), next.end());
+    }
+    buffer.push_back(std::move(x));
     while (static_cast<int>(buffer.size()) > navigator.buffer_size) buffer.pop_front();
   }
   const double repulsor_radius = navigator.repulsor_radius * navigator.DistanceScale(model.StepDistance());
