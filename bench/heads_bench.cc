@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench_bundle.h"
+#include "o4a/core/ik_class.h"
 
 namespace {
 
@@ -48,7 +49,8 @@ void BM_IkPairScoring(benchmark::State& state) {
   const int nodes = 1000, pairs = static_cast<int>(state.range(0));
   std::vector<float> x(static_cast<std::size_t>(nodes) * m.dim());
   for (std::size_t k = 0; k < x.size(); ++k) x[k] = static_cast<float>((k * 37 % 101) / 50.0 - 1.0);
-  std::vector<float> a(static_cast<std::size_t>(nodes) * m.ik_hidden()), b(a.size()), logits(pairs * 5);
+  std::vector<float> a(static_cast<std::size_t>(nodes) * m.ik_hidden()), b(a.size()),
+      logits(pairs * o4a::kNumIkClasses);
   m.InverseKinematicsHalves(x.data(), nodes, a.data(), b.data());
   std::vector<std::int32_t> i(pairs), j(pairs);
   for (int k = 0; k < pairs; ++k) i[k] = k % nodes, j[k] = (k * 7 + 3) % nodes;

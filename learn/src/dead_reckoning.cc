@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/ik_class.h"
 #include "o4a/core/pose.h"
 
 namespace o4a::learn {
@@ -27,12 +28,12 @@ Motion Motion::Then(const Motion& next) const {
 }
 
 Motion MotionOfClass(int ik_class, const StepSizes& steps) {
-  switch (ik_class) {
-    case 2:
+  switch (static_cast<IkClass>(ik_class)) {
+    case IkClass::kForward:
       return {steps.forward_m, 0, 0};
-    case 3:
+    case IkClass::kLeft:
       return {0, 0, steps.rotate_rad};
-    case 4:
+    case IkClass::kRight:
       return {0, 0, -steps.rotate_rad};
     default:
       return {};
@@ -43,15 +44,15 @@ Motion IntegrateActions(const std::vector<std::int8_t>& actions, std::int64_t a,
                         const StepSizes& steps) {
   Motion m;
   for (std::int64_t t = a; t < j; ++t) {
-    switch (actions[t]) {
-      case 1:
+    switch (static_cast<Action>(actions[t])) {
+      case Action::kForward:
         m.x += steps.forward_m * std::cos(m.theta);
         m.y += steps.forward_m * std::sin(m.theta);
         break;
-      case 2:
+      case Action::kRotateLeft:
         m.theta += steps.rotate_rad;
         break;
-      case 3:
+      case Action::kRotateRight:
         m.theta -= steps.rotate_rad;
         break;
       default:

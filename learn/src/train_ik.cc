@@ -2,9 +2,9 @@
 #include <cmath>
 #include <sstream>
 
+#include "chains.h"
 #include "dead_reckoning.h"
 #include "embedding_rows.h"
-#include "frame_store.h"
 #include "ik_predictions.h"
 #include "inverse_kinematics.h"
 #include "module_io.h"
@@ -43,6 +43,8 @@ std::string IkRefineSummary::BriefReport() const {
 
 namespace {
 
+constexpr int kNotConnected = ToInt(IkClass::kNotConnected);
+
 LabelTolerance ToleranceOf(const IkRefineOptions& o) {
   return {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)};
 }
@@ -67,7 +69,7 @@ class PairSampler {
       const double r = rng.Uniform();
       double edge = o_.consecutive_fraction;
       if (r < edge) {
-        out->Add(a, a + 1, c_.actions[a] + 1);
+        out->Add(a, a + 1, IkClassOfAction(c_.actions[a]));
         continue;
       }
       if (r < (edge += o_.near_fraction)) {
@@ -83,7 +85,7 @@ class PairSampler {
           continue;
         }
       } else if (r < (edge += o_.stop_fraction)) {
-        out->Add(a, a, 1);
+        out->Add(a, a, ToInt(IkClass::kStop));
         continue;
       } else if (r < (edge += o_.revisit_fraction) && !revisits_.from.empty()) {
         const size_t k = rng.UniformInt(revisits_.from.size());
@@ -91,14 +93,14 @@ class PairSampler {
         continue;
       } else if (r < (edge += o_.registered_fraction) && !registered_.from.empty()) {
         const size_t k = rng.UniformInt(registered_.from.size());
-        out->Add(registered_.from[k], registered_.to[k], 0);
+        out->Add(registered_.from[k], registered_.to[k], kNotConnected);
         continue;
       }
       // Random pairs: different places almost surely (the paper's negatives), but never
       // a pair of the same trajectory close enough to be labelled above.
       std::int64_t b = Anchor(rng);
       while (c_.trajectory[a] == c_.trajectory[b] && std::abs(a - b) <= o_.near_max_offset) b = Anchor(rng);
-      out->Add(a, b, 0);
+      out->Add(a, b, kNotConnected);
     }
   }
 
@@ -108,11 +110,12 @@ class PairSampler {
     const size_t stride = std::max<size_t>(1, anchors_.size() / limit);
     for (size_t i = 0; i < anchors_.size(); i += stride) {
       const std::int64_t a = anchors_[i];
-      consecutive->Add(a, a + 1, c_.actions[a] + 1);
+      consecutive->Add(a, a + 1, IkClassOfAction(c_.actions[a]));
       for (int k = 2; k <= o_.near_max_offset; k += 3) {
         const std::int64_t j = Along(a, k);
-        if (j >= 0 && IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_, tolerance_) == 0)
-          near->Add(a, j, 0);
+        if (j >= 0 &&
+            IkClassOf(IntegrateActions(c_.actions, a, j, steps_), steps_, tolerance_) == kNotConnected)
+          near->Add(a, j, kNotConnected);
       }
     }
   }
@@ -191,7 +194,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   {
     const LabelledPairs all = FindRevisits(chains, e, SearchOf(o, steps), held_out);
     for (size_t k = 0; k < all.from.size() && val_revisits.from.size() < 4000; ++k)
-      if (all.label[k] == 0) val_revisits.Add(all.from[k], all.to[k], 0);
+      if (all.label[k] == kNotConnected) val_revisits.Add(all.from[k], all.to[k], kNotConnected);
   }
   const std::int64_t revisit_count = static_cast<std::int64_t>(revisits.from.size());
 
