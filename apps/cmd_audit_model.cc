@@ -112,10 +112,12 @@ void RunAuditModel(const AuditModelRequest& args) {
     auto poses = data.GroundTruthPoses(env);
     actions.resize(static_cast<size_t>(n));
     poses.resize(static_cast<size_t>(n));
-    const auto world = MakeWorld(info.map_spec, sim::SimulatorOptions{});
+    // The map's geodesics only for p+: f† and f are audited on maps that cannot be resolved too.
+    const int geodesic_index = models->GeodesicIndex(info.name);
+    const auto world = geodesic_index >= 0 ? MakeWorld(info.map_spec, sim::SimulatorOptions{}) : nullptr;
     const auto geodesic = [&](Point2 a, Point2 b) { return world->oracle().Distance(a, b); };
-    const analysis::ModelAudit a = AuditModel(HeadsOf(*models, models->GeodesicIndex(info.name)), x, actions,
-                                              poses, geodesic, args.options);
+    const analysis::ModelAudit a =
+        AuditModel(HeadsOf(*models, geodesic_index), x, actions, poses, geodesic, args.options);
     json["environments"][info.name] = AuditJson(a);
     const auto cell = [](bool has, double v) { return has ? Fmt(v, 3) : std::string("—"); };
     md << "| " << info.name << " | " << a.frames << " | " << Fmt(a.ik_action_accuracy, 3) << " | "

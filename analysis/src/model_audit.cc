@@ -10,9 +10,12 @@
 namespace o4a::analysis {
 
 bool ModelAuditOptions::IsValid(std::string* why) const {
-  if (geodesic_pairs < 1 || step_pairs < 1)
-    return *why = "geodesic_pairs and step_pairs must be positive", false;
-  if (!(min_step_change_m >= 0)) return *why = "min_step_change_m must be >= 0", false;
+  const auto fail = [why](const char* text) {
+    if (why) *why = text;
+    return false;
+  };
+  if (geodesic_pairs < 1 || step_pairs < 1) return fail("geodesic_pairs and step_pairs must be positive");
+  if (!(min_step_change_m >= 0)) return fail("min_step_change_m must be >= 0");
   return true;
 }
 
