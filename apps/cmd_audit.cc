@@ -1,7 +1,6 @@
 // o4a audit graph: the graph-quality audit report of a connectivity graph against GT poses.
 #include <CLI/CLI.hpp>
 #include <iostream>
-#include <sstream>
 
 #include "analysis_figures.h"
 #include "app_context.h"

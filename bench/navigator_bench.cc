@@ -1,4 +1,4 @@
-// Navigation speed on one thread (issue 4 targets): one O4A decision (f on the three
+// Navigation speed on one thread, against its targets: one O4A decision (f on the three
 // candidates, p+ and the repulsors over |B| = 1,000, embeddings given) ≤ 1 ms, and a whole
 // step including the backbone on two 64×64 views ≤ 10 ms. Demo model sizes. Also o4a_graph's
 // decision, its attractor read off a graph of the demo's size (20,000 nodes, ~350,000 edges).

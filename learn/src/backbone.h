@@ -1,5 +1,5 @@
 #pragma once
-// h, the local backbone (paper §III-B, Fig. 2): one CNN encoder shared by the front and back
+// h, the local backbone (paper §III-C, Fig. 2): one CNN encoder shared by the front and back
 // cameras, their features fused by five Conv1d layers, then linear to the n-dim embedding x.
 // Private to learn/src: public headers stay torch-free.
 #include <torch/torch.h>

@@ -1,5 +1,5 @@
 #pragma once
-// p+, the geodesic regressor (paper §III-D, Eq. 3): the geodesic distance between two views, one
+// p+, the geodesic regressor (paper §III-C, Eq. 3): the geodesic distance between two views, one
 // regressor per environment. Private to learn/src.
 #include <torch/torch.h>
 

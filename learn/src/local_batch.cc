@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdlib>
 
+#include "embedding_rows.h"
 #include "o4a/core/ik_class.h"
 
 namespace o4a::learn {

@@ -12,7 +12,6 @@
 
 #include "chains.h"
 #include "dead_reckoning.h"
-#include "embedding_rows.h"
 #include "o4a/core/rng.h"
 #include "o4a/learn/options.h"
 
@@ -69,7 +68,7 @@ class LocalBatchSampler {
   // `anchors`: the training frames with a recorded next action.
   LocalBatchSampler(const Chains& chains, std::vector<std::int64_t> anchors, const LocalTrainOptions& options,
                     StepSizes steps);
-  // The snippets to draw from; InputError (naming `source`) when there is none.
+  // The snippets to draw from (empty when no run of snippet_length frames is among the anchors).
   const std::vector<std::int64_t>& snippets() const { return snippets_; }
   LocalBatch Draw(Rng& rng, const RevisitPool& mined) const;
 

@@ -1,5 +1,6 @@
 #include "local_objective.h"
 
+#include "embedding_rows.h"
 #include "losses.h"
 #include "o4a/core/ik_class.h"
 

@@ -41,10 +41,11 @@ E Parse(const Word<E> (&words)[N], const std::string& word, const std::string& f
   throw InputError(file, field, "is '" + word + "'; it must be " + known);
 }
 
-// The choice `key` names in the config, or `fallback` when the key is absent.
+// The choice `key` names in the config, or `fallback` when the key is absent or empty.
 template <typename E, size_t N>
 E Choice(const Config& c, const std::string& key, const Word<E> (&words)[N], E fallback) {
-  return c.Has(key) ? Parse(words, c.GetString(key, ""), c.source(), key) : fallback;
+  const std::string word = c.Has(key) ? c.GetString(key, "") : "";
+  return word.empty() ? fallback : Parse(words, word, c.source(), key);
 }
 
 bool Fail(std::string* why, const std::string& text) {

@@ -2,7 +2,6 @@
 
 #include <filesystem>
 #include <numeric>
-#include <sstream>
 
 #include "o4a/core/errors.h"
 

@@ -8,8 +8,6 @@
 #include <string>
 #include <vector>
 
-#include "o4a/core/rng.h"
-
 namespace o4a::learn {
 
 class CsvLog {

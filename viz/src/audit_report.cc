@@ -1,6 +1,7 @@
 #include "o4a/viz/audit_report.h"
 
 #include <algorithm>
+#include <limits>
 #include <sstream>
 
 #include "o4a/viz/report_format.h"

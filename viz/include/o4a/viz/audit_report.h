@@ -5,7 +5,6 @@
 // distortion.png, beside them), and read back from the JSON by a pipeline that keeps a
 // finished stage.
 #include <cstdint>
-#include <limits>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
