@@ -13,6 +13,7 @@
 #include "o4a/core/environment_slice.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/progress.h"
+#include "o4a/core/temp_files.h"
 #include "o4a/core/threads.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
@@ -25,6 +26,7 @@
 #include "o4a/sim/simulator.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/navigation_report.h"
+#include "option_checks.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -176,7 +178,10 @@ viz::NavigationReport RunNavigateEval(const NavigateRequest& request) {
   eo.max_steps = args->max_steps;
   eo.keep_trace = !args->no_trace;
   EnsureParentDir(args->out + "/x");
-  std::ofstream jsonl(args->out + "/episodes.jsonl.partial");
+  const std::string jsonl_path = args->out + "/episodes.jsonl";
+  TempFileGuard jsonl_guard(jsonl_path + ".partial");
+  std::ofstream jsonl(jsonl_path + ".partial");
+  if (!jsonl) throw IoError(jsonl_path + ".partial", "", "cannot open for writing");
   std::map<std::string, std::map<std::string, std::vector<nav::EpisodeMetrics>>> by_method_bin,
       by_method_coverage;
   const nav::GoalCoverageOptions coverage_options;
@@ -213,7 +218,9 @@ viz::NavigationReport RunNavigateEval(const NavigateRequest& request) {
     bar.Finish();
   }
   jsonl.close();
-  std::rename((args->out + "/episodes.jsonl.partial").c_str(), (args->out + "/episodes.jsonl").c_str());
+  if (!jsonl || std::rename((jsonl_path + ".partial").c_str(), jsonl_path.c_str()) != 0)
+    throw IoError(jsonl_path, "", "cannot write or move the finished file into place");
+  jsonl_guard.Release();
   viz::NavigationReport report;
   report.bundle = args->bundle;
   report.maps = args->maps;
@@ -262,10 +269,13 @@ void AddNavigateCommands(CLI::App& app) {
     c->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
     c->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
     c->add_option("--episodes-per-bin", args->episodes_per_bin, "Episodes per difficulty bin and map")
+        ->check(PositiveCount())
         ->capture_default_str();
     c->add_option("--max-steps", args->max_steps, "Step limit of an episode (paper: 500)")
+        ->check(PositiveCount())
         ->capture_default_str();
-    c->add_option("--threads", args->threads, "Episodes run in parallel (default: all cores)");
+    c->add_option("--threads", args->threads, "Episodes run in parallel (default: all cores)")
+        ->check(PositiveCount());
   };
   auto* eval = nav_cmd->add_subcommand(
       "eval", "Table I: SR, SSR, SPL, soft-SPL, DTG, collisions, CFT per method and bin");
@@ -293,6 +303,7 @@ void AddNavigateCommands(CLI::App& app) {
       ->capture_default_str();
   cal->add_option("--budget", args->budget,
                   "Evaluations of the objective (each one runs every validation episode)")
+      ->check(PositiveCount())
       ->capture_default_str();
   cal->add_option("--seed", args->seed, "Validation episode seed (default 2000, apart from eval's 1000)");
   cal->add_option("--out", args->out, "tuned.yaml to write (other methods' entries in it are kept)")

@@ -1,4 +1,5 @@
 add_library(o4a_core
+  src/atomic_write.cc
   src/collision_checker.cc
   src/config.cc
   src/connectivity_graph.cc
@@ -15,6 +16,7 @@ add_library(o4a_core
   src/progress.cc
   src/rng.cc
   src/statistics.cc
+  src/temp_files.cc
 )
 target_include_directories(o4a_core PUBLIC include)
 target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv EXPAT::EXPAT yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

@@ -15,6 +15,7 @@ o4a_add_test(o4a_core_tests
   SOURCES core/config_test.cc core/rng_test.cc core/grid_topology_test.cc
           core/collision_checker_test.cc core/dataset_test.cc core/one4all_import_test.cc
           core/connectivity_graph_test.cc core/point_table_test.cc core/environment_slice_test.cc
+          core/temp_files_test.cc
           test_util.cc
   LIBS o4a_core o4a_opencv nlohmann_json::nlohmann_json)
 
@@ -43,6 +44,14 @@ set_tests_properties(cli_end_to_end PROPERTIES TIMEOUT 600)
 add_test(NAME demo_quick
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/demo_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/demo)
 set_tests_properties(demo_quick PROPERTIES TIMEOUT 600)
+# Bad input exits with its documented code and one line naming the file and the field;
+# SIGINT/SIGTERM leave no .partial file and a rerun (or --resume) gives the same bytes.
+add_test(NAME cli_exit_codes
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/exit_codes_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/exit_codes)
+set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
+add_test(NAME cli_interrupt
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupt_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/interrupt)
+set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
 
 o4a_add_test(o4a_learn_tests
   SOURCES learn/learn_test.cc learn/motion_consensus_test.cc test_util.cc

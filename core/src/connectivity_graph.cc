@@ -4,7 +4,9 @@
 #include <cmath>
 #include <fstream>
 #include <queue>
+#include <sstream>
 
+#include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/hdf5_file.h"
 #include "o4a/core/pose.h"
@@ -189,8 +191,7 @@ ConnectivityGraph ReadGraphH5(const std::string& path) {
 }
 
 void WriteGraphML(const ConnectivityGraph& graph, const std::string& path) {
-  std::ofstream out(path);
-  if (!out) throw InputError(path, "", "cannot write GraphML");
+  std::ostringstream out;
   out << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       << "<graphml xmlns=\"http://graphml.graphdrawing.org/xmlns\">\n"
       << "  <key id=\"frame\" for=\"node\" attr.name=\"frame\" attr.type=\"long\"/>\n"
@@ -205,7 +206,7 @@ void WriteGraphML(const ConnectivityGraph& graph, const std::string& path) {
         << e.weight << "</data><data key=\"action\">" << int(e.action) << "</data><data key=\"chain\">"
         << (e.chain ? "true" : "false") << "</data></edge>\n";
   out << "  </graph>\n</graphml>\n";
-  if (!out) throw InputError(path, "", "write failed (disk full?)");
+  WriteFileAtomically(path, out.str());
 }
 
 }  // namespace o4a

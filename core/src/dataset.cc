@@ -21,6 +21,7 @@ struct DatasetWriter::Open {
 DatasetWriter::DatasetWriter(const std::string& path, const std::string& config_yaml, int deflate_level)
     : path_(path),
       partial_path_(path + ".partial"),
+      partial_guard_(partial_path_),
       deflate_level_(deflate_level),
       file_(H5File::Create(path + ".partial")) {
   file_.WriteAttribute("/", "format", std::string(kDatasetFormat));
@@ -116,7 +117,8 @@ void DatasetWriter::Finish() {
   file_.Close();
   std::error_code ec;
   std::filesystem::rename(partial_path_, path_, ec);
-  if (ec) throw InputError(path_, "", "cannot move finished dataset into place: " + ec.message());
+  if (ec) throw IoError(path_, "", "cannot move finished dataset into place: " + ec.message());
+  partial_guard_.Release();
   finished_ = true;
 }
 

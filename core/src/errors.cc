@@ -18,6 +18,9 @@ InputError::InputError(std::string source, std::string field, const std::string&
       source_(std::move(source)),
       field_(std::move(field)) {}
 
+IoError::IoError(std::string path, std::string field, const std::string& problem)
+    : std::runtime_error(Compose(path, field, problem)), path_(std::move(path)), field_(std::move(field)) {}
+
 void AssertionFailed(const char* expr, const char* file, int line, const std::string& message) {
   std::fprintf(stderr, "o4a internal error at %s:%d: check '%s' failed: %s\n", file, line, expr,
                message.c_str());

@@ -1,12 +1,14 @@
 #include "o4a/core/hdf5_file.h"
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
 #include <mutex>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/temp_files.h"
 
 namespace o4a {
 
@@ -193,7 +195,9 @@ void H5File::CreateGroup(const std::string& group) {
   if (Exists(group)) return;
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
-  Handle g(H5Gcreate2(id_, group.c_str(), lcpl.get(), H5P_DEFAULT, H5P_DEFAULT));
+  Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
+  H5Pset_obj_track_times(gcpl.get(), 0);
+  Handle g(H5Gcreate2(id_, group.c_str(), lcpl.get(), gcpl.get(), H5P_DEFAULT));
   if (!g.ok()) throw InputError(path_, group, "cannot create group");
 }
 
@@ -217,11 +221,34 @@ std::vector<std::string> H5File::ListGroup(const std::string& group) const {
   return names;
 }
 
+namespace {
+
+// The elements of `shape`, refused before allocation when the product overflows or needs more
+// bytes than the machine has (a corrupted header must not become a std::bad_alloc or a kill).
+std::int64_t CheckedElementCount(const std::vector<std::int64_t>& shape, std::size_t element_size,
+                                 const std::string& path, const std::string& dataset) {
+  const long pages = sysconf(_SC_PHYS_PAGES), page_size = sysconf(_SC_PAGE_SIZE);
+  const double memory = pages > 0 && page_size > 0 ? static_cast<double>(pages) * page_size : 1e18;
+  double bytes = static_cast<double>(element_size);
+  std::int64_t total = 1;
+  for (auto s : shape) {
+    if (s < 0) throw InputError(path, dataset, "negative dimension in the dataset's shape");
+    bytes *= static_cast<double>(s);
+    total *= s;
+    if (bytes > memory)
+      throw InputError(path, dataset,
+                       "its shape declares more bytes than this machine's memory (corrupt header?)");
+  }
+  return total;
+}
+
+}  // namespace
+
 std::vector<std::int64_t> H5File::Shape(const std::string& dataset) const {
   Handle d = OpenDataset(id_, path_, dataset);
   Handle space(H5Dget_space(d.get()));
   const int rank = H5Sget_simple_extent_ndims(space.get());
-  if (rank < 0) throw InputError(path_, dataset, "cannot read shape");
+  if (rank < 0 || rank > 32) throw InputError(path_, dataset, "cannot read shape");
   std::vector<hsize_t> dims(static_cast<size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   return std::vector<std::int64_t>(dims.begin(), dims.end());
@@ -233,6 +260,7 @@ void H5File::Write(const std::string& dataset, const std::vector<std::int64_t>& 
   const auto hdims = ToH(dims);
   Handle space(H5Screate_simple(static_cast<int>(hdims.size()), hdims.data(), nullptr));
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(dcpl.get(), 0);  // no clock in the file: the same seed gives the same bytes
   std::int64_t total = 1;
   for (auto d : dims) total *= d;
   if (!options.chunk.empty() && total > 0) {
@@ -255,8 +283,7 @@ std::vector<T> H5File::Read(const std::string& dataset, std::vector<std::int64_t
   Handle d = OpenDataset(id_, path_, dataset);
   CheckElementType(d.get(), CodeOf<T>(), path_, dataset);
   const auto shape = Shape(dataset);
-  std::int64_t total = 1;
-  for (auto s : shape) total *= s;
+  const std::int64_t total = CheckedElementCount(shape, sizeof(T), path_, dataset);
   std::vector<T> out(static_cast<size_t>(total));
   if (total > 0)
     Check(H5Dread(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), path_,
@@ -294,6 +321,7 @@ H5File::Appender H5File::CreateAppender(const std::string& dataset, const std::v
   }
   Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), maxdims.data()));
   Handle dcpl(H5Pcreate(H5P_DATASET_CREATE));
+  H5Pset_obj_track_times(dcpl.get(), 0);  // no clock in the file: the same seed gives the same bytes
   H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
   if (deflate_level > 0) H5Pset_deflate(dcpl.get(), deflate_level);
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
@@ -438,14 +466,19 @@ double H5File::ReadDoubleAttribute(const std::string& object, const std::string&
 
 void WriteH5Atomically(const std::string& path, const std::function<void(H5File&)>& fill) {
   const std::string partial = path + ".partial";
-  {
+  TempFileGuard guard(partial);
+  try {
     H5File f = H5File::Create(partial);
     fill(f);
     f.Close();
+  } catch (...) {
+    std::error_code ignored;
+    std::filesystem::remove(partial, ignored);
+    throw;
   }
   std::error_code ec;
   std::filesystem::rename(partial, path, ec);
-  if (ec) throw InputError(path, "", "cannot move the finished file into place: " + ec.message());
+  if (ec) throw IoError(path, "", "cannot move the finished file into place: " + ec.message());
 }
 
 #define O4A_INSTANTIATE(T)                                                                                  \

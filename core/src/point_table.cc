@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/hdf5_file.h"
 
@@ -188,16 +189,13 @@ PointTable ReadPointTable(const std::string& spec) {
 // Writes through "<path>.partial", renamed when complete, so a crash leaves no half file.
 template <typename Write>
 void WriteAtomically(const std::string& path, std::ios::openmode mode, const Write& write) {
-  std::ofstream out(path + ".partial", mode);
-  if (!out) throw InputError(path, "", "cannot open for writing");
+  std::ostringstream out(mode);
   write(out);
-  out.close();
-  if (!out || std::rename((path + ".partial").c_str(), path.c_str()) != 0)
-    throw InputError(path, "", "write failed");
+  WriteFileAtomically(path, out.str());
 }
 
 void WritePointTableCsv(const PointTable& table, const std::string& path) {
-  WriteAtomically(path, std::ios::out, [&](std::ofstream& out) {
+  WriteAtomically(path, std::ios::out, [&](std::ostream& out) {
     out.precision(10);
     for (std::int64_t i = 0; i < table.rows; ++i) {
       for (int j = 0; j < table.cols; ++j) out << (j ? "," : "") << table.at(i, j);
@@ -211,7 +209,7 @@ void WritePointTableNpy(const PointTable& table, const std::string& path) {
                        ", " + std::to_string(table.cols) + "), }";
   while ((10 + header.size() + 1) % 64 != 0) header += ' ';
   header += '\n';
-  WriteAtomically(path, std::ios::binary, [&](std::ofstream& out) {
+  WriteAtomically(path, std::ios::binary, [&](std::ostream& out) {
     out.write("\x93NUMPY\x01\x00", 8);
     const unsigned char len[2] = {static_cast<unsigned char>(header.size() & 0xff),
                                   static_cast<unsigned char>(header.size() >> 8)};

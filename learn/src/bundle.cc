@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::learn {
@@ -48,13 +49,7 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   y << YAML::Key << "config" << YAML::Value << YAML::Literal << info.config_yaml;
   y << YAML::EndMap;
   const fs::path path = fs::path(dir) / "bundle.yaml";
-  const fs::path tmp = fs::path(dir) / "bundle.yaml.partial";
-  {
-    std::ofstream out(tmp);
-    out << y.c_str() << "\n";
-    if (!out) throw InputError(tmp.string(), "", "cannot write bundle.yaml");
-  }
-  fs::rename(tmp, path);
+  WriteFileAtomically(path.string(), std::string(y.c_str()) + "\n");
 }
 
 BundleInfo ReadBundleInfo(const std::string& dir) {

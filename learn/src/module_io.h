@@ -8,6 +8,7 @@
 #include <string>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/temp_files.h"
 
 namespace o4a::learn {
 
@@ -15,6 +16,7 @@ template <typename ModuleHolder>
 void SaveModule(const ModuleHolder& module, const std::string& path) {
   std::filesystem::create_directories(std::filesystem::path(path).parent_path());
   const std::string tmp = path + ".partial";
+  TempFileGuard guard(tmp);
   torch::save(module, tmp);
   std::filesystem::rename(tmp, path);
 }

@@ -4,6 +4,7 @@
 #include <numeric>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/temp_files.h"
 
 namespace o4a::learn {
 
@@ -57,6 +58,7 @@ void SaveCheckpoint(const std::string& path,
   for (int i = 0; i < 5; ++i) rng[i] = static_cast<std::int64_t>(state.rng_state[i]);
   archive.write("rng", rng);
   const std::string tmp = path + ".partial";
+  TempFileGuard guard(tmp);
   archive.save_to(tmp);
   fs::rename(tmp, path);
 }

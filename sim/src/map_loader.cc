@@ -7,7 +7,9 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <sstream>
 
+#include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
 #include "o4a/sim/random_floor_plan.h"
 
@@ -16,6 +18,11 @@ namespace o4a::sim {
 namespace fs = std::filesystem;
 
 namespace {
+
+constexpr double kMinResolutionM = 1e-4;
+constexpr double kMaxResolutionM = 10.0;
+constexpr double kMaxOriginM = 1e6;
+constexpr double kMaxCells = 1e8;
 
 template <typename T>
 T Required(const YAML::Node& root, const std::string& key, const std::string& path) {
@@ -48,11 +55,15 @@ OccupancyMap LoadMapServerYaml(const std::string& yaml_path) {
   const auto free_thresh = Required<double>(root, "free_thresh", yaml_path);
   const std::string mode =
       root["mode"].IsDefined() ? Required<std::string>(root, "mode", yaml_path) : "trinary";
-  if (!(resolution > 0.0) || !std::isfinite(resolution))
-    throw InputError(yaml_path, "resolution", "must be a positive number of metres per cell");
-  if (origin.size() < 2 || !std::isfinite(origin[0]) || !std::isfinite(origin[1]))
-    throw InputError(yaml_path, "origin", "must be [x, y, yaw]");
-  if (origin.size() == 3 && std::abs(origin[2]) > 1e-9)
+  // Bounds far outside any floor plan: a number beyond them is a typo, not a building.
+  if (!(resolution >= kMinResolutionM && resolution <= kMaxResolutionM))
+    throw InputError(
+        yaml_path, "resolution",
+        "must be a number of metres per cell in [1e-4, 10], got " + YAML::Dump(root["resolution"]));
+  if (origin.size() < 2 || origin.size() > 3 || !(std::abs(origin[0]) <= kMaxOriginM) ||
+      !(std::abs(origin[1]) <= kMaxOriginM))
+    throw InputError(yaml_path, "origin", "must be [x, y, yaw] with |x|, |y| <= 1e6 m");
+  if (origin.size() == 3 && !(std::abs(origin[2]) <= 1e-9))
     throw InputError(yaml_path, "origin", "rotated maps (yaw != 0) are not supported");
   if (negate != 0 && negate != 1) throw InputError(yaml_path, "negate", "must be 0 or 1");
   if (!(free_thresh >= 0.0 && free_thresh <= 1.0))
@@ -68,10 +79,17 @@ OccupancyMap LoadMapServerYaml(const std::string& yaml_path) {
   if (image_path.is_relative()) image_path = fs::path(yaml_path).parent_path() / image_path;
   if (!fs::exists(image_path))
     throw InputError(yaml_path, "image", "image file not found: " + image_path.string());
-  cv::Mat img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  cv::Mat img;
+  try {  // OpenCV throws on a header declaring more pixels than it allows
+    img = cv::imread(image_path.string(), cv::IMREAD_UNCHANGED);
+  } catch (const cv::Exception& e) {
+    throw InputError(image_path.string(), "", std::string("cannot decode image: ") + e.err);
+  }
   if (img.empty())
     throw InputError(image_path.string(), "", "cannot decode image (PGM, PNG or BMP expected)");
   if (img.depth() != CV_8U) throw InputError(image_path.string(), "", "only 8-bit images are supported");
+  if (static_cast<double>(img.cols) * img.rows > kMaxCells)
+    throw InputError(image_path.string(), "", "more than 1e8 cells: not a floor plan o4a can handle");
 
   GridGeometry g;
   g.width = img.cols;
@@ -124,13 +142,15 @@ void SaveMapServerYaml(const OccupancyMap& map, const std::string& yaml_path) {
     }
   const fs::path yaml(yaml_path);
   const fs::path pgm = fs::path(yaml).replace_extension(".pgm");
-  if (!cv::imwrite(pgm.string(), img)) throw InputError(pgm.string(), "", "cannot write image");
-  std::ofstream out(yaml_path);
-  if (!out) throw InputError(yaml_path, "", "cannot write map YAML");
+  std::vector<std::uint8_t> encoded;
+  if (!cv::imencode(".pgm", img, encoded)) throw IoError(pgm.string(), "", "cannot encode the map image");
+  WriteFileAtomically(pgm.string(), std::string(encoded.begin(), encoded.end()));
+  std::ostringstream out;
   out << "image: " << pgm.filename().string() << "\n"
       << "resolution: " << g.resolution << "\n"
       << "origin: [" << g.origin.x << ", " << g.origin.y << ", 0.0]\n"
       << "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n";
+  WriteFileAtomically(yaml_path, out.str());
 }
 
 std::string DefaultMapName(const std::string& maps_dir) {

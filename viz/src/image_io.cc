@@ -1,9 +1,11 @@
 #include "o4a/viz/image_io.h"
 
 #include <algorithm>
+#include <filesystem>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
 
 namespace o4a::viz {
@@ -12,7 +14,18 @@ void WritePng(const Image& image, const std::string& path) {
   cv::Mat rgb(image.height, image.width, CV_8UC3, const_cast<std::uint8_t*>(image.rgb.data()));
   cv::Mat bgr;
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
-  if (!cv::imwrite(path, bgr)) throw InputError(path, "", "cannot write PNG (directory missing?)");
+  // Encoded in memory so the file can go through a temp name (imwrite picks the format by
+  // the name's extension, and would throw on one it does not know).
+  const std::string ext = std::filesystem::path(path).extension().string();
+  std::vector<std::uint8_t> encoded;
+  bool ok = false;
+  try {
+    ok = !ext.empty() && cv::imencode(ext, bgr, encoded);
+  } catch (const cv::Exception&) {
+    ok = false;
+  }
+  if (!ok) throw InputError(path, "", "OpenCV cannot write an image named '" + ext + "' (use .png)");
+  WriteFileAtomically(path, std::string(encoded.begin(), encoded.end()));
 }
 
 Image HStack(const std::vector<Image>& images, int gap, int gap_grey) {

@@ -11,6 +11,7 @@
 #include "o4a/core/hdf5_file.h"
 #include "o4a/core/observation.h"
 #include "o4a/core/pose.h"
+#include "o4a/core/temp_files.h"
 
 namespace o4a {
 
@@ -60,6 +61,7 @@ class DatasetWriter {
   struct Open;
   std::string path_;
   std::string partial_path_;
+  TempFileGuard partial_guard_;  // removes the .partial on SIGINT/SIGTERM
   int deflate_level_;
   H5File file_;
   std::vector<std::string> env_names_;

@@ -20,6 +20,27 @@ class InputError : public std::runtime_error {
   std::string field_;
 };
 
+// A file o4a could not write, create or move into place (disk full, no permission, missing
+// folder): the input was fine, the system refused. `path` is the file, `field` may be empty.
+class IoError : public std::runtime_error {
+ public:
+  IoError(std::string path, std::string field, const std::string& problem);
+
+  const std::string& path() const { return path_; }
+  const std::string& field() const { return field_; }
+
+ private:
+  std::string path_;
+  std::string field_;
+};
+
+// A computation that cannot give a meaningful answer (NaN/Inf from a model, a geometric
+// kernel's failed precondition): the input parsed, the numbers did not work out.
+class NumericalError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 [[noreturn]] void AssertionFailed(const char* expr, const char* file, int line, const std::string& message);
 
 }  // namespace o4a

@@ -1,0 +1,67 @@
+#!/usr/bin/env bash
+# An interrupted run leaves no half-written file: `o4a collect` and `o4a train local` killed
+# with SIGTERM or SIGINT mid-run exit 143 / 130, leave no `.partial` behind, and a rerun (or
+# `--resume`) gives the same bytes as an uninterrupted run.
+set -euo pipefail
+O4A=$1
+OUT=$2
+rm -rf "$OUT" && mkdir -p "$OUT"
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# wait_for FILE: until it exists (60 s at most).
+wait_for() {
+  for _ in $(seq 1 600); do
+    [ -e "$1" ] && return 0
+    sleep 0.1
+  done
+  return 1
+}
+no_partials() {
+  local left
+  left=$(find "$1" -name '*.partial')
+  [ -z "$left" ] || fail "$2 left behind: $left"
+}
+
+COLLECT=(collect --map apartment --trajectories 30 --steps 100 --image-size 32 --seed 7 --threads 1)
+"$O4A" "${COLLECT[@]}" --out "$OUT/ref.h5" > /dev/null 2>&1
+for sig in TERM INT; do
+  "$O4A" "${COLLECT[@]}" --out "$OUT/c_$sig/data.h5" > /dev/null 2>&1 &
+  pid=$!
+  wait_for "$OUT/c_$sig/data.h5.partial" || fail "collect never started writing"
+  sleep 0.3
+  kill -$sig $pid
+  rc=0
+  wait $pid || rc=$?
+  expected=$([ $sig = TERM ] && echo 143 || echo 130)
+  [ $rc -eq "$expected" ] || fail "collect killed by SIG$sig: exit $rc, expected $expected (finished too early?)"
+  no_partials "$OUT/c_$sig" "collect killed by SIG$sig"
+  [ ! -e "$OUT/c_$sig/data.h5" ] || fail "collect killed by SIG$sig left a dataset"
+  "$O4A" "${COLLECT[@]}" --out "$OUT/c_$sig/data.h5" > /dev/null 2>&1
+  cmp -s "$OUT/ref.h5" "$OUT/c_$sig/data.h5" || fail "collect rerun after SIG$sig differs from an uninterrupted run"
+done
+
+TINY=(--set sim.image_width=32 --set sim.image_height=32 --set model.embedding_dim=16 --set model.feature_dim=32
+      --set model.encoder_width=8 --set model.ik_hidden=64 --set model.fk_hidden=64 --set model.geo_hidden=64
+      --set model.geo_code_dim=8 --set train_local.batch_size=32 --set train_local.checkpoint_every=10
+      --set train_local.log_every=5 --set train_local.validation_fraction=0.2 --set train_local.steps=200)
+"$O4A" collect --map apartment --trajectories 5 --steps 60 --image-size 32 --seed 5 --out "$OUT/tiny.h5" >/dev/null 2>&1
+TRAIN=(train local --data "$OUT/tiny.h5" --threads 1 "${TINY[@]}")
+"$O4A" "${TRAIN[@]}" --out "$OUT/full" > /dev/null 2>&1
+for sig in TERM INT; do
+  B="$OUT/t_$sig"
+  "$O4A" "${TRAIN[@]}" --out "$B" > /dev/null 2>&1 &
+  pid=$!
+  wait_for "$B/checkpoints/local.pt" || fail "train local wrote no checkpoint"
+  sleep 0.5
+  kill -$sig $pid
+  rc=0
+  wait $pid || rc=$?
+  expected=$([ $sig = TERM ] && echo 143 || echo 130)
+  [ $rc -eq "$expected" ] || fail "train local killed by SIG$sig: exit $rc, expected $expected (finished too early?)"
+  no_partials "$B" "train local killed by SIG$sig"
+  "$O4A" "${TRAIN[@]}" --out "$B" --resume > "$OUT/resume_$sig.txt" 2>/dev/null
+  grep -q "resumed at" "$OUT/resume_$sig.txt" || fail "resume after SIG$sig did not start from the checkpoint"
+  cmp -s "$OUT/full/logs/local.csv" "$B/logs/local.csv" || fail "resumed run after SIG$sig: the loss log differs"
+  no_partials "$B" "train local resumed after SIG$sig"
+done
+echo "interrupt ok"
