@@ -18,7 +18,8 @@ add_executable(o4a
   cmd_version.cc
   report_files.cc
 )
-target_link_libraries(o4a PRIVATE o4a_core o4a_sim o4a_learn o4a_navigator o4a_analysis o4a_viz CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(o4a PRIVATE o4a_core o4a_sim o4a_learn o4a_navigator o4a_analysis o4a_viz CLI11::CLI11 nlohmann_json::nlohmann_json
+  o4a_opencv yaml-cpp)  # main.cc catches their exceptions
 target_compile_definitions(o4a PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}" O4A_VERSION="${PROJECT_VERSION}")
 # The CLI lands at build/o4a.
 set_target_properties(o4a PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -11,6 +11,7 @@
 #include "o4a/viz/audit_report.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/plot_figure.h"
+#include "option_checks.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -194,6 +195,7 @@ void AddAuditCommands(CLI::App& app) {
                    "Spurious edges longer than this along the free space (m)")
       ->capture_default_str();
   graph->add_option("--image-pairs", args->image_pairs, "Worst edges shown as image pairs")
+      ->check(NonNegativeCount())
       ->capture_default_str();
   graph->callback([args] { RunAuditGraph(*args); });
   AddAuditModelCommand(*audit);

@@ -10,6 +10,7 @@
 #include "o4a/core/dataset.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/models.h"
+#include "option_checks.h"
 #include "report_files.h"
 
 namespace o4a::app {
@@ -154,8 +155,10 @@ void AddAuditModelCommand(CLI::App& audit) {
   cmd->add_option("--max-frames", args->max_frames, "Frames per environment, from the first")
       ->capture_default_str();
   cmd->add_option("--pairs", args->options.geodesic_pairs, "Random frame pairs for p+'s Spearman")
+      ->check(PositiveCount())
       ->capture_default_str();
   cmd->add_option("--steps", args->options.step_pairs, "FORWARD steps for p+'s step agreement")
+      ->check(PositiveCount())
       ->capture_default_str();
   cmd->add_option("--seed", args->options.seed, "Seed of the random pairs")->capture_default_str();
   cmd->callback([args] { RunAuditModel(*args); });

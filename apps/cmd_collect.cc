@@ -9,6 +9,7 @@
 #include "o4a/core/errors.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
+#include "option_checks.h"
 
 namespace o4a::app {
 
@@ -37,11 +38,13 @@ void AddCollectCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("collect",
                                  "Explore maps and record a dataset (images, actions; GT poses kept apart)");
   cmd->add_option("--map", args->maps, "Map (repeat for a multi-environment dataset)")->required();
-  cmd->add_option("--trajectories", args->trajectories, "Trajectories per map (default: config)");
-  cmd->add_option("--steps", args->steps, "Frames per trajectory (default: config)");
-  cmd->add_option("--image-size", args->image_size, "Square view size in pixels (default: config, 64)");
+  cmd->add_option("--trajectories", args->trajectories, "Trajectories per map (default: config)")
+      ->check(PositiveCount());
+  cmd->add_option("--steps", args->steps, "Frames per trajectory (default: config)")->check(PositiveCount());
+  cmd->add_option("--image-size", args->image_size, "Square view size in pixels (default: config, 64)")
+      ->check(PositiveCount());
   cmd->add_option("--seed", args->seed, "Random seed (same seed, same bytes)");
-  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)");
+  cmd->add_option("--threads", args->threads, "Worker threads (default: all cores)")->check(PositiveCount());
   cmd->add_option("--out", args->out, "Output HDF5 dataset")->required();
   cmd->add_option("--config", args->config, "Config YAML (default configs/demo.yaml)");
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");

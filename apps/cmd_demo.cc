@@ -26,6 +26,7 @@
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/navigation_report.h"
 #include "o4a/viz/topology_report.h"
+#include "option_checks.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -349,7 +350,7 @@ void AddDemoCommand(CLI::App& app) {
   cmd->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
   cmd->add_option("--seed", args->seed, "Random seed of the collection and the sample views")
       ->capture_default_str();
-  cmd->add_option("--threads", args->threads, "Threads (default: all cores)");
+  cmd->add_option("--threads", args->threads, "Threads (default: all cores)")->check(PositiveCount());
   cmd->add_flag("--quick", args->quick, "Smaller everything, same stages (about 30 seconds)");
   cmd->callback([args] { RunDemo(*args); });
 }

@@ -9,6 +9,7 @@
 #include "o4a/learn/graph_builder.h"
 #include "o4a/learn/models.h"
 #include "o4a/learn/torch_runtime.h"
+#include "option_checks.h"
 
 namespace o4a::app {
 
@@ -26,7 +27,7 @@ void AddGraphCommands(CLI::App& app) {
   embed->add_option("--bundle", args->bundle, "Model bundle folder")->required();
   embed->add_option("--data", args->data, "Dataset (HDF5)")->required();
   embed->add_option("--out", args->out, "Output embeddings.h5")->required();
-  embed->add_option("--threads", args->threads, "Torch threads (default: all cores)");
+  embed->add_option("--threads", args->threads, "Torch threads (default: all cores)")->check(PositiveCount());
   embed->callback([args] {
     learn::SetTorchThreads(args->threads);
     const auto models = learn::Models::Load(args->bundle);
@@ -53,7 +54,7 @@ void AddGraphCommands(CLI::App& app) {
   build->add_option("--graphml", args->graphml, "Also write a directed GraphML file");
   build->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
   build->add_option("--set", args->set, "Override a config key: key=value (repeatable)");
-  build->add_option("--threads", args->threads, "Torch threads (default: all cores)");
+  build->add_option("--threads", args->threads, "Torch threads (default: all cores)")->check(PositiveCount());
   build->callback([args] {
     const auto models = learn::Models::Load(args->bundle);
     const Config config = LoadBundleConfig(args->bundle, args->config, args->set);

@@ -11,6 +11,7 @@
 #include "o4a/core/errors.h"
 #include "o4a/core/point_table.h"
 #include "o4a/viz/image_io.h"
+#include "option_checks.h"
 #include "report_files.h"
 
 namespace o4a::app {
@@ -29,13 +30,18 @@ void AddPointsCommands(CLI::App& app) {
   auto* iso = app.add_subcommand(
       "isomap", "Isomap of a point cloud: kNN geodesics + classical MDS (landmarks for large N)");
   iso->add_option("--points", args->points, kPointsHelp)->required();
-  iso->add_option("--k", args->isomap.k, "Neighbours of the kNN graph")->capture_default_str();
-  iso->add_option("--dims", args->isomap.dims, "Output dimensions")->capture_default_str();
+  iso->add_option("--k", args->isomap.k, "Neighbours of the kNN graph")
+      ->check(PositiveCount())
+      ->capture_default_str();
+  iso->add_option("--dims", args->isomap.dims, "Output dimensions")
+      ->check(PositiveCount())
+      ->capture_default_str();
   iso->add_option("--landmarks", args->isomap.landmarks,
                   "Landmark count (-1: all points up to 4,000, else 1,000; 0: always all)")
+      ->check(CLI::Range(-1, 1 << 30))
       ->capture_default_str();
   iso->add_option("--seed", args->isomap.seed, "Landmark choice")->capture_default_str();
-  iso->add_option("--threads", args->isomap.threads, "Threads (0: all cores)");
+  iso->add_option("--threads", args->isomap.threads, "Threads (0: all cores)")->check(NonNegativeCount());
   iso->add_option("--out", args->out, "Output CSV (rows of the largest component, in input order)")
       ->required();
   iso->callback([args] {
@@ -59,7 +65,8 @@ void AddPointsCommands(CLI::App& app) {
   auto* pers =
       app.add_subcommand("persistence", "Persistent H0/H1 of the 2-D alpha filtration of a point cloud");
   pers->add_option("--points", args->points, std::string(kPointsHelp) + "; 2 columns")->required();
-  pers->add_option("--min-persistence", args->min_persistence, "Drop bars shorter than this (alpha radius)");
+  pers->add_option("--min-persistence", args->min_persistence, "Drop bars shorter than this (alpha radius)")
+      ->check(NonNegativeAmount());
   pers->add_option("--out", args->out,
                    "Output CSV: dim,birth,death in alpha radius units (inf for the essential bar)")
       ->required();

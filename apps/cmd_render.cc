@@ -7,6 +7,7 @@
 #include "commands.h"
 #include "o4a/core/errors.h"
 #include "o4a/viz/image_io.h"
+#include "option_checks.h"
 
 namespace o4a::app {
 
@@ -44,7 +45,8 @@ void AddRenderCommand(CLI::App& app) {
   cmd->add_option("--pose", args->pose, "X,Y,THETA_DEG in the map frame (metres, degrees CCW from +x)")
       ->required();
   cmd->add_option("--out", args->out, "Output PNG")->required();
-  cmd->add_option("--image-size", args->image_size, "Square view size in pixels (default: config)");
+  cmd->add_option("--image-size", args->image_size, "Square view size in pixels (default: config)")
+      ->check(PositiveCount());
   cmd->add_option("--scale", args->scale, "Enlarge the PNG by this factor (nearest neighbour)")
       ->check(CLI::Range(1, 16));
   cmd->add_option("--config", args->config, "Config YAML (default configs/demo.yaml)");

@@ -22,6 +22,7 @@
 #include "o4a/sim/occupancy_map.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/topology_report.h"
+#include "option_checks.h"
 #include "report_files.h"
 #include "stages.h"
 
@@ -261,8 +262,11 @@ void AddTopologyCommand(CLI::App& app) {
                   "Run Isomap on this connectivity graph instead of a kNN graph of h");
   cmd->add_option("--out", args->out, "Output folder: topology_report.md, topology_report.json, PNGs")
       ->required();
-  cmd->add_option("--k", args->isomap.k, "kNN of the Isomap graph")->capture_default_str();
+  cmd->add_option("--k", args->isomap.k, "kNN of the Isomap graph")
+      ->check(PositiveCount())
+      ->capture_default_str();
   cmd->add_option("--landmarks", args->isomap.landmarks, "Isomap landmarks (-1 automatic, 0 all)")
+      ->check(CLI::Range(-1, 1 << 30))
       ->capture_default_str();
   cmd->add_flag("!--no-refine", args->refine, "Skip the Ceres stress refinement");
   cmd->callback([args] { RunTopology(*args); });

@@ -15,6 +15,7 @@
 #include "o4a/learn/torch_runtime.h"
 #include "o4a/learn/train_heads.h"
 #include "o4a/learn/train_local.h"
+#include "option_checks.h"
 #include "stages.h"
 
 namespace o4a::app {
@@ -31,7 +32,7 @@ struct TrainArgs {
 void AddCommon(CLI::App* cmd, TrainArgs& a) {
   cmd->add_option("--config", a.config, "Config YAML (default configs/demo.yaml)");
   cmd->add_option("--set", a.set, "Override a config key: key=value (repeatable)");
-  cmd->add_option("--threads", a.threads, "Torch threads (default: all cores)");
+  cmd->add_option("--threads", a.threads, "Torch threads (default: all cores)")->check(PositiveCount());
   cmd->add_option("--device", a.device, "cpu, or cuda with a CUDA build of libtorch")
       ->check(CLI::IsMember({"cpu", "cuda"}));
   cmd->add_flag("--resume", a.resume, "Continue from the last checkpoint in the bundle");

@@ -4,6 +4,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/exceptions.h>
 
 #include <algorithm>
 #include <chrono>
@@ -76,13 +77,30 @@ std::string PersistenceDiagram::BriefReport() const {
   return s.str();
 }
 
+namespace {
+PersistenceDiagram AlphaPersistence2DUnguarded(const PointTable& points, const PersistenceOptions& options);
+}  // namespace
+
+// CGAL reports a failed precondition as an exception of its own; the CLI knows only o4a's.
 PersistenceDiagram AlphaPersistence2D(const PointTable& points, const PersistenceOptions& options) {
+  try {
+    return AlphaPersistence2DUnguarded(points, options);
+  } catch (const CGAL::Failure_exception& e) {
+    throw NumericalError(std::string("persistence: CGAL failed: ") + e.what());
+  }
+}
+
+namespace {
+PersistenceDiagram AlphaPersistence2DUnguarded(const PointTable& points, const PersistenceOptions& options) {
   std::string why;
   if (!options.IsValid(&why)) throw InputError("persistence options", "", why);
   if (points.cols != 2)
     throw InputError("persistence", "cols",
                      "alpha persistence needs 2-D points, got " + std::to_string(points.cols) + " columns");
   if (points.rows < 3) throw InputError("persistence", "rows", "needs at least 3 points");
+  for (std::int64_t i = 0; i < points.rows; ++i)
+    if (!std::isfinite(points.at(i, 0)) || !std::isfinite(points.at(i, 1)))
+      throw InputError("persistence", "row " + std::to_string(i), "a coordinate is NaN or infinite");
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::pair<Point, std::int32_t>> input;
   input.reserve(static_cast<std::size_t>(points.rows));
@@ -181,5 +199,6 @@ PersistenceDiagram AlphaPersistence2D(const PointTable& points, const Persistenc
   out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
+}  // namespace
 
 }  // namespace o4a::analysis

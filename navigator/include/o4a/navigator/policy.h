@@ -6,15 +6,16 @@
 #include <vector>
 
 #include "o4a/core/environment.h"
+#include "o4a/core/errors.h"
 #include "o4a/core/observation.h"
 #include "o4a/core/pose.h"
 
 namespace o4a::nav {
 
 // Raised when an embedding or a potential is NaN/Inf: a broken model, never a silent pick.
-class NumericalError : public std::runtime_error {
+class NumericalError : public o4a::NumericalError {
  public:
-  using std::runtime_error::runtime_error;
+  using o4a::NumericalError::NumericalError;
 };
 
 enum class NavStatus { kRunning = 0, kReached, kTimeout, kBlocked };
