@@ -27,7 +27,8 @@ std::string ConfigsDir() {
 }
 
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  Config c = Config::Load(path.empty() ? ConfigsDir() + "/demo.yaml" : path);
+  const std::string defaults = ConfigsDir() + "/demo.yaml";
+  Config c = path.empty() ? Config::Load(defaults) : Config::Load(path, Config::Load(defaults));
   for (const auto& o : overrides) c.Set(o);
   return c;
 }
@@ -102,7 +103,7 @@ void EnsureParentDir(const std::string& path) {
   if (parent.empty()) return;
   std::error_code ec;
   fs::create_directories(parent, ec);
-  if (ec) throw InputError(path, "", "cannot create directory " + parent.string() + ": " + ec.message());
+  if (ec) throw IoError(path, "", "cannot create directory " + parent.string() + ": " + ec.message());
 }
 
 }  // namespace o4a::app

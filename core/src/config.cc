@@ -107,15 +107,30 @@ void ForEachLeaf(const YAML::Node& source, const std::string& section, const Wri
 
 }  // namespace
 
-Config Config::Load(const std::string& path) { return Load(path, 0); }
+Config Config::Load(const std::string& path) { return Load(path, 0, nullptr); }
+Config Config::Load(const std::string& path, const Config& reference) { return Load(path, 0, &reference); }
 
 // `base: FILE` (relative to this file's folder): FILE's config, with this file's leaves written over
 // it one by one. A key FILE lacks is a typo, as with --set.
-Config Config::Load(const std::string& path, int depth) {
+Config Config::Load(const std::string& path, int depth, const Config* reference) {
   YAML::Node root = LoadMapping(path);
   const YAML::Node& const_root = root;
   const YAML::Node base = const_root["base"];
   if (!base.IsDefined()) {
+    if (reference != nullptr) {
+      const auto check = [&](const std::string& key, const std::string&) {
+        if (!reference->Has(key))
+          throw InputError(path, key,
+                           "no such key in config " + reference->source() + " (check the spelling)");
+      };
+      for (const auto& kv : root) {
+        const std::string key = kv.first.as<std::string>();
+        if (kv.second.IsMap())
+          ForEachLeaf(root, key, check);
+        else
+          check(key, "");
+      }
+    }
     Config c;
     c.source_ = path;
     c.impl_->root = root;
@@ -124,7 +139,7 @@ Config Config::Load(const std::string& path, int depth) {
   if (!base.IsScalar()) throw InputError(path, "base", "expected the path of another config");
   if (depth >= 8) throw InputError(path, "base", "more than 8 configs deep: do the bases name each other?");
   const std::filesystem::path base_path = std::filesystem::path(path).parent_path() / base.as<std::string>();
-  Config c = Load(base_path.string(), depth + 1);
+  Config c = Load(base_path.string(), depth + 1, reference);
   c.source_ = path;
   root.remove("base");
   const auto write = [&](const std::string& key, const std::string& value) {

@@ -13,6 +13,16 @@
 namespace o4a {
 namespace {
 
+// The whole text (surrounding blanks aside) is one number: strtod alone reads "abc" as 0.
+bool ParseWholeNumber(const std::string& text, double* value) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  *value = std::strtod(begin, &end);
+  if (end == begin) return false;
+  while (*end == ' ' || *end == '\t' || *end == '\n' || *end == '\r') ++end;
+  return *end == '\0';
+}
+
 struct RawEdge {
   std::string source, target;
   std::map<std::string, std::string> data;  // by key id
@@ -154,15 +164,25 @@ ConnectivityGraph ReadGraphML(const std::string& path, bool* has_chain) {
     g.source = s->second;
     g.target = t->second;
     if (auto w = e.data.find("weight"); w != e.data.end()) {
-      g.weight = std::strtof(w->second.c_str(), nullptr);
+      double weight = 0.0;
+      if (!ParseWholeNumber(w->second, &weight))
+        throw InputError(path, "edge " + e.source + " -> " + e.target,
+                         "weight '" + w->second + "' is not a number");
+      g.weight = static_cast<float>(weight);
       if (!std::isfinite(g.weight) || g.weight < 0)
         throw InputError(path, "edge " + e.source + " -> " + e.target,
                          "weight '" + w->second + "' is not a finite non-negative number");
     } else {
       g.weight = 1.0f;
     }
-    if (auto a = e.data.find("action"); a != e.data.end())
-      g.action = static_cast<std::int8_t>(std::atoi(a->second.c_str()));
+    if (auto a = e.data.find("action"); a != e.data.end()) {
+      double action = 0.0;
+      if (!ParseWholeNumber(a->second, &action) || action != std::floor(action) || action < -128 ||
+          action > 127)
+        throw InputError(path, "edge " + e.source + " -> " + e.target,
+                         "action '" + a->second + "' is not a small integer");
+      g.action = static_cast<std::int8_t>(action);
+    }
     if (auto c = e.data.find("chain"); c != e.data.end()) {
       chain_seen = true;
       g.chain = c->second == "true" || c->second == "1" || c->second == "True";

@@ -110,6 +110,36 @@ TEST(Config, BaseIsLoadedFirstAndOverwrittenKeyByKey) {
   EXPECT_THROW(Config::Load(dir + "/absent_base.yaml"), InputError);
 }
 
+TEST(Config, AConfigFileWithoutBaseMayHoldOnlyTheReferencesKeys) {
+  const std::string dir = test::TempDir();
+  std::ofstream(dir + "/reference.yaml")
+      << "sim: {image_width: 64, image_height: 64}\ncollect: {steps: 10}\n";
+  std::ofstream(dir + "/subset.yaml") << "sim: {image_width: 32}\n";
+  std::ofstream(dir + "/typo.yaml") << "sim: {image_widht: 32}\ncollect: {steps: 3}\n";
+  std::ofstream(dir + "/top_typo.yaml") << "colect: {steps: 3}\n";
+  const Config reference = Config::Load(dir + "/reference.yaml");
+  EXPECT_EQ(Config::Load(dir + "/subset.yaml", reference).GetInt("sim.image_width", 0), 32);
+  try {
+    Config::Load(dir + "/typo.yaml", reference);
+    FAIL() << "a misspelled key was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.source(), dir + "/typo.yaml");
+    EXPECT_EQ(e.field(), "sim.image_widht");
+  }
+  try {
+    Config::Load(dir + "/top_typo.yaml", reference);
+    FAIL() << "a misspelled section was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "colect.steps");
+  }
+  // Without a reference (a bundle's own config) any key is kept.
+  EXPECT_TRUE(Config::Load(dir + "/typo.yaml").Has("sim.image_widht"));
+  // Every shipped config holds only keys of demo.yaml.
+  const Config demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
+  for (const char* name : {"paper", "long", "tiny"})
+    EXPECT_NO_THROW(Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/" + name + ".yaml", demo)) << name;
+}
+
 TEST(Config, ShippedConfigsLoad) {
   for (const char* name : {"demo", "paper", "long"}) {
     const Config c = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/" + name + ".yaml");

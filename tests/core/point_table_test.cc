@@ -133,6 +133,20 @@ TEST(GraphML, RejectsMalformedFilesClearly) {
   EXPECT_NE(message(dir + "/truncated.graphml").find("malformed GraphML"), std::string::npos);
   EXPECT_NE(message(dir + "/empty.graphml").find("no nodes"), std::string::npos);
   EXPECT_NE(message(dir + "/nan.graphml").find("weight"), std::string::npos);
+  // strtod alone would read these as 0 and 1.
+  WriteText(dir + "/word.graphml", head +
+                                       "<node id=\"a\"/><edge source=\"a\" target=\"a\"><data "
+                                       "key=\"w\">heavy</data></edge></graph></graphml>");
+  WriteText(dir + "/suffix.graphml", head +
+                                         "<node id=\"a\"/><edge source=\"a\" target=\"a\"><data "
+                                         "key=\"w\">1.0m</data></edge></graph></graphml>");
+  EXPECT_NE(message(dir + "/word.graphml").find("weight 'heavy' is not a number"), std::string::npos)
+      << message(dir + "/word.graphml");
+  EXPECT_NE(message(dir + "/suffix.graphml").find("weight '1.0m' is not a number"), std::string::npos);
+  WriteText(dir + "/padded.graphml", head +
+                                         "<node id=\"a\"/><edge source=\"a\" target=\"a\"><data "
+                                         "key=\"w\"> 2.5 </data></edge></graph></graphml>");
+  EXPECT_FLOAT_EQ(ReadGraphML(dir + "/padded.graphml").Edges()[0].weight, 2.5f);
 }
 
 }  // namespace

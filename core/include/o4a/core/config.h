@@ -18,6 +18,9 @@ class Config {
   // InputError on a missing/malformed file. `base: FILE` (relative to the file's folder) loads
   // FILE first and overwrites only the keys given here; a key FILE lacks is an error.
   static Config Load(const std::string& path);
+  // As Load, and a file without `base:` may only hold keys `reference` has (the full config,
+  // configs/demo.yaml): a misspelled key is an InputError naming the file and the key.
+  static Config Load(const std::string& path, const Config& reference);
   static Config FromString(const std::string& yaml_text, const std::string& source);
 
   // Applies "key=value"; the value is parsed as YAML (number, bool, string, list).
@@ -43,7 +46,8 @@ class Config {
   const std::string& source() const { return source_; }
 
  private:
-  static Config Load(const std::string& path, int depth);  // depth: bases followed so far
+  // depth: bases followed so far; reference: the keys a file without `base:` may hold (or null)
+  static Config Load(const std::string& path, int depth, const Config* reference);
   struct Impl;
   std::unique_ptr<Impl> impl_;
   std::string source_;
