@@ -3,6 +3,7 @@
 #include <hdf5.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -263,10 +264,19 @@ void H5File::Write(const std::string& dataset, const std::vector<std::int64_t>& 
   H5Pset_obj_track_times(dcpl.get(), 0);  // no clock in the file: the same seed gives the same bytes
   std::int64_t total = 1;
   for (auto d : dims) total *= d;
-  if (!options.chunk.empty() && total > 0) {
-    const auto chunk = ToH(options.chunk);
+  if (!dims.empty() && total > 0) {
+    // Chunked even when the caller names no chunk shape, because only chunked data can carry a
+    // Fletcher-32 checksum: rows of about 1 MiB.
+    std::vector<hsize_t> chunk = ToH(options.chunk);
+    if (chunk.empty()) {
+      chunk = hdims;
+      const double row_bytes = static_cast<double>(total / dims[0]) * sizeof(T);
+      chunk[0] = static_cast<hsize_t>(
+          std::clamp(static_cast<double>(1 << 20) / row_bytes, 1.0, static_cast<double>(dims[0])));
+    }
     H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
     if (options.deflate_level > 0) H5Pset_deflate(dcpl.get(), options.deflate_level);
+    H5Pset_fletcher32(dcpl.get());  // after deflate: the checksum covers the stored bytes
   }
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
@@ -287,7 +297,7 @@ std::vector<T> H5File::Read(const std::string& dataset, std::vector<std::int64_t
   std::vector<T> out(static_cast<size_t>(total));
   if (total > 0)
     Check(H5Dread(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()), path_,
-          dataset, "read (file truncated or corrupt?)");
+          dataset, "read failed: truncated or corrupt (checksum mismatch?)");
   if (dims) *dims = shape;
   return out;
 }
@@ -307,7 +317,7 @@ void H5File::ReadRows(const std::string& dataset, std::int64_t begin, std::int64
   H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
   Handle mem(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr));
   Check(H5Dread(d.get(), NativeType(CodeOf<T>()), mem.get(), space.get(), H5P_DEFAULT, out), path_, dataset,
-        "read rows (file truncated or corrupt?)");
+        "read failed: truncated or corrupt (checksum mismatch?)");
 }
 
 template <typename T>
@@ -324,6 +334,7 @@ H5File::Appender H5File::CreateAppender(const std::string& dataset, const std::v
   H5Pset_obj_track_times(dcpl.get(), 0);  // no clock in the file: the same seed gives the same bytes
   H5Pset_chunk(dcpl.get(), static_cast<int>(chunk.size()), chunk.data());
   if (deflate_level > 0) H5Pset_deflate(dcpl.get(), deflate_level);
+  H5Pset_fletcher32(dcpl.get());  // a flipped byte in a chunk fails its read, naming the dataset
   Handle lcpl(H5Pcreate(H5P_LINK_CREATE));
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   const hid_t d = H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(), lcpl.get(),

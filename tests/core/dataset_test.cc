@@ -142,6 +142,43 @@ TEST(Dataset, WrongVersionAndShapesAreRejected) {
   }
 }
 
+// Fletcher-32 on every chunked dataset: one flipped byte in image, action or pose data is an
+// InputError naming the dataset; a file written before the checksums (no filter) still reads.
+TEST(Dataset, AFlippedByteInTheDataIsReportedByDataset) {
+  const std::string dir = test::TempDir();
+  const std::string path = WriteSample(dir);
+  for (const std::string name : {"front", "back", "action", "gt/pose"}) {
+    const std::string copy = dir + "/flipped.h5";
+    std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);
+    const std::string cmd = "/usr/bin/python3 -c \"import h5py; f = h5py.File('" + copy +
+                            "', 'r'); d = f['envs/alpha/" + name +
+                            "']; assert d.fletcher32; c = d.id.get_chunk_info(0); f.close(); "
+                            "g = open('" +
+                            copy +
+                            "', 'r+b'); g.seek(c.byte_offset + c.size // 2); b = g.read(1); "
+                            "g.seek(c.byte_offset + c.size // 2); g.write(bytes([b[0] ^ 0x10]))\"";
+    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+    const DatasetReader r = DatasetReader::Open(copy);
+    try {
+      std::vector<std::uint8_t> front(8 * 6 * 3 * 8), back(front.size());
+      if (name == "front") r.ReadFrames(0, 0, 8, front.data(), nullptr);
+      if (name == "back") r.ReadFrames(0, 0, 8, nullptr, back.data());
+      if (name == "action") r.Actions(0);
+      if (name == "gt/pose") r.GroundTruthPoses(0);
+      FAIL() << "a flipped byte in " << name << " passed unnoticed";
+    } catch (const InputError& e) {
+      EXPECT_NE(e.field().find("/envs/alpha/" + name), std::string::npos) << e.what();
+    }
+  }
+  const std::string old = dir + "/unfiltered.h5";
+  std::filesystem::copy_file(path, old);
+  const std::string rewrite = "/usr/bin/python3 -c \"import h5py; f = h5py.File('" + old +
+                              "', 'r+'); g = f['envs/alpha']; a = g['action'][()]; del g['action']; "
+                              "g.create_dataset('action', data=a)\"";
+  ASSERT_EQ(std::system(rewrite.c_str()), 0) << rewrite;
+  EXPECT_EQ(DatasetReader::Open(old).Actions(0), DatasetReader::Open(path).Actions(0));
+}
+
 TEST(Dataset, ReadableWithH5py) {
   const std::string path = WriteSample(test::TempDir());
   const std::string script = std::string(O4A_SOURCE_DIR) + "/tests/core/read_dataset_h5py.py";
