@@ -80,3 +80,13 @@ add_test(NAME notebooks
   COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/notebooks/run_notebooks.py ${O4A_SOURCE_DIR} ${CMAKE_BINARY_DIR}
           ${CMAKE_BINARY_DIR}/test_tmp/notebooks)
 set_tests_properties(notebooks PROPERTIES TIMEOUT 900)
+
+# ROS 1 (when ros/ was built): the nodes' logic without a master, and the whole loop through
+# a rosmaster on a free port (a tiny bundle trained in the test).
+if(O4A_WITH_ROS)
+  o4a_add_test(o4a_ros_tests SOURCES ros/ros_logic_test.cc LIBS o4a_ros o4a_core)
+  add_test(NAME ros_loop
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_loop_test.sh $<TARGET_FILE:o4a> $<TARGET_FILE_DIR:o4a_sim_node>
+            ${CMAKE_BINARY_DIR}/test_tmp/ros_loop)
+  set_tests_properties(ros_loop PROPERTIES TIMEOUT 170)
+endif()
