@@ -36,6 +36,7 @@
 #include "o4a/ros/conversions.h"
 #include "o4a/ros/decision_image.h"
 #include "o4a/ros/motion.h"
+#include "o4a/ros/params.h"
 #include "o4a/ros/sensor_watchdog.h"
 #include "o4a/sim/simulator.h"
 
@@ -72,7 +73,7 @@ class NavigatorNode {
         watchdog_({pnh.param<std::string>("front_topic", "front/image_raw"),
                    pnh.param<std::string>("back_topic", "back/image_raw"),
                    pnh.param<std::string>("scan_topic", "scan")},
-                  pnh.param("sensor_timeout", 1.0)) {
+                  o4a::ros1::PositiveParam(pnh, "sensor_timeout", 1.0)) {
     const std::string bundle = pnh.param<std::string>("bundle", "");
     if (bundle.empty())
       throw o4a::InputError("~bundle", "", "the parameter is required (a model bundle folder)");
@@ -99,10 +100,10 @@ class NavigatorNode {
     motion_.angular_speed = pnh.param("angular_speed", motion_.angular_speed);
     std::string why;
     if (!motion_.IsValid(&why)) throw o4a::InputError("~linear_speed/~angular_speed", "", why);
-    command_period_ = 1.0 / pnh.param("command_rate", 50.0);
-    settle_time_ = pnh.param("settle_time", 0.15);
+    command_period_ = 1.0 / o4a::ros1::PositiveParam(pnh, "command_rate", 50.0);
+    settle_time_ = std::max(0.0, pnh.param("settle_time", 0.15));
     max_steps_ = pnh.param("max_steps", 500);
-    max_duration_ = pnh.param("max_duration", 600.0);
+    max_duration_ = o4a::ros1::PositiveParam(pnh, "max_duration", 600.0);
 
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>(pnh.param<std::string>("cmd_vel_topic", "cmd_vel"), 10);
     reached_pub_ = nh_.advertise<std_msgs::Bool>("reached", 1, true);
@@ -118,7 +119,7 @@ class NavigatorNode {
     scan_sub_.registerCallback(boost::function<void(const sensor_msgs::LaserScanConstPtr&)>(
         [this](const sensor_msgs::LaserScanConstPtr&) { Heard(2); }));
     sync_ = std::make_unique<Sync>(Policy(10), front_sub_, back_sub_, scan_sub_);
-    sync_->setMaxIntervalDuration(ros::Duration(pnh.param("sync_slop", 0.05)));
+    sync_->setMaxIntervalDuration(ros::Duration(o4a::ros1::PositiveParam(pnh, "sync_slop", 0.05)));
     sync_->registerCallback(&NavigatorNode::OnFrame, this);
     Publish(0.0, 0.0);
     server_.start();

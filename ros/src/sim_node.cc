@@ -22,6 +22,7 @@
 #include "o4a/learn/bundle.h"
 #include "o4a/ros/conversions.h"
 #include "o4a/ros/motion.h"
+#include "o4a/ros/params.h"
 #include "o4a/sim/episode_sampler.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/sim/simulator.h"
@@ -69,7 +70,7 @@ class SimNode {
     front_frame_ = pnh.param<std::string>("front_frame", "camera_front");
     back_frame_ = pnh.param<std::string>("back_frame", "camera_back");
     laser_frame_ = pnh.param<std::string>("laser_frame", "laser");
-    cmd_vel_timeout_ = pnh.param("cmd_vel_timeout", 0.5);
+    cmd_vel_timeout_ = o4a::ros1::PositiveParam(pnh, "cmd_vel_timeout", 0.5);
 
     front_pub_ = nh_.advertise<sensor_msgs::Image>("front/image_raw", 2);
     back_pub_ = nh_.advertise<sensor_msgs::Image>("back/image_raw", 2);
@@ -77,10 +78,10 @@ class SimNode {
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
     cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::OnCmdVel, this, ros::TransportHints().tcpNoDelay());
     PublishStaticFrames();
-    control_timer_ =
-        nh_.createTimer(ros::Duration(1.0 / pnh.param("control_rate", 100.0)), &SimNode::OnControl, this);
-    sensor_timer_ =
-        nh_.createTimer(ros::Duration(1.0 / pnh.param("sensor_rate", 20.0)), &SimNode::OnSensors, this);
+    control_timer_ = nh_.createTimer(
+        ros::Duration(1.0 / o4a::ros1::PositiveParam(pnh, "control_rate", 100.0)), &SimNode::OnControl, this);
+    sensor_timer_ = nh_.createTimer(ros::Duration(1.0 / o4a::ros1::PositiveParam(pnh, "sensor_rate", 20.0)),
+                                    &SimNode::OnSensors, this);
     ROS_INFO("o4a_sim_node: map %s, start (%.2f, %.2f, %.1f deg), %dx%d views", map.c_str(), start.x, start.y,
              o4a::RadToDeg(start.theta), options.camera.width, options.camera.height);
   }
