@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -327,6 +328,7 @@ int main(int argc, char** argv) {
     spinner.start();
     ros::waitForShutdown();
   } catch (const std::exception& e) {
+    std::fprintf(stderr, "o4a_navigator_node: %s\n", e.what());  // before rosconsole may be up
     ROS_FATAL("o4a_navigator_node: %s", e.what());
     return 2;
   }

@@ -14,6 +14,7 @@
 #include <tf2_ros/transform_broadcaster.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -173,6 +174,7 @@ int main(int argc, char** argv) {
     SimNode node(ros::NodeHandle(), ros::NodeHandle("~"));
     ros::spin();
   } catch (const std::exception& e) {
+    std::fprintf(stderr, "o4a_sim_node: %s\n", e.what());  // before rosconsole may be up
     ROS_FATAL("o4a_sim_node: %s", e.what());
     return 2;
   }
