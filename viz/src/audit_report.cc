@@ -1,7 +1,6 @@
 #include "o4a/viz/audit_report.h"
 
 #include <algorithm>
-#include <limits>
 #include <sstream>
 
 #include "o4a/viz/report_format.h"
@@ -14,16 +13,6 @@ nlohmann::json DistributionJson(const DistributionSummary& d) {
   return {{"count", d.count},           {"min", Number(d.min)}, {"p10", Number(d.p10)},
           {"median", Number(d.median)}, {"p90", Number(d.p90)}, {"max", Number(d.max)},
           {"mean", Number(d.mean)}};
-}
-
-double ReadNumber(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<double>()
-                                               : std::numeric_limits<double>::quiet_NaN();
-}
-
-template <typename Int>
-Int ReadInt(const nlohmann::json& j, const char* key) {
-  return j.contains(key) && j[key].is_number() ? j[key].get<Int>() : Int{0};
 }
 
 DistributionSummary ReadDistribution(const nlohmann::json& j) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace o4a::viz {
 
@@ -13,5 +14,15 @@ std::string Fmt(double v, int digits) {
 }
 
 nlohmann::json Number(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
+
+const nlohmann::json& Member(const nlohmann::json& j, const char* key) {
+  static const nlohmann::json kEmpty = nlohmann::json::object();
+  return j.is_object() && j.contains(key) ? j[key] : kEmpty;
+}
+
+double ReadNumber(const nlohmann::json& j, const char* key) {
+  const auto& v = Member(j, key);
+  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
+}
 
 }  // namespace o4a::viz

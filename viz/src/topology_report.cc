@@ -83,22 +83,6 @@ void VerdictMarkdown(std::ostringstream& md, const EmbeddingVerdict& v) {
      << v.figure_prefix << "_persistence.png)\n\n";
 }
 
-const nlohmann::json& Member(const nlohmann::json& j, const char* key) {
-  static const nlohmann::json kEmpty = nlohmann::json::object();
-  return j.is_object() && j.contains(key) ? j[key] : kEmpty;
-}
-
-double ReadNumber(const nlohmann::json& j, const char* key) {
-  const auto& v = Member(j, key);
-  return v.is_number() ? v.get<double>() : std::numeric_limits<double>::quiet_NaN();
-}
-
-template <typename Int>
-Int ReadInt(const nlohmann::json& j, const char* key) {
-  const auto& v = Member(j, key);
-  return v.is_number() ? v.get<Int>() : Int{0};
-}
-
 bool ReadBool(const nlohmann::json& j, const char* key) {
   const auto& v = Member(j, key);
   return v.is_boolean() && v.get<bool>();
