@@ -30,18 +30,31 @@ def _h5py():
     return h5py
 
 
+def _open_h5(path, what):
+    """The HDF5 file at path, opened for reading; exits naming the file when it is missing or unreadable."""
+    h5py = _h5py()
+    if not os.path.isfile(path):
+        fail(f"{path}: no such {what}")
+    try:
+        return h5py.File(path, "r")
+    except OSError as error:
+        fail(f"{path}: not a readable HDF5 file ({error})")
+
+
+def subcommand_parser(doc):
+    """A parser whose description and epilog are the script's docstring (first paragraph, the rest), and its
+    subcommands: each sets `run`, which main calls with the parsed arguments."""
+    import argparse
+    parser = argparse.ArgumentParser(description=doc.split("\n\n")[0], epilog=doc.split("\n\n", 1)[1],
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    return parser, parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+
+
 @contextlib.contextmanager
 def one_environment(path):
     """Yields the HDF5 group envs/NAME of the `o4a collect` dataset at path (read its arrays inside the
     `with`). Exits naming the file when it is not readable HDF5, not a dataset, or holds other than one map."""
-    h5py = _h5py()
-    if not os.path.isfile(path):
-        fail(f"{path}: no such dataset")
-    try:
-        f = h5py.File(path, "r")
-    except OSError as error:
-        fail(f"{path}: not a readable HDF5 file ({error})")
-    with f:
+    with _open_h5(path, "dataset") as f:
         if "envs" not in f:
             fail(f"{path}: not an o4a dataset (no envs group)")
         envs = list(f["envs"].values())
@@ -54,14 +67,7 @@ def one_environment(path):
 
 def read_graph(path, *fields):
     """The named datasets of a graph.h5 (`o4a graph build`), as numpy arrays; the attrs as a dict last."""
-    h5py = _h5py()
-    if not os.path.isfile(path):
-        fail(f"{path}: no such graph")
-    try:
-        g = h5py.File(path, "r")
-    except OSError as error:
-        fail(f"{path}: not a readable HDF5 file ({error})")
-    with g:
+    with _open_h5(path, "graph") as g:
         missing = [k for k in fields if k not in g]
         if missing:
             fail(f"{path}: not an o4a graph.h5 (no {', '.join(missing)})")

@@ -11,11 +11,10 @@ Subcommands (each has --help):
 
 MAP is a map_server YAML or a built-in map's name. Reads ground-truth poses: analysis side only.
 """
-import argparse
 
 import numpy as np
-from common import (add_box_arguments, box_of, faces_across, one_environment, parse_boxes, read_episodes,
-                    read_grid)
+from common import (add_box_arguments, box_of, faces_across, one_environment, parse_boxes, read_episodes, read_grid,
+                    subcommand_parser)
 
 RADIUS_M, HEADING_DEG = 0.5, 30.0
 STEP_M, HEADINGS = 0.25, 12
@@ -110,9 +109,7 @@ def goals(args):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    parser, sub = subcommand_parser(__doc__)
 
     p = sub.add_parser("poses", help="how evenly the dataset covers the poses a goal can take",
                        description="Poses are every 0.25 m of the navigable space the data reaches (clearance of at "

@@ -12,7 +12,6 @@ Failure kinds: "STOP < 2 m" a STOP short of the goal, "STOP >= 2 m" a STOP at a 
 passed within 1 m without a STOP and out of steps, "lost" never within 1 m. Some subcommands read the
 ground-truth map or dataset: analysis side only, never part of learning or navigation.
 """
-import argparse
 import bisect
 import collections
 import math
@@ -20,7 +19,7 @@ import statistics
 
 import numpy as np
 from common import (add_box_arguments, box_of, faces_across, fail, kind_counts, one_environment, parse_boxes,
-                    read_episodes, read_grid)
+                    read_episodes, read_grid, subcommand_parser)
 
 TURNS = (2, 3)  # action ids of ROTATE_LEFT / ROTATE_RIGHT (core/pose.h)
 FORWARD = 1  # action id; a decision's candidates are logged FORWARD, LEFT, RIGHT
@@ -246,9 +245,7 @@ def attractor(args):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    parser, sub = subcommand_parser(__doc__)
 
     p = sub.add_parser("failures", help="how a method's episodes fail, bin by bin (any log)")
     p.add_argument("log", help="episodes.jsonl")

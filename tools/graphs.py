@@ -13,11 +13,11 @@ Subcommands (each has --help):
 
 DATA is the graph's dataset (one map). Reads ground-truth poses: analysis side only, never part of learning.
 """
-import argparse
 import collections
 
 import numpy as np
-from common import NEAR_MISS_M, TRUE_DEG, TRUE_M, check_nodes, fail, one_environment, read_graph
+from common import (NEAR_MISS_M, TRUE_DEG, TRUE_M, check_nodes, fail, one_environment, read_graph,
+                    subcommand_parser)
 
 
 def trajectory_ids(env):
@@ -126,9 +126,7 @@ def compare(args):
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0], epilog=__doc__.split("\n\n", 1)[1],
-                                     formatter_class=argparse.RawDescriptionHelpFormatter)
-    sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
+    parser, sub = subcommand_parser(__doc__)
 
     p = sub.add_parser("false-edges", help="where the graph's false edges (> 0.75 m) are",
                        description="The non-chain edges whose frames are more than 0.75 m apart by the poses: their "
