@@ -15,25 +15,29 @@
 
 namespace o4a::bench {
 
+// A dataset of the default map at `path` (seed 1): `trajectories` runs of `steps` frames.
+inline void CollectApartment(const std::string& path, const o4a::sim::SimulatorOptions& options,
+                             int trajectories, int steps) {
+  const o4a::sim::World world(
+      o4a::sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), options,
+      "apartment");
+  o4a::DatasetWriter w(path, "");
+  w.BeginEnvironment(o4a::sim::MakeEnvironmentInfo("apartment", "apartment", options, 1));
+  o4a::sim::CollectOptions c;
+  c.trajectories = trajectories;
+  c.explorer.steps = steps;
+  o4a::sim::CollectEnvironment(world, c, 1, &w, nullptr);
+  w.EndEnvironment();
+  w.Finish();
+}
+
 inline std::shared_ptr<const o4a::learn::Models> DemoSizedBundle() {
   static std::shared_ptr<const o4a::learn::Models> models = [] {
     namespace fs = std::filesystem;
     const std::string dir = (fs::temp_directory_path() / "o4a_bench_bundle").string();
     fs::remove_all(dir);
     fs::create_directories(dir);
-    o4a::sim::SimulatorOptions so;
-    const o4a::sim::World world(
-        o4a::sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so, "apartment");
-    {
-      o4a::DatasetWriter w(dir + "/data.h5", "");
-      w.BeginEnvironment(o4a::sim::MakeEnvironmentInfo("apartment", "apartment", so, 1));
-      o4a::sim::CollectOptions c;
-      c.trajectories = 2;
-      c.explorer.steps = 40;
-      o4a::sim::CollectEnvironment(world, c, 1, &w, nullptr);
-      w.EndEnvironment();
-      w.Finish();
-    }
+    CollectApartment(dir + "/data.h5", o4a::sim::SimulatorOptions{}, 2, 40);
     const auto data = o4a::DatasetReader::Open(dir + "/data.h5");
     o4a::learn::LocalTrainOptions lo;
     lo.steps = 1;

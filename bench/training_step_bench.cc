@@ -22,6 +22,7 @@
 #include "../learn/src/local_objective.h"
 #include "../learn/src/mined_revisits.h"
 #include "../learn/src/training_log.h"
+#include "bench_bundle.h"
 #include "o4a/core/config.h"
 #include "o4a/core/dataset.h"
 #include "o4a/learn/torch_runtime.h"
@@ -53,19 +54,7 @@ struct Setup {
   Setup() {
     fs::remove_all(dir);
     fs::create_directories(dir);
-    sim::SimulatorOptions so = sim::SimulatorOptions::FromConfig(config);
-    const sim::World world(sim::LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"), so,
-                           "apartment");
-    {
-      DatasetWriter w(dir + "/data.h5", "");
-      w.BeginEnvironment(sim::MakeEnvironmentInfo("apartment", "apartment", so, 1));
-      sim::CollectOptions c;
-      c.trajectories = 20;
-      c.explorer.steps = 100;
-      sim::CollectEnvironment(world, c, 1, &w, nullptr);
-      w.EndEnvironment();
-      w.Finish();
-    }
+    o4a::bench::CollectApartment(dir + "/data.h5", sim::SimulatorOptions::FromConfig(config), 20, 100);
     const auto data = DatasetReader::Open(dir + "/data.h5");
     store = std::make_unique<FrameStore>(LoadFrames(data, model.image_width, model.image_height));
     for (std::int32_t f = 0; f + 1 < store->size(); ++f)
