@@ -11,8 +11,12 @@ GeodesicNetImpl::GeodesicNetImpl(const ModelOptions& o) {
 
 torch::Tensor GeodesicNetImpl::Code(torch::Tensor x) { return code->forward(x); }
 
+torch::Tensor GeodesicNetImpl::FromCodeDifference(torch::Tensor difference) {
+  return (torch::elu(head->forward(difference)).squeeze(1) + 1.0) * scale;
+}
+
 torch::Tensor GeodesicNetImpl::forward(torch::Tensor xs, torch::Tensor xt) {
-  return (torch::elu(head->forward(Code(xt) - Code(xs))).squeeze(1) + 1.0) * scale;
+  return FromCodeDifference(Code(xt) - Code(xs));
 }
 
 }  // namespace o4a::learn

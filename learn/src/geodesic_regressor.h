@@ -14,6 +14,8 @@ struct GeodesicNetImpl : torch::nn::Module {
   explicit GeodesicNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor xs, torch::Tensor xt);
   torch::Tensor Code(torch::Tensor x);
+  // The distance from the codes' difference g(x_t) − g(x_s).
+  torch::Tensor FromCodeDifference(torch::Tensor difference);
   Mlp code{nullptr};
   Mlp head{nullptr};
   // Distances are regressed in units of `scale` (the mean training target), so the

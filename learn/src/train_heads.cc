@@ -1,5 +1,7 @@
 #include "o4a/learn/train_heads.h"
 
+#include <ATen/Parallel.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -194,18 +196,24 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
       Rng pick =
           Rng(o.seed + static_cast<std::uint64_t>(env)).Derive(0x5042ULL + static_cast<std::uint64_t>(r));
       sources.clear();
-      dist.clear();
-      for (int s = 0; s < o.sources; ++s) {
-        const std::int64_t src =
-            begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin)));
-        auto d = (s % 2 ? reversed : labels).Dijkstra(static_cast<std::int32_t>(src));
-        if (s % 2)
-          AddTurnsTowardsGoal(labels, heading, &d);
-        else
-          AddTurnsFromSource(reversed, static_cast<std::int32_t>(src), heading, &d);
-        sources.push_back(src);
-        dist.emplace_back(d.begin() + begin, d.begin() + end);
-      }
+      for (int s = 0; s < o.sources; ++s)
+        sources.push_back(
+            begin + static_cast<std::int64_t>(pick.UniformInt(static_cast<std::uint64_t>(end - begin))));
+      // The round's Dijkstras on every core (each source's labels depend on it alone): on the
+      // recipe's graphs they are about a sixth of this stage's CPU time.
+      dist.assign(sources.size(), {});
+      at::parallel_for(0, static_cast<std::int64_t>(sources.size()), 1,
+                       [&](std::int64_t first, std::int64_t last) {
+                         for (std::int64_t s = first; s < last; ++s) {
+                           const auto src = static_cast<std::int32_t>(sources[s]);
+                           auto d = (s % 2 ? reversed : labels).Dijkstra(src);
+                           if (s % 2)
+                             AddTurnsTowardsGoal(labels, heading, &d);
+                           else
+                             AddTurnsFromSource(reversed, src, heading, &d);
+                           dist[s].assign(d.begin() + begin, d.begin() + end);
+                         }
+                       });
       round = r;
     };
     // The regression scale: the mean finite distance from the first round's sources
@@ -228,8 +236,11 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
          o.steps, o.checkpoint_every, o.log_every, name, bundle_dir + "/" + summary.module},
         {{"geodesic", net.get()}}, optimizer);
     loop.Resume(resume, &rng);
-    std::vector<std::int64_t> bs(o.batch_size), bt(o.batch_size);
-    std::vector<float> target(o.batch_size);
+    // A pair is (node, source) or (source, node): the batch's codes are the nodes' and the
+    // round's sources', each source's computed once (otherwise once per pair: a third more of
+    // p+'s arithmetic).
+    std::vector<std::int64_t> nodes(o.batch_size), source_of(o.batch_size);
+    std::vector<float> target(o.batch_size), sign(o.batch_size);
     const float scale = net->scale.item<float>();
     loop.Run(
         [&](int step, bool log_due) {
@@ -242,10 +253,9 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
                   static_cast<std::int64_t>(rng.UniformInt(static_cast<std::uint64_t>(end - begin)));
               if (std::isfinite(dist[s][t]) || attempt == 31) {
                 // Odd sources are goals (see resample): the pair is (node, goal).
-                const std::int64_t node =
-                    std::isfinite(dist[s][t]) ? begin + t : sources[s];  // else the trivial pair
-                bs[k] = s % 2 ? node : sources[s];
-                bt[k] = s % 2 ? sources[s] : node;
+                nodes[k] = std::isfinite(dist[s][t]) ? begin + t : sources[s];  // else the trivial pair
+                source_of[k] = static_cast<std::int64_t>(s);
+                sign[k] = s % 2 ? 1.0f : -1.0f;  // g(x_t) − g(x_s) = ±(g(source) − g(node))
                 target[k] = std::isfinite(dist[s][t]) ? dist[s][t] : 0.0f;
                 break;
               }
@@ -253,7 +263,12 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
           }
           const auto pred = [&] {
             const BFloat16Autocast autocast(bfloat16);
-            return net->forward(EmbeddingRows(e, bs), EmbeddingRows(e, bt)).to(torch::kFloat32);
+            const auto source_codes =
+                net->Code(EmbeddingRows(e, sources)).index_select(0, RowIndex(source_of));
+            const auto node_codes = net->Code(EmbeddingRows(e, nodes));
+            const auto signs =
+                torch::from_blob(sign.data(), {o.batch_size, 1}).to(source_codes.scalar_type());
+            return net->FromCodeDifference(signs * (source_codes - node_codes)).to(torch::kFloat32);
           }();
           // Eq. 3's squared error, measured in units of the scale for a well-conditioned loss, or
           // relative to the label (plus a tenth of the scale, so that a pair at one node stays finite).
