@@ -57,6 +57,11 @@ o4a_add_test(o4a_learn_tests
   SOURCES learn/learn_test.cc learn/motion_consensus_test.cc test_util.cc
   LIBS o4a_learn o4a_sim o4a_core)
 
+# learn/src's torch internals, tested on tensors directly.
+o4a_add_test(o4a_learn_torch_tests
+  SOURCES learn/augmentation_test.cc
+  LIBS o4a_torch o4a_learn o4a_core)
+
 o4a_add_test(o4a_analysis_tests
   SOURCES analysis/embedding_test.cc analysis/topology_test.cc analysis/graph_audit_test.cc
           analysis/peer_crosscheck_test.cc analysis/model_audit_test.cc test_util.cc

@@ -10,13 +10,12 @@ torch::Tensor ImagesToTensor(const torch::Tensor& images) {
 
 namespace {
 
+// Four stride-2 convolutions: 64×64 → 4×4 (Encode pools other sizes to 4×4).
 nn::Sequential SmallEncoder(int w) {
-  // Four stride-2 convolutions: 64×64 → 4×4, then pooled to a fixed 4×4 for any size.
   return nn::Sequential(nn::Conv2d(nn::Conv2dOptions(3, w, 5).stride(2).padding(2)), nn::ReLU(),
                         nn::Conv2d(nn::Conv2dOptions(w, 2 * w, 3).stride(2).padding(1)), nn::ReLU(),
                         nn::Conv2d(nn::Conv2dOptions(2 * w, 2 * w, 3).stride(2).padding(1)), nn::ReLU(),
-                        nn::Conv2d(nn::Conv2dOptions(2 * w, 2 * w, 3).stride(2).padding(1)), nn::ReLU(),
-                        nn::AdaptiveAvgPool2d(nn::AdaptiveAvgPool2dOptions({4, 4})), nn::Flatten());
+                        nn::Conv2d(nn::Conv2dOptions(2 * w, 2 * w, 3).stride(2).padding(1)), nn::ReLU());
 }
 
 struct BasicBlockImpl : nn::Module {
@@ -76,13 +75,24 @@ BackboneNetImpl::BackboneNetImpl(const ModelOptions& o) : feature_dim(o.feature_
 }
 
 torch::Tensor BackboneNetImpl::Encode(torch::Tensor images) {
-  return torch::relu(encoder_out(encoder->forward(images)));
+  auto y = encoder->forward(images);
+  if (y.dim() == 4) {  // the small encoder's feature map: pooled only when it is not 4×4 already,
+    // since the identity pooling's backward pass had cost 3 % of a training step
+    if (y.size(2) != 4 || y.size(3) != 4) y = torch::adaptive_avg_pool2d(y, {4, 4});
+    y = y.flatten(1);
+  }
+  return torch::relu(encoder_out(y));
 }
 
 torch::Tensor BackboneNetImpl::forward(torch::Tensor front, torch::Tensor back) {
-  const auto b = front.size(0);
   // Both cameras go through the shared encoder in one batch.
-  const auto feats = Encode(torch::cat({front, back}, 0));
+  return ForwardViews(torch::cat({front, back}, 0));
+}
+
+torch::Tensor BackboneNetImpl::ForwardViews(torch::Tensor views) {
+  const auto b = views.size(0) / 2;
+  // Channels-last: oneDNN's convolutions of these few channels run faster on it.
+  const auto feats = Encode(views.contiguous(at::MemoryFormat::ChannelsLast));
   const auto pair = torch::stack({feats.slice(0, 0, b), feats.slice(0, b, 2 * b)}, 1);  // [B, 2, F]
   return out(fusion->forward(pair));
 }

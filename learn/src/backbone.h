@@ -14,6 +14,8 @@ torch::Tensor ImagesToTensor(const torch::Tensor& uint8_bhwc);
 struct BackboneNetImpl : torch::nn::Module {
   explicit BackboneNetImpl(const ModelOptions& o);
   torch::Tensor forward(torch::Tensor front, torch::Tensor back);  // float [B,3,H,W] each
+  // The same on the front views then the back views in one batch, float [2B,3,H,W].
+  torch::Tensor ForwardViews(torch::Tensor views);
   torch::Tensor Encode(torch::Tensor images);
   torch::nn::Sequential encoder{nullptr};
   torch::nn::Linear encoder_out{nullptr};
