@@ -74,15 +74,15 @@ struct Setup {
                                local.revisit_radius,
                                steps,
                                {local.label_tolerance_m, DegToRad(local.label_tolerance_deg)}};
-    pool = PoolOf(MineRevisits(backbone, ik, *store, search, local.revisit_far_m, nullptr,
-                               [](std::int32_t) { return true; }));
+    pool = PoolOf(MineRevisits(
+        backbone, ik, *store, search, local.revisit_far_m, nullptr, [](std::int32_t) { return true; },
+        false));
     backbone->train();
     ik->train();
   }
   LocalBatch Batch(Rng& rng) const { return sampler->Draw(rng, pool); }
-  std::pair<torch::Tensor, torch::Tensor> Images(const LocalBatch& b, Rng& rng) const {
-    return {augment->Apply(CameraImages(*store, b.frames, 0), rng),
-            augment->Apply(CameraImages(*store, b.frames, 1), rng)};
+  torch::Tensor Views(const LocalBatch& b, Rng& rng) const {
+    return augment->Views(store->images, b.frames, rng);
   }
 };
 
@@ -111,13 +111,11 @@ double BackboneForwardFlops(BackboneNet& h, std::int64_t n, int height, int widt
   for (const auto& layer : h->encoder->children()) {
     const torch::Tensor y = layer->as<torch::nn::Conv2d>() ? layer->as<torch::nn::Conv2d>()->forward(x)
                             : layer->as<torch::nn::ReLU>() ? torch::relu(x)
-                            : layer->as<torch::nn::AdaptiveAvgPool2d>()
-                                ? layer->as<torch::nn::AdaptiveAvgPool2d>()->forward(x)
-                            : layer->as<torch::nn::Flatten>() ? x.flatten(1)
-                                                              : x;
+                                                           : x;
     count(*layer, x, y);
     x = y;
   }
+  x = x.flatten(1);
   count(*h->encoder_out, x, h->encoder_out(x));
   torch::Tensor f = torch::zeros({n, 2, h->feature_dim});
   for (const auto& layer : h->fusion->children()) {
@@ -139,35 +137,42 @@ void BM_LocalSample(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(S().Batch(rng));
 }
 
-void BM_LocalGatherImages(benchmark::State& state) {
+// The batch's views gathered, converted and augmented in one pass, as train_local does.
+void BM_LocalViews(benchmark::State& state) {
   Rng rng(1);
   const LocalBatch b = S().Batch(rng);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(CameraImages(*S().store, b.frames, 0));
-    benchmark::DoNotOptimize(CameraImages(*S().store, b.frames, 1));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(S().Views(b, rng));
   state.counters["frames"] = static_cast<double>(b.frames.size());
 }
 
-void BM_LocalAugment(benchmark::State& state) {
+// The same in torch operations (gather, convert, augment each camera, concatenate): the peer.
+void BM_LocalViewsInTorch(benchmark::State& state) {
   Rng rng(1);
   const LocalBatch b = S().Batch(rng);
-  const auto front = CameraImages(*S().store, b.frames, 0), back = CameraImages(*S().store, b.frames, 1);
   for (auto _ : state) {
-    benchmark::DoNotOptimize(S().augment->Apply(front, rng));
-    benchmark::DoNotOptimize(S().augment->Apply(back, rng));
+    const auto front = S().augment->Apply(CameraImages(*S().store, b.frames, 0), rng);
+    const auto back = S().augment->Apply(CameraImages(*S().store, b.frames, 1), rng);
+    benchmark::DoNotOptimize(torch::cat({front, back}).contiguous(at::MemoryFormat::ChannelsLast));
   }
 }
+
+// The step's loss as train_local computes it: h and f† under bfloat16 autocast when `bfloat16`.
+torch::Tensor StepLoss(const LocalBatch& b, const torch::Tensor& views, bool bfloat16) {
+  const BFloat16Autocast autocast(bfloat16);
+  return LocalObjective(S().ik, S().backbone->ForwardViews(views).to(torch::kFloat32), b, *S().store,
+                        S().local, S().steps)
+      .total;
+}
+
+// The benchmarks with an argument take the precision: /0 float32, /1 bfloat16 (autocast).
+bool BFloat16Arg(const benchmark::State& state) { return state.range(0) == 1; }
 
 // h's forward pass and the loss (graph kept, as in training), without the backward pass.
 void BM_LocalForward(benchmark::State& state) {
   Rng rng(1);
   const LocalBatch b = S().Batch(rng);
-  const auto [front, back] = S().Images(b, rng);
-  for (auto _ : state) {
-    const auto x = S().backbone->forward(front, back);
-    benchmark::DoNotOptimize(LocalObjective(S().ik, x, b, *S().store, S().local, S().steps).total);
-  }
+  const auto views = S().Views(b, rng);
+  for (auto _ : state) benchmark::DoNotOptimize(StepLoss(b, views, BFloat16Arg(state)));
   const auto n = static_cast<std::int64_t>(b.frames.size());
   state.counters["h_fwd_flops"] =
       benchmark::Counter(BackboneForwardFlops(S().backbone, n, S().model.image_height, S().model.image_width),
@@ -178,11 +183,10 @@ void BM_LocalForward(benchmark::State& state) {
 void BM_LocalForwardBackward(benchmark::State& state) {
   Rng rng(1);
   const LocalBatch b = S().Batch(rng);
-  const auto [front, back] = S().Images(b, rng);
+  const auto views = S().Views(b, rng);
   for (auto _ : state) {
     S().optimizer->zero_grad();
-    const auto x = S().backbone->forward(front, back);
-    LocalObjective(S().ik, x, b, *S().store, S().local, S().steps).total.backward();
+    StepLoss(b, views, BFloat16Arg(state)).backward();
   }
   // The usual estimate: the backward pass costs twice the forward.
   const auto n = static_cast<std::int64_t>(b.frames.size());
@@ -194,10 +198,9 @@ void BM_LocalForwardBackward(benchmark::State& state) {
 void BM_LocalOptimiserStep(benchmark::State& state) {
   Rng rng(1);
   const LocalBatch b = S().Batch(rng);
-  const auto [front, back] = S().Images(b, rng);
+  const auto views = S().Views(b, rng);
   S().optimizer->zero_grad();
-  LocalObjective(S().ik, S().backbone->forward(front, back), b, *S().store, S().local, S().steps)
-      .total.backward();
+  StepLoss(b, views, false).backward();
   for (auto _ : state) S().optimizer->step();
 }
 
@@ -206,10 +209,9 @@ void BM_LocalStep(benchmark::State& state) {
   Rng rng(1);
   for (auto _ : state) {
     const LocalBatch b = S().Batch(rng);
-    const auto [front, back] = S().Images(b, rng);
+    const auto views = S().Views(b, rng);
     S().optimizer->zero_grad();
-    LocalObjective(S().ik, S().backbone->forward(front, back), b, *S().store, S().local, S().steps)
-        .total.backward();
+    StepLoss(b, views, BFloat16Arg(state)).backward();
     S().optimizer->step();
   }
 }
@@ -222,8 +224,9 @@ void BM_LocalMining(benchmark::State& state) {
                              S().steps,
                              {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)}};
   for (auto _ : state)
-    benchmark::DoNotOptimize(MineRevisits(S().backbone, S().ik, *S().store, search, o.revisit_far_m, nullptr,
-                                          [](std::int32_t) { return true; }));
+    benchmark::DoNotOptimize(MineRevisits(
+        S().backbone, S().ik, *S().store, search, o.revisit_far_m, nullptr, [](std::int32_t) { return true; },
+        BFloat16Arg(state)));
   S().backbone->train();
   state.counters["frames"] = static_cast<double>(S().store->size());
 }
@@ -267,14 +270,20 @@ void BM_FkStep(benchmark::State& state) {
   });
 }
 
+// As train_geodesic computes it: each pair joins a node to one of the round's sources, whose
+// codes are computed once a step.
 void BM_GeodesicStep(benchmark::State& state) {
   GeodesicNet p(S().model);
   const auto o = GeodesicTrainOptions::FromConfig(S().config);
   const auto labels = torch::rand({o.batch_size}) * 10;
-  const bool bf16 = UseBFloat16(o.precision, "train_geodesic.precision");
-  HeadStep(state, p, o.batch_size, [&](const torch::Tensor& x, const torch::Tensor& y) {
-    const BFloat16Autocast autocast(bf16);
-    return torch::mse_loss(p->forward(x, y).to(torch::kFloat32), labels);
+  const auto sources = torch::randn({o.sources, S().model.embedding_dim});
+  const auto source_of = torch::randint(0, o.sources, {o.batch_size}, torch::kInt64);
+  const auto signs = torch::randint(0, 2, {o.batch_size, 1}).mul(2).sub(1).to(torch::kFloat32);
+  HeadStep(state, p, o.batch_size, [&](const torch::Tensor&, const torch::Tensor& nodes) {
+    const BFloat16Autocast autocast(BFloat16Arg(state));
+    const auto difference = p->Code(sources).index_select(0, source_of) - p->Code(nodes);
+    return torch::mse_loss(
+        p->FromCodeDifference(signs.to(difference.scalar_type()) * difference).to(torch::kFloat32), labels);
   });
 }
 
@@ -303,17 +312,17 @@ void BM_PeakConv(benchmark::State& state) {
 }  // namespace
 
 BENCHMARK(BM_LocalSample)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LocalGatherImages)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LocalAugment)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LocalForward)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LocalForwardBackward)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LocalViews)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LocalViewsInTorch)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LocalForward)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LocalForwardBackward)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_LocalOptimiserStep)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LocalStep)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_LocalMining)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
+BENCHMARK(BM_LocalStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_LocalMining)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(2);
 BENCHMARK(BM_LocalCheckpoint)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_IkRefineStep)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_FkStep)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_GeodesicStep)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_GeodesicStep)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PeakMatmul<false>)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PeakMatmul<true>)->Arg(1024)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_PeakConv<false>)->Unit(benchmark::kMillisecond)->UseRealTime();

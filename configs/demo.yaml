@@ -43,6 +43,8 @@ train_local:
                            # 0.920; O4A's SR within the noise (BENCHMARKS.md, demo.yaml's departures)
   learning_rate: 1.0e-3    # peak of the cosine schedule (paper §IV-A: 5e-4, constant)
   lr_schedule: cosine      # constant (the paper) | cosine (to 0 over the run: more from a short CPU budget)
+  precision: auto          # h and f† under bfloat16 autocast where the CPU has AVX512-BF16 (a step 1.3× faster here;
+                           # weights, Adam and the losses float32) | float32 | bfloat16
   margin_pos: 1.0          # m+ (paper §IV-A)
   margin_neg: 10.0         # m- (paper §IV-A)
   ce_weight: 1.0

@@ -41,10 +41,12 @@ LocalLoss LocalObjective(IkNet& ik, const torch::Tensor& x, const LocalBatch& ba
 
   // f†: actions for consecutive pairs, NOT_CONNECTED for the other pairs of the batch,
   // dead reckoning's class for the hard ones, STOP for (x, x'), f†'s label for the mined.
+  // float32 logits: under bfloat16 autocast only f†'s matrix products are in bfloat16.
   l.logits =
       torch::cat({ik->forward(xa, xp), ik->forward(xa, torch::roll(xp, {1}, {0})), ik->forward(xh_from, xh),
                   ik->forward(xa.slice(0, 0, batch.n_stop), xs), ik->forward(xm_from, xm_to)},
-                 0);
+                 0)
+          .to(torch::kFloat32);
   const auto weights = torch::from_blob(const_cast<float*>(batch.ik_weights.data()),
                                         {static_cast<std::int64_t>(batch.ik_weights.size())})
                            .clone();

@@ -5,12 +5,13 @@
 
 #include "ik_predictions.h"
 #include "o4a/core/ik_class.h"
+#include "o4a/learn/torch_runtime.h"
 
 namespace o4a::learn {
 
 torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store,
                            const RevisitSearch& search, double far_m, const RegisteredSearch* registered,
-                           const std::function<bool(std::int32_t)>& keep) {
+                           const std::function<bool(std::int32_t)>& keep, bool bfloat16) {
   torch::NoGradGuard no_grad;
   backbone->eval();
   Embeddings e;
@@ -20,7 +21,13 @@ torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& s
   for (std::int64_t begin = 0; begin < e.num; begin += kChunk) {
     std::vector<std::int64_t> idx;
     for (std::int64_t i = begin; i < std::min(e.num, begin + kChunk); ++i) idx.push_back(i);
-    const auto x = backbone->forward(CameraImages(store, idx, 0), CameraImages(store, idx, 1)).contiguous();
+    const auto x =
+        [&] {
+          const BFloat16Autocast autocast(bfloat16);
+          return backbone->forward(CameraImages(store, idx, 0), CameraImages(store, idx, 1));
+        }()
+            .to(torch::kFloat32)
+            .contiguous();
     if (e.dim == 0) {
       e.dim = x.size(1);
       e.values.resize(static_cast<size_t>(e.num * e.dim));

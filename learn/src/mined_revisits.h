@@ -26,11 +26,12 @@ struct MinedRevisitsImpl : torch::nn::Module {
 };
 TORCH_MODULE(MinedRevisits);
 
-// Every frame through h (no augmentation, eval mode), then the revisits of the trajectories
-// where keep(t) holds and, when `registered` is given, the far registered pairs between them.
+// Every frame through h (no augmentation, eval mode; in bfloat16 when `bfloat16`), then the
+// revisits of the trajectories where keep(t) holds and, when `registered` is given, the far
+// registered pairs between them.
 torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store,
                            const RevisitSearch& search, double far_m, const RegisteredSearch* registered,
-                           const std::function<bool(std::int32_t)>& keep);
+                           const std::function<bool(std::int32_t)>& keep, bool bfloat16);
 
 // The rows as the batch sampler draws them.
 RevisitPool PoolOf(const torch::Tensor& rows);

@@ -148,6 +148,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.batch_size = static_cast<int>(c.GetInt("train_local.batch_size", o.batch_size));
   o.learning_rate = c.GetDouble("train_local.learning_rate", o.learning_rate);
   o.lr_schedule = Choice(c, "train_local.lr_schedule", kSchedules, o.lr_schedule);
+  o.precision = Choice(c, "train_local.precision", kPrecisions, o.precision);
   o.margin_pos = c.GetDouble("train_local.margin_pos", o.margin_pos);
   o.margin_neg = c.GetDouble("train_local.margin_neg", o.margin_neg);
   o.ce_weight = c.GetDouble("train_local.ce_weight", o.ce_weight);

@@ -117,32 +117,30 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   MinedCounts mined_counts = CountMined(mined->rows);
   const RegisteredSearch registered = MakeRegisteredSearch(
       o.revisit_radius, o.registered_far_m, o.registration_support, o.registration_cycle_check);
+  const bool bfloat16 = UseBFloat16(o.precision, "train_local.precision");
   const bool mines = std::lround(o.revisit_fraction * o.batch_size) > 0;
   backbone->train();
   ik->train();
   loop.Run(
       [&](int step, bool log_due) {
-        if (o.lr_schedule == LrSchedule::kCosine) {
-          // A function of the step alone, so a resumed run follows the same schedule.
-          const double lr = 0.5 * o.learning_rate * (1.0 + std::cos(kPi * (step - 1) / o.steps));
-          for (auto& group : optimizer.param_groups())
-            static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
-        }
+        ScheduleLearningRate(optimizer, o.lr_schedule, o.learning_rate, step, o.steps);
         if (mines && step > 1 && (step - 1) % o.mine_every == 0) {
           // set_, not assignment: the checkpoint saves the registered buffer, this very tensor.
           mined->rows.set_(MineRevisits(backbone, ik, store, search, o.revisit_far_m,
-                                        o.mine_registered ? &registered : nullptr, trains_on));
+                                        o.mine_registered ? &registered : nullptr, trains_on, bfloat16));
           pool = PoolOf(mined->rows);
           mined_counts = CountMined(mined->rows);
         }
         const LocalBatch batch = sampler.Draw(rng, pool);
-        auto front = CameraImages(store, batch.frames, 0), back = CameraImages(store, batch.frames, 1);
-        if (o.augment) {
-          front = augment.Apply(front, rng);
-          back = augment.Apply(back, rng);
-        }
-        const auto x = backbone->forward(front, back);
-        const LocalLoss loss = LocalObjective(ik, x, batch, store, o, steps);
+        const auto views =
+            o.augment
+                ? augment.Views(store.images, batch.frames, rng)
+                : torch::cat({CameraImages(store, batch.frames, 0), CameraImages(store, batch.frames, 1)});
+        const LocalLoss loss = [&] {
+          const BFloat16Autocast autocast(bfloat16);
+          return LocalObjective(ik, backbone->ForwardViews(views).to(torch::kFloat32), batch, store, o,
+                                steps);
+        }();
         StepResult r = Descend(optimizer, loss.total, log_due);
         if (log_due) {
           const int B = batch.size;

@@ -29,6 +29,14 @@ StepResult Descend(torch::optim::Optimizer& optimizer, const torch::Tensor& loss
   return r;
 }
 
+void ScheduleLearningRate(torch::optim::Adam& optimizer, LrSchedule schedule, double peak, int step,
+                          int steps) {
+  const double lr =
+      schedule == LrSchedule::kCosine ? 0.5 * peak * (1.0 + std::cos(M_PI * (step - 1) / steps)) : peak;
+  for (auto& group : optimizer.param_groups())
+    static_cast<torch::optim::AdamOptions&>(group.options()).lr(lr);
+}
+
 TrainingLoop::TrainingLoop(TrainingLoopOptions options, Modules modules, torch::optim::Optimizer& optimizer)
     : o_(std::move(options)), modules_(std::move(modules)), optimizer_(optimizer) {}
 

@@ -14,6 +14,7 @@
 
 #include "o4a/core/progress.h"
 #include "o4a/core/rng.h"
+#include "o4a/learn/options.h"
 #include "o4a/learn/training_run.h"
 #include "training_log.h"
 
@@ -43,6 +44,12 @@ struct StepResult {
 // One optimiser step on `loss` (zero_grad, backward, step); its value, and the value as the log
 // row when the log is due.
 StepResult Descend(torch::optim::Optimizer& optimizer, const torch::Tensor& loss, bool log_due);
+
+// Sets the learning rate of step `step` (1-based) of `steps`: `peak` throughout (constant) or
+// from `peak` down to 0 on a half cosine. A function of the step alone, so a resumed run follows
+// the same schedule.
+void ScheduleLearningRate(torch::optim::Adam& optimizer, LrSchedule schedule, double peak, int step,
+                          int steps);
 
 class TrainingLoop {
  public:

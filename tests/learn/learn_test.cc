@@ -190,38 +190,58 @@ TEST(TrainLocal, RankingWithinSnippetsOrdersLatentDistancesByTheMotion) {
   EXPECT_NE(why.find("rank_weight"), std::string::npos);
 }
 
+std::string ReadFile(const std::string& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// h and f† under bfloat16 autocast (where the CPU has AVX512-BF16) learn as in float32.
+TEST(TrainLocal, BFloat16TrainsAsFloat32Does) {
+  const auto data = DatasetReader::Open(DataPath());
+  LocalTrainOptions o = TinyLocal(800);
+  o.precision = Precision::kAuto;
+  const auto s = TrainLocal(data, TinyModel(), o, Root() + "/local_auto", "", false, nullptr);
+  EXPECT_LT(s.final_loss, 0.7 * s.first_loss);
+  EXPECT_GT(s.val_action_accuracy, 0.5) << s.BriefReport();
+  EXPECT_GT(s.val_connected_recall, 0.6) << s.BriefReport();
+  EXPECT_GT(s.val_negative_accuracy, 0.9) << s.BriefReport();
+}
+
+// Interrupted and resumed, in float32 and in the precision `auto` picks here: the same model.
 TEST(TrainLocal, ResumeAfterAnInterruptionGivesTheSameModel) {
   const auto data = DatasetReader::Open(DataPath());
-  const std::string a = Root() + "/resume_a", b = Root() + "/resume_b";
-  TrainLocal(data, TinyModel(), TinyLocal(40), a, "", false, nullptr);
-  // Interrupt run b at step 23 (the progress callback cancels it); the last checkpoint is at 20.
-  EXPECT_THROW(TrainLocal(data, TinyModel(), TinyLocal(40), b, "", false,
-                          [](std::int64_t done, std::int64_t, const std::string&) { return done < 23; }),
-               InputError);
-  const auto resumed = TrainLocal(data, TinyModel(), TinyLocal(40), b, "", true, nullptr);
-  EXPECT_EQ(resumed.resumed_at, 20);
-  auto read = [](const std::string& p) {
-    std::ifstream in(p, std::ios::binary);
-    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  };
-  EXPECT_EQ(read(a + "/logs/local.csv"), read(b + "/logs/local.csv"));
-  const auto ma = Models::Load(a), mb = Models::Load(b);
-  const auto img = DatasetReader::Open(DataPath());
-  const Image f = img.ReadImage(0, 5, false), k = img.ReadImage(0, 5, true);
-  EXPECT_EQ(ma->Embed(f, k), mb->Embed(f, k));
+  for (const Precision precision : {Precision::kFloat32, Precision::kAuto}) {
+    SCOPED_TRACE(Name(precision));
+    LocalTrainOptions o = TinyLocal(40);
+    o.precision = precision;
+    const std::string a = Root() + "/resume_a_" + Name(precision),
+                      b = Root() + "/resume_b_" + Name(precision);
+    TrainLocal(data, TinyModel(), o, a, "", false, nullptr);
+    // Interrupt run b at step 23 (the progress callback cancels it); the last checkpoint is at 20.
+    EXPECT_THROW(TrainLocal(data, TinyModel(), o, b, "", false,
+                            [](std::int64_t done, std::int64_t, const std::string&) { return done < 23; }),
+                 InputError);
+    const auto resumed = TrainLocal(data, TinyModel(), o, b, "", true, nullptr);
+    EXPECT_EQ(resumed.resumed_at, 20);
+    EXPECT_EQ(ReadFile(a + "/logs/local.csv"), ReadFile(b + "/logs/local.csv"));
+    const auto ma = Models::Load(a), mb = Models::Load(b);
+    const Image f = data.ReadImage(0, 5, false), k = data.ReadImage(0, 5, true);
+    EXPECT_EQ(ma->Embed(f, k), mb->Embed(f, k));
+  }
+  const std::string b = Root() + "/resume_b_float32";
   // Resuming the finished run leaves the bundle as later stages left it.
   auto info = ReadBundleInfo(b);
   info.ik_refined = true;
   info.step_distance = 1.5;
   WriteBundleInfo(b, info);
-  const std::string ik_before = read(b + "/ik.pt");
+  const std::string ik_before = ReadFile(b + "/ik.pt");
   const auto again = TrainLocal(data, TinyModel(), TinyLocal(40), b, "", true, nullptr);
   EXPECT_TRUE(again.already_finished);
   EXPECT_NE(again.BriefReport().find("left as it was"), std::string::npos);
   EXPECT_EQ(again.BriefReport().find("loss"), std::string::npos);  // no losses were logged by this call
   EXPECT_TRUE(ReadBundleInfo(b).ik_refined);
   EXPECT_DOUBLE_EQ(ReadBundleInfo(b).step_distance, 1.5);
-  EXPECT_EQ(read(b + "/ik.pt"), ik_before);
+  EXPECT_EQ(ReadFile(b + "/ik.pt"), ik_before);
 }
 
 TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {

@@ -18,8 +18,8 @@ enum class Precision {
   kAuto,
   kFloat32,
   kBFloat16
-};                                      // graph.scoring, train_geodesic.precision: auto | float32 | bfloat16
-enum class FkEdges { kGraph, kChain };  // train_fk.edges: graph | chain
+};  // graph.scoring, train_local.precision, train_geodesic.precision: auto | float32 | bfloat16
+enum class FkEdges { kGraph, kChain };                // train_fk.edges: graph | chain
 enum class GraphCandidates { kRadius, kExhaustive };  // graph.candidates: radius | exhaustive
 enum class EdgeWeights { kLatent, kMetric };          // graph.weights: latent | metric
 const char* Name(Encoder e);
@@ -55,6 +55,9 @@ struct LocalTrainOptions {
   // constant (the paper) or cosine: from learning_rate down to 0 over the run, which gets
   // more out of a short CPU budget.
   LrSchedule lr_schedule = LrSchedule::kConstant;
+  // bfloat16: h's convolutions and f†'s matrix products under bfloat16 autocast (weights, Adam and
+  // the losses stay float32); auto: where the CPU has AVX512-BF16.
+  Precision precision = Precision::kFloat32;
   double margin_pos = 1.0;   // m+ (paper §IV-A)
   double margin_neg = 10.0;  // m- (paper §IV-A)
   double ce_weight = 1.0;
