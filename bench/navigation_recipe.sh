@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The navigation recipe on one map, end to end (BENCHMARKS.md's per-map O4A numbers): collect with
-# configs/long.yaml, `o4a train all` (about an hour on 2 cores, 66 min with 160 trajectories: run nothing
+# configs/long.yaml, `o4a train all` (38 min on 2 cores for the apartment with h in bfloat16, longer for larger maps: run nothing
 # else beside it), then `o4a navigate eval` on seeds 1000 and 3000, 200 episodes per bin, O4A and o4a_graph.
 # The summary it prints gives SR to three digits: two had shown office_loop's 0.895 as 0.90.
 # Usage: bench/navigation_recipe.sh BUILD_DIR MAP OUT [--set key=value …]   (--set goes to every step;

@@ -1,5 +1,5 @@
 # o4a's navigation recipe: demo.yaml with a collection that covers the goals, h trained for 32,000 steps (`train
-# all` takes about an hour here), a few steps on within the stop threshold, the repulsors at twice the paper's
+# all` takes 38 min on the apartment here, h in bfloat16; an hour in float32), a few steps on within the stop threshold, the repulsors at twice the paper's
 # weight, and the graph's registrations checked for cycle consistency (wormholes between look-alike places had
 # trapped the agents). What each key buys: BENCHMARKS.md, "What the recipe's departures from demo.yaml buy".
 # Only the keys that differ from demo.yaml are here.
