@@ -53,6 +53,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                              const ProgressCallback& progress) {
   std::string why;
   O4A_CHECK(model.IsValid(&why) && o.IsValid(&why), why);
+  const bool bfloat16 = UseBFloat16(o.precision, "train_local.precision");  // refused before any work
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
@@ -117,7 +118,6 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   MinedCounts mined_counts = CountMined(mined->rows);
   const RegisteredSearch registered = MakeRegisteredSearch(
       o.revisit_radius, o.registered_far_m, o.registration_support, o.registration_cycle_check);
-  const bool bfloat16 = UseBFloat16(o.precision, "train_local.precision");
   const bool mines = std::lround(o.revisit_fraction * o.batch_size) > 0;
   backbone->train();
   ik->train();

@@ -22,18 +22,25 @@ no_partials() {
   [ -z "$left" ] || fail "$2 left behind: $left"
 }
 
+# interrupt SIG NAME FILE DELAY ARGS…: runs o4a ARGS, sends SIG once FILE exists and DELAY has passed, and
+# checks the exit code the signal must give (143 for TERM, 130 for INT).
+interrupt() {
+  local sig=$1 name=$2 file=$3 delay=$4 pid rc=0 expected
+  shift 4
+  "$O4A" "$@" > /dev/null 2>&1 &
+  pid=$!
+  wait_for "$file" || fail "$name never wrote $file"
+  sleep "$delay"
+  kill -"$sig" $pid
+  wait $pid || rc=$?
+  expected=$([ "$sig" = TERM ] && echo 143 || echo 130)
+  [ $rc -eq "$expected" ] || fail "$name killed by SIG$sig: exit $rc, expected $expected (finished too early?)"
+}
+
 COLLECT=(collect --map apartment --trajectories 30 --steps 100 --image-size 32 --seed 7 --threads 1)
 "$O4A" "${COLLECT[@]}" --out "$OUT/ref.h5" > /dev/null 2>&1
 for sig in TERM INT; do
-  "$O4A" "${COLLECT[@]}" --out "$OUT/c_$sig/data.h5" > /dev/null 2>&1 &
-  pid=$!
-  wait_for "$OUT/c_$sig/data.h5.partial" || fail "collect never started writing"
-  sleep 0.3
-  kill -$sig $pid
-  rc=0
-  wait $pid || rc=$?
-  expected=$([ $sig = TERM ] && echo 143 || echo 130)
-  [ $rc -eq "$expected" ] || fail "collect killed by SIG$sig: exit $rc, expected $expected (finished too early?)"
+  interrupt $sig "collect" "$OUT/c_$sig/data.h5.partial" 0.3 "${COLLECT[@]}" --out "$OUT/c_$sig/data.h5"
   no_partials "$OUT/c_$sig" "collect killed by SIG$sig"
   [ ! -e "$OUT/c_$sig/data.h5" ] || fail "collect killed by SIG$sig left a dataset"
   "$O4A" "${COLLECT[@]}" --out "$OUT/c_$sig/data.h5" > /dev/null 2>&1
@@ -49,15 +56,7 @@ TRAIN=(train local --data "$OUT/tiny.h5" --threads 1 "${TINY[@]}")
 "$O4A" "${TRAIN[@]}" --out "$OUT/full" > /dev/null 2>&1
 for sig in TERM INT; do
   B="$OUT/t_$sig"
-  "$O4A" "${TRAIN[@]}" --out "$B" > /dev/null 2>&1 &
-  pid=$!
-  wait_for "$B/checkpoints/local.pt" || fail "train local wrote no checkpoint"
-  sleep 0.5
-  kill -$sig $pid
-  rc=0
-  wait $pid || rc=$?
-  expected=$([ $sig = TERM ] && echo 143 || echo 130)
-  [ $rc -eq "$expected" ] || fail "train local killed by SIG$sig: exit $rc, expected $expected (finished too early?)"
+  interrupt $sig "train local" "$B/checkpoints/local.pt" 0.5 "${TRAIN[@]}" --out "$B"
   no_partials "$B" "train local killed by SIG$sig"
   "$O4A" "${TRAIN[@]}" --out "$B" --resume > "$OUT/resume_$sig.txt" 2>/dev/null
   grep -q "resumed at" "$OUT/resume_$sig.txt" || fail "resume after SIG$sig did not start from the checkpoint"

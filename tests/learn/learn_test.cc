@@ -170,8 +170,8 @@ TEST(TrainLocal, SnippetsOfConsecutiveFramesTrain) {
 
 // The ranking term orders d_h within runs of frames as dead reckoning does, on held-out
 // trajectories, more often than contrastive training alone. At this scale the gain is small
-// against the training noise: at 800 steps it held for train.seed 0, 2 and 3 and not for 1
-// (equal); at 300 steps it failed on two of four seeds.
+// against the training noise: with TinyLocal's seed set to 0–3, at 800 steps it held for 0, 2
+// and 3 and not for 1 (equal); at 300 steps it failed on two of the four.
 TEST(TrainLocal, RankingWithinSnippetsOrdersLatentDistancesByTheMotion) {
   const auto data = DatasetReader::Open(DataPath());
   LocalTrainOptions o = TinyLocal(800);
