@@ -9,6 +9,7 @@ add_executable(o4a
   demo_figures.cc
   cmd_graph.cc
   cmd_import.cc
+  cmd_import_rosbag.cc
   cmd_maps.cc
   cmd_navigate.cc
   cmd_points.cc
@@ -24,3 +25,7 @@ target_compile_definitions(o4a PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}" O4A_VE
 # The CLI lands at build/o4a.
 set_target_properties(o4a PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 o4a_set_warnings(o4a)
+if(TARGET o4a_ros_bag)
+  target_link_libraries(o4a PRIVATE o4a_ros_bag)
+  target_compile_definitions(o4a PRIVATE O4A_WITH_ROSBAG)
+endif()

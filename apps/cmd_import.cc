@@ -1,4 +1,4 @@
-// o4a import one4all DIR --out data.h5
+// o4a import one4all DIR --out data.h5 (and o4a import rosbag, cmd_import_rosbag.cc)
 #include <CLI/CLI.hpp>
 #include <iostream>
 
@@ -26,6 +26,7 @@ void AddImportCommand(CLI::App& app) {
     bar.Finish();
     std::cout << "imported " << summary.BriefReport() << " into " << *out << "\n";
   });
+  AddImportRosbagCommand(*imp);
 }
 
 }  // namespace o4a::app

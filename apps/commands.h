@@ -10,6 +10,7 @@ void AddMapsCommands(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
 void AddCollectCommand(CLI::App& app);
 void AddImportCommand(CLI::App& app);
+void AddImportRosbagCommand(CLI::App& import);  // o4a import rosbag, beside import one4all
 void AddTrainCommands(CLI::App& app);
 void AddGraphCommands(CLI::App& app);
 void AddDemoCommand(CLI::App& app);

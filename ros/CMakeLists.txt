@@ -52,7 +52,8 @@ add_custom_target(o4a_ros_messages DEPENDS ${headers})
 
 # The testable, master-free half: motion <-> twists, the sensor watchdog, conversions, the
 # decision image.
-add_library(o4a_ros STATIC src/motion.cc src/sensor_watchdog.cc src/conversions.cc src/decision_image.cc)
+add_library(o4a_ros STATIC src/motion.cc src/motion_discretisation.cc src/sensor_watchdog.cc src/conversions.cc
+                           src/decision_image.cc)
 add_dependencies(o4a_ros o4a_ros_messages)
 target_include_directories(o4a_ros PUBLIC include ${CMAKE_CURRENT_BINARY_DIR}/gen)
 target_link_libraries(o4a_ros PUBLIC o4a_navigator o4a_core PkgConfig::O4A_ROS PRIVATE o4a_opencv)
@@ -68,14 +69,42 @@ target_link_libraries(o4a_navigator_node PRIVATE o4a_ros o4a_navigator o4a_learn
 add_executable(o4a_send_goal src/send_goal.cc)
 target_link_libraries(o4a_send_goal PRIVATE o4a_ros o4a_core)
 
+# A scripted driver (random exploration with the laser) for recording training data.
+add_executable(o4a_wander_node src/wander_node.cc)
+target_link_libraries(o4a_wander_node PRIVATE o4a_ros o4a_core)
+
 # The same episode through the C++ API, the reference the integration test compares with.
 add_executable(o4a_ros_reference src/reference_episode.cc)
 target_link_libraries(o4a_ros_reference PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core)
 target_compile_definitions(o4a_ros_reference PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
 
-foreach(t o4a_ros o4a_sim_node o4a_navigator_node o4a_send_goal o4a_ros_reference)
+foreach(t o4a_ros o4a_sim_node o4a_navigator_node o4a_send_goal o4a_wander_node o4a_ros_reference)
   o4a_set_warnings(${t})
 endforeach()
+
+# Bags: `o4a import rosbag` and the sim node's recording. rosbag_storage's pkg-config file asks
+# for pluginlib's, which Debian 12 ships as a ROS 2 package with CMake files only, so the
+# library and the include folders its headers need are named here.
+find_library(O4A_ROSBAG_STORAGE rosbag_storage)
+find_path(O4A_ROSBAG_INCLUDE rosbag/bag.h)
+set(O4A_ROSBAG_INCLUDES)
+foreach(dir pluginlib class_loader rcpputils rcutils ament_index_cpp)
+  if(EXISTS /usr/include/${dir})
+    list(APPEND O4A_ROSBAG_INCLUDES /usr/include/${dir})
+  endif()
+endforeach()
+pkg_check_modules(O4A_ROSBAG_DEPS QUIET IMPORTED_TARGET roslz4 console_bridge)
+if(O4A_ROSBAG_STORAGE AND O4A_ROSBAG_INCLUDE AND O4A_ROSBAG_DEPS_FOUND)
+  add_library(o4a_ros_bag STATIC src/bag_import.cc)
+  target_include_directories(o4a_ros_bag SYSTEM PUBLIC ${O4A_ROSBAG_INCLUDES})
+  target_link_libraries(o4a_ros_bag PUBLIC o4a_ros o4a_core ${O4A_ROSBAG_STORAGE} PkgConfig::O4A_ROSBAG_DEPS
+                                           boost_filesystem)
+  o4a_set_warnings(o4a_ros_bag)
+  target_link_libraries(o4a_sim_node PRIVATE o4a_ros_bag)
+  target_compile_definitions(o4a_sim_node PRIVATE O4A_WITH_ROSBAG)
+else()
+  message(STATUS "o4a: rosbag_storage not found; `o4a import rosbag` and bag recording are not built")
+endif()
 
 # roslaunch finds the nodes through this package.xml beside them (ROS_PACKAGE_PATH=<build>/ros).
 configure_file(package.xml ${CMAKE_CURRENT_BINARY_DIR}/package.xml COPYONLY)

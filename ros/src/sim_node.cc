@@ -5,16 +5,23 @@
 //
 // Parameters (private): ~map, ~maps_dir, ~bundle or ~config (the sim.* keys: cameras as the
 // bundle was trained), ~start_x, ~start_y, ~start_theta (rad; default: a sampled start),
-// ~seed, ~sensor_rate (Hz), ~control_rate (Hz), ~cmd_vel_timeout (s), frame ids.
+// ~seed, ~sensor_rate (Hz), ~control_rate (Hz), ~cmd_vel_timeout (s), frame ids, and
+// ~record: a bag path to record what the robot sees and is told (images, scan, odometry,
+// cmd_vel) into, the input of `o4a import rosbag`. The bag is written as PATH.active and
+// renamed to PATH when the node shuts down, so a bag under its name is complete.
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
 #include <ros/ros.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 #include <tf2_ros/transform_broadcaster.h>
+#ifdef O4A_WITH_ROSBAG
+#include <rosbag/bag.h>
+#endif
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -79,6 +86,7 @@ class SimNode {
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
     cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::OnCmdVel, this, ros::TransportHints().tcpNoDelay());
     PublishStaticFrames();
+    OpenRecording(pnh.param<std::string>("record", ""));
     control_timer_ = nh_.createTimer(
         ros::Duration(1.0 / o4a::ros1::PositiveParam(pnh, "control_rate", 100.0)), &SimNode::OnControl, this);
     sensor_timer_ = nh_.createTimer(ros::Duration(1.0 / o4a::ros1::PositiveParam(pnh, "sensor_rate", 20.0)),
@@ -87,10 +95,39 @@ class SimNode {
              o4a::RadToDeg(start.theta), options.camera.width, options.camera.height);
   }
 
+  ~SimNode() {
+#ifdef O4A_WITH_ROSBAG
+    if (record_path_.empty()) return;
+    bag_.close();
+    std::filesystem::rename(record_path_ + ".active", record_path_);
+    ROS_INFO("o4a_sim_node: recorded %s", record_path_.c_str());
+#endif
+  }
+
  private:
+  void OpenRecording(const std::string& path) {
+    if (path.empty()) return;
+#ifdef O4A_WITH_ROSBAG
+    bag_.open(path + ".active", rosbag::bagmode::Write);
+    bag_.setCompression(rosbag::compression::LZ4);
+    record_path_ = path;
+#else
+    throw o4a::InputError("~record", "",
+                          "this build has no rosbag_storage (./run installs librosbag-storage-dev)");
+#endif
+  }
+
+  template <typename Message>
+  void Record(const std::string& topic, const ros::Time& t, const Message& m) {
+#ifdef O4A_WITH_ROSBAG
+    if (!record_path_.empty()) bag_.write(topic, t, m);
+#endif
+  }
+
   void OnCmdVel(const geometry_msgs::Twist& t) {
     twist_ = t;
     last_cmd_ = ros::Time::now();
+    Record(cmd_sub_.getTopic(), last_cmd_, t);
   }
 
   void OnControl(const ros::TimerEvent& e) {
@@ -110,11 +147,17 @@ class SimNode {
     std_msgs::Header h;
     h.stamp = ros::Time::now();
     h.frame_id = front_frame_;
-    front_pub_.publish(o4a::ros1::ToRosImage(obs_.front, h));
+    const sensor_msgs::Image front = o4a::ros1::ToRosImage(obs_.front, h);
+    front_pub_.publish(front);
     h.frame_id = back_frame_;
-    back_pub_.publish(o4a::ros1::ToRosImage(obs_.back, h));
+    const sensor_msgs::Image back = o4a::ros1::ToRosImage(obs_.back, h);
+    back_pub_.publish(back);
     h.frame_id = laser_frame_;
-    scan_pub_.publish(o4a::ros1::ToRosScan(obs_.scan, h));
+    const sensor_msgs::LaserScan scan = o4a::ros1::ToRosScan(obs_.scan, h);
+    scan_pub_.publish(scan);
+    Record(front_pub_.getTopic(), h.stamp, front);
+    Record(back_pub_.getTopic(), h.stamp, back);
+    Record(scan_pub_.getTopic(), h.stamp, scan);
 
     const o4a::Pose2 p = sim_->TruePose();
     nav_msgs::Odometry odom;
@@ -125,6 +168,7 @@ class SimNode {
     odom.pose.pose.position.y = p.y;
     odom.pose.pose.orientation = Yaw(p.theta);
     odom_pub_.publish(odom);
+    Record(odom_pub_.getTopic(), h.stamp, odom);
     geometry_msgs::TransformStamped tf;
     tf.header = odom.header;
     tf.child_frame_id = base_frame_;
@@ -164,6 +208,10 @@ class SimNode {
   ros::Timer control_timer_, sensor_timer_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
+  std::string record_path_;
+#ifdef O4A_WITH_ROSBAG
+  rosbag::Bag bag_;
+#endif
 };
 
 }  // namespace

@@ -5,9 +5,11 @@
 #include <cmath>
 #include <limits>
 
+#include "o4a/core/rng.h"
 #include "o4a/ros/conversions.h"
 #include "o4a/ros/decision_image.h"
 #include "o4a/ros/motion.h"
+#include "o4a/ros/motion_discretisation.h"
 #include "o4a/ros/sensor_watchdog.h"
 
 namespace o4a::ros1 {
@@ -187,6 +189,123 @@ TEST(DecisionImage, ViewsInTheirTilesAndBarsByPotential) {
   EXPECT_EQ(out.pixel(75, 59)[1], 200);
   EXPECT_EQ(column_height(75), 28);
   EXPECT_EQ(column_height(85), 56);
+}
+
+// A recording of `actions` driven as the navigator and o4a_wander_node drive them: each a
+// timed twist, a stop, a pause. Commands as (time, twist); the true step times in `ends`.
+std::vector<TwistSample> DriveCommands(const std::vector<Action>& actions, const MotionOptions& o,
+                                       double pause, std::vector<double>* ends) {
+  std::vector<TwistSample> commands;
+  double t = 1.0;
+  for (const Action a : actions) {
+    const TimedTwist tw = ActionTwist(a, o);
+    commands.push_back({t, tw.linear, tw.angular});
+    t += tw.duration_s * 1.03;  // delivery jitter: the stop comes a little late
+    commands.push_back({t, 0.0, 0.0});
+    ends->push_back(t);
+    t += pause;
+  }
+  return commands;
+}
+
+const std::vector<Action> kDriven = {Action::kForward,    Action::kForward,     Action::kRotateLeft,
+                                     Action::kRotateLeft, Action::kForward,     Action::kRotateRight,
+                                     Action::kForward,    Action::kRotateRight, Action::kForward};
+
+TEST(StepsFromCommands, RecoversTheDrivenActionsAtTheirTimes) {
+  MotionOptions o;
+  std::vector<double> ends;
+  const auto steps = StepsFromCommands(DriveCommands(kDriven, o, 0.3, &ends), o, 0.5);
+  ASSERT_EQ(steps.size(), kDriven.size());
+  for (size_t k = 0; k < steps.size(); ++k) {
+    EXPECT_EQ(steps[k].action, kDriven[k]) << k;
+    EXPECT_NEAR(steps[k].t, ends[k], 0.05) << k;  // near the end of its twist, not in the pause
+  }
+}
+
+TEST(StepsFromCommands, AStaleCommandIsAStop) {
+  MotionOptions o;
+  // One FORWARD command and nothing after it: the robot moves for the timeout only (0.2 s at
+  // 0.5 m/s = 0.1 m, under half a step), so no step is taken.
+  EXPECT_TRUE(StepsFromCommands({{0.0, 0.5, 0.0}}, o, 0.2).empty());
+  // Held 0.6 s: one whole step (0.25 m) and 0.05 m dropped at the stop.
+  const auto steps = StepsFromCommands({{0.0, 0.5, 0.0}}, o, 0.6);
+  ASSERT_EQ(steps.size(), 1u);
+  EXPECT_EQ(steps[0].action, Action::kForward);
+}
+
+// Odometry of the driven actions: the exact jumps of o4a_sim_node, or continuous motion with
+// jitter sampled at 30 Hz.
+std::vector<OdometrySample> Odometry(const std::vector<Action>& actions, bool continuous, Rng* rng) {
+  const MotionOptions o;
+  std::vector<OdometrySample> odom;
+  Pose2 p{2.0, -1.0, 3.0};
+  double t = 0.0;
+  odom.push_back({t, p});
+  for (const Action a : actions) {
+    const int samples = continuous ? 15 : 1;
+    const Pose2 from = p;
+    for (int i = 1; i <= samples; ++i) {
+      const double f = static_cast<double>(i) / samples;
+      Pose2 q = from;
+      if (a == Action::kForward) {
+        q.x += f * o.forward_step_m * std::cos(from.theta);
+        q.y += f * o.forward_step_m * std::sin(from.theta);
+      } else {
+        q.theta =
+            WrapAngle(from.theta + (a == Action::kRotateLeft ? 1 : -1) * f * DegToRad(o.rotate_step_deg));
+      }
+      if (continuous)
+        q.x += 0.003 * rng->Normal(), q.y += 0.003 * rng->Normal(), q.theta += 0.005 * rng->Normal();
+      t += 1.0 / 30;
+      odom.push_back({t, q});
+      if (i == samples) p = q;
+    }
+    for (int i = 0; i < 10; ++i) odom.push_back({t += 1.0 / 30, p});  // standing still: no step
+  }
+  return odom;
+}
+
+TEST(StepsFromOdometry, RecoversTheDrivenActionsFromJumpsAndFromContinuousMotion) {
+  Rng rng(3);
+  for (const bool continuous : {false, true}) {
+    const auto steps = StepsFromOdometry(Odometry(kDriven, continuous, &rng), MotionOptions{});
+    ASSERT_EQ(steps.size(), kDriven.size()) << continuous;
+    for (size_t k = 0; k < steps.size(); ++k)
+      EXPECT_EQ(steps[k].action, kDriven[k]) << k << " " << continuous;
+  }
+}
+
+TEST(StepsFromOdometry, BackingUpIsUndoneBeforeForwardCounts) {
+  // 0.25 m back, then 0.5 m forward: one FORWARD (back to the start, then one step on).
+  std::vector<OdometrySample> odom;
+  for (int i = 0; i <= 10; ++i) odom.push_back({0.1 * i, {-0.025 * i, 0.0, 0.0}});
+  for (int i = 1; i <= 20; ++i) odom.push_back({1.0 + 0.1 * i, {-0.25 + 0.025 * i, 0.0, 0.0}});
+  const auto steps = StepsFromOdometry(odom, MotionOptions{});
+  ASSERT_EQ(steps.size(), 1u);
+  EXPECT_EQ(steps[0].action, Action::kForward);
+}
+
+TEST(PairStepsWithFrames, TakesTheFrameMidwayBetweenStepsAndCutsWhereNoneIs) {
+  std::vector<double> frames;
+  for (int i = 0; i <= 100; ++i) frames.push_back(0.05 * i);  // 20 Hz over 5 s
+  // Steps at 1.0, 2.0 and 2.02 s (no frame between the last two), 3.0 s.
+  const std::vector<TimedStep> steps = {{1.0, Action::kForward},
+                                        {2.0, Action::kRotateLeft},
+                                        {2.02, Action::kForward},
+                                        {3.0, Action::kRotateRight}};
+  const auto trajectories = PairStepsWithFrames(steps, frames, 0.0, 5.0);
+  ASSERT_EQ(trajectories.size(), 2u);
+  // Before the first step (mid 0.5 s), between 1 and 2 (1.5 s); then cut.
+  EXPECT_EQ(trajectories[0].frames, (std::vector<std::int64_t>{10, 30}));
+  EXPECT_EQ(trajectories[0].actions, (std::vector<std::int8_t>{1, kNoAction}));
+  EXPECT_EQ(trajectories[0].states, (std::vector<std::int64_t>{0, 1}));
+  // After 2.02 (mid 2.51 s: frame 50 at 2.50), after 3.0 (mid 4.0 s).
+  EXPECT_EQ(trajectories[1].frames, (std::vector<std::int64_t>{50, 80}));
+  EXPECT_EQ(trajectories[1].actions, (std::vector<std::int8_t>{3, kNoAction}));
+  EXPECT_EQ(trajectories[1].states, (std::vector<std::int64_t>{3, 4}));
+  // No step: one state, a trajectory of one frame, dropped.
+  EXPECT_TRUE(PairStepsWithFrames({}, frames, 0.0, 5.0).empty());
 }
 
 }  // namespace
