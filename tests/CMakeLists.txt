@@ -94,4 +94,10 @@ if(O4A_WITH_ROS)
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/ros_loop_test.sh $<TARGET_FILE:o4a> $<TARGET_FILE_DIR:o4a_sim_node>
             ${CMAKE_BINARY_DIR}/test_tmp/ros_loop)
   set_tests_properties(ros_loop PROPERTIES TIMEOUT 170)
+  if(TARGET o4a_ros_bag)
+    add_test(NAME ros_rosbag_import
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/ros/rosbag_import_test.sh $<TARGET_FILE:o4a>
+              $<TARGET_FILE_DIR:o4a_sim_node> ${CMAKE_BINARY_DIR}/test_tmp/ros_rosbag_import)
+    set_tests_properties(ros_rosbag_import PROPERTIES TIMEOUT 170)
+  endif()
 endif()
