@@ -18,7 +18,7 @@ import time
 source, build, work = (os.path.abspath(p) for p in sys.argv[1:4])
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
-for name in ("run", "configs", "maps", "notebooks_md", "examples"):
+for name in ("run", "configs", "maps", "notebooks_md", "examples", "ros"):
     os.symlink(os.path.join(source, name), os.path.join(work, name))
 os.symlink(build, os.path.join(work, "build"))
 env = dict(os.environ, O4A_CONFIG="configs/tiny.yaml")
