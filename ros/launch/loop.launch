@@ -10,6 +10,7 @@
   <arg name="angular_speed" default="1.0"/>
   <arg name="settle_time" default="0.15"/>
   <arg name="sensor_timeout" default="1.0"/>
+  <arg name="latency_log" default=""/>
   <include file="$(dirname)/sim.launch">
     <arg name="map" value="$(arg map)"/>
     <arg name="bundle" value="$(arg bundle)"/>
@@ -24,5 +25,6 @@
     <arg name="angular_speed" value="$(arg angular_speed)"/>
     <arg name="settle_time" value="$(arg settle_time)"/>
     <arg name="sensor_timeout" value="$(arg sensor_timeout)"/>
+    <arg name="latency_log" value="$(arg latency_log)"/>
   </include>
 </launch>

@@ -13,6 +13,7 @@
   <arg name="settle_time" default="0.15"/>
   <arg name="sensor_timeout" default="1.0"/>
   <arg name="max_steps" default="500"/>
+  <arg name="latency_log" default=""/>
   <node pkg="o4a_ros" type="o4a_navigator_node" name="o4a_navigator_node" output="screen" required="true">
     <param name="bundle" value="$(arg bundle)"/>
     <param name="environment" value="$(arg environment)"/>
@@ -26,5 +27,6 @@
     <param name="settle_time" value="$(arg settle_time)"/>
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <param name="max_steps" value="$(arg max_steps)"/>
+    <param name="latency_log" value="$(arg latency_log)"/>
   </node>
 </launch>

@@ -8,7 +8,8 @@
 // its first), ~dataset + the goal's dataset_frame, ~set (a list of "key=value" overriding the
 // bundle's config, e.g. nav.stop_threshold=3), ~front_topic, ~back_topic, ~scan_topic, ~cmd_vel_topic,
 // ~linear_speed (m/s), ~angular_speed (rad/s), ~command_rate (Hz), ~settle_time (s), ~sensor_timeout (s),
-// ~sync_slop (s), ~max_steps, ~max_duration (s).
+// ~sync_slop (s), ~max_steps, ~max_duration (s), ~latency_log (a CSV path: per decision, the
+// milliseconds from the sensor callback to the cmd_vel publish and the navigator's part of them).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/Twist.h>
 #include <message_filters/subscriber.h>
@@ -20,7 +21,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <condition_variable>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -105,6 +108,12 @@ class NavigatorNode {
     settle_time_ = std::max(0.0, pnh.param("settle_time", 0.15));
     max_steps_ = pnh.param("max_steps", 500);
     max_duration_ = o4a::ros1::PositiveParam(pnh, "max_duration", 600.0);
+    const std::string latency_log = pnh.param<std::string>("latency_log", "");
+    if (!latency_log.empty()) {
+      latency_log_.open(latency_log);
+      if (!latency_log_) throw o4a::IoError(latency_log, "", "cannot write the latency log");
+      latency_log_ << "step,total_ms,act_ms,overhead_ms\n";
+    }
 
     cmd_pub_ = nh_.advertise<geometry_msgs::Twist>(pnh.param<std::string>("cmd_vel_topic", "cmd_vel"), 10);
     reached_pub_ = nh_.advertise<std_msgs::Bool>("reached", 1, true);
@@ -140,8 +149,12 @@ class NavigatorNode {
 
   void OnFrame(const sensor_msgs::ImageConstPtr& f, const sensor_msgs::ImageConstPtr& b,
                const sensor_msgs::LaserScanConstPtr& s) {
-    std::lock_guard<std::mutex> lock(mutex_);
-    frame_ = Frame{f, b, s, f->header.stamp, Clock::now()};
+    const Clock::time_point received = Clock::now();
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      frame_ = Frame{f, b, s, f->header.stamp, received};
+    }
+    frame_arrived_.notify_all();
   }
 
   void Publish(double linear, double angular) {
@@ -197,17 +210,16 @@ class NavigatorNode {
   // The first frame stamped at or after `not_before`; nullopt when the sensors went quiet or
   // the goal was cancelled meanwhile (`why` says which).
   std::optional<Frame> WaitForFrame(const ros::Time& not_before, bool* cancelled, std::string* why) {
-    ros::Rate poll(500);
+    std::unique_lock<std::mutex> lock(mutex_);
     for (;;) {
+      if (frame_ && frame_->stamp >= not_before) return frame_;
       if (server_.isPreemptRequested() || !ros::ok()) return (*cancelled = true), std::nullopt;
-      if (!Fresh(why)) return std::nullopt;
-      {
-        std::lock_guard<std::mutex> lock(mutex_);
-        if (frame_ && frame_->stamp >= not_before) return frame_;
-        if ((ros::Time::now() - not_before).toSec() > watchdog_.timeout_s())
-          return (*why = "no synchronised front/back/scan triple within the timeout"), std::nullopt;
-      }
-      poll.sleep();
+      const double now = ros::Time::now().toSec();
+      if (!watchdog_.AllFresh(now, why)) return std::nullopt;
+      if (now - not_before.toSec() > watchdog_.timeout_s())
+        return (*why = "no synchronised front/back/scan triple within the timeout"), std::nullopt;
+      // Woken by the frame itself (no polling delay); the timeout bounds a cancel's wait.
+      frame_arrived_.wait_for(lock, std::chrono::milliseconds(10));
     }
   }
 
@@ -272,6 +284,9 @@ class NavigatorNode {
       const auto published = Clock::now();
       total_ms.push_back(Ms(published - frame->received));
       overhead_ms.push_back(Ms(published - frame->received) - Ms(act1 - act0));
+      if (latency_log_.is_open())
+        latency_log_ << steps << ',' << total_ms.back() << ',' << Ms(act1 - act0) << ',' << overhead_ms.back()
+                     << std::endl;
       server_.publishFeedback(o4a::ros1::ToFeedback(d, steps));
       if (image_pub_.getNumSubscribers() > 0) {
         std_msgs::Header h;
@@ -303,6 +318,7 @@ class NavigatorNode {
   ros::NodeHandle nh_;
   actionlib::SimpleActionServer<NavigateToImageAction> server_;
   std::mutex mutex_;  // frame_, watchdog_
+  std::condition_variable frame_arrived_;
   o4a::ros1::SensorWatchdog watchdog_;
   std::optional<Frame> frame_;
   std::unique_ptr<o4a::nav::Navigator> navigator_;
@@ -312,6 +328,7 @@ class NavigatorNode {
   o4a::ros1::MotionOptions motion_;
   double command_period_ = 0.02, settle_time_ = 0.15, max_duration_ = 600.0;
   int max_steps_ = 500;
+  std::ofstream latency_log_;
   ros::Publisher cmd_pub_, reached_pub_, image_pub_;
   mf::Subscriber<sensor_msgs::Image> front_sub_, back_sub_;
   mf::Subscriber<sensor_msgs::LaserScan> scan_sub_;
