@@ -33,3 +33,8 @@ rm -f "$OUT/collect_100k.h5"
 
 echo "== analysis: Isomap vs scikit-learn, alpha persistence vs GUDHI (floor-plan point sets)"
 /usr/bin/python3 "$ROOT/bench/analysis_vs_peers.py" "$BUILD" "$OUT/analysis"
+
+if [ -x "$BUILD/ros/o4a_navigator_node" ]; then
+  echo "== ROS: what the loop adds to a decision (sensor callback to cmd_vel vs Navigator::Act, 300 decisions)"
+  "$ROOT/bench/ros_latency.sh" "$BUILD" "$OUT/ros_latency" 300
+fi

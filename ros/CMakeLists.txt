@@ -69,6 +69,11 @@ target_link_libraries(o4a_navigator_node PRIVATE o4a_ros o4a_navigator o4a_learn
 add_executable(o4a_send_goal src/send_goal.cc)
 target_link_libraries(o4a_send_goal PRIVATE o4a_ros o4a_core)
 
+# The same sampled episodes through ROS and through the C++ API (bench/ros_parity.sh).
+add_executable(o4a_ros_episodes src/episodes_client.cc)
+target_link_libraries(o4a_ros_episodes PRIVATE o4a_ros o4a_navigator o4a_learn o4a_sim o4a_core)
+target_compile_definitions(o4a_ros_episodes PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
+
 # A scripted driver (random exploration with the laser) for recording training data.
 add_executable(o4a_wander_node src/wander_node.cc)
 target_link_libraries(o4a_wander_node PRIVATE o4a_ros o4a_core)
@@ -78,7 +83,8 @@ add_executable(o4a_ros_reference src/reference_episode.cc)
 target_link_libraries(o4a_ros_reference PRIVATE o4a_navigator o4a_learn o4a_sim o4a_core)
 target_compile_definitions(o4a_ros_reference PRIVATE O4A_SOURCE_DIR="${O4A_SOURCE_DIR}")
 
-foreach(t o4a_ros o4a_sim_node o4a_navigator_node o4a_send_goal o4a_wander_node o4a_ros_reference)
+foreach(t o4a_ros o4a_sim_node o4a_navigator_node o4a_send_goal o4a_wander_node o4a_ros_episodes
+         o4a_ros_reference)
   o4a_set_warnings(${t})
 endforeach()
 

@@ -9,6 +9,9 @@
 // ~record: a bag path to record what the robot sees and is told (images, scan, odometry,
 // cmd_vel) into, the input of `o4a import rosbag`. The bag is written as PATH.active and
 // renamed to PATH when the node shuts down, so a bag under its name is complete.
+// `teleport` (geometry_msgs/Pose2D, map frame) puts the robot at a pose, for evaluations that
+// run many episodes through one node (o4a_ros_episodes).
+#include <geometry_msgs/Pose2D.h>
 #include <geometry_msgs/TransformStamped.h>
 #include <geometry_msgs/Twist.h>
 #include <nav_msgs/Odometry.h>
@@ -85,6 +88,7 @@ class SimNode {
     scan_pub_ = nh_.advertise<sensor_msgs::LaserScan>("scan", 2);
     odom_pub_ = nh_.advertise<nav_msgs::Odometry>("odom", 10);
     cmd_sub_ = nh_.subscribe("cmd_vel", 10, &SimNode::OnCmdVel, this, ros::TransportHints().tcpNoDelay());
+    teleport_sub_ = nh_.subscribe("teleport", 1, &SimNode::OnTeleport, this);
     PublishStaticFrames();
     OpenRecording(pnh.param<std::string>("record", ""));
     control_timer_ = nh_.createTimer(
@@ -128,6 +132,13 @@ class SimNode {
     twist_ = t;
     last_cmd_ = ros::Time::now();
     Record(cmd_sub_.getTopic(), last_cmd_, t);
+  }
+
+  void OnTeleport(const geometry_msgs::Pose2D& p) {
+    sim_->Teleport({p.x, p.y, p.theta});
+    integrator_->Feed(0.0, 0.0, 0.0, &steps_);  // motion under way is dropped, not taken from the new pose
+    steps_.clear();
+    ROS_INFO("o4a_sim_node: teleported to (%.2f, %.2f, %.1f deg)", p.x, p.y, o4a::RadToDeg(p.theta));
   }
 
   void OnControl(const ros::TimerEvent& e) {
@@ -204,7 +215,7 @@ class SimNode {
   double cmd_vel_timeout_ = 0.5;
   std::string odom_frame_, base_frame_, front_frame_, back_frame_, laser_frame_;
   ros::Publisher front_pub_, back_pub_, scan_pub_, odom_pub_;
-  ros::Subscriber cmd_sub_;
+  ros::Subscriber cmd_sub_, teleport_sub_;
   ros::Timer control_timer_, sensor_timer_;
   tf2_ros::TransformBroadcaster tf_;
   tf2_ros::StaticTransformBroadcaster static_tf_;
