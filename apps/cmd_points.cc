@@ -22,6 +22,16 @@ struct PointsArgs {
   analysis::IsomapOptions isomap;
   double min_persistence = 0.0;
 };
+// The analyses name themselves in their errors ("isomap: ..."); the user needs the file too.
+template <typename Analysis>
+auto NamingTheFile(const std::string& path, Analysis analysis) {
+  try {
+    return analysis();
+  } catch (const InputError& e) {
+    throw InputError(path, "", e.what());
+  }
+}
+
 constexpr const char* kPointsHelp = "Points: CSV (one point a row, no header), .npy, or file.h5:/dataset";
 }  // namespace
 
@@ -47,7 +57,8 @@ void AddPointsCommands(CLI::App& app) {
   iso->callback([args] {
     const PointTable points = ReadPointTable(args->points);
     ProgressBar bar("isomap", std::cerr, IsTerminal(std::cerr));
-    const auto result = analysis::IsomapFromPoints(points, args->isomap, bar.AsCallback());
+    const auto result = NamingTheFile(
+        args->points, [&] { return analysis::IsomapFromPoints(points, args->isomap, bar.AsCallback()); });
     bar.Finish();
     EnsureParentDir(args->out);
     WritePointTableCsv(result.embedding, args->out);
@@ -75,7 +86,8 @@ void AddPointsCommands(CLI::App& app) {
     const PointTable points = ReadPointTable(args->points);
     analysis::PersistenceOptions options;
     options.min_persistence = args->min_persistence;
-    const auto diagram = analysis::AlphaPersistence2D(points, options);
+    const auto diagram =
+        NamingTheFile(args->points, [&] { return analysis::AlphaPersistence2D(points, options); });
     std::string csv = "dim,birth,death\n";
     for (const auto& b : diagram.bars)
       csv += std::to_string(b.dim) + "," + Fmt(b.birth, 10) + "," +

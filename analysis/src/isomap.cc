@@ -148,6 +148,9 @@ IsomapResult IsomapFromGraph(const NeighborGraph& full_graph, const IsomapOption
   Eigen::VectorXd values;
   Eigen::MatrixXd vectors;
   TopEigen(d2, d, &values, &vectors);
+  // All geodesics zero (every point the same): there is no shape to embed, only zeros.
+  if (!(values(0) > 0))
+    throw InputError("isomap", "", "all " + std::to_string(n) + " points coincide: nothing to embed");
   result.eigenvalues.assign(values.data(), values.data() + values.size());
   result.embedding.rows = n;
   result.embedding.cols = d;

@@ -105,6 +105,46 @@ TEST(Isomap, BadInputIsAnInputError) {
   EXPECT_THROW(AlignToMap(a, b, AlignmentOptions{}), InputError);
 }
 
+TEST(Isomap, CoincidentPointsAreAnErrorNotZeros) {
+  PointTable same;
+  same.cols = 2;
+  same.rows = 50;
+  for (int i = 0; i < 50; ++i) same.values.insert(same.values.end(), {1.0, 2.0});
+  try {
+    IsomapFromPoints(same, IsomapOptions{});
+    FAIL() << "coincident points embedded";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("coincide"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Isomap, ScaleDoesNotChangeTheShape) {
+  // The same cloud in nanometres and in gigametres: embeddings equal up to the scale (and the
+  // eigenvectors' signs). Random points, so no ties in the kNN graph that rounding could break.
+  Rng rng(2);
+  PointTable small, large;
+  small.cols = large.cols = 2;
+  small.rows = large.rows = 150;
+  for (int i = 0; i < 2 * 150; ++i) {
+    const double v = rng.Uniform(0, i % 2 ? 5 : 8);
+    small.values.push_back(v * 1e-9);
+    large.values.push_back(v * 1e9);
+  }
+  IsomapOptions options;
+  options.k = 8;
+  const IsomapResult a = IsomapFromPoints(small, options), b = IsomapFromPoints(large, options);
+  ASSERT_EQ(a.embedding.values.size(), b.embedding.values.size());
+  for (int c = 0; c < 2; ++c) {
+    double dot = 0;
+    for (std::int64_t i = 0; i < a.embedding.rows; ++i)
+      dot += a.embedding.values[2 * i + c] * b.embedding.values[2 * i + c];
+    const double sign = dot < 0 ? -1 : 1;
+    for (std::int64_t i = 0; i < a.embedding.rows; ++i)
+      EXPECT_NEAR(sign * a.embedding.values[2 * i + c] * 1e18, b.embedding.values[2 * i + c], 1e-4 * 1e9)
+          << i;
+  }
+}
+
 TEST(EmbeddingQuality, KnownValues) {
   const PointTable grid = test::FloorPlanPoints(300);  // no distance ties, unlike a lattice
   PointTable moved = grid;                             // rotated 30°, scaled 2, shifted: same shape

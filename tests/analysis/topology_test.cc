@@ -72,6 +72,27 @@ TEST(AlphaPersistence, RejectsBadInput) {
   EXPECT_THROW(AlphaPersistence2D(three_d), InputError);
 }
 
+TEST(AlphaPersistence, NearlyCollinearAndDuplicatePointsGiveSaneBars) {
+  // A line with 1e-13 m of noise across it: no hole, every bar within the points' extent.
+  Rng rng(5);
+  PointTable line;
+  line.cols = 2;
+  line.rows = 300;
+  for (int i = 0; i < 300; ++i)
+    line.values.insert(line.values.end(), {rng.Uniform(0, 10), 1e-13 * rng.Normal()});
+  const PersistenceDiagram d = AlphaPersistence2D(line);
+  for (const auto& b : d.bars) {
+    EXPECT_EQ(b.dim, 0) << "a hole in a line, born at " << b.birth;
+    EXPECT_LE(b.birth, 10.0);
+    if (!std::isinf(b.death)) EXPECT_LE(b.death, 10.0);
+  }
+  // Every point twice: the bars of the points once.
+  PointTable twice = line;
+  twice.values.insert(twice.values.end(), line.values.begin(), line.values.end());
+  twice.rows = 600;
+  EXPECT_EQ(AlphaPersistence2D(twice).bars.size(), d.bars.size());
+}
+
 // A free-space mask with k rectangular obstacles inside a walled room.
 std::vector<std::uint8_t> RoomWithObstacles(const GridGeometry& g, int k) {
   std::vector<std::uint8_t> free(static_cast<std::size_t>(g.width) * g.height, 0);
