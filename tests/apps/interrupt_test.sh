@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# An interrupted run leaves no half-written file: `o4a collect` and `o4a train local` killed
-# with SIGTERM or SIGINT mid-run exit 143 / 130, leave no `.partial` behind, and a rerun (or
-# `--resume`) gives the same bytes as an uninterrupted run.
+# An interrupted run leaves no half-written file: `o4a collect`, `o4a train local`, `o4a graph
+# build` and `o4a navigate eval` killed with SIGTERM or SIGINT mid-run exit 143 / 130, leave no
+# `.partial` behind, and a rerun (or `--resume`) gives the same bytes as an uninterrupted run.
 set -euo pipefail
 O4A=$1
 OUT=$2
+SRC=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$OUT" && mkdir -p "$OUT"
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
@@ -18,18 +19,19 @@ wait_for() {
 }
 no_partials() {
   local left
+  [ -d "$1" ] || return 0  # killed before it made its folder
   left=$(find "$1" -name '*.partial')
   [ -z "$left" ] || fail "$2 left behind: $left"
 }
 
-# interrupt SIG NAME FILE DELAY ARGS…: runs o4a ARGS, sends SIG once FILE exists and DELAY has passed, and
-# checks the exit code the signal must give (143 for TERM, 130 for INT).
+# interrupt SIG NAME FILE DELAY ARGS…: runs o4a ARGS, sends SIG once FILE exists (- : at once) and DELAY has
+# passed, and checks the exit code the signal must give (143 for TERM, 130 for INT).
 interrupt() {
   local sig=$1 name=$2 file=$3 delay=$4 pid rc=0 expected
   shift 4
   "$O4A" "$@" > /dev/null 2>&1 &
   pid=$!
-  wait_for "$file" || fail "$name never wrote $file"
+  [ "$file" = - ] || wait_for "$file" || fail "$name never wrote $file"
   sleep "$delay"
   kill -"$sig" $pid
   wait $pid || rc=$?
@@ -62,5 +64,27 @@ for sig in TERM INT; do
   grep -q "resumed at" "$OUT/resume_$sig.txt" || fail "resume after SIG$sig did not start from the checkpoint"
   cmp -s "$OUT/full/logs/local.csv" "$B/logs/local.csv" || fail "resumed run after SIG$sig: the loss log differs"
   no_partials "$B" "train local resumed after SIG$sig"
+done
+# graph build (about 3 s here) and navigate eval (about 4 s) on a bundle of the 3,000-frame dataset.
+"$O4A" train all --data "$OUT/ref.h5" --config "$SRC/configs/tiny.yaml" --threads 1 --out "$OUT/b" > /dev/null 2>&1
+GRAPH=(graph build --bundle "$OUT/b" --embeddings "$OUT/b/embeddings.h5" --data "$OUT/ref.h5" --candidates exhaustive
+       --threads 1)
+NAV=(navigate eval --bundle "$OUT/b" --map apartment --data "$OUT/ref.h5" --episodes-per-bin 25 --threads 1 --methods o4a)
+"$O4A" "${GRAPH[@]}" --out "$OUT/graph_ref.h5" > /dev/null 2>&1
+"$O4A" "${NAV[@]}" --out "$OUT/nav_ref" > /dev/null 2>&1
+for sig in TERM INT; do
+  interrupt $sig "graph build" - 1.0 "${GRAPH[@]}" --out "$OUT/g_$sig/graph.h5"
+  no_partials "$OUT/g_$sig" "graph build killed by SIG$sig"
+  [ ! -e "$OUT/g_$sig/graph.h5" ] || fail "graph build killed by SIG$sig left a graph"
+  "$O4A" "${GRAPH[@]}" --out "$OUT/g_$sig/graph.h5" > /dev/null 2>&1
+  cmp -s "$OUT/graph_ref.h5" "$OUT/g_$sig/graph.h5" || fail "graph build rerun after SIG$sig differs"
+
+  interrupt $sig "navigate eval" - 1.5 "${NAV[@]}" --out "$OUT/n_$sig"
+  no_partials "$OUT/n_$sig" "navigate eval killed by SIG$sig"
+  [ ! -e "$OUT/n_$sig/navigation_report.json" ] || fail "navigate eval killed by SIG$sig left a report"
+  "$O4A" "${NAV[@]}" --out "$OUT/n_$sig" > /dev/null 2>&1
+  for f in "$OUT"/nav_ref/*; do
+    cmp -s "$f" "$OUT/n_$sig/$(basename "$f")" || fail "navigate eval rerun after SIG$sig: $(basename "$f") differs"
+  done
 done
 echo "interrupt ok"
