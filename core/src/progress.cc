@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cstdio>
+#include <exception>
 #include <iostream>
 
 namespace o4a {
@@ -21,7 +22,14 @@ ProgressBar::ProgressBar(std::string label, std::ostream& out, bool is_terminal)
       last_print_(start_) {}
 
 ProgressBar::~ProgressBar() {
-  if (!finished_ && done_ > 0) Finish();
+  if (finished_ || done_ == 0) return;
+  // Unwinding from an error: the error line says what happened, and the bar must not claim
+  // 100 %. On a terminal, end the bar's line so the error starts on its own.
+  if (std::uncaught_exceptions() > 0) {
+    if (is_terminal_) out_ << "\n" << std::flush;
+    return;
+  }
+  Finish();
 }
 
 std::string ProgressBar::FormatDuration(double seconds) {

@@ -58,7 +58,8 @@ void TrainingLoop::Run(const std::function<StepResult(int, bool)>& step, const R
     const bool log_due = s % o_.log_every == 0 || s == o_.steps;
     const StepResult r = step(s, log_due);
     if (!std::isfinite(r.loss))
-      throw InputError(o_.where, "", "training diverged (loss is not finite) at step " + std::to_string(s));
+      throw NumericalError(o_.where + ": training diverged (loss is not finite) at step " +
+                           std::to_string(s) + "; a lower learning rate may help");
     losses_.push_back(r.loss);
     if (log_due) log_->Row(s, r.log_row);
     if (s % o_.checkpoint_every == 0 || s == o_.steps) {

@@ -71,6 +71,17 @@ with h5py.File(sys.argv[1], "w") as f:
 PY
 expect 2 "huge.h5 [/pts]" -- "$O4A" isomap --points "$OUT/huge.h5:/pts" --out "$OUT/y.csv"
 
+# 3, numerical failure: the input parsed, the numbers did not work out. Training at an absurd
+# learning rate diverges; coincident points have no Isomap (that one is bad input: 2).
+"$O4A" collect --map apartment --trajectories 3 --steps 40 --image-size 32 --seed 3 --threads 1 --out "$OUT/small.h5" \
+  > /dev/null 2>&1 || fail "collect for the numerical cases"
+printf 'base: %s\ntrain_local:\n  learning_rate: 1.0e+12\n  steps: 30\n  batch_size: 16\n' "$SRC/configs/demo.yaml" \
+  > "$OUT/wild_lr.yaml"
+expect 3 "training diverged" -- "$O4A" train local --data "$OUT/small.h5" --config "$OUT/wild_lr.yaml" \
+  --set sim.image_width=32 --set sim.image_height=32 --threads 1 --out "$OUT/diverged"
+for _ in $(seq 20); do echo "1.5,2.5"; done > "$OUT/same.csv"
+expect 2 "same.csv: isomap: all 20 points coincide" -- "$O4A" isomap --points "$OUT/same.csv" --k 5 --out "$OUT/y.csv"
+
 # 4, I/O error: the input was fine, the output cannot be written.
 : > "$OUT/a_file"
 expect 4 "$OUT/a_file/view.png" -- "$O4A" render --map apartment --pose 2,2,30 --out "$OUT/a_file/view.png"
