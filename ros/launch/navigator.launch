@@ -14,6 +14,7 @@
   <arg name="sensor_timeout" default="1.0"/>
   <arg name="max_steps" default="500"/>
   <arg name="latency_log" default=""/>
+  <arg name="end_on_blocked" default="false"/>
   <node pkg="o4a_ros" type="o4a_navigator_node" name="o4a_navigator_node" output="screen" required="true">
     <param name="bundle" value="$(arg bundle)"/>
     <param name="environment" value="$(arg environment)"/>
@@ -28,5 +29,6 @@
     <param name="sensor_timeout" value="$(arg sensor_timeout)"/>
     <param name="max_steps" value="$(arg max_steps)"/>
     <param name="latency_log" value="$(arg latency_log)"/>
+    <param name="end_on_blocked" value="$(arg end_on_blocked)"/>
   </node>
 </launch>

@@ -91,8 +91,10 @@ class RosRobot {
     throw o4a::InputError("teleport", "", "the sim node did not take the start pose within 5 s");
   }
 
-  // The goal through the action; the outcome's name and the actions of its feedback.
-  std::string Navigate(const o4a::Observation& goal, int max_steps, std::vector<std::string>* actions) {
+  // The goal through the action; the outcome's name, the actions of its feedback and the
+  // robot's pose (odometry) when each feedback came.
+  std::string Navigate(const o4a::Observation& goal, int max_steps, std::vector<std::string>* actions,
+                       std::vector<o4a::Pose2>* poses) {
     o4a_ros::NavigateToImageGoal g;
     std_msgs::Header h;
     h.stamp = ros::Time::now();
@@ -100,8 +102,10 @@ class RosRobot {
     g.goal_back = o4a::ros1::ToRosImage(goal.back, h);
     g.max_steps = max_steps;
     actions->clear();
-    client_.sendGoal(g, {}, {}, [actions](const o4a_ros::NavigateToImageFeedbackConstPtr& f) {
+    poses->clear();
+    client_.sendGoal(g, {}, {}, [this, actions, poses](const o4a_ros::NavigateToImageFeedbackConstPtr& f) {
       actions->push_back(f->action_name);
+      poses->push_back(Pose());
     });
     if (!client_.waitForResult(ros::Duration(600.0))) {
       client_.cancelGoal();
@@ -168,25 +172,34 @@ int main(int argc, char** argv) {
       const o4a::Observation goal = sim.Observe();
       robot.Teleport(e.start);
       std::vector<std::string> ros_actions;
-      const std::string outcome = robot.Navigate(goal, args.max_steps, &ros_actions);
+      std::vector<o4a::Pose2> ros_poses;
+      const std::string outcome = robot.Navigate(goal, args.max_steps, &ros_actions, &ros_poses);
       const double final_m = sim.GeodesicDistance(robot.Pose().position(), e.goal.position());
       const bool ros_success = outcome == "reached" && final_m <= run.success_distance_m;
       const bool cpp_success = cpp.metrics.success > 0;
       cpp_successes += cpp_success;
       ros_successes += ros_success;
       same_actions += cpp_actions == ros_actions;
-      // Where the two runs part, the robot's true pose through ROS is the first suspect
-      // (a twist integrated into one step too many or too few), so say at which decision.
+      // Where the two runs part, and the robot's pose in each there: the same pose with another
+      // action points at the views, another pose at the motion.
       std::string differ = "same actions";
       if (cpp_actions != ros_actions) {
         size_t at = 0;
         while (at < cpp_actions.size() && at < ros_actions.size() && cpp_actions[at] == ros_actions[at]) ++at;
-        differ = "actions part at decision " + std::to_string(at);
+        const o4a::Pose2 c = at < cpp.trace.size() ? cpp.trace[at].pose : o4a::Pose2{};
+        const o4a::Pose2 r = at < ros_poses.size() ? ros_poses[at] : o4a::Pose2{};
+        char where[200];
+        std::snprintf(
+            where, sizeof where,
+            "actions part at decision %zu: C++ at (%.2f, %.2f, %.0f deg), ROS at (%.2f, %.2f, %.0f deg)", at,
+            c.x, c.y, o4a::RadToDeg(c.theta), r.x, r.y, o4a::RadToDeg(r.theta));
+        differ = where;
       }
       std::printf(
-          "episode %zu %s d0 %.2f | C++ %s %zu decisions | ROS %s %zu decisions, %.2f m from the goal | %s\n",
+          "episode %zu %s d0 %.2f | C++ %s %zu decisions | ROS %s (%s) %zu decisions, %.2f m from the goal | "
+          "%s\n",
           k, spec.bin.c_str(), e.geodesic_m, cpp_success ? "success" : "failure", cpp_actions.size(),
-          ros_success ? "success" : "failure", ros_actions.size(), final_m, differ.c_str());
+          ros_success ? "success" : "failure", outcome.c_str(), ros_actions.size(), final_m, differ.c_str());
       std::fflush(stdout);
     }
     const double n = static_cast<double>(episodes.size());

@@ -8,8 +8,10 @@
 // its first), ~dataset + the goal's dataset_frame, ~set (a list of "key=value" overriding the
 // bundle's config, e.g. nav.stop_threshold=3), ~front_topic, ~back_topic, ~scan_topic, ~cmd_vel_topic,
 // ~linear_speed (m/s), ~angular_speed (rad/s), ~command_rate (Hz), ~settle_time (s), ~sensor_timeout (s),
-// ~sync_slop (s), ~max_steps, ~max_duration (s), ~latency_log (a CSV path: per decision, the
-// milliseconds from the sensor callback to the cmd_vel publish and the navigator's part of them).
+// ~sync_slop (s), ~max_steps, ~max_duration (s), ~end_on_blocked (end the goal as BLOCKED when the
+// navigator reports its FORWARD blocked; default: go on, as `o4a navigate eval` does), ~latency_log (a CSV
+// path: per decision, the milliseconds from the sensor callback to the cmd_vel publish and the navigator's
+// part of them).
 #include <actionlib/server/simple_action_server.h>
 #include <geometry_msgs/Twist.h>
 #include <message_filters/subscriber.h>
@@ -107,6 +109,7 @@ class NavigatorNode {
     command_period_ = 1.0 / o4a::ros1::PositiveParam(pnh, "command_rate", 50.0);
     settle_time_ = std::max(0.0, pnh.param("settle_time", 0.15));
     max_steps_ = pnh.param("max_steps", 500);
+    end_on_blocked_ = pnh.param("end_on_blocked", false);
     max_duration_ = o4a::ros1::PositiveParam(pnh, "max_duration", 600.0);
     const std::string latency_log = pnh.param<std::string>("latency_log", "");
     if (!latency_log.empty()) {
@@ -277,7 +280,9 @@ class NavigatorNode {
       }
       const auto act1 = Clock::now();
       d_h = d.goal_distance;
-      const bool moving = d.status == o4a::nav::NavStatus::kRunning && d.action != o4a::Action::kStop;
+      const bool going_on = d.status == o4a::nav::NavStatus::kRunning ||
+                            (d.status == o4a::nav::NavStatus::kBlocked && !end_on_blocked_);
+      const bool moving = going_on && d.action != o4a::Action::kStop;
       if (moving)
         Publish(o4a::ros1::ActionTwist(d.action, motion_).linear,
                 o4a::ros1::ActionTwist(d.action, motion_).angular);
@@ -303,7 +308,9 @@ class NavigatorNode {
         reached_pub_.publish(reached);
         return Finish(NavigateToImageResult::REACHED, d.why + "; " + latency, steps, d_h);
       }
-      if (d.status == o4a::nav::NavStatus::kBlocked)
+      // The navigator reports a FORWARD blocked for a while and goes on rotating, as `o4a navigate
+      // eval` lets it; ~end_on_blocked makes that the goal's end instead.
+      if (d.status == o4a::nav::NavStatus::kBlocked && end_on_blocked_)
         return Finish(NavigateToImageResult::BLOCKED, d.why + "; " + latency, steps, d_h);
       if (!moving)
         return Finish(NavigateToImageResult::FAILED, "the navigator neither moved nor stopped", steps, d_h);
@@ -328,6 +335,7 @@ class NavigatorNode {
   o4a::ros1::MotionOptions motion_;
   double command_period_ = 0.02, settle_time_ = 0.15, max_duration_ = 600.0;
   int max_steps_ = 500;
+  bool end_on_blocked_ = false;
   std::ofstream latency_log_;
   ros::Publisher cmd_pub_, reached_pub_, image_pub_;
   mf::Subscriber<sensor_msgs::Image> front_sub_, back_sub_;
