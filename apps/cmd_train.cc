@@ -60,7 +60,7 @@ learn::LocalTrainSummary RunLocal(const TrainArgs& a, const Config& config, cons
 // bundle.yaml's config keeps what train local ran with; a later stage run with other settings
 // (--config, --set) records its own section there, so the bundle says how each module was trained.
 void RecordStageConfig(const std::string& bundle, const Config& config, const std::string& section) {
-  auto info = learn::ReadBundleInfo(bundle);
+  auto info = learn::ReadBundleInfo(bundle, learn::BundleCheck::kTrustFiles);
   Config recorded = Config::FromString(info.config_yaml, bundle + "/bundle.yaml");
   recorded.CopySection(config, section);
   info.config_yaml = recorded.ToYaml();
@@ -106,7 +106,7 @@ void RunGeodesic(const TrainArgs& a, const Config& config, const std::string& bu
 // bundle.yaml's step_distance: one action in d_h, measured on the training embeddings.
 void RecordStepDistance(const Config& config, const std::string& bundle, const Embeddings& e,
                         const DatasetReader& data) {
-  auto info = learn::ReadBundleInfo(bundle);
+  auto info = learn::ReadBundleInfo(bundle, learn::BundleCheck::kTrustFiles);
   info.step_distance = learn::MedianStepDistance(e, data);
   learn::WriteBundleInfo(bundle, info);
   std::cout << "embed: one action is d_h " << info.step_distance << " (median over consecutive frames; m+ = "
@@ -129,7 +129,9 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
   a.threads = threads;
   a.resume = keep_completed;
   learn::BundleInfo info;
-  const bool has_bundle = keep_completed && Readable([&] { info = learn::ReadBundleInfo(bundle); });
+  const bool has_bundle = keep_completed && Readable([&] {
+                            info = learn::ReadBundleInfo(bundle, learn::BundleCheck::kTrustFiles);
+                          });
   if (has_bundle && info.has_local)
     std::cout << "train local: kept (the bundle has h and f†)\n";
   else
@@ -149,7 +151,7 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
     WriteEmbeddings(e, emb_path, config.ToYaml());
   }
   RecordStepDistance(config, bundle, e, data);
-  info = learn::ReadBundleInfo(bundle);
+  info = learn::ReadBundleInfo(bundle, learn::BundleCheck::kTrustFiles);
   // f† refined on the embeddings; the graph depends on it, so it is kept only with f†.
   const bool refine = learn::IkRefineOptions::FromConfig(config).steps > 0;
   const bool ik_done = emb_done && (!refine || info.ik_refined);
@@ -175,12 +177,12 @@ void RunTrainingStages(const DatasetReader& data, const Config& config, const st
     WriteGraphH5(g, graph_path, config.ToYaml());
     std::cout << "graph: " << gs.BriefReport() << "\n";
   }
-  info = learn::ReadBundleInfo(bundle);
+  info = learn::ReadBundleInfo(bundle, learn::BundleCheck::kTrustFiles);
   if (keep_completed && info.has_fk)
     std::cout << "train fk: kept\n";
   else
     RunFk(a, config, bundle, e, g);
-  info = learn::ReadBundleInfo(bundle);
+  info = learn::ReadBundleInfo(bundle, learn::BundleCheck::kTrustFiles);
   if (keep_completed && info.geodesic_envs.size() == data.environments().size())
     std::cout << "train geodesic: kept\n";
   else

@@ -27,6 +27,7 @@ find_package(fmt REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(nanoflann REQUIRED)
 find_package(EXPAT REQUIRED)  # GraphML reading
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)  # SHA-256 of the bundle manifest
 
 # Header-only libraries without CMake configs.
 find_path(SPECTRA_INCLUDE_DIR Spectra/SymEigsSolver.h REQUIRED)

@@ -7,6 +7,7 @@ add_library(o4a_core
   src/embeddings_file.cc
   src/environment_slice.cc
   src/errors.cc
+  src/file_hash.cc
   src/graphml_reader.cc
   src/grid_topology.cc
   src/hdf5_file.cc
@@ -19,5 +20,5 @@ add_library(o4a_core
   src/temp_files.cc
 )
 target_include_directories(o4a_core PUBLIC include)
-target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv EXPAT::EXPAT yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv EXPAT::EXPAT OpenSSL::Crypto yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
 o4a_set_warnings(o4a_core)

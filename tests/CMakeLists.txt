@@ -15,7 +15,7 @@ o4a_add_test(o4a_core_tests
   SOURCES core/config_test.cc core/rng_test.cc core/grid_topology_test.cc
           core/collision_checker_test.cc core/dataset_test.cc core/one4all_import_test.cc
           core/connectivity_graph_test.cc core/point_table_test.cc core/environment_slice_test.cc
-          core/temp_files_test.cc
+          core/temp_files_test.cc core/file_hash_test.cc
           test_util.cc
   LIBS o4a_core o4a_opencv nlohmann_json::nlohmann_json)
 

@@ -8,6 +8,7 @@
 
 #include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/file_hash.h"
 
 namespace o4a::learn {
 
@@ -19,6 +20,19 @@ std::string ForwardKinematicsPath(const std::string& dir) { return (fs::path(dir
 std::string GeodesicPath(const std::string& dir, const std::string& env) {
   return (fs::path(dir) / "geodesic" / (env + ".pt")).string();
 }
+
+namespace {
+
+// The module files a bundle lists, relative to its folder.
+std::vector<std::string> ModuleFiles(const BundleInfo& info) {
+  std::vector<std::string> files;
+  if (info.has_local) files.insert(files.end(), {"backbone.pt", "ik.pt"});
+  if (info.has_fk) files.push_back("fk.pt");
+  for (const auto& env : info.geodesic_envs) files.push_back("geodesic/" + env + ".pt");
+  return files;
+}
+
+}  // namespace
 
 void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   fs::create_directories(dir);
@@ -46,13 +60,19 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
   y << YAML::Key << "geodesic" << YAML::Value << YAML::Flow << info.geodesic_envs;
   y << YAML::EndMap;
   if (info.step_distance > 0) y << YAML::Key << "step_distance" << YAML::Value << info.step_distance;
+  // The manifest: each module file's SHA-256 (`sha256sum FILE` prints the same), checked on reading.
+  y << YAML::Key << "files" << YAML::Value << YAML::BeginMap;
+  for (const std::string& f : ModuleFiles(info))
+    if (fs::exists(fs::path(dir) / f))
+      y << YAML::Key << f << YAML::Value << Sha256OfFile((fs::path(dir) / f).string());
+  y << YAML::EndMap;
   y << YAML::Key << "config" << YAML::Value << YAML::Literal << info.config_yaml;
   y << YAML::EndMap;
   const fs::path path = fs::path(dir) / "bundle.yaml";
   WriteFileAtomically(path.string(), std::string(y.c_str()) + "\n");
 }
 
-BundleInfo ReadBundleInfo(const std::string& dir) {
+BundleInfo ReadBundleInfo(const std::string& dir, BundleCheck check) {
   const std::string path = (fs::path(dir) / "bundle.yaml").string();
   if (!fs::exists(path)) throw InputError(path, "", "not a model bundle (bundle.yaml missing)");
   YAML::Node y;
@@ -66,6 +86,7 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
     return n[key];
   };
   BundleInfo info;
+  std::vector<std::pair<std::string, std::string>> manifest;  // file, SHA-256
   try {
     if (need(y, "format").as<std::string>() != kBundleFormat)
       throw InputError(path, "format", "not an o4a bundle");
@@ -93,6 +114,9 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
     if (!(info.step_distance >= 0) || !std::isfinite(info.step_distance))
       throw InputError(path, "step_distance", "must be a finite distance >= 0");
     info.config_yaml = y["config"] ? y["config"].as<std::string>() : "";
+    if (y["files"])  // absent in older bundles
+      for (const auto& kv : y["files"])
+        manifest.emplace_back(kv.first.as<std::string>(), kv.second.as<std::string>());
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("wrong type in bundle.yaml: ") + e.what());
   }
@@ -107,6 +131,16 @@ BundleInfo ReadBundleInfo(const std::string& dir) {
   }
   if (info.has_fk) must_exist(ForwardKinematicsPath(dir));
   for (const auto& env : info.geodesic_envs) must_exist(GeodesicPath(dir, env));
+  if (check == BundleCheck::kVerifyFiles)
+    for (const auto& [file, sha256] : manifest) {
+      const std::string module = (fs::path(dir) / file).string();
+      if (!fs::exists(module)) throw InputError(path, "files", "the manifest's " + file + " is missing");
+      if (Sha256OfFile(module) != sha256)
+        throw InputError(
+            module, "SHA-256",
+            "differs from bundle.yaml's manifest: the file is corrupt or was replaced (retrain the stage "
+            "that writes it, or restore it)");
+    }
   return info;
 }
 

@@ -145,7 +145,7 @@ std::vector<HeadTrainSummary> TrainGeodesic(const std::string& bundle_dir, const
                                             bool resume, const ProgressCallback& progress) {
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
-  BundleInfo info = ReadBundleInfo(bundle_dir);
+  BundleInfo info = ReadBundleInfo(bundle_dir, BundleCheck::kTrustFiles);
   CheckInputs(e, g, info);
   // The distances p+ learns: d_G on the graph as built (the paper) or with its motion closures
   // weighed as o4a_graph's attractor weighs them.

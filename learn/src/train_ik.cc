@@ -165,7 +165,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   const auto started = std::chrono::steady_clock::now();
   SetTorchThreads(o.threads);
   TuneAllocatorForTraining();
-  BundleInfo info = ReadBundleInfo(bundle_dir);
+  BundleInfo info = ReadBundleInfo(bundle_dir, BundleCheck::kTrustFiles);
   if (!info.has_local)
     throw InputError(bundle_dir, "modules", "the bundle has no f† yet (run `o4a train local`)");
   if (e.dim != info.model.embedding_dim)

@@ -94,7 +94,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   // added (the refined f†, f, p+, step_distance), which rewriting it would drop.
   summary.already_finished = resume && loop.resumed_at() >= o.steps && [&] {
     try {
-      return ReadBundleInfo(bundle_dir).has_local;
+      return ReadBundleInfo(bundle_dir, BundleCheck::kTrustFiles).has_local;
     } catch (const InputError&) {
       return false;
     }

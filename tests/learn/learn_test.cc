@@ -928,6 +928,30 @@ TEST(Bundle, BadBundlesAreRejectedClearly) {
   EXPECT_THROW(ReadBundleInfo(dir), InputError);
 }
 
+TEST(Bundle, TheManifestCatchesAFlippedByteInAModule) {
+  const std::string good = TrainedBundle();
+  const std::string dir = Root() + "/flipped_bundle";
+  fs::remove_all(dir);
+  fs::copy(good, dir, fs::copy_options::recursive);
+  EXPECT_NO_THROW(ReadBundleInfo(dir));
+  // One byte in the middle of f†'s weights: torch might well load it; the manifest does not.
+  const std::string ik = InverseKinematicsPath(dir);
+  std::string bytes = ReadFile(ik);
+  bytes[bytes.size() / 2] ^= 0x10;
+  std::ofstream(ik, std::ios::binary) << bytes;
+  try {
+    ReadBundleInfo(dir);
+    FAIL() << "a corrupted ik.pt passed";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("ik.pt [SHA-256]"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(Models::Load(dir), InputError);
+  // The trainers read without the check (they rewrite the module, then the manifest).
+  BundleInfo info = ReadBundleInfo(dir, BundleCheck::kTrustFiles);
+  WriteBundleInfo(dir, info);
+  EXPECT_NO_THROW(ReadBundleInfo(dir));
+}
+
 TEST(TrainLocal, ResNet18EncoderTrainsAndLoads) {
   auto model = TinyModel();
   model.encoder = Encoder::kResNet18;

@@ -25,10 +25,17 @@ struct BundleInfo {
   std::string config_yaml;
 };
 
-// Writes bundle.yaml atomically.
+// Writes bundle.yaml atomically, with a manifest of the module files' SHA-256 (write the
+// modules first).
 void WriteBundleInfo(const std::string& dir, const BundleInfo& info);
-// Reads and validates bundle.yaml and that every listed module file exists.
-BundleInfo ReadBundleInfo(const std::string& dir);
+
+// kTrustFiles is for the trainers, which rewrite a module and then bundle.yaml: a crash in
+// between must not lock the user out of rerunning the stage. Everything that uses the models
+// verifies them.
+enum class BundleCheck { kVerifyFiles, kTrustFiles };
+// Reads and validates bundle.yaml, that every listed module file exists and (kVerifyFiles)
+// that each matches its SHA-256 in the manifest (older bundles have none).
+BundleInfo ReadBundleInfo(const std::string& dir, BundleCheck check = BundleCheck::kVerifyFiles);
 
 std::string BackbonePath(const std::string& dir);
 std::string InverseKinematicsPath(const std::string& dir);
