@@ -24,13 +24,27 @@ no_partials() {
   [ -z "$left" ] || fail "$2 left behind: $left"
 }
 
-# interrupt SIG NAME FILE DELAY ARGS…: runs o4a ARGS, sends SIG once FILE exists (- : at once) and DELAY has
-# passed, and checks the exit code the signal must give (143 for TERM, 130 for INT).
+# handles_signals PID: until the process catches SIGINT (bit 2 of SigCgt). A background job of a
+# script starts with SIGINT ignored, so a signal sent before main() installs the handler (a slow
+# start on a loaded machine) would be lost.
+handles_signals() {
+  local mask
+  for _ in $(seq 1 600); do
+    mask=$(awk '/^SigCgt:/ {print $2}' "/proc/$1/status" 2>/dev/null) || return 1
+    [ -n "$mask" ] && (( 0x$mask & 0x2 )) && return 0
+    sleep 0.05
+  done
+  return 1
+}
+
+# interrupt SIG NAME FILE DELAY ARGS…: runs o4a ARGS, sends SIG once it handles signals, FILE exists
+# (- : no file to wait for) and DELAY has passed, and checks the exit code the signal must give (143 for TERM, 130 for INT).
 interrupt() {
   local sig=$1 name=$2 file=$3 delay=$4 pid rc=0 expected
   shift 4
   "$O4A" "$@" > /dev/null 2>&1 &
   pid=$!
+  handles_signals $pid || fail "$name never installed its signal handlers"
   [ "$file" = - ] || wait_for "$file" || fail "$name never wrote $file"
   sleep "$delay"
   kill -"$sig" $pid
