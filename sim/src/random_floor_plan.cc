@@ -54,12 +54,29 @@ class Canvas {
   std::vector<Cell> cells_;
 };
 
+// How far the partition goes and what a room gets: the layouts' knobs.
+struct PlanStyle {
+  double min_split_area = 14.0;  // m²: a room larger than this (and long enough) is split
+  double min_split_side = 3.6;   // m
+  int max_islands = 1;           // per large room
+  bool loops = true;             // double doors and islands
+};
+
+PlanStyle StyleOf(const RandomFloorPlanSpec& spec) {
+  PlanStyle style;
+  if (spec.layout == RandomLayout::kOpen)
+    style.min_split_area = 45.0, style.min_split_side = 7.0, style.max_islands = 3;
+  style.loops = spec.loops;
+  return style;
+}
+
 class Planner {
  public:
-  Planner(Rng& rng, Canvas& canvas) : rng_(rng), canvas_(canvas) {}
+  Planner(Rng& rng, Canvas& canvas, PlanStyle style) : rng_(rng), canvas_(canvas), style_(style) {}
 
   void Split(const Rect& r, int depth) {
-    const bool can_split = r.w() * r.h() > 14.0 && std::max(r.w(), r.h()) > 3.6 && depth < 6;
+    const bool can_split =
+        r.w() * r.h() > style_.min_split_area && std::max(r.w(), r.h()) > style_.min_split_side && depth < 6;
     if (!can_split) {
       rooms_.push_back(r);
       return;
@@ -87,7 +104,7 @@ class Planner {
       canvas_.Fill({r.x0, at - kWall / 2, r.x1, at + kWall / 2}, Cell::kOccupied);
     }
     const double span_lo = along_x ? r.y0 : r.x0, span = along_x ? r.h() : r.w();
-    const int doors = span > 4.5 && rng_.Bernoulli(0.5) ? 2 : 1;
+    const int doors = span > 4.5 && rng_.Bernoulli(0.5) && style_.loops ? 2 : 1;
     const double slot = span / doors;
     for (int d = 0; d < doors; ++d) {
       const double from = span_lo + d * slot + 0.3 + rng_.Uniform() * std::max(0.0, slot - kDoor - 0.6);
@@ -108,13 +125,21 @@ class Planner {
   }
 
   void Furnish() {
+    if (!style_.loops) return;  // an island is a hole: a loop around it
     for (const auto& room : rooms_) {
       if (room.w() * room.h() < 9.0 || std::min(room.w(), room.h()) < 2.8 || !rng_.Bernoulli(0.7)) continue;
-      const double fw = rng_.Uniform(0.5, std::min(1.6, room.w() - 2.0));
-      const double fh = rng_.Uniform(0.5, std::min(1.6, room.h() - 2.0));
-      const double cx = rng_.Uniform(room.x0 + 1.0 + fw / 2, room.x1 - 1.0 - fw / 2);
-      const double cy = rng_.Uniform(room.y0 + 1.0 + fh / 2, room.y1 - 1.0 - fh / 2);
-      canvas_.Fill({cx - fw / 2, cy - fh / 2, cx + fw / 2, cy + fh / 2}, Cell::kOccupied);
+      // One island in a room, more in a hall, each in its own strip of the room so that they
+      // neither touch nor close a passage.
+      const int islands = std::max(1, std::min(style_.max_islands, static_cast<int>(room.w() / 4.0)));
+      const double strip = room.w() / islands;
+      for (int i = 0; i < islands; ++i) {
+        const Rect cell{room.x0 + i * strip, room.y0, room.x0 + (i + 1) * strip, room.y1};
+        const double fw = rng_.Uniform(0.5, std::min(1.6, cell.w() - 2.0));
+        const double fh = rng_.Uniform(0.5, std::min(1.6, cell.h() - 2.0));
+        const double cx = rng_.Uniform(cell.x0 + 1.0 + fw / 2, cell.x1 - 1.0 - fw / 2);
+        const double cy = rng_.Uniform(cell.y0 + 1.0 + fh / 2, cell.y1 - 1.0 - fh / 2);
+        canvas_.Fill({cx - fw / 2, cy - fh / 2, cx + fw / 2, cy + fh / 2}, Cell::kOccupied);
+      }
     }
   }
 
@@ -133,6 +158,7 @@ class Planner {
 
   Rng& rng_;
   Canvas& canvas_;
+  PlanStyle style_;
   std::vector<Door> doors_;
   std::vector<Rect> rooms_;
 };
@@ -169,8 +195,16 @@ RandomFloorPlanSpec ParseRandomFloorPlanSpec(const std::string& spec) {
         out.area_m2 = std::stod(value, &used);
       } else if (key == "resolution") {
         out.resolution = std::stod(value, &used);
+      } else if (key == "layout" && (value == "rooms" || value == "open")) {
+        out.layout = value == "open" ? RandomLayout::kOpen : RandomLayout::kRooms;
+        used = value.size();
+      } else if (key == "loops" && (value == "yes" || value == "no")) {
+        out.loops = value == "yes";
+        used = value.size();
+      } else if (key == "layout" || key == "loops") {
+        throw InputError("--map", spec, key + " takes " + (key == "layout" ? "rooms or open" : "yes or no"));
       } else {
-        throw InputError("--map", spec, "unknown key '" + key + "' (seed, area, resolution)");
+        throw InputError("--map", spec, "unknown key '" + key + "' (seed, area, resolution, layout, loops)");
       }
       if (used != value.size()) throw std::invalid_argument(value);
     } catch (const std::logic_error&) {
@@ -194,12 +228,14 @@ OccupancyMap GenerateRandomFloorPlan(const RandomFloorPlanSpec& spec) {
   canvas.Fill({0, 0, w + 2 * kOuterWall, h + 2 * kOuterWall}, Cell::kOccupied);
   const Rect inside{kOuterWall, kOuterWall, kOuterWall + w, kOuterWall + h};
   canvas.Fill(inside, Cell::kFree);
-  Planner planner(rng, canvas);
+  Planner planner(rng, canvas, StyleOf(spec));
   planner.Split(inside, 0);
   planner.CarveDoors();
   planner.Furnish();
   std::ostringstream name;
   name << "random_s" << spec.seed << "_a" << static_cast<int>(std::lround(spec.area_m2));
+  if (spec.layout == RandomLayout::kOpen) name << "_open";
+  if (!spec.loops) name << "_noloops";
   return canvas.Finish(name.str());
 }
 
