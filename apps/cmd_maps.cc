@@ -14,23 +14,34 @@ namespace {
 
 struct MapsArgs {
   std::string map;
+  std::vector<std::string> maps;
   std::string out;
 };
 
-void ListMaps() {
-  const std::string def = sim::DefaultMapName(MapsDir());
+// One row of `maps list`. Only the navigable space is needed: no renderer, scanner or oracle.
+void PrintMapRow(const std::string& name, const sim::OccupancyMap& map, const std::string& source,
+                 const std::string& notes) {
+  sim::NavigableReport report;
+  sim::ComputeNavigableSpace(map, sim::SimulatorOptions{}.agent_radius_m, source, &report);
+  const auto& g = map.geometry();
+  char size[32];
+  std::snprintf(size, sizeof size, "%.0fx%.0f", g.width * g.resolution, g.height * g.resolution);
+  std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", name.c_str(), report.navigable_area_m2, report.free_area_m2,
+              report.holes, size, notes.c_str());
+}
+
+void ListMaps(const std::vector<std::string>& specs) {
   std::printf("%-14s %9s %9s %6s %9s  %s\n", "# name", "area_m2", "free_m2", "holes", "size_m", "notes");
-  for (const auto& m : sim::ListBuiltinMaps(MapsDir())) {
-    // Only the navigable space is needed: no renderer, scanner or oracle.
-    const sim::OccupancyMap map = sim::LoadMapServerYaml(m.yaml_path);
-    sim::NavigableReport report;
-    sim::ComputeNavigableSpace(map, sim::SimulatorOptions{}.agent_radius_m, m.yaml_path, &report);
-    const auto& g = map.geometry();
-    char size[32];
-    std::snprintf(size, sizeof size, "%.0fx%.0f", g.width * g.resolution, g.height * g.resolution);
-    std::printf("%-14s %9.1f %9.1f %6d %9s  %s\n", m.name.c_str(), report.navigable_area_m2,
-                report.free_area_m2, report.holes, size, m.name == def ? "default" : "");
+  if (!specs.empty()) {
+    for (const auto& spec : specs) {
+      const sim::OccupancyMap map = sim::ResolveMap(spec, MapsDir());
+      PrintMapRow(map.name(), map, spec, spec);
+    }
+    return;
   }
+  const std::string def = sim::DefaultMapName(MapsDir());
+  for (const auto& m : sim::ListBuiltinMaps(MapsDir()))
+    PrintMapRow(m.name, sim::LoadMapServerYaml(m.yaml_path), m.yaml_path, m.name == def ? "default" : "");
 }
 
 }  // namespace
@@ -40,10 +51,12 @@ void AddMapsCommands(CLI::App& app) {
   maps->require_subcommand(1);
   auto args = std::make_shared<MapsArgs>();
 
-  maps->add_subcommand("list",
-                       "One map a line: name, navigable area (m², where the agent's centre may be), free "
-                       "area, holes; the default first")
-      ->callback(ListMaps);
+  auto* list =
+      maps->add_subcommand("list",
+                           "One map a line: name, navigable area (m², where the agent's centre may be), "
+                           "free area, holes; the built-in maps, the default first, or the MAPs given");
+  list->add_option("maps", args->maps, "Maps to describe instead (random:seed=S,area=A,…, map_server YAMLs)");
+  list->callback([args] { ListMaps(args->maps); });
 
   auto* show = maps->add_subcommand(
       "show", "Draw what the importer kept: navigable space, dropped regions, walls, unknown, holes");

@@ -52,6 +52,9 @@ set_tests_properties(cli_exit_codes PROPERTIES TIMEOUT 300)
 add_test(NAME cli_interrupt
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/interrupt_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/interrupt)
 set_tests_properties(cli_interrupt PROPERTIES TIMEOUT 600)
+add_test(NAME generalisation_sweep
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/sweep_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_BINARY_DIR}/test_tmp/sweep)
+set_tests_properties(generalisation_sweep PROPERTIES TIMEOUT 600)
 
 o4a_add_test(o4a_learn_tests
   SOURCES learn/learn_test.cc learn/motion_consensus_test.cc test_util.cc
