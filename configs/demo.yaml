@@ -25,6 +25,12 @@ collect:
   arrival_turn_prob: 0.0   # on reaching a waypoint, turn to a random heading (o4a's addition)
   coverage_candidates: 0   # > 1: each start and waypoint the least covered of this many draws (o4a's addition)
   coverage_cell_m: 0.5     # the cells coverage seeking counts frames in
+  # trajectories: auto sizes the collection from the map: rounds of 8 trajectories until fewer than
+  # auto_thin_share of the goal poses (every 0.25 m x 12 headings) have under auto_min_cover frames within
+  # 0.5 m and 30 degrees, or auto_max_frames_per_m2 x the navigable area (o4a's addition).
+  auto_min_cover: 10
+  auto_thin_share: 0.001
+  auto_max_frames_per_m2: 1000
   seed: 0
 model:
   encoder: small           # small (CPU, 64x64) | resnet18 (paper §IV-A, 96x96)

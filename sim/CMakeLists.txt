@@ -6,6 +6,7 @@ add_library(o4a_sim
   src/laser_scanner.cc
   src/map_loader.cc
   src/occupancy_map.cc
+  src/pose_cover.cc
   src/random_floor_plan.cc
   src/renderer.cc
   src/simulator.cc

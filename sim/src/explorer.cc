@@ -10,6 +10,7 @@
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/threads.h"
+#include "o4a/sim/pose_cover.h"
 
 namespace o4a::sim {
 
@@ -30,16 +31,31 @@ bool ExplorerOptions::IsValid(std::string* why) const {
 }
 
 bool CollectOptions::IsValid(std::string* why) const {
-  if (trajectories < 1) {
-    if (why) *why = "collect: at least one trajectory";
+  const auto fail = [why](const char* m) {
+    if (why) *why = m;
     return false;
+  };
+  if (trajectories < 1 && !automatic.enabled) return fail("collect: at least one trajectory");
+  if (automatic.enabled) {
+    if (automatic.min_cover < 1) return fail("collect.auto_min_cover must be >= 1");
+    if (!(automatic.thin_share > 0 && automatic.thin_share < 1))
+      return fail("collect.auto_thin_share must be in (0, 1)");
+    if (!(automatic.max_frames_per_m2 > 0) || !std::isfinite(automatic.max_frames_per_m2))
+      return fail("collect.auto_max_frames_per_m2 must be > 0");
   }
   return explorer.IsValid(why);
 }
 
 CollectOptions CollectOptions::FromConfig(const Config& c) {
   CollectOptions o;
-  o.trajectories = static_cast<int>(c.GetInt("collect.trajectories", o.trajectories));
+  if (c.GetString("collect.trajectories", "") == "auto")
+    o.automatic.enabled = true;
+  else
+    o.trajectories = static_cast<int>(c.GetInt("collect.trajectories", o.trajectories));
+  o.automatic.min_cover = static_cast<int>(c.GetInt("collect.auto_min_cover", o.automatic.min_cover));
+  o.automatic.thin_share = c.GetDouble("collect.auto_thin_share", o.automatic.thin_share);
+  o.automatic.max_frames_per_m2 =
+      c.GetDouble("collect.auto_max_frames_per_m2", o.automatic.max_frames_per_m2);
   o.explorer.steps = static_cast<int>(c.GetInt("collect.steps", o.explorer.steps));
   o.explorer.random_action_prob = c.GetDouble("collect.random_action_prob", o.explorer.random_action_prob);
   o.explorer.waypoint_min_m = c.GetDouble("collect.waypoint_min_m", o.explorer.waypoint_min_m);
@@ -60,6 +76,8 @@ std::string CollectSummary::BriefReport() const {
   std::ostringstream s;
   s << trajectories << " trajectories, " << frames << " frames, " << seconds << " s ("
     << (seconds > 0 ? frames / seconds : 0) << " frames/s)";
+  if (!stopped_because.empty())
+    s << "; stopped: " << stopped_because << " (goal poses with too few frames: " << thin_share << ")";
   return s.str();
 }
 
@@ -224,11 +242,20 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
   const int threads = ThreadsOrAllCores(options.threads);
   CollectSummary summary;
   const bool seeking = options.explorer.SeeksCoverage();
-  const int round = seeking ? kCoverageRound : options.trajectories;
+  const AutoCollection& automatic = options.automatic;
+  // Auto: at most the frame budget, judged after each round (so the bytes do not depend on
+  // the thread count).
+  const int trajectories =
+      automatic.enabled
+          ? std::max(1, static_cast<int>(std::ceil(automatic.max_frames_per_m2 *
+                                                   world.space().NavigableArea() / options.explorer.steps)))
+          : options.trajectories;
+  const int round = seeking || automatic.enabled ? kCoverageRound : trajectories;
   CoverageGrid covered(world.space().geometry, options.explorer.coverage_cell_m);  // by the rounds done
-  const std::int64_t total = static_cast<std::int64_t>(options.trajectories) * options.explorer.steps;
-  for (int first = 0; first < options.trajectories; first += round) {
-    const int end = std::min(options.trajectories, first + round);
+  PoseCover poses(world.space());
+  const std::int64_t total = static_cast<std::int64_t>(trajectories) * options.explorer.steps;
+  for (int first = 0; first < trajectories; first += round) {
+    const int end = std::min(trajectories, first + round);
     const CoverageGrid before = covered;
     std::deque<std::future<TrajectoryRecord>> pending;
     int next = first;
@@ -247,12 +274,26 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
       writer->Append(t);
       if (seeking)
         for (const Pose2& p : t.poses) covered.Add(p.position());
+      if (automatic.enabled)
+        for (const Pose2& p : t.poses) poses.Add(p);
       summary.frames += static_cast<std::int64_t>(t.front.size());
       ++summary.trajectories;
       if (progress && !progress(summary.frames, total, "")) {
         for (auto& f : pending) f.wait();
         throw InputError("collect", "", "cancelled");
       }
+    }
+    if (automatic.enabled) {
+      summary.thin_share = poses.ShareBelow(automatic.min_cover);
+      if (summary.thin_share < automatic.thin_share) {
+        std::ostringstream why;
+        why << "coverage: fewer than " << automatic.thin_share << " of the goal poses have under "
+            << automatic.min_cover << " frames";
+        summary.stopped_because = why.str();
+        break;
+      }
+      if (end == trajectories)
+        summary.stopped_because = "the frame budget (collect.auto_max_frames_per_m2 × area)";
     }
   }
   summary.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();

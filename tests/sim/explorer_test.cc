@@ -42,6 +42,47 @@ std::string Collect(const World& world, const std::string& path, std::uint64_t s
   return path;
 }
 
+CollectSummary CollectInto(const World& world, const std::string& path, const CollectOptions& options) {
+  DatasetWriter w(path, "");
+  EnvironmentInfo info;
+  info.name = "env";
+  info.image_width = info.image_height = 16;
+  w.BeginEnvironment(info);
+  const CollectSummary s = CollectEnvironment(world, options, 5, &w, nullptr);
+  w.EndEnvironment();
+  w.Finish();
+  return s;
+}
+
+TEST(Explorer, AutoCollectionStopsOnCoverageOrOnItsBudget) {
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/lab_scan.yaml"), Tiny(),
+                    "lab_scan");
+  CollectOptions o = SmallCollect(2);
+  o.explorer.steps = 300;
+  o.automatic.enabled = true;
+  o.automatic.min_cover = 2;
+  o.automatic.thin_share = 0.2;  // an easy bar: reached within the budget
+  const std::string dir = test::TempDir();
+  const CollectSummary covered = CollectInto(world, dir + "/a.h5", o);
+  EXPECT_NE(covered.stopped_because.find("coverage"), std::string::npos) << covered.BriefReport();
+  EXPECT_LT(covered.thin_share, 0.2);
+  EXPECT_EQ(covered.trajectories % kCoverageRound, 0);  // judged after whole rounds
+  // The same with one thread: the same bytes.
+  CollectOptions one = o;
+  one.threads = 1;
+  EXPECT_EQ(CollectInto(world, dir + "/b.h5", one).frames, covered.frames);
+  const DatasetReader a = DatasetReader::Open(dir + "/a.h5"), b = DatasetReader::Open(dir + "/b.h5");
+  EXPECT_EQ(a.Actions(0), b.Actions(0));
+  // A bar out of reach ends at the frame budget: 20 frames a m² of the navigable space.
+  o.automatic.thin_share = 1e-9;
+  o.automatic.max_frames_per_m2 = 20;
+  const CollectSummary budget = CollectInto(world, dir + "/c.h5", o);
+  EXPECT_NE(budget.stopped_because.find("budget"), std::string::npos) << budget.BriefReport();
+  EXPECT_EQ(budget.trajectories,
+            static_cast<std::int64_t>(std::ceil(20 * world.space().NavigableArea() / 300)));
+  EXPECT_GT(budget.thin_share, 0.0);
+}
+
 TEST(Explorer, DefaultOptionsAreValid) {
   std::string why;
   EXPECT_TRUE(ExplorerOptions{}.IsValid(&why)) << why;

@@ -49,8 +49,19 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
                                    const ExplorerOptions& options, Rng& rng,
                                    const CoverageGrid* covered = nullptr);
 
+// `collect.trajectories: auto`: the collection sizes itself from the map. Rounds of
+// kCoverageRound trajectories go on until fewer than `thin_share` of the goal poses (PoseCover)
+// have fewer than `min_cover` frames, or until `max_frames_per_m2` × the navigable area.
+struct AutoCollection {
+  bool enabled = false;
+  int min_cover = 10;
+  double thin_share = 0.001;
+  double max_frames_per_m2 = 1000.0;
+};
+
 struct CollectOptions {
-  int trajectories = 10;
+  int trajectories = 10;  // with auto: ignored
+  AutoCollection automatic;
   ExplorerOptions explorer;
   int threads = 0;  // 0: all cores
   bool IsValid(std::string* why) const;
@@ -61,6 +72,8 @@ struct CollectSummary {
   std::int64_t frames = 0;
   std::int64_t trajectories = 0;
   double seconds = 0.0;
+  std::string stopped_because;  // auto: which criterion ended the collection; else empty
+  double thin_share = -1.0;     // auto: the share of goal poses with fewer than min_cover frames at the end
   std::string BriefReport() const;
 };
 
@@ -68,7 +81,8 @@ struct CollectSummary {
 EnvironmentInfo MakeEnvironmentInfo(const std::string& name, const std::string& map_spec,
                                     const SimulatorOptions& options, std::uint64_t seed);
 
-// Collects `options.trajectories` trajectories into the writer's current environment.
+// Collects `options.trajectories` trajectories (or as many as `options.automatic` asks for)
+// into the writer's current environment.
 // Trajectory k draws from Rng(seed).Derive(kCollection).Derive(k), and with coverage seeking
 // sees the frames of the rounds of kCoverageRound trajectories before its own, so the bytes
 // do not depend on the thread count.
