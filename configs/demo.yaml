@@ -13,6 +13,9 @@ sim:
   scan_beams: 181
   scan_fov_deg: 180
   scan_range_m: 4.0
+  actuation_noise_scale: 0 # each action's executed motion drawn around its nominal one, x this: 1 is the LoCoBot
+                           # model habitat-sim ships (PyRobot, ILQR: FORWARD +1.4 ± 7.7 cm along, +0.9 ± 7.1 cm
+                           # across, +0.5 ± 3.6 deg; turns +1.3 ± 6.3 deg); 0 exact (the paper's simulator)
 collect:
   trajectories: 40
   steps: 500

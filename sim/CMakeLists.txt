@@ -1,4 +1,5 @@
 add_library(o4a_sim
+  src/actuation_noise.cc
   src/coverage_grid.cc
   src/episode_sampler.cc
   src/explorer.cc

@@ -71,6 +71,7 @@ std::vector<EpisodeResult> RunEpisodes(const EvaluationEnvironment& environment,
       const std::unique_ptr<Environment> env = environment.make_environment();
       for (std::size_t i; (i = next++) < episodes.size();) {
         auto policy = MakePolicy(method, environment, config, seed + i);
+        env->BeginEpisode(seed + i);
         results[i] = RunEpisode(*env, *policy, episodes[i], options);
         std::lock_guard<std::mutex> lock(mutex);
         ++done;

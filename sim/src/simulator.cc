@@ -4,6 +4,7 @@
 
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
+#include "o4a/sim/actuation_noise.h"
 
 namespace o4a::sim {
 
@@ -12,6 +13,10 @@ bool SimulatorOptions::IsValid(std::string* why) const {
   if (!(forward_step_m > 0 && forward_step_m < 2) || !(rotate_step_deg > 0 && rotate_step_deg < 180) ||
       !(agent_radius_m > 0 && agent_radius_m < 1)) {
     if (why) *why = "forward_step_m in (0,2), rotate_step_deg in (0,180), agent_radius_m in (0,1)";
+    return false;
+  }
+  if (!(actuation_noise_scale >= 0 && actuation_noise_scale <= 10)) {
+    if (why) *why = "actuation_noise_scale in [0, 10]";
     return false;
   }
   return true;
@@ -31,6 +36,7 @@ SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
   o.forward_step_m = c.GetDouble("sim.forward_step_m", o.forward_step_m);
   o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
   o.agent_radius_m = c.GetDouble("sim.agent_radius_m", o.agent_radius_m);
+  o.actuation_noise_scale = c.GetDouble("sim.actuation_noise_scale", o.actuation_noise_scale);
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "sim", why);
   return o;
@@ -68,7 +74,39 @@ bool Simulator::ForwardCollides(const Pose2& pose) const {
   return false;
 }
 
+bool Simulator::PathFits(const Point2& from, const Point2& to) const {
+  const double length = Distance(from, to);
+  const int samples =
+      std::max(1, static_cast<int>(std::ceil(length / (0.5 * world_.space().geometry.resolution))));
+  for (int i = 1; i <= samples; ++i) {
+    const double t = static_cast<double>(i) / samples;
+    if (!world_.space().Fits({from.x + t * (to.x - from.x), from.y + t * (to.y - from.y)})) return false;
+  }
+  return true;
+}
+
+// The executed motion instead of the nominal one. A FORWARD whose path hits a wall does not
+// move (a collision, as without noise); a turn's small translation is dropped where it would.
+StepResult Simulator::NoisyStep(Action action) {
+  StepResult result;
+  if (action == Action::kStop) return result;
+  const ExecutedMotion m =
+      DrawExecutedMotion(action, world_.options().forward_step_m, DegToRad(world_.options().rotate_step_deg),
+                         world_.options().actuation_noise_scale, noise_);
+  const double c = std::cos(pose_.theta), s = std::sin(pose_.theta);
+  const Point2 to{pose_.x + m.along * c + m.across * s, pose_.y + m.along * s - m.across * c};
+  const bool fits = PathFits(pose_.position(), to);
+  if (action == Action::kForward && !fits) {
+    result.collided = true;
+    return result;
+  }
+  if (fits) pose_.x = to.x, pose_.y = to.y;
+  pose_.theta = WrapAngle(pose_.theta + m.turn);
+  return result;
+}
+
 StepResult Simulator::Step(Action action) {
+  if (world_.options().actuation_noise_scale > 0) return NoisyStep(action);
   StepResult result;
   const double rot = DegToRad(world_.options().rotate_step_deg);
   switch (action) {

@@ -2,6 +2,8 @@
 // The interface evaluation runs against (DESIGN.md): observations and actions, plus
 // ground-truth queries that only metrics may use. The simulator implements it; a real
 // robot's bridge could too (without the ground truth).
+#include <cstdint>
+
 #include "o4a/core/observation.h"
 #include "o4a/core/pose.h"
 
@@ -26,6 +28,9 @@ class Environment {
   // Ground truth, for metrics and oracles only.
   virtual Pose2 TruePose() const = 0;
   virtual void Teleport(const Pose2& pose) = 0;
+  // Called before each evaluation episode with a seed of its own: an environment with random
+  // parts (actuation noise) reseeds them, so that an episode does not depend on the thread that ran it.
+  virtual void BeginEpisode(std::uint64_t seed) { (void)seed; }
   // Shortest collision-free path length between two positions; +inf if unreachable.
   virtual double GeodesicDistance(const Point2& from, const Point2& to) const = 0;
   // The next corner of that shortest path (for the shortest-path follower); `to` itself

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "o4a/core/environment.h"
+#include "o4a/core/rng.h"
 #include "o4a/sim/geodesic.h"
 #include "o4a/sim/laser_scanner.h"
 #include "o4a/sim/occupancy_map.h"
@@ -22,6 +23,9 @@ struct SimulatorOptions {
   double forward_step_m = 0.25;   // paper §IV-A
   double rotate_step_deg = 15.0;  // paper §IV-A
   double agent_radius_m = 0.18;
+  // Each action's executed motion drawn around its nominal one (actuation_noise.h; 0: exact).
+  // Datasets still record the commanded action; the true pose follows the executed motion.
+  double actuation_noise_scale = 0.0;
   bool IsValid(std::string* why) const;
   // Reads the sim.* keys of a config (defaults are the paper's values).
   static SimulatorOptions FromConfig(const Config& config);
@@ -59,6 +63,9 @@ class Simulator : public Environment {
   StepResult Step(Action action) override;
   Pose2 TruePose() const override { return pose_; }
   void Teleport(const Pose2& pose) override { pose_ = pose; }
+  void BeginEpisode(std::uint64_t seed) override {
+    SeedActuationNoise(Rng(seed).Derive(kActuationStream).NextU64());
+  }
   double GeodesicDistance(const Point2& from, const Point2& to) const override {
     return world_.oracle().Distance(from, to);
   }
@@ -73,10 +80,19 @@ class Simulator : public Environment {
   // Would a FORWARD from `pose` hit a wall (the agent's disc, not the scan box)?
   bool ForwardCollides(const Pose2& pose) const;
   const World& world() const { return world_; }
+  // The draws of the actuation noise (when on): one seed per trajectory or episode, so that
+  // runs are reproducible whatever the threads.
+  void SeedActuationNoise(std::uint64_t seed) { noise_ = Rng(seed); }
+  static constexpr std::uint64_t kActuationStream = 0x6e6f697379ULL;  // "noisy"
 
  private:
+  // Does the agent's disc fit all along the straight path from `from` to `to`?
+  bool PathFits(const Point2& from, const Point2& to) const;
+  StepResult NoisyStep(Action action);
+
   const World& world_;
   Pose2 pose_;
+  Rng noise_{0};
 };
 
 }  // namespace o4a::sim

@@ -1,0 +1,120 @@
+// Actuation noise: the executed motion follows the LoCoBot model it cites, walls still stop a
+// FORWARD, and the draws are reproducible; the dataset keeps the commanded action.
+#include "o4a/sim/actuation_noise.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "o4a/sim/explorer.h"
+#include "o4a/sim/map_loader.h"
+#include "o4a/sim/simulator.h"
+#include "sim/sim_test_util.h"
+#include "test_util.h"
+
+namespace o4a::sim {
+namespace {
+
+struct Moments {
+  double mean = 0, sd = 0, min = 1e300, max = -1e300;
+};
+Moments Of(const std::vector<double>& v) {
+  Moments m;
+  for (double x : v) m.mean += x, m.min = std::min(m.min, x), m.max = std::max(m.max, x);
+  m.mean /= v.size();
+  for (double x : v) m.sd += (x - m.mean) * (x - m.mean);
+  m.sd = std::sqrt(m.sd / (v.size() - 1));
+  return m;
+}
+
+TEST(ActuationNoise, ExecutedMotionFollowsTheLocobotModel) {
+  using N = LocobotNoise;
+  const double step = 0.25, rot = DegToRad(15.0);
+  Rng rng(1);
+  std::vector<double> along, across, turn, left, right;
+  for (int i = 0; i < 40000; ++i) {
+    const ExecutedMotion f = DrawExecutedMotion(Action::kForward, step, rot, 1.0, rng);
+    along.push_back(f.along - step), across.push_back(f.across), turn.push_back(f.turn);
+    left.push_back(DrawExecutedMotion(Action::kRotateLeft, step, rot, 1.0, rng).turn - rot);
+    right.push_back(-DrawExecutedMotion(Action::kRotateRight, step, rot, 1.0, rng).turn - rot);
+  }
+  // A normal truncated at ±3σ keeps its mean and 98.6 % of its σ.
+  const auto expect_model = [](const std::vector<double>& v, double mean, double variance, const char* what) {
+    const Moments m = Of(v);
+    const double sigma = std::sqrt(variance);
+    EXPECT_NEAR(m.mean, mean, 0.02 * sigma) << what;
+    EXPECT_NEAR(m.sd, 0.986 * sigma, 0.02 * sigma) << what;
+    EXPECT_GE(m.min, mean - 3 * sigma - 1e-12) << what;
+    EXPECT_LE(m.max, mean + 3 * sigma + 1e-12) << what;
+  };
+  expect_model(along, N::kForwardAlongMean, N::kForwardAlongVar, "FORWARD along");
+  expect_model(across, N::kForwardAcrossMean, N::kForwardAcrossVar, "FORWARD across");
+  expect_model(turn, N::kForwardTurnMean, N::kForwardTurnVar, "FORWARD turn");
+  // A turn overshoots on average, in its own direction, and never undoes more than 95 % of itself.
+  for (const auto* v : {&left, &right}) {
+    const Moments m = Of(*v);
+    EXPECT_GT(m.mean, N::kTurnTurnMean);  // the lower cut at -0.95 step raises the mean
+    EXPECT_LT(m.mean, N::kTurnTurnMean + 0.2 * std::sqrt(N::kTurnTurnVar));
+    EXPECT_GE(m.min, -0.95 * rot - 1e-12);
+  }
+  // Scale 0.5 halves the noise.
+  Rng again(2);
+  std::vector<double> half;
+  for (int i = 0; i < 40000; ++i)
+    half.push_back(DrawExecutedMotion(Action::kForward, step, rot, 0.5, again).along - step);
+  EXPECT_NEAR(Of(half).sd, 0.5 * Of(along).sd, 0.03 * Of(along).sd);
+  EXPECT_EQ(DrawExecutedMotion(Action::kStop, step, rot, 1.0, rng).along, 0.0);
+}
+
+TEST(ActuationNoise, TheNoisySimulatorIsReproducibleAndWallsStillStopIt) {
+  SimulatorOptions o;
+  o.actuation_noise_scale = 1.0;
+  const World world(test::Room(6.0, 4.0), o, "room");
+  Simulator a(world), b(world), c(world);
+  a.SeedActuationNoise(7), b.SeedActuationNoise(7), c.SeedActuationNoise(8);
+  for (Simulator* s : {&a, &b, &c}) s->Teleport({2.0, 2.0, 0.0});
+  for (int i = 0; i < 6; ++i)
+    for (Simulator* s : {&a, &b, &c}) s->Step(i % 3 == 2 ? Action::kRotateLeft : Action::kForward);
+  EXPECT_EQ(a.TruePose().x, b.TruePose().x);
+  EXPECT_EQ(a.TruePose().theta, b.TruePose().theta);
+  EXPECT_NE(a.TruePose().x, c.TruePose().x);
+  // Not where the exact simulator would be, but near it (4 FORWARDs and 2 turns).
+  EXPECT_GT(std::abs(a.TruePose().theta - DegToRad(30)), 1e-6);
+  EXPECT_LT(std::abs(a.TruePose().theta - DegToRad(30)), DegToRad(30));
+  // Facing a wall 0.1 m away: every FORWARD collides and leaves the robot where it was.
+  a.Teleport({5.85, 2.0, 0.0});
+  for (int i = 0; i < 20; ++i) {
+    EXPECT_TRUE(a.Step(Action::kForward).collided);
+    EXPECT_EQ(a.TruePose().x, 5.85);
+  }
+}
+
+TEST(ActuationNoise, ACollectionRecordsTheCommandedActionsReproducibly) {
+  SimulatorOptions o;
+  o.camera.width = o.camera.height = 16;
+  o.actuation_noise_scale = 1.0;
+  const World world(LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/lab_scan.yaml"), o, "lab_scan");
+  const NavigableSpace planning = PlanningSpace(world, ExplorerOptions{});
+  ExplorerOptions e;
+  e.steps = 200;
+  Rng r1(3), r2(3);
+  const TrajectoryRecord t1 = ExploreTrajectory(world, planning, e, r1),
+                         t2 = ExploreTrajectory(world, planning, e, r2);
+  ASSERT_EQ(t1.actions, t2.actions);
+  for (size_t i = 0; i < t1.poses.size(); ++i) EXPECT_EQ(t1.poses[i].x, t2.poses[i].x);
+  // The poses follow the executed motion: a FORWARD that moved did not move exactly 0.25 m.
+  int forwards = 0, exact = 0;
+  for (size_t i = 0; i + 1 < t1.poses.size(); ++i) {
+    if (t1.actions[i] != static_cast<std::int8_t>(Action::kForward)) continue;
+    const double d = Distance(t1.poses[i].position(), t1.poses[i + 1].position());
+    if (d == 0) continue;  // blocked
+    ++forwards;
+    exact += std::abs(d - 0.25) < 1e-9;
+  }
+  EXPECT_GT(forwards, 20);
+  EXPECT_EQ(exact, 0);
+}
+
+}  // namespace
+}  // namespace o4a::sim
