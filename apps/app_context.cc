@@ -27,9 +27,9 @@ std::string ConfigsDir() {
 }
 
 Config LoadConfig(const std::string& path, const std::vector<std::string>& overrides) {
-  const std::string defaults = ConfigsDir() + "/demo.yaml";
-  Config c = path.empty() ? Config::Load(defaults) : Config::Load(path, Config::Load(defaults));
-  for (const auto& o : overrides) c.Set(o);
+  const Config defaults = Config::Load(ConfigsDir() + "/demo.yaml");
+  Config c = path.empty() ? defaults : Config::Load(path, defaults);
+  for (const auto& o : overrides) c.Set(o, defaults);
   return c;
 }
 
@@ -38,11 +38,9 @@ Config LoadBundleConfig(const std::string& bundle, const std::string& config_pat
   Config c = config_path.empty()
                  ? Config::FromString(learn::ReadBundleInfo(bundle).config_yaml, bundle + "/bundle.yaml")
                  : LoadConfig(config_path, {});
-  if (!sections.empty()) {
-    const Config defaults = LoadConfig("", {});
-    for (const auto& section : sections) c.AddMissing(defaults, section);
-  }
-  for (const auto& o : overrides) c.Set(o);
+  const Config defaults = LoadConfig("", {});
+  for (const auto& section : sections) c.AddMissing(defaults, section);
+  for (const auto& o : overrides) c.Set(o, defaults);
   return c;
 }
 

@@ -176,6 +176,18 @@ void Config::Set(const std::string& assignment) {
   Override(key, assignment.substr(eq + 1));
 }
 
+void Config::Set(const std::string& assignment, const Config& schema) {
+  const auto eq = assignment.find('=');
+  if (eq == std::string::npos || eq == 0) throw InputError("--set", assignment, "expected key=value");
+  const std::string key = assignment.substr(0, eq);
+  if (!Has(key) && !schema.Has(key))
+    throw InputError("--set", key,
+                     "no such key in config " + source_ +
+                         (schema.source() == source_ ? "" : " or " + schema.source()) +
+                         " (check the spelling)");
+  Override(key, assignment.substr(eq + 1));
+}
+
 void Config::Override(const std::string& key, const std::string& value) {
   YAML::Node parsed;
   try {

@@ -38,6 +38,11 @@ TEST(Config, SetOverridesExistingKeysAndRejectsTypos) {
   EXPECT_EQ(c.GetInt("sim.image_width", 0), 128);
   EXPECT_THROW(c.Set("sim.image_widht=3"), InputError);
   EXPECT_THROW(c.Set("no_equals_sign"), InputError);
+  // A key the config leaves to its default but the schema lists can be set; a typo still cannot.
+  const Config schema = Config::FromString("sim:\n  image_width: 64\n  actuation_noise_scale: 0\n", "schema");
+  c.Set("sim.actuation_noise_scale=1", schema);
+  EXPECT_DOUBLE_EQ(c.GetDouble("sim.actuation_noise_scale", 0), 1.0);
+  EXPECT_THROW(c.Set("sim.actuation_noise_scael=1", schema), InputError);
   c.Override("brand.new", "2.5");
   EXPECT_DOUBLE_EQ(c.GetDouble("brand.new", 0), 2.5);
 }

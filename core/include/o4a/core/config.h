@@ -26,6 +26,9 @@ class Config {
   // Applies "key=value"; the value is parsed as YAML (number, bool, string, list).
   // Unknown keys are rejected so that a typo does not silently do nothing.
   void Set(const std::string& assignment);
+  // As Set, and a key this config lacks but `schema` (configs/demo.yaml, which lists every key)
+  // has is added: a config or an older bundle that leaves a key to its default can still set it.
+  void Set(const std::string& assignment, const Config& schema);
   // Like Set, but creates the key when it does not exist (for flags such as --image-size).
   void Override(const std::string& key, const std::string& value);
 
