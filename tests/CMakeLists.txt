@@ -21,7 +21,7 @@ o4a_add_test(o4a_core_tests
 
 o4a_add_test(o4a_sim_tests
   SOURCES sim/map_loader_test.cc sim/renderer_test.cc sim/simulator_test.cc sim/geodesic_test.cc
-          sim/explorer_test.cc sim/episode_sampler_test.cc sim/random_floor_plan_test.cc sim/actuation_noise_test.cc
+          sim/explorer_test.cc sim/episode_sampler_test.cc sim/random_floor_plan_test.cc sim/noise_test.cc
           sim/sim_test_util.cc test_util.cc
   LIBS o4a_sim o4a_core o4a_opencv)
 

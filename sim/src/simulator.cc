@@ -1,5 +1,6 @@
 #include "o4a/sim/simulator.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "o4a/core/config.h"
@@ -17,6 +18,11 @@ bool SimulatorOptions::IsValid(std::string* why) const {
   }
   if (!(actuation_noise_scale >= 0 && actuation_noise_scale <= 10)) {
     if (why) *why = "actuation_noise_scale in [0, 10]";
+    return false;
+  }
+  if (!(scan_range_noise_m >= 0 && scan_range_noise_m <= 1) ||
+      !(scan_dropout_prob >= 0 && scan_dropout_prob <= 1)) {
+    if (why) *why = "scan_range_noise_m in [0, 1] m, scan_dropout_prob in [0, 1]";
     return false;
   }
   return true;
@@ -37,6 +43,8 @@ SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
   o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
   o.agent_radius_m = c.GetDouble("sim.agent_radius_m", o.agent_radius_m);
   o.actuation_noise_scale = c.GetDouble("sim.actuation_noise_scale", o.actuation_noise_scale);
+  o.scan_range_noise_m = c.GetDouble("sim.scan_range_noise_m", o.scan_range_noise_m);
+  o.scan_dropout_prob = c.GetDouble("sim.scan_dropout_prob", o.scan_dropout_prob);
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "sim", why);
   return o;
@@ -60,6 +68,17 @@ void Simulator::Observe(Observation* out) const {
   world_.renderer().Render(pose_, &out->front);
   world_.renderer().Render({pose_.x, pose_.y, WrapAngle(pose_.theta + kPi)}, &out->back);
   out->scan = world_.scanner().Scan(pose_);
+  const SimulatorOptions& o = world_.options();
+  if (o.scan_range_noise_m > 0 || o.scan_dropout_prob > 0)
+    for (float& r : out->scan.ranges) {
+      if (o.scan_dropout_prob > 0 && sensor_noise_.Bernoulli(o.scan_dropout_prob)) {
+        r = static_cast<float>(out->scan.range_max);
+        continue;
+      }
+      if (o.scan_range_noise_m > 0 && r < out->scan.range_max)
+        r = static_cast<float>(
+            std::clamp(r + o.scan_range_noise_m * sensor_noise_.Normal(), 0.0, out->scan.range_max));
+    }
 }
 
 bool Simulator::ForwardCollides(const Pose2& pose) const {

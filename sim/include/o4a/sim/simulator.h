@@ -26,6 +26,10 @@ struct SimulatorOptions {
   // Each action's executed motion drawn around its nominal one (actuation_noise.h; 0: exact).
   // Datasets still record the commanded action; the true pose follows the executed motion.
   double actuation_noise_scale = 0.0;
+  // The laser: Gaussian range noise (σ, m) on each return, and beams that return nothing (read
+  // as range_max, REP 117's "no return") with this probability. 0: exact.
+  double scan_range_noise_m = 0.0;
+  double scan_dropout_prob = 0.0;
   bool IsValid(std::string* why) const;
   // Reads the sim.* keys of a config (defaults are the paper's values).
   static SimulatorOptions FromConfig(const Config& config);
@@ -82,7 +86,7 @@ class Simulator : public Environment {
   const World& world() const { return world_; }
   // The draws of the actuation noise (when on): one seed per trajectory or episode, so that
   // runs are reproducible whatever the threads.
-  void SeedActuationNoise(std::uint64_t seed) { noise_ = Rng(seed); }
+  void SeedActuationNoise(std::uint64_t seed) { noise_ = Rng(seed), sensor_noise_ = Rng(seed).Derive(1); }
   static constexpr std::uint64_t kActuationStream = 0x6e6f697379ULL;  // "noisy"
 
  private:
@@ -93,6 +97,7 @@ class Simulator : public Environment {
   const World& world_;
   Pose2 pose_;
   Rng noise_{0};
+  mutable Rng sensor_noise_{1};  // the laser's noise: drawn by Observe, which is const to callers
 };
 
 }  // namespace o4a::sim

@@ -1,4 +1,4 @@
-// Actuation noise: the executed motion follows the LoCoBot model it cites, walls still stop a
+// The simulator's noise. Actuation: the executed motion follows the LoCoBot model it cites, walls stop a
 // FORWARD, and the draws are reproducible; the dataset keeps the commanded action.
 #include "o4a/sim/actuation_noise.h"
 
@@ -88,6 +88,43 @@ TEST(ActuationNoise, TheNoisySimulatorIsReproducibleAndWallsStillStopIt) {
     EXPECT_TRUE(a.Step(Action::kForward).collided);
     EXPECT_EQ(a.TruePose().x, 5.85);
   }
+}
+
+TEST(LaserNoise, RangesScatterByTheirSigmaAndDroppedBeamsReturnNothing) {
+  SimulatorOptions exact_options, noisy_options;
+  noisy_options.scan_range_noise_m = 0.02;
+  noisy_options.scan_dropout_prob = 0.1;
+  const World exact_world(test::Room(6.0, 4.0), exact_options, "room"),
+      noisy_world(test::Room(6.0, 4.0), noisy_options, "room");
+  Simulator exact(exact_world), noisy(noisy_world);
+  exact.Teleport({3.0, 2.0, 0.3});
+  noisy.Teleport({3.0, 2.0, 0.3});
+  noisy.BeginEpisode(4);
+  const LaserScan truth = exact.Observe().scan;
+  std::vector<double> errors;
+  int dropped = 0, beams = 0;
+  for (int frame = 0; frame < 200; ++frame) {
+    const LaserScan s = noisy.Observe().scan;
+    ASSERT_EQ(s.ranges.size(), truth.ranges.size());
+    for (size_t i = 0; i < s.ranges.size(); ++i) {
+      if (truth.ranges[i] >= truth.range_max) continue;  // no wall in range: nothing to perturb
+      ++beams;
+      if (s.ranges[i] >= s.range_max) {
+        ++dropped;
+        continue;
+      }
+      errors.push_back(s.ranges[i] - truth.ranges[i]);
+    }
+  }
+  EXPECT_NEAR(static_cast<double>(dropped) / beams, 0.1, 0.01);
+  const Moments m = Of(errors);
+  EXPECT_NEAR(m.mean, 0.0, 0.001);
+  EXPECT_NEAR(m.sd, 0.02, 0.001);
+  // Reseeding the episode gives the same scans.
+  noisy.BeginEpisode(4);
+  const LaserScan a = noisy.Observe().scan;
+  noisy.BeginEpisode(4);
+  EXPECT_EQ(a.ranges, noisy.Observe().scan.ranges);
 }
 
 TEST(ActuationNoise, ACollectionRecordsTheCommandedActionsReproducibly) {
