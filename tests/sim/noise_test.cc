@@ -1,5 +1,6 @@
 // The simulator's noise. Actuation: the executed motion follows the LoCoBot model it cites, walls stop a
-// FORWARD, and the draws are reproducible; the dataset keeps the commanded action.
+// FORWARD, and the draws are reproducible; the dataset keeps the commanded action. Laser: range noise
+// of its σ and dropped beams at their rate.
 #include "o4a/sim/actuation_noise.h"
 
 #include <gtest/gtest.h>
