@@ -16,6 +16,8 @@ sim:
   actuation_noise_scale: 0 # each action's executed motion drawn around its nominal one, x this: 1 is the LoCoBot
                            # model habitat-sim ships (PyRobot, ILQR: FORWARD +1.4 ± 7.7 cm along, +0.9 ± 7.1 cm
                            # across, +0.5 ± 3.6 deg; turns +1.3 ± 6.3 deg); 0 exact (the paper's simulator)
+  allow_sliding: false      # a FORWARD into a wall at an angle moves along it, still a collision (Habitat's
+                            # allow_sliding, on in the authors' config); false: it does not move
   scan_range_noise_m: 0     # the laser's range noise, sigma in m (0: exact)
   scan_dropout_prob: 0      # beams that return nothing (read as range_max), per beam and frame
 collect:

@@ -43,6 +43,7 @@ SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
   o.rotate_step_deg = c.GetDouble("sim.rotate_step_deg", o.rotate_step_deg);
   o.agent_radius_m = c.GetDouble("sim.agent_radius_m", o.agent_radius_m);
   o.actuation_noise_scale = c.GetDouble("sim.actuation_noise_scale", o.actuation_noise_scale);
+  o.allow_sliding = c.GetBool("sim.allow_sliding", o.allow_sliding);
   o.scan_range_noise_m = c.GetDouble("sim.scan_range_noise_m", o.scan_range_noise_m);
   o.scan_dropout_prob = c.GetDouble("sim.scan_dropout_prob", o.scan_dropout_prob);
   std::string why;
@@ -104,6 +105,56 @@ bool Simulator::PathFits(const Point2& from, const Point2& to) const {
   return true;
 }
 
+namespace {
+
+// The largest t in [0, 1] such that `fits(t)`, given fits(0) (bisection: the walls are thin
+// compared with a step, so the first contact is what matters).
+template <typename Fits>
+double LargestFitting(Fits fits) {
+  if (fits(1.0)) return 1.0;
+  double lo = 0.0, hi = 1.0;
+  for (int i = 0; i < 14; ++i) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+}  // namespace
+
+void Simulator::SlideToward(const Point2& to) {
+  if (!world_.options().allow_sliding) return;
+  const Point2 from = pose_.position();
+  const Point2 d{to.x - from.x, to.y - from.y};
+  const auto along = [&](const Point2& start, const Point2& v) {
+    return [&, start, v](double t) { return PathFits(start, {start.x + t * v.x, start.y + t * v.y}); };
+  };
+  const double t = LargestFitting(along(from, d));
+  const Point2 contact{from.x + t * d.x, from.y + t * d.y};
+  // The wall's normal: the clearance's gradient at the contact (it grows away from walls).
+  const NavigableSpace& space = world_.space();
+  const double h = space.geometry.resolution;
+  const auto clearance = [&](double x, double y) {
+    int cx, cy;
+    space.geometry.ToCell({x, y}, &cx, &cy);
+    return space.geometry.Contains(cx, cy)
+               ? static_cast<double>(space.clearance[space.geometry.Index(cx, cy)])
+               : 0.0;
+  };
+  Point2 n{clearance(contact.x + h, contact.y) - clearance(contact.x - h, contact.y),
+           clearance(contact.x, contact.y + h) - clearance(contact.x, contact.y - h)};
+  const double norm = std::hypot(n.x, n.y);
+  Point2 rest{(1 - t) * d.x, (1 - t) * d.y};
+  if (norm > 0) {
+    n = {n.x / norm, n.y / norm};
+    const double into = rest.x * n.x + rest.y * n.y;
+    if (into < 0) rest = {rest.x - into * n.x, rest.y - into * n.y};  // keep the part along the wall
+  }
+  const double u = LargestFitting(along(contact, rest));
+  pose_.x = contact.x + u * rest.x;
+  pose_.y = contact.y + u * rest.y;
+}
+
 // The executed motion instead of the nominal one. A FORWARD whose path hits a wall does not
 // move (a collision, as without noise); a turn's small translation is dropped where it would.
 StepResult Simulator::NoisyStep(Action action) {
@@ -117,6 +168,8 @@ StepResult Simulator::NoisyStep(Action action) {
   const bool fits = PathFits(pose_.position(), to);
   if (action == Action::kForward && !fits) {
     result.collided = true;
+    SlideToward(to);
+    pose_.theta = WrapAngle(pose_.theta + m.turn);
     return result;
   }
   if (fits) pose_.x = to.x, pose_.y = to.y;
@@ -134,6 +187,8 @@ StepResult Simulator::Step(Action action) {
     case Action::kForward:
       if (ForwardCollides(pose_)) {
         result.collided = true;
+        const double step = world_.options().forward_step_m;
+        SlideToward({pose_.x + step * std::cos(pose_.theta), pose_.y + step * std::sin(pose_.theta)});
       } else {
         pose_.x += world_.options().forward_step_m * std::cos(pose_.theta);
         pose_.y += world_.options().forward_step_m * std::sin(pose_.theta);

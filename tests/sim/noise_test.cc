@@ -1,13 +1,12 @@
 // The simulator's noise. Actuation: the executed motion follows the LoCoBot model it cites, walls stop a
 // FORWARD, and the draws are reproducible; the dataset keeps the commanded action. Laser: range noise
 // of its σ and dropped beams at their rate.
-#include "o4a/sim/actuation_noise.h"
-
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <vector>
 
+#include "o4a/sim/actuation_noise.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
 #include "o4a/sim/simulator.h"
@@ -89,6 +88,29 @@ TEST(ActuationNoise, TheNoisySimulatorIsReproducibleAndWallsStillStopIt) {
     EXPECT_TRUE(a.Step(Action::kForward).collided);
     EXPECT_EQ(a.TruePose().x, 5.85);
   }
+}
+
+TEST(Sliding, AForwardIntoAWallAtAnAngleMovesAlongItAndStillCollides) {
+  SimulatorOptions o;
+  o.allow_sliding = true;
+  const World sliding(test::Room(6.0, 4.0), o, "room"),
+      stopping(test::Room(6.0, 4.0), SimulatorOptions{}, "room");
+  Simulator a(sliding), b(stopping);
+  // 0.2 m from the east wall (x = 6; the disc touches at 5.82), heading 45° into it.
+  for (Simulator* s : {&a, &b}) s->Teleport({5.75, 2.0, DegToRad(45)});
+  EXPECT_TRUE(b.Step(Action::kForward).collided);
+  EXPECT_EQ(b.TruePose().x, 5.75);
+  EXPECT_EQ(b.TruePose().y, 2.0);
+  EXPECT_TRUE(a.Step(Action::kForward).collided);
+  EXPECT_GT(a.TruePose().y - 2.0, 0.15);         // mostly along the wall: 0.25 sin 45° = 0.18 at least
+  EXPECT_LT(a.TruePose().y - 2.0, 0.25);         // never more than the step
+  EXPECT_LE(a.TruePose().x, 6.0 - 0.18 + 0.05);  // not into the wall
+  EXPECT_TRUE(sliding.space().Fits(a.TruePose().position()));
+  // Head on, there is nothing to slide along.
+  a.Teleport({5.75, 2.0, 0.0});
+  EXPECT_TRUE(a.Step(Action::kForward).collided);
+  EXPECT_NEAR(a.TruePose().y, 2.0, 0.02);
+  EXPECT_LT(a.TruePose().x, 5.85);
 }
 
 TEST(LaserNoise, RangesScatterByTheirSigmaAndDroppedBeamsReturnNothing) {

@@ -28,6 +28,9 @@ struct SimulatorOptions {
   double actuation_noise_scale = 0.0;
   // The laser: Gaussian range noise (σ, m) on each return, and beams that return nothing (read
   // as range_max, REP 117's "no return") with this probability. 0: exact.
+  // A FORWARD into a wall at an angle moves along it (Habitat's allow_sliding, which the
+  // authors' config turns on); it still counts as a collision. Off: it does not move at all.
+  bool allow_sliding = false;
   double scan_range_noise_m = 0.0;
   double scan_dropout_prob = 0.0;
   bool IsValid(std::string* why) const;
@@ -93,6 +96,9 @@ class Simulator : public Environment {
   // Does the agent's disc fit all along the straight path from `from` to `to`?
   bool PathFits(const Point2& from, const Point2& to) const;
   StepResult NoisyStep(Action action);
+  // A FORWARD's translation to `to` that hit a wall: with sliding, as far as the disc fits and
+  // then along the wall for the rest; without, none.
+  void SlideToward(const Point2& to);
 
   const World& world_;
   Pose2 pose_;
