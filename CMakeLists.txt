@@ -12,13 +12,26 @@ endif()
 
 option(O4A_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(O4A_BUILD_BENCH "Build the Google Benchmark programs" ON)
+# tests/fuzz/run_fuzz.sh and ./run sanitize configure separate build folders with these.
+option(O4A_FUZZ "Build only the file readers and their libFuzzer targets (clang), instrumented" OFF)
+option(O4A_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(O4aSanitizers)
 include(O4aDependencies)
 include(O4aWarnings)
 
 # The source tree's root, so the CLI finds maps/ and configs/ when run from build/.
 set(O4A_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+
+if(O4A_FUZZ)
+  # The readers live in core, sim and learn's torch-free bundle/options library.
+  add_subdirectory(core)
+  add_subdirectory(sim)
+  add_subdirectory(learn)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(sim)

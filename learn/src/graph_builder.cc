@@ -85,10 +85,6 @@ std::int64_t ScorePairs(const Models& models, const std::vector<float>& half_a,
 
 }  // namespace
 
-double DefaultCandidateRadius(double margin_pos, double margin_neg) {
-  return margin_pos + (margin_neg - margin_pos) / 4.0;
-}
-
 Embeddings EmbedDataset(const Models& models, const DatasetReader& data, const ProgressCallback& progress) {
   Embeddings e;
   e.dim = models.dim();

@@ -85,6 +85,10 @@ GraphCandidates ParseGraphCandidates(const std::string& word, const std::string&
   return Parse(kCandidates, word, option, "");
 }
 
+double DefaultCandidateRadius(double margin_pos, double margin_neg) {
+  return margin_pos + (margin_neg - margin_pos) / 4.0;
+}
+
 bool ModelOptions::IsValid(std::string* why) const {
   if (image_width < 16 || image_height < 16) return Fail(why, "model images must be at least 16 px");
   if (embedding_dim < 2 || feature_dim < 4 || encoder_width < 2 || ik_hidden < 4 || fk_hidden < 4 ||

@@ -42,10 +42,6 @@ struct GraphBuildSummary {
   std::string BriefReport() const;
 };
 
-// The radius mode's default: m+ + (m- − m+) / 4. Consecutive frames are trained to sit
-// at m+ and negatives beyond m-, so pairs f† connects lie near m+; see docs/LEARNING.md.
-double DefaultCandidateRadius(double margin_pos, double margin_neg);
-
 // Chain edges come from the dataset's trajectories (with their recorded actions);
 // loop closures are searched within each environment only.
 ConnectivityGraph BuildGraph(const Models& models, const Embeddings& embeddings, const DatasetReader& data,

@@ -190,6 +190,10 @@ struct GeodesicTrainOptions {
   static GeodesicTrainOptions FromConfig(const Config& config);
 };
 
+// The radius mode's default: m+ + (m- − m+) / 4. Consecutive frames are trained to sit
+// at m+ and negatives beyond m-, so pairs f† connects lie near m+; see docs/LEARNING.md.
+double DefaultCandidateRadius(double margin_pos, double margin_neg);
+
 struct GraphBuildOptions {
   GraphCandidates candidates =
       GraphCandidates::kRadius;  // radius (k-d tree) or exhaustive (all ordered pairs)
