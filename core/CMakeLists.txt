@@ -17,6 +17,7 @@ add_library(o4a_core
   src/rng.cc
   src/statistics.cc
   src/temp_files.cc
+  src/text_file.cc
 )
 target_include_directories(o4a_core PUBLIC include)
 target_link_libraries(o4a_core PUBLIC Eigen3::Eigen PRIVATE o4a_hdf5 o4a_opencv EXPAT::EXPAT yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/text_file.h"
 
 namespace o4a {
 
@@ -82,10 +83,9 @@ YAML::Node AsMapping(YAML::Node root, const std::string& source) {
 }
 
 YAML::Node LoadMapping(const std::string& path) {
+  const std::string text = ReadTextFile(path, "config file");
   try {
-    return AsMapping(YAML::LoadFile(path), path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open config file");
+    return AsMapping(YAML::Load(text), path);
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }

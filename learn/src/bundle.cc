@@ -8,6 +8,7 @@
 
 #include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/text_file.h"
 
 namespace o4a::learn {
 
@@ -55,9 +56,10 @@ void WriteBundleInfo(const std::string& dir, const BundleInfo& info) {
 BundleInfo ReadBundleInfo(const std::string& dir) {
   const std::string path = (fs::path(dir) / "bundle.yaml").string();
   if (!fs::exists(path)) throw InputError(path, "", "not a model bundle (bundle.yaml missing)");
+  const std::string text = ReadTextFile(path, "bundle.yaml");
   YAML::Node y;
   try {
-    y = YAML::LoadFile(path);
+    y = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }

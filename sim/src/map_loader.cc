@@ -11,6 +11,7 @@
 
 #include "o4a/core/atomic_write.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/text_file.h"
 #include "o4a/sim/random_floor_plan.h"
 
 namespace o4a::sim {
@@ -38,11 +39,10 @@ T Required(const YAML::Node& root, const std::string& key, const std::string& pa
 }  // namespace
 
 OccupancyMap LoadMapServerYaml(const std::string& yaml_path) {
+  const std::string text = ReadTextFile(yaml_path, "map YAML");
   YAML::Node root;
   try {
-    root = YAML::LoadFile(yaml_path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(yaml_path, "", "cannot open map YAML");
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(yaml_path, "", std::string("malformed YAML: ") + e.what());
   }

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 
 #include "o4a/core/errors.h"
@@ -157,6 +158,20 @@ TEST(Config, ShippedConfigsLoad) {
       long_recipe.GetBool("graph.keep_unregistered", true));  // demo.yaml's: the check drops their closures
   EXPECT_EQ(long_recipe.GetInt("nav.buffer_size", 0), 500);   // nav keys it lacks: demo.yaml's
   EXPECT_EQ(long_recipe.GetInt("train_ik.steps", 0), 1000);   // from demo.yaml
+}
+
+// yaml-cpp's LoadFile on a folder let a std::ios_failure escape (found by tests/fuzz/config_fuzz).
+TEST(Config, AFolderIsAnInputErrorAsFileOrAsBase) {
+  const std::string dir = test::TempDir();
+  std::filesystem::create_directories(dir + "/folder.yaml");
+  EXPECT_THROW(Config::Load(dir + "/folder.yaml"), InputError);
+  std::ofstream(dir + "/c.yaml") << "base: .\n";
+  try {
+    Config::Load(dir + "/c.yaml");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("not a regular file"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

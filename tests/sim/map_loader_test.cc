@@ -159,5 +159,12 @@ TEST(BuiltinMaps, ExportRoundTrips) {
   EXPECT_NEAR(a.geometry().origin.x, b.geometry().origin.x, 1e-9);
 }
 
+// A folder where the map YAML belongs: yaml-cpp let a std::ios_failure escape (tests/fuzz/map_yaml_fuzz).
+TEST(MapLoader, AFolderNamedLikeTheYamlIsAnInputError) {
+  const std::string dir = test::TempDir();
+  std::filesystem::create_directories(dir + "/map.yaml");
+  EXPECT_THROW(LoadMapServerYaml(dir + "/map.yaml"), InputError);
+}
+
 }  // namespace
 }  // namespace o4a::sim
