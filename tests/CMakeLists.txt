@@ -15,9 +15,9 @@ o4a_add_test(o4a_core_tests
   SOURCES core/config_test.cc core/rng_test.cc core/grid_topology_test.cc
           core/collision_checker_test.cc core/dataset_test.cc core/one4all_import_test.cc
           core/connectivity_graph_test.cc core/point_table_test.cc core/environment_slice_test.cc
-          core/temp_files_test.cc
+          core/temp_files_test.cc core/hdf5_file_test.cc
           test_util.cc
-  LIBS o4a_core o4a_opencv nlohmann_json::nlohmann_json)
+  LIBS o4a_core o4a_hdf5 o4a_opencv nlohmann_json::nlohmann_json)
 
 o4a_add_test(o4a_sim_tests
   SOURCES sim/map_loader_test.cc sim/renderer_test.cc sim/simulator_test.cc sim/geodesic_test.cc

@@ -408,6 +408,8 @@ void WriteScalarAttribute(hid_t file, const std::string& path, const std::string
   Check(H5Awrite(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name, "write attribute");
 }
 
+// An attribute holding one value: HDF5 reads every element of an array attribute, which would
+// overrun the single value o4a reads into.
 Handle OpenAttribute(hid_t file, const std::string& path, const std::string& object,
                      const std::string& name) {
   Handle obj = OpenObject(file, path, object);
@@ -415,6 +417,9 @@ Handle OpenAttribute(hid_t file, const std::string& path, const std::string& obj
     throw InputError(path, object + "@" + name, "missing attribute");
   Handle attr(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT));
   if (!attr.ok()) throw InputError(path, object + "@" + name, "cannot open attribute");
+  Handle space(H5Aget_space(attr.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw InputError(path, object + "@" + name, "expected a single value, not an array");
   return attr;
 }
 
