@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -224,6 +225,15 @@ std::vector<std::string> H5File::ListGroup(const std::string& group) const {
 
 namespace {
 
+std::string ApproximateBytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g bytes", bytes);
+  return text;
+}
+
+// Above deflate's largest compression ratio (1032), with room for the filters' own bytes.
+constexpr double kMaxCompression = 1100.0;
+
 // The elements of `shape`, refused before allocation when the product overflows or needs more
 // bytes than the machine has (a corrupted header must not become a std::bad_alloc or a kill).
 std::int64_t CheckedElementCount(const std::vector<std::int64_t>& shape, std::size_t element_size,
@@ -252,6 +262,18 @@ std::vector<std::int64_t> H5File::Shape(const std::string& dataset) const {
   if (rank < 0 || rank > 32) throw InputError(path_, dataset, "cannot read shape");
   std::vector<hsize_t> dims(static_cast<size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  // HDF5 lets a header declare any shape and stores only the chunks written: a few bytes of file may
+  // declare gigabytes of fill values, which readers would allocate. Deflate (o4a's and h5py's
+  // compression) shrinks data at most 1032-fold, so a dataset declaring more than that over what
+  // the file stores was never written whole.
+  Handle type(H5Dget_type(d.get()));
+  double declared = static_cast<double>(H5Tget_size(type.get()));
+  for (auto n : dims) declared *= static_cast<double>(n);
+  const double stored = static_cast<double>(H5Dget_storage_size(d.get()));
+  if (declared > kMaxCompression * stored + (1 << 20))
+    throw InputError(path_, dataset,
+                     "its shape declares " + ApproximateBytes(declared) + " but the file stores " +
+                         ApproximateBytes(stored) + " (corrupt or never completely written)");
   return std::vector<std::int64_t>(dims.begin(), dims.end());
 }
 

@@ -1,5 +1,5 @@
-// H5File on files o4a did not write: what the header declares is checked before o4a reads into
-// memory sized by it (found by the tests/fuzz HDF5 targets).
+// H5File on files o4a did not write: attributes and shapes the header declares are checked before
+// o4a reads into memory sized by them (both found by the tests/fuzz HDF5 targets).
 #include "o4a/core/hdf5_file.h"
 
 #include <gtest/gtest.h>
@@ -39,6 +39,35 @@ TEST(H5File, AnArrayAttributeIsNotReadAsOneValue) {
   EXPECT_THROW(f.ReadIntAttribute("/", "ints"), InputError);
   EXPECT_THROW(f.ReadDoubleAttribute("/", "ints"), InputError);
   EXPECT_THROW(f.ReadStringAttribute("/", "texts"), InputError);
+}
+
+// A chunked dataset declared 10^9 x 4 doubles with no chunk written: a 2 kB file whose reading
+// would have allocated 32 GB.
+TEST(H5File, AShapeFarBeyondTheStoredBytesIsAnInputError) {
+  const std::string path = test::TempDir() + "/declared.h5";
+  {
+    H5File f = H5File::Create(path);
+    f.Write<double>("/small", {2, 2}, std::vector<double>{1, 2, 3, 4});
+    f.Close();
+  }
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t dims[2] = {1000000000, 4}, chunk[2] = {16, 4};
+  const hid_t space = H5Screate_simple(2, dims, nullptr);
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, 2, chunk);
+  H5Dclose(H5Dcreate2(file, "/huge", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Fclose(file);
+  const H5File f = H5File::OpenRead(path);
+  EXPECT_EQ(f.Shape("/small"), (std::vector<std::int64_t>{2, 2}));
+  try {
+    f.Read<double>("/huge", nullptr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/huge");
+    EXPECT_NE(std::string(e.what()).find("never completely written"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
