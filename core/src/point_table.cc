@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "o4a/core/atomic_write.h"
@@ -69,9 +70,29 @@ std::string HeaderValue(const std::string& header, const std::string& key, const
   return header.substr(v, end - v);
 }
 
+// The numbers of a shape tuple "(N, D)"; each below 2^53, so products of them stay exact in double.
+std::vector<std::int64_t> ParseShape(const std::string& shape, const std::string& path) {
+  std::vector<std::int64_t> dims;
+  for (std::size_t i = 1; i < shape.size();) {
+    if (!std::isdigit(static_cast<unsigned char>(shape[i]))) {
+      ++i;
+      continue;
+    }
+    std::int64_t d = 0;
+    for (; i < shape.size() && std::isdigit(static_cast<unsigned char>(shape[i])); ++i) {
+      d = d * 10 + (shape[i] - '0');
+      if (d >= (std::int64_t{1} << 53)) throw InputError(path, "shape", "dimension too large in " + shape);
+    }
+    dims.push_back(d);
+  }
+  return dims;
+}
+
 PointTable ReadNpy(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
+  std::ifstream in(path, std::ios::binary | std::ios::ate);
   if (!in) throw InputError(path, "", "cannot open for reading");
+  const std::int64_t file_size = static_cast<std::int64_t>(in.tellg());
+  in.seekg(0);
   char magic[8];
   if (!in.read(magic, 8) || std::memcmp(magic, "\x93NUMPY", 6) != 0)
     throw InputError(path, "", "not a NumPy .npy file (bad magic)");
@@ -85,6 +106,8 @@ PointTable ReadNpy(const std::string& path) {
     in.read(reinterpret_cast<char*>(b), 4);
     header_len = b[0] | (b[1] << 8) | (b[2] << 16) | (static_cast<std::uint32_t>(b[3]) << 24);
   }
+  // The lengths a header declares are checked against the file before anything is allocated.
+  if (!in || header_len > file_size - in.tellg()) throw InputError(path, "", "truncated .npy header");
   std::string header(header_len, '\0');
   if (!in.read(header.data(), header_len)) throw InputError(path, "", "truncated .npy header");
   std::string descr = HeaderValue(header, "descr", path);
@@ -92,19 +115,12 @@ PointTable ReadNpy(const std::string& path) {
   if (HeaderValue(header, "fortran_order", path).find("True") != std::string::npos)
     throw InputError(path, "fortran_order", "Fortran-ordered arrays are not supported; save C order");
   const std::string shape = HeaderValue(header, "shape", path);
-  std::vector<std::int64_t> dims;
-  for (std::size_t i = 1; i < shape.size();) {
-    if (std::isdigit(static_cast<unsigned char>(shape[i]))) {
-      std::size_t used = 0;
-      dims.push_back(std::stoll(shape.substr(i), &used));
-      i += used;
-    } else {
-      ++i;
-    }
-  }
+  std::vector<std::int64_t> dims = ParseShape(shape, path);
   if (dims.size() == 1) dims.push_back(1);
   if (dims.size() != 2)
     throw InputError(path, "shape", "expected a 2-D array (points × coordinates), got " + shape);
+  if (dims[1] > std::numeric_limits<int>::max())
+    throw InputError(path, "shape", "more coordinates per point than o4a handles: " + shape);
   int size = 0;
   if (descr == "<f8" || descr == "<i8")
     size = 8;
@@ -113,6 +129,10 @@ PointTable ReadNpy(const std::string& path) {
   else
     throw InputError(path, "descr",
                      "unsupported dtype '" + descr + "' (use float64, float32, int32 or int64)");
+  const std::int64_t data_bytes = file_size - in.tellg();
+  if (static_cast<double>(dims[0]) * static_cast<double>(dims[1]) * size > static_cast<double>(data_bytes))
+    throw InputError(path, "",
+                     "truncated: the header's shape " + shape + " needs more data than the file has");
   PointTable t;
   t.rows = dims[0];
   t.cols = static_cast<int>(dims[1]);

@@ -149,5 +149,34 @@ TEST(GraphML, RejectsMalformedFilesClearly) {
   EXPECT_FLOAT_EQ(ReadGraphML(dir + "/padded.graphml").Edges()[0].weight, 2.5f);
 }
 
+// .npy headers whose lengths promise more than the file holds are refused before any allocation
+// (tests/fuzz/point_table_fuzz: a 4 GB header length, a shape of 10^30 rows).
+TEST(PointTable, NpyLengthsBeyondTheFileAreRefusedBeforeAllocating) {
+  const std::string dir = test::TempDir();
+  auto write_npy = [&](const std::string& name, const std::string& header_len, const std::string& header,
+                       const std::string& data) {
+    std::ofstream(dir + "/" + name, std::ios::binary)
+        << std::string("\x93NUMPY\x02\x00", 8) << header_len << header << data;
+  };
+  auto message = [](const std::string& path) {
+    try {
+      ReadPointTable(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (1000000, 2), }";
+  const std::string len = {static_cast<char>(header.size()), 0, 0, 0};
+  write_npy("long_header.npy", std::string(4, '\xff'), header, "");
+  write_npy("short_data.npy", len, header, std::string(16, '\0'));
+  const std::string huge =
+      "{'descr': '<f8', 'fortran_order': False, 'shape': (1000000000000000000000000000000, 2), }";
+  write_npy("huge_shape.npy", {static_cast<char>(huge.size()), 0, 0, 0}, huge, "");
+  EXPECT_NE(message(dir + "/long_header.npy").find("truncated .npy header"), std::string::npos);
+  EXPECT_NE(message(dir + "/huge_shape.npy").find("too large"), std::string::npos);
+  EXPECT_NE(message(dir + "/short_data.npy").find("needs more data"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace o4a
