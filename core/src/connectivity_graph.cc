@@ -132,6 +132,9 @@ std::vector<std::int32_t> ConnectivityGraph::WeakComponents(std::int32_t* count)
 namespace {
 constexpr const char* kGraphFormat = "o4a.graph";
 constexpr std::int64_t kGraphVersion = 1;
+// num_nodes is one number in the header while the CSR arrays take bytes per node: above this a
+// header would make a few bytes of file cost gigabytes. 67 million frames is far beyond any dataset.
+constexpr std::int64_t kMaxGraphNodes = std::int64_t{1} << 26;
 }  // namespace
 
 void WriteGraphH5(const ConnectivityGraph& graph, const std::string& path, const std::string& config_yaml) {
@@ -166,8 +169,8 @@ ConnectivityGraph ReadGraphH5(const std::string& path) {
   if (f.ReadIntAttribute("/", "format_version") != kGraphVersion)
     throw InputError(path, "/@format_version", "unsupported graph version");
   const std::int64_t n = f.ReadIntAttribute("/", "num_nodes");
-  if (n <= 0 || n > std::numeric_limits<std::int32_t>::max())
-    throw InputError(path, "/@num_nodes", "must be positive");
+  if (n <= 0 || n > kMaxGraphNodes)
+    throw InputError(path, "/@num_nodes", "must be positive and at most 2^26 (" + std::to_string(n) + ")");
   std::vector<std::int64_t> dims;
   const auto st = f.Read<std::int32_t>("/edges", &dims);
   if (dims.size() != 2 || dims[1] != 2) throw InputError(path, "/edges", "expected shape [M,2]");

@@ -129,5 +129,29 @@ TEST(Embeddings, RoundTripAndNaNRejection) {
   EXPECT_THROW(ReadEmbeddings(dir + "/nan.h5"), InputError);
 }
 
+// A num_nodes of 2^31 - 1 in a 20 kB file made the CSR arrays take 16 GB (tests/fuzz/graph_h5_fuzz).
+TEST(ConnectivityGraph, ANodeCountBeyondAnyDatasetIsRejected) {
+  const std::string dir = test::TempDir();
+  WriteGraphH5(ConnectivityGraph(2, {{0, 1, 1.0f, 1, true}}), dir + "/g.h5", "");
+  {
+    H5File f = H5File::Create(dir + "/huge.h5");
+    f.WriteAttribute("/", "format", std::string("o4a.graph"));
+    f.WriteAttribute("/", "format_version", std::int64_t{1});
+    f.WriteAttribute("/", "num_nodes", std::int64_t{2147483647});
+    f.Write<std::int32_t>("/edges", {1, 2}, std::vector<std::int32_t>{0, 1});
+    f.Write<float>("/weight", {1}, std::vector<float>{1.0f});
+    f.Write<std::int8_t>("/action", {1}, std::vector<std::int8_t>{1});
+    f.Write<std::int8_t>("/chain", {1}, std::vector<std::int8_t>{1});
+    f.Close();
+  }
+  EXPECT_EQ(ReadGraphH5(dir + "/g.h5").num_nodes(), 2);
+  try {
+    ReadGraphH5(dir + "/huge.h5");
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/@num_nodes");
+  }
+}
+
 }  // namespace
 }  // namespace o4a
