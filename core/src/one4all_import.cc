@@ -95,6 +95,7 @@ ImportSummary ImportOne4AllDirectory(const std::string& dir, const std::string& 
       total +=
           static_cast<std::int64_t>(NumberedEntries(t / "images", std::regex("(\\d+)\\.png"), false).size());
 
+  if (total == 0) throw InputError(dir, "", "no frames: the traj_<k>/ folders hold no images/<t>.png");
   DatasetWriter writer(out_path, "imported_from: " + dir + "\n");
   ImportSummary summary;
   for (const auto& [name, path] : envs) {

@@ -94,5 +94,20 @@ TEST(One4AllImport, BadInputsNameTheFile) {
   EXPECT_FALSE(fs::exists(root / "o.h5"));
 }
 
+// traj_<k>/ folders without images had been imported into a dataset with no environments, which
+// DatasetReader then refused (tests/fuzz/one4all_import_fuzz).
+TEST(One4AllImport, TrajectoriesWithoutImagesAreAnInputErrorNotAnEmptyDataset) {
+  const fs::path root = test::TempDir();
+  fs::create_directories(root / "env" / "traj_0" / "images");
+  fs::create_directories(root / "env" / "traj_1" / "meta");
+  try {
+    ImportOne4AllDirectory((root / "env").string(), (root / "o.h5").string(), nullptr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no frames"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "o.h5"));
+}
+
 }  // namespace
 }  // namespace o4a
