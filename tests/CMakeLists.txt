@@ -37,6 +37,22 @@ o4a_add_test(o4a_torch_smoke_test
 # The tree is laid out as .clang-format says.
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${O4A_SOURCE_DIR})
 
+# Fuzzing: each reader's libFuzzer target, built by clang 14 in BUILD-fuzz/ and run for 20 s
+# (O4A_FUZZ_SECONDS); tests/fuzz/run_fuzz.sh. The long run is `./run bench fuzz`.
+option(O4A_TEST_FUZZ "Build the fuzz targets with clang and run each briefly as a test" ON)
+if(O4A_TEST_FUZZ AND NOT O4A_SANITIZE)
+  set(_fuzz_script ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh)
+  set(_fuzz_build ${CMAKE_BINARY_DIR}-fuzz)
+  add_test(NAME fuzz_build COMMAND bash ${_fuzz_script} build ${O4A_SOURCE_DIR} ${_fuzz_build})
+  set_tests_properties(fuzz_build PROPERTIES FIXTURES_SETUP fuzz_targets TIMEOUT 1200)
+  execute_process(COMMAND bash ${_fuzz_script} targets OUTPUT_VARIABLE _fuzz_targets OUTPUT_STRIP_TRAILING_WHITESPACE)
+  separate_arguments(_fuzz_targets)
+  foreach(target IN LISTS _fuzz_targets)
+    add_test(NAME ${target} COMMAND bash ${_fuzz_script} run ${_fuzz_build} ${target})
+    set_tests_properties(${target} PROPERTIES FIXTURES_REQUIRED fuzz_targets TIMEOUT 300)
+  endforeach()
+endif()
+
 # End-to-end: the CLI on tiny inputs, and h5py reading what we write.
 add_test(NAME cli_end_to_end
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/apps/cli_test.sh $<TARGET_FILE:o4a> ${CMAKE_BINARY_DIR}/test_tmp/cli)

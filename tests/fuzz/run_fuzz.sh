@@ -1,0 +1,71 @@
+#!/usr/bin/env bash
+# Builds the fuzz targets (clang 14, -DO4A_FUZZ=ON, a build folder of their own) and runs them.
+#   run_fuzz.sh build SOURCE_DIR FUZZ_BUILD_DIR           configure + build, write the seed corpora
+#   run_fuzz.sh run FUZZ_BUILD_DIR TARGET                  fuzz one target
+#   run_fuzz.sh all SOURCE_DIR FUZZ_BUILD_DIR              build, then fuzz every target, one line each
+# How long: O4A_FUZZ_SECONDS per target (default 20), or O4A_FUZZ_RUNS executions (the long run of
+# `./run bench fuzz`: 1000000). The corpus of each target grows in FUZZ_BUILD_DIR/corpus/TARGET across
+# runs; an input that crashes, leaks, overruns the memory limit or hangs is saved under
+# FUZZ_BUILD_DIR/findings/ and the run fails. Reproduce one with: FUZZ_BUILD_DIR/tests/fuzz/TARGET FILE (LSAN_OPTIONS as below)
+set -euo pipefail
+HERE=$(cd "$(dirname "$0")" && pwd)
+
+TARGETS=(map_yaml_fuzz dataset_fuzz embeddings_fuzz graph_h5_fuzz graphml_fuzz point_table_fuzz config_fuzz
+         bundle_fuzz one4all_import_fuzz)
+
+build() {
+  local source=$1 build=$2 launcher=()
+  command -v clang++-14 >/dev/null || { echo "clang++-14 is not installed (./run installs it)" >&2; exit 1; }
+  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+  if [ ! -f "$build/build.ninja" ]; then
+    CC=clang-14 CXX=clang++-14 cmake -S "$source" -B "$build" -G Ninja -DO4A_FUZZ=ON \
+      -DCMAKE_BUILD_TYPE=RelWithDebInfo "${launcher[@]}" >/dev/null
+  fi
+  cmake --build "$build" -j "${O4A_FUZZ_JOBS:-2}"
+  rm -rf "$build/seeds"
+  "$build/tests/fuzz/o4a_fuzz_seeds" "$build/seeds"
+}
+
+# Prints "TARGET executions exec/s crashes" and fails when libFuzzer found something.
+run() {
+  local build=$1 target=$2
+  local corpus=$build/corpus/$target findings=$build/findings log=$build/logs/$target.log
+  mkdir -p "$corpus" "$findings" "$build/logs"
+  local limit=(-max_total_time="${O4A_FUZZ_SECONDS:-20}")
+  [ -n "${O4A_FUZZ_RUNS:-}" ] && limit=(-runs="$O4A_FUZZ_RUNS")
+  local status=0
+  # -timeout: one input running 10 s is a hang. Leak detection stays on, but for HDF5's own leaks on
+  # corrupt files (lsan_suppressions.txt).
+  UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$HERE/lsan_suppressions.txt \
+    "$build/tests/fuzz/$target" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 \
+    -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" "$build/seeds/$target" >"$log" 2>&1 ||
+    status=$?
+  local runs rate
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
+  rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
+  if [ "$status" -ne 0 ]; then
+    echo "$target ${runs:-?} ${rate:-?} 1"
+    grep -E "ERROR|SUMMARY|what\(\)" "$log" | head -5 >&2
+    echo "$target: a finding, saved in $findings/ (log: $log)" >&2
+    return 1
+  fi
+  echo "$target $runs $rate 0"
+}
+
+cmd=${1:-}
+case "$cmd" in
+  build) build "$2" "$3" ;;
+  run) run "$2" "$3" ;;
+  all)
+    build "$2" "$3" >/dev/null
+    echo "target executions exec/s crashes"
+    failed=0
+    for t in "${TARGETS[@]}"; do run "$3" "$t" || failed=1; done
+    exit $failed
+    ;;
+  targets) echo "${TARGETS[@]}" ;;
+  *)
+    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2
+    exit 2
+    ;;
+esac
