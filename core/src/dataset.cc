@@ -124,6 +124,24 @@ void DatasetWriter::Finish() {
 
 // ---------------------------------------------------------------------------------------
 
+namespace {
+
+// A view's width or height: an int of the in-memory Image, and no camera has 2^16 pixels a side.
+int ImageSide(const H5File& f, const std::string& group, const std::string& name) {
+  const std::int64_t v = f.ReadIntAttribute(group, name);
+  if (v < 1 || v > 65535) throw InputError(f.path(), group + "@" + name, "must lie in [1, 65535]");
+  return static_cast<int>(v);
+}
+
+// A camera or motion parameter: finite and > 0 (NaN would pass silently into an audit's simulator).
+double Positive(const H5File& f, const std::string& group, const std::string& name) {
+  const double v = f.ReadDoubleAttribute(group, name);
+  if (!(v > 0) || !std::isfinite(v)) throw InputError(f.path(), group + "@" + name, "must be finite and > 0");
+  return v;
+}
+
+}  // namespace
+
 DatasetReader DatasetReader::Open(const std::string& path) {
   DatasetReader r(H5File::OpenRead(path));
   H5File& f = r.file_;
@@ -158,12 +176,12 @@ DatasetReader DatasetReader::Open(const std::string& path) {
     info.name = name;
     info.map_spec = f.ReadStringAttribute(g, "map");
     info.map_yaml = f.HasAttribute(g, "map_yaml") ? f.ReadStringAttribute(g, "map_yaml") : "";
-    info.image_width = static_cast<int>(f.ReadIntAttribute(g, "image_width"));
-    info.image_height = static_cast<int>(f.ReadIntAttribute(g, "image_height"));
-    info.hfov_deg = f.ReadDoubleAttribute(g, "hfov_deg");
-    info.forward_step_m = f.ReadDoubleAttribute(g, "forward_step_m");
-    info.rotate_step_deg = f.ReadDoubleAttribute(g, "rotate_step_deg");
-    info.agent_radius_m = f.ReadDoubleAttribute(g, "agent_radius_m");
+    info.image_width = ImageSide(f, g, "image_width");
+    info.image_height = ImageSide(f, g, "image_height");
+    info.hfov_deg = Positive(f, g, "hfov_deg");
+    info.forward_step_m = Positive(f, g, "forward_step_m");
+    info.rotate_step_deg = Positive(f, g, "rotate_step_deg");
+    info.agent_radius_m = Positive(f, g, "agent_radius_m");
     info.seed = f.ReadIntAttribute(g, "seed");
     const auto front = f.Shape(g + "/front");
     const auto back = f.Shape(g + "/back");
@@ -186,7 +204,7 @@ DatasetReader DatasetReader::Open(const std::string& path) {
     // Trajectories must tile [0, n) in order.
     std::int64_t expect = 0;
     for (const auto& span : r.Trajectories(static_cast<int>(r.envs_.size()) - 1)) {
-      if (span.begin != expect || span.length <= 0)
+      if (span.begin != expect || span.length <= 0 || span.length > n - expect)
         throw InputError(path, g + "/traj_start", "trajectories must tile the frames in order");
       expect += span.length;
     }

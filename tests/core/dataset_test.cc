@@ -2,9 +2,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 
 #include "o4a/core/errors.h"
 #include "test_util.h"
@@ -140,6 +142,48 @@ TEST(Dataset, WrongVersionAndShapesAreRejected) {
       EXPECT_EQ(e.field(), "/envs/e/action");
     }
   }
+}
+
+// Trajectory lengths whose sum overflows int64, an image width beyond int and a NaN field of view
+// are refused (found reviewing DatasetReader::Open while fuzzing it).
+TEST(Dataset, OverflowingLengthsAndOutOfRangeAttributesAreRejected) {
+  const std::string dir = test::TempDir();
+  auto write = [&](const std::string& name, std::vector<std::int64_t> starts,
+                   std::vector<std::int64_t> lengths, std::int64_t width, double hfov) {
+    H5File f = H5File::Create(dir + "/" + name);
+    f.WriteAttribute("/", "format", std::string(kDatasetFormat));
+    f.WriteAttribute("/", "format_version", kDatasetFormatVersion);
+    f.CreateGroup("/envs/e");
+    f.WriteAttribute("/envs/e", "image_width", width);
+    f.WriteAttribute("/envs/e", "image_height", std::int64_t{4});
+    f.WriteAttribute("/envs/e", "seed", std::int64_t{0});
+    f.WriteAttribute("/envs/e", "hfov_deg", hfov);
+    for (auto k : {"forward_step_m", "rotate_step_deg", "agent_radius_m"})
+      f.WriteAttribute("/envs/e", k, 0.5);
+    f.WriteAttribute("/envs/e", "map", std::string("m"));
+    std::vector<std::uint8_t> img(2 * 4 * 4 * 3);
+    f.Write<std::uint8_t>("/envs/e/front", {2, 4, 4, 3}, img);
+    f.Write<std::uint8_t>("/envs/e/back", {2, 4, 4, 3}, img);
+    f.Write<std::int8_t>("/envs/e/action", {2}, std::vector<std::int8_t>{1, -1});
+    f.Write<double>("/envs/e/gt/pose", {2, 3}, std::vector<double>(6, 0.0));
+    f.Write<std::int64_t>("/envs/e/traj_start", {static_cast<std::int64_t>(starts.size())}, starts);
+    f.Write<std::int64_t>("/envs/e/traj_length", {static_cast<std::int64_t>(lengths.size())}, lengths);
+    f.Close();
+    return dir + "/" + name;
+  };
+  auto field = [](const std::string& path) {
+    try {
+      DatasetReader::Open(path);
+    } catch (const InputError& e) {
+      return e.field();
+    }
+    return std::string("no error");
+  };
+  const std::int64_t big = std::numeric_limits<std::int64_t>::max();  // 1 + big overflows
+  EXPECT_EQ(field(write("ok.h5", {0}, {2}, 4, 90.0)), "no error");
+  EXPECT_EQ(field(write("overflow.h5", {0, 1}, {1, big}, 4, 90.0)), "/envs/e/traj_start");
+  EXPECT_EQ(field(write("wide.h5", {0}, {2}, (std::int64_t{1} << 32) + 4, 90.0)), "/envs/e@image_width");
+  EXPECT_EQ(field(write("nan.h5", {0}, {2}, 4, std::nan(""))), "/envs/e@hfov_deg");
 }
 
 // Fletcher-32 on every chunked dataset: one flipped byte in image, action or pose data is an
