@@ -75,10 +75,25 @@ Config& Config::operator=(const Config& other) {
 
 namespace {
 
+// Keys are names: a sequence or mapping as a key (`? [a, b]`) would escape as YAML's bad conversion
+// wherever keys are read as strings.
+void CheckKeysAreScalars(const YAML::Node& node, const std::string& source) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar())
+        throw InputError(source, "", "a key must be a name, not '" + YAML::Dump(kv.first) + "'");
+      CheckKeysAreScalars(kv.second, source);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) CheckKeysAreScalars(item, source);
+  }
+}
+
 // An empty document is an empty config; anything but a mapping is an error naming `source`.
 YAML::Node AsMapping(YAML::Node root, const std::string& source) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError(source, "", "a config must be a YAML mapping");
+  CheckKeysAreScalars(root, source);
   return root;
 }
 

@@ -174,5 +174,16 @@ TEST(Config, AFolderIsAnInputErrorAsFileOrAsBase) {
   }
 }
 
+// A sequence or a mapping as a key let YAML's bad conversion escape from Load (found reviewing
+// config.cc for tests/fuzz/config_fuzz, which then reproduced it).
+TEST(Config, AKeyThatIsNotANameIsAnInputError) {
+  const std::string dir = test::TempDir();
+  std::ofstream(dir + "/top.yaml") << "? [a, b]\n: 1\n";
+  std::ofstream(dir + "/nested.yaml") << "sim:\n  ? {x: 1}\n  : 2\n";
+  EXPECT_THROW(Config::Load(dir + "/top.yaml"), InputError);
+  EXPECT_THROW(Config::Load(dir + "/nested.yaml"), InputError);
+  EXPECT_THROW(Config::FromString("sim: {[1]: 2}\n", "bundle.yaml"), InputError);
+}
+
 }  // namespace
 }  // namespace o4a
