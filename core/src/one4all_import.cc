@@ -1,6 +1,7 @@
 #include "o4a/core/one4all_import.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -24,8 +25,14 @@ std::vector<fs::path> NumberedEntries(const fs::path& dir, const std::regex& pat
   for (const auto& e : fs::directory_iterator(dir, ec)) {
     std::smatch m;
     const std::string name = e.path().filename().string();
-    if ((dirs ? e.is_directory() : e.is_regular_file()) && std::regex_match(name, m, pattern))
-      found.push_back({std::stol(m[1].str()), e.path()});
+    if ((dirs ? e.is_directory() : e.is_regular_file()) && std::regex_match(name, m, pattern)) {
+      const std::string digits = m[1].str();
+      long number = 0;
+      const auto [end, error] = std::from_chars(digits.data(), digits.data() + digits.size(), number);
+      if (error != std::errc() || end != digits.data() + digits.size())
+        throw InputError(e.path().string(), "", "the number in the name is too large");
+      found.push_back({number, e.path()});
+    }
   }
   std::sort(found.begin(), found.end());
   std::vector<fs::path> out;

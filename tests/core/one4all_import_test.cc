@@ -109,5 +109,19 @@ TEST(One4AllImport, TrajectoriesWithoutImagesAreAnInputErrorNotAnEmptyDataset) {
   EXPECT_FALSE(fs::exists(root / "o.h5"));
 }
 
+// A folder or image number beyond long let std::out_of_range escape from std::stol (found reviewing
+// one4all_import.cc for tests/fuzz/one4all_import_fuzz, which then reproduced it).
+TEST(One4AllImport, ANumberTooLargeInANameIsAnInputError) {
+  const fs::path root = test::TempDir();
+  WriteTrajectory(root / "env", 0, 2, 16);
+  fs::create_directories(root / "env" / "traj_99999999999999999999" / "images");
+  EXPECT_THROW(ImportOne4AllDirectory((root / "env").string(), (root / "o.h5").string(), nullptr),
+               InputError);
+  fs::remove_all(root / "env" / "traj_99999999999999999999");
+  std::ofstream(root / "env" / "traj_0" / "images" / "123456789012345678901234.png") << "x";
+  EXPECT_THROW(ImportOne4AllDirectory((root / "env").string(), (root / "o.h5").string(), nullptr),
+               InputError);
+}
+
 }  // namespace
 }  // namespace o4a
