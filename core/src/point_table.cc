@@ -36,7 +36,8 @@ PointTable ReadCsv(const std::string& path) {
       char* end = nullptr;
       const double v = std::strtod(field.c_str(), &end);
       while (end && (*end == ' ' || *end == '\t')) ++end;
-      if (end == field.c_str() || (end && *end != '\0'))
+      // The whole field, up to its size: a NUL byte inside would otherwise end it unseen.
+      if (end == field.c_str() || end != field.c_str() + field.size())
         throw InputError(path, "line " + std::to_string(line_no),
                          "not a number: '" + field + "' (CSV of numbers, no header)");
       t.values.push_back(v);

@@ -66,6 +66,9 @@ TEST(PointTable, BadInputNamesTheFileAndTheProblem) {
   EXPECT_NE(message(dir + "/header.csv").find("not a number"), std::string::npos);
   EXPECT_NE(message(dir + "/empty.csv").find("no points"), std::string::npos);
   EXPECT_NE(message(dir + "/bad.npy").find("bad magic"), std::string::npos);
+  // A NUL byte ended the field for strtod: "1\0junk" had read as 1 (found reviewing the CSV reader).
+  WriteText(dir + "/nul.csv", std::string("1,2\n3,1\0junk\n", 14));
+  EXPECT_NE(message(dir + "/nul.csv").find("not a number"), std::string::npos);
   EXPECT_NE(message(dir + "/missing.csv").find("missing.csv"), std::string::npos);
   EXPECT_NE(message(dir + "/points.xyz").find("unknown point format"), std::string::npos);
 }
