@@ -25,11 +25,12 @@ std::vector<std::string> SplitKey(const std::string& key) {
 }
 
 // Returns an invalid node when any part of the path is missing. yaml-cpp's operator[]
-// on a non-const node inserts, so lookups walk with clones of const nodes.
+// on a non-const node inserts, so lookups walk through const references, rebinding a handle
+// (copying a Node shares the tree; cloning it per lookup had made every key cost the whole tree).
 // A map key may itself hold dots (tuned.yaml: `o4a: {nav.stop_threshold: …}`): when a part is
 // missing, the rest of the path is tried as one literal key.
 YAML::Node Find(const YAML::Node& root, const std::string& key) {
-  YAML::Node node = YAML::Clone(root);
+  YAML::Node node = root;
   const auto parts = SplitKey(key);
   for (size_t i = 0; i < parts.size(); ++i) {
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
@@ -109,7 +110,7 @@ YAML::Node LoadMapping(const std::string& path) {
 // Applies `write(key, value)` to every leaf key of `source` under `section`.
 template <typename Write>
 void ForEachLeaf(const YAML::Node& source, const std::string& section, const Write& write) {
-  const YAML::Node from = Find(source, section);
+  const YAML::Node from = YAML::Clone(Find(source, section));  // `write` may change `source`
   if (!from.IsDefined() || !from.IsMap()) return;
   for (const auto& kv : from) {
     const std::string key = section + "." + kv.first.as<std::string>();
