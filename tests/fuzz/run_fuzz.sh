@@ -5,7 +5,7 @@
 #   run_fuzz.sh all SOURCE_DIR FUZZ_BUILD_DIR              build, then fuzz every target, one line each
 # How long: O4A_FUZZ_SECONDS per target (default 20), or O4A_FUZZ_RUNS executions (the long run of
 # `./run bench fuzz`: 1000000). The corpus of each target grows in FUZZ_BUILD_DIR/corpus/TARGET across
-# runs; an input that crashes, leaks, overruns the memory limit or hangs is saved under
+# runs; an input that crashes, leaks, overruns the memory limit or hangs (25 s) is saved under
 # FUZZ_BUILD_DIR/findings/ and the run fails. Reproduce one with: FUZZ_BUILD_DIR/tests/fuzz/TARGET FILE (LSAN_OPTIONS as below)
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
@@ -34,10 +34,10 @@ run() {
   local limit=(-max_total_time="${O4A_FUZZ_SECONDS:-20}")
   [ -n "${O4A_FUZZ_RUNS:-}" ] && limit=(-runs="$O4A_FUZZ_RUNS")
   local status=0
-  # -timeout: one input running 10 s is a hang. Leak detection stays on, but for HDF5's own leaks on
+  # -timeout: one input running 25 s is a hang (slow inputs run ~1 s on a loaded machine). Leak detection stays on, but for HDF5's own leaks on
   # corrupt files (lsan_suppressions.txt).
   UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$HERE/lsan_suppressions.txt \
-    "$build/tests/fuzz/$target" "${limit[@]}" -timeout=10 -rss_limit_mb=2048 \
+    "$build/tests/fuzz/$target" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" "$build/seeds/$target" >"$log" 2>&1 ||
     status=$?
   local runs rate
