@@ -34,8 +34,8 @@ run() {
   local limit=(-max_total_time="${O4A_FUZZ_SECONDS:-20}")
   [ -n "${O4A_FUZZ_RUNS:-}" ] && limit=(-runs="$O4A_FUZZ_RUNS")
   local status=0
-  # -timeout: one input running 25 s is a hang (slow inputs run ~1 s on a loaded machine). Leak detection stays on, but for HDF5's own leaks on
-  # corrupt files (lsan_suppressions.txt).
+  # -timeout: one input running 25 s is a hang (the slowest take ~1 s on a loaded machine). Leak
+  # detection stays on, but for HDF5's own leaks on corrupt files (lsan_suppressions.txt).
   UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$HERE/lsan_suppressions.txt \
     "$build/tests/fuzz/$target" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" "$build/seeds/$target" >"$log" 2>&1 ||
