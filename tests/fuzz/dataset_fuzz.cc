@@ -51,5 +51,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       }
     }
   });
+  o4a::fuzz::CheckNothingLeftOpen();
   return 0;
 }

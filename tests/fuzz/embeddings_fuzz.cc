@@ -26,5 +26,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       for (std::int64_t i = e.env_offsets[k]; i < e.env_offsets[k + 1]; ++i) sum += e.row(i)[e.dim - 1];
     (void)sum;
   });
+  o4a::fuzz::CheckNothingLeftOpen();
   return 0;
 }

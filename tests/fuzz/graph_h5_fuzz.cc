@@ -20,5 +20,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = o4a::fuzz::FreshDir() + "/graph.h5";
   o4a::fuzz::BuildH5Input(data, size, valid, vocab, path);
   o4a::fuzz::ExpectOnlyO4aErrors([&] { o4a::fuzz::UseGraph(o4a::ReadGraphH5(path)); });
+  o4a::fuzz::CheckNothingLeftOpen();
   return 0;
 }

@@ -4,6 +4,8 @@
 #include <hdf5.h>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -160,6 +162,14 @@ void BuildH5Input(const std::uint8_t* data, std::size_t size, const std::string&
   std::filesystem::copy_file(valid, out, std::filesystem::copy_options::overwrite_existing);
   FuzzedDataProvider in(data + 1, size - 1);
   Edit(out, in, vocab);
+}
+
+void CheckNothingLeftOpen() {
+  const ssize_t open = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL);
+  if (open > 0) {
+    std::fprintf(stderr, "o4a fuzz: %zd HDF5 objects left open after the input\n", open);
+    std::abort();
+  }
 }
 
 }  // namespace o4a::fuzz

@@ -25,4 +25,8 @@ struct H5Vocabulary {
 void BuildH5Input(const std::uint8_t* data, std::size_t size, const std::string& valid,
                   const H5Vocabulary& vocab, const std::string& out);
 
+// Aborts (a finding) when an HDF5 object is still open after an input: HDF5 closes what is left at
+// exit, and on a corrupt file that close can crash long after the input that left it.
+void CheckNothingLeftOpen();
+
 }  // namespace o4a::fuzz

@@ -4,6 +4,7 @@
 #include <cstdint>
 
 #include "fuzz_support.h"
+#include "h5_input.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/one4all_import.h"
 
@@ -24,5 +25,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       reader.ReadImage(env, reader.NumFrames(env) - 1, false);
     }
   }
+  o4a::fuzz::CheckNothingLeftOpen();
   return 0;
 }

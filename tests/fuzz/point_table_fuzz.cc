@@ -30,5 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       spec = dir + "/points.h5:/pts";
   }
   o4a::fuzz::ExpectOnlyO4aErrors([&] { o4a::ReadPointTable(spec); });
+  o4a::fuzz::CheckNothingLeftOpen();
   return 0;
 }
