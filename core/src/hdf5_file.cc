@@ -242,13 +242,15 @@ std::int64_t CheckedElementCount(const std::vector<std::int64_t>& shape, std::si
   const double memory = pages > 0 && page_size > 0 ? static_cast<double>(pages) * page_size : 1e18;
   double bytes = static_cast<double>(element_size);
   std::int64_t total = 1;
-  for (auto s : shape) {
+  for (auto s : shape)
     if (s < 0) throw InputError(path, dataset, "negative dimension in the dataset's shape");
+  if (std::find(shape.begin(), shape.end(), 0) != shape.end()) return 0;  // [huge, huge, 0] holds nothing
+  for (auto s : shape) {
     bytes *= static_cast<double>(s);
-    total *= s;
     if (bytes > memory)
       throw InputError(path, dataset,
                        "its shape declares more bytes than this machine's memory (corrupt header?)");
+    total *= s;  // below the memory, so within int64
   }
   return total;
 }

@@ -70,5 +70,24 @@ TEST(H5File, AShapeFarBeyondTheStoredBytesIsAnInputError) {
   }
 }
 
+// [3.5e9, 3.5e9, 0] holds nothing, but the element count had overflowed int64 on the way (UBSan
+// in graph_h5_fuzz): it reads as empty.
+TEST(H5File, AnEmptyShapeWithHugeDimensionsReadsAsEmpty) {
+  const std::string path = test::TempDir() + "/empty.h5";
+  {
+    H5File f = H5File::Create(path);
+    f.Close();
+  }
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t dims[3] = {3500000000, 3500000000, 0};
+  const hid_t space = H5Screate_simple(3, dims, nullptr);
+  H5Dclose(H5Dcreate2(file, "/empty", H5T_NATIVE_FLOAT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Sclose(space);
+  H5Fclose(file);
+  std::vector<std::int64_t> shape;
+  EXPECT_TRUE(H5File::OpenRead(path).Read<float>("/empty", &shape).empty());
+  EXPECT_EQ(shape, (std::vector<std::int64_t>{3500000000, 3500000000, 0}));
+}
+
 }  // namespace
 }  // namespace o4a
