@@ -166,10 +166,16 @@ void BuildH5Input(const std::uint8_t* data, std::size_t size, const std::string&
 
 void CheckNothingLeftOpen() {
   const ssize_t open = H5Fget_obj_count(H5F_OBJ_ALL, H5F_OBJ_ALL);
-  if (open > 0) {
-    std::fprintf(stderr, "o4a fuzz: %zd HDF5 objects left open after the input\n", open);
-    std::abort();
+  if (open <= 0) return;
+  std::vector<hid_t> ids(static_cast<std::size_t>(open));
+  H5Fget_obj_ids(H5F_OBJ_ALL, H5F_OBJ_ALL, ids.size(), ids.data());
+  for (const hid_t id : ids) {
+    char name[256] = "";
+    H5Iget_name(id, name, sizeof name);
+    std::fprintf(stderr, "o4a fuzz: HDF5 object left open after the input: type %d, '%s'\n",
+                 static_cast<int>(H5Iget_type(id)), name);
   }
+  std::abort();
 }
 
 }  // namespace o4a::fuzz
