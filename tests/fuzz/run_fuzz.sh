@@ -36,7 +36,10 @@ run() {
   local status=0
   # -timeout: one input running 25 s is a hang (the slowest take ~1 s on a loaded machine). Leak
   # detection stays on, but for HDF5's own leaks on corrupt files (lsan_suppressions.txt).
+  # allocator_may_return_null: HDF5 asks malloc for sizes read from a corrupt header (953 GB seen) and
+  # handles the NULL it gets outside ASan; o4a's own allocations above 2 GB still count as findings.
   UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$HERE/lsan_suppressions.txt \
+    ASAN_OPTIONS=allocator_may_return_null=1 \
     "$build/tests/fuzz/$target" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" "$build/seeds/$target" >"$log" 2>&1 ||
     status=$?
