@@ -18,7 +18,7 @@ o4a::fuzz::H5Vocabulary Vocabulary() {
                           "rotate_step_deg", "agent_radius_m", "seed"})
       v.attributes.push_back({env, a});
   }
-  v.copies = {{"/envs/a", "/envs/c"}, {"/envs/b/front", "/envs/a/back"}, {"/envs/a/traj_start", "/envs/b/x"}};
+  v.groups = {"/envs/c", "/envs/a/front", "/envs/b/gt/pose", "/envs/a/gt"};
   return v;
 }
 

@@ -10,7 +10,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const o4a::fuzz::H5Vocabulary vocab{
       {"/embeddings", "/env_offsets"},
       {{"/", "format"}, {"/", "format_version"}, {"/", "config"}, {"/", "environments"}},
-      {{"/embeddings", "/env_offsets"}}};
+      {"/embeddings", "/grp"}};
   static const std::string valid = [] {
     const std::string path = o4a::fuzz::TemplateDir() + "/valid.h5";
     o4a::fuzz::WriteValidEmbeddings(path);

@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   static const o4a::fuzz::H5Vocabulary vocab{
       {"/edges", "/weight", "/action", "/chain"},
       {{"/", "format"}, {"/", "format_version"}, {"/", "config"}, {"/", "num_nodes"}},
-      {{"/weight", "/chain"}, {"/edges", "/weight"}}};
+      {"/weight", "/edges"}};
   static const std::string valid = [] {
     const std::string path = o4a::fuzz::TemplateDir() + "/valid.h5";
     o4a::fuzz::WriteValidGraphH5(path);

@@ -9,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string>
 
 #include "fuzz_support.h"
 
@@ -141,9 +142,14 @@ void Edit(const std::string& path, FuzzedDataProvider& in, const H5Vocabulary& v
         }
         break;
       default:
-        if (!vocab.copies.empty()) {
-          const auto& [from, to] = Pick(in, vocab.copies);
-          H5Ocopy(file, from.c_str(), file, to.c_str(), H5P_DEFAULT, H5P_DEFAULT);
+        if (!vocab.groups.empty()) {
+          // Empty groups where the reader expects data. (H5Ocopy within the file is not used:
+          // after it HDF5 1.10.8's H5Fclose can fail and leave the file open, to crash at exit.)
+          const hid_t lcpl = H5Pcreate(H5P_LINK_CREATE);
+          H5Pset_create_intermediate_group(lcpl, 1);
+          const hid_t g = H5Gcreate2(file, Pick(in, vocab.groups).c_str(), lcpl, H5P_DEFAULT, H5P_DEFAULT);
+          if (g >= 0) H5Gclose(g);
+          H5Pclose(lcpl);
         }
     }
   }
@@ -169,12 +175,10 @@ void CheckNothingLeftOpen() {
   if (open <= 0) return;
   std::vector<hid_t> ids(static_cast<std::size_t>(open));
   H5Fget_obj_ids(H5F_OBJ_ALL, H5F_OBJ_ALL, ids.size(), ids.data());
-  for (const hid_t id : ids) {
-    char name[256] = "";
-    H5Iget_name(id, name, sizeof name);
-    std::fprintf(stderr, "o4a fuzz: HDF5 object left open after the input: type %d, '%s'\n",
-                 static_cast<int>(H5Iget_type(id)), name);
-  }
+  // Types only: H5Iget_name and H5Fget_name crash on a file HDF5 failed to close.
+  for (const hid_t id : ids)
+    std::fprintf(stderr, "o4a fuzz: HDF5 object left open after the input (H5I type %d)\n",
+                 static_cast<int>(H5Iget_type(id)));
   std::abort();
 }
 

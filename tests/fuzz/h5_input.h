@@ -5,7 +5,7 @@
 //   even: the remaining bytes are the file (corrupt headers, truncation, foreign files);
 //   odd:  the remaining bytes are a list of edits, made with the HDF5 API, to a well-formed file
 //         of the reader's format: objects replaced with other types, shapes and values (extreme
-//         integers, NaN, empty and oversized shapes), deleted, attributes rewritten, groups copied.
+//         integers, NaN, empty and oversized shapes), deleted, attributes rewritten, empty groups made.
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -18,7 +18,7 @@ namespace o4a::fuzz {
 struct H5Vocabulary {
   std::vector<std::string> datasets;
   std::vector<std::pair<std::string, std::string>> attributes;  // object, attribute name
-  std::vector<std::pair<std::string, std::string>> copies;      // group to copy, its new name
+  std::vector<std::string> groups;                              // to create (empty)
 };
 
 // Writes the file to read at `out`; `valid` is a well-formed file of the format.

@@ -7,7 +7,7 @@
 #include "valid_files.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  static const o4a::fuzz::H5Vocabulary vocab{{"/pts", "/grp/pts"}, {}, {{"/pts", "/grp/pts"}}};
+  static const o4a::fuzz::H5Vocabulary vocab{{"/pts", "/grp/pts"}, {}, {"/pts", "/grp"}};
   static const std::string valid = [] {
     const std::string path = o4a::fuzz::TemplateDir() + "/valid.h5";
     o4a::fuzz::WriteValidPointsH5(path);
