@@ -3,10 +3,11 @@
 #   run_fuzz.sh build SOURCE_DIR FUZZ_BUILD_DIR           configure + build, write the seed corpora
 #   run_fuzz.sh run FUZZ_BUILD_DIR TARGET                  fuzz one target
 #   run_fuzz.sh all SOURCE_DIR FUZZ_BUILD_DIR              build, then fuzz every target, one line each
-# How long: O4A_FUZZ_SECONDS per target (default 20), or O4A_FUZZ_RUNS executions (the long run of
-# `./run bench fuzz`: 1000000). The corpus of each target grows in FUZZ_BUILD_DIR/corpus/TARGET across
-# runs; an input that crashes, leaks, overruns the memory limit or hangs (25 s) is saved under
-# FUZZ_BUILD_DIR/findings/ and the run fails. Reproduce one with: FUZZ_BUILD_DIR/tests/fuzz/TARGET FILE (LSAN_OPTIONS as below)
+# How long: 20 s per target from the seeds alone with a fixed seed (./run test), or O4A_FUZZ_SECONDS per
+# target, or O4A_FUZZ_RUNS executions (the long run of `./run bench fuzz`: 1000000); these two grow each
+# target's corpus in FUZZ_BUILD_DIR/corpus/TARGET across runs. An input that crashes, leaks, overruns
+# the memory limit or hangs (25 s) is saved under FUZZ_BUILD_DIR/findings/ and the run fails.
+# Reproduce one with FUZZ_BUILD_DIR/tests/fuzz/TARGET FILE (and the *SAN_OPTIONS of run() below).
 set -euo pipefail
 HERE=$(cd "$(dirname "$0")" && pwd)
 
@@ -30,9 +31,17 @@ build() {
 run() {
   local build=$1 target=$2
   local corpus=$build/corpus/$target findings=$build/findings log=$build/logs/$target.log
-  mkdir -p "$corpus" "$findings" "$build/logs"
   local limit=(-max_total_time="${O4A_FUZZ_SECONDS:-20}")
-  [ -n "${O4A_FUZZ_RUNS:-}" ] && limit=(-runs="$O4A_FUZZ_RUNS")
+  if [ -n "${O4A_FUZZ_RUNS:-}" ]; then
+    limit=(-runs="$O4A_FUZZ_RUNS")
+  elif [ -z "${O4A_FUZZ_SECONDS:-}" ]; then
+    # The short run of ./run test: from the seeds alone, with a fixed seed, so that it tests the
+    # readers rather than replaying what long runs found (some inputs near HDF5's own bugs).
+    corpus=$build/corpus-short/$target
+    rm -rf "$corpus"
+    limit+=(-seed=1)
+  fi
+  mkdir -p "$corpus" "$findings" "$build/logs"
   local status=0
   # -timeout: one input running 25 s is a hang (the slowest take ~1 s on a loaded machine). Leak
   # detection stays on, but for HDF5's own leaks on corrupt files (lsan_suppressions.txt).
@@ -68,7 +77,7 @@ case "$cmd" in
     ;;
   targets) echo "${TARGETS[@]}" ;;
   *)
-    sed -n '2,11p' "$0" | sed 's/^# \{0,1\}//' >&2
+    sed -n '2,10p' "$0" | sed 's/^# \{0,1\}//' >&2
     exit 2
     ;;
 esac
