@@ -161,7 +161,13 @@ void Edit(const std::string& path, FuzzedDataProvider& in, const H5Vocabulary& v
 void BuildH5Input(const std::uint8_t* data, std::size_t size, const std::string& valid,
                   const H5Vocabulary& vocab, const std::string& out) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);  // edits that HDF5 refuses are simply not made
-  if (size == 0 || data[0] % 2 == 0) {
+  // O4A_FUZZ_HDF5_RAW=0 (the short runs of ./run test): edits only, since bytes given as the file
+  // soon reach HDF5's own crashes on corrupt global heaps (BENCHMARKS.md, "Fuzzing").
+  static const bool raw = [] {
+    const char* v = std::getenv("O4A_FUZZ_HDF5_RAW");
+    return !(v && std::string(v) == "0");
+  }();
+  if (size == 0 || (raw && data[0] % 2 == 0)) {
     WriteBytes(out, size ? data + 1 : data, size ? size - 1 : 0);
     return;
   }

@@ -2,7 +2,8 @@
 // The HDF5 file a fuzz target hands its reader. Byte-level mutations of an HDF5 file mostly test
 // HDF5's own parser, and o4a's datasets carry Fletcher-32 checksums, so mutated data never reaches
 // o4a's checks. So the first input byte picks one of two modes:
-//   even: the remaining bytes are the file (corrupt headers, truncation, foreign files);
+//   even: the remaining bytes are the file (corrupt headers, truncation, foreign files), unless
+//         O4A_FUZZ_HDF5_RAW=0;
 //   odd:  the remaining bytes are a list of edits, made with the HDF5 API, to a well-formed file
 //         of the reader's format: objects replaced with other types, shapes and values (extreme
 //         integers, NaN, empty and oversized shapes), deleted, attributes rewritten, empty groups made.

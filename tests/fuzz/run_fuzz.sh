@@ -35,11 +35,13 @@ run() {
   if [ -n "${O4A_FUZZ_RUNS:-}" ]; then
     limit=(-runs="$O4A_FUZZ_RUNS")
   elif [ -z "${O4A_FUZZ_SECONDS:-}" ]; then
-    # The short run of ./run test: from the seeds alone, with a fixed seed, so that it tests the
-    # readers rather than replaying what long runs found (some inputs near HDF5's own bugs).
+    # The short run of ./run test: from the seeds alone, with a fixed seed, and HDF5 files made by
+    # edits only, so that it tests o4a's readers rather than HDF5's parser, whose own crashes on
+    # corrupt files (BENCHMARKS.md, "Fuzzing") byte-level mutation reaches within seconds.
     corpus=$build/corpus-short/$target
     rm -rf "$corpus"
     limit+=(-seed=1)
+    export O4A_FUZZ_HDF5_RAW=0
   fi
   mkdir -p "$corpus" "$findings" "$build/logs"
   local status=0
