@@ -43,17 +43,23 @@ run() {
     limit+=(-seed=1)
     export O4A_FUZZ_HDF5_RAW=0
   fi
-  mkdir -p "$corpus" "$findings" "$build/logs"
+  # The targets' scratch files, in a folder of this run (in memory where /dev/shm is): a crash skips
+  # their own clean-up.
+  local scratch=$build/tmp/$target
+  [ -d /dev/shm ] && [ -w /dev/shm ] && scratch=/dev/shm/o4a_fuzz_${target}_$$
+  rm -rf "$scratch"
+  mkdir -p "$corpus" "$findings" "$build/logs" "$scratch"
   local status=0
   # -timeout: one input running 25 s is a hang (the slowest take ~1 s on a loaded machine). Leak
   # detection stays on, but for HDF5's own leaks on corrupt files (lsan_suppressions.txt).
   # allocator_may_return_null: HDF5 asks malloc for sizes read from a corrupt header (953 GB seen) and
   # handles the NULL it gets outside ASan; o4a's own allocations above 2 GB still count as findings.
   UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$HERE/lsan_suppressions.txt \
-    ASAN_OPTIONS=allocator_may_return_null=1 \
+    ASAN_OPTIONS=allocator_may_return_null=1 TMPDIR=$scratch \
     "$build/tests/fuzz/$target" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" "$build/seeds/$target" >"$log" 2>&1 ||
     status=$?
+  rm -rf "$scratch"
   local runs rate
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
   rate=$(sed -n 's/^stat::average_exec_per_sec: *//p' "$log" | tail -1)
