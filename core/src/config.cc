@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "o4a/core/errors.h"
+#include "o4a/core/text_file.h"
 
 namespace o4a {
 
@@ -24,11 +25,12 @@ std::vector<std::string> SplitKey(const std::string& key) {
 }
 
 // Returns an invalid node when any part of the path is missing. yaml-cpp's operator[]
-// on a non-const node inserts, so lookups walk with clones of const nodes.
+// on a non-const node inserts, so lookups walk through const references, rebinding a handle
+// (copying a Node shares the tree; cloning it per lookup had made every key cost the whole tree).
 // A map key may itself hold dots (tuned.yaml: `o4a: {nav.stop_threshold: …}`): when a part is
 // missing, the rest of the path is tried as one literal key.
 YAML::Node Find(const YAML::Node& root, const std::string& key) {
-  YAML::Node node = YAML::Clone(root);
+  YAML::Node node = root;
   const auto parts = SplitKey(key);
   for (size_t i = 0; i < parts.size(); ++i) {
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
@@ -74,18 +76,32 @@ Config& Config::operator=(const Config& other) {
 
 namespace {
 
+// Keys are names: a sequence or mapping as a key (`? [a, b]`) would escape as YAML's bad conversion
+// wherever keys are read as strings.
+void CheckKeysAreScalars(const YAML::Node& node, const std::string& source) {
+  if (node.IsMap()) {
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar())
+        throw InputError(source, "", "a key must be a name, not '" + YAML::Dump(kv.first) + "'");
+      CheckKeysAreScalars(kv.second, source);
+    }
+  } else if (node.IsSequence()) {
+    for (const auto& item : node) CheckKeysAreScalars(item, source);
+  }
+}
+
 // An empty document is an empty config; anything but a mapping is an error naming `source`.
 YAML::Node AsMapping(YAML::Node root, const std::string& source) {
   if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
   if (!root.IsMap()) throw InputError(source, "", "a config must be a YAML mapping");
+  CheckKeysAreScalars(root, source);
   return root;
 }
 
 YAML::Node LoadMapping(const std::string& path) {
+  const std::string text = ReadTextFile(path, "config file");
   try {
-    return AsMapping(YAML::LoadFile(path), path);
-  } catch (const YAML::BadFile&) {
-    throw InputError(path, "", "cannot open config file");
+    return AsMapping(YAML::Load(text), path);
   } catch (const YAML::Exception& e) {
     throw InputError(path, "", std::string("malformed YAML: ") + e.what());
   }
@@ -94,7 +110,7 @@ YAML::Node LoadMapping(const std::string& path) {
 // Applies `write(key, value)` to every leaf key of `source` under `section`.
 template <typename Write>
 void ForEachLeaf(const YAML::Node& source, const std::string& section, const Write& write) {
-  const YAML::Node from = Find(source, section);
+  const YAML::Node from = YAML::Clone(Find(source, section));  // `write` may change `source`
   if (!from.IsDefined() || !from.IsMap()) return;
   for (const auto& kv : from) {
     const std::string key = section + "." + kv.first.as<std::string>();

@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <mutex>
@@ -224,6 +225,15 @@ std::vector<std::string> H5File::ListGroup(const std::string& group) const {
 
 namespace {
 
+std::string ApproximateBytes(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3g bytes", bytes);
+  return text;
+}
+
+// Above deflate's largest compression ratio (1032), with room for the filters' own bytes.
+constexpr double kMaxCompression = 1100.0;
+
 // The elements of `shape`, refused before allocation when the product overflows or needs more
 // bytes than the machine has (a corrupted header must not become a std::bad_alloc or a kill).
 std::int64_t CheckedElementCount(const std::vector<std::int64_t>& shape, std::size_t element_size,
@@ -232,13 +242,15 @@ std::int64_t CheckedElementCount(const std::vector<std::int64_t>& shape, std::si
   const double memory = pages > 0 && page_size > 0 ? static_cast<double>(pages) * page_size : 1e18;
   double bytes = static_cast<double>(element_size);
   std::int64_t total = 1;
-  for (auto s : shape) {
+  for (auto s : shape)
     if (s < 0) throw InputError(path, dataset, "negative dimension in the dataset's shape");
+  if (std::find(shape.begin(), shape.end(), 0) != shape.end()) return 0;  // [huge, huge, 0] holds nothing
+  for (auto s : shape) {
     bytes *= static_cast<double>(s);
-    total *= s;
     if (bytes > memory)
       throw InputError(path, dataset,
                        "its shape declares more bytes than this machine's memory (corrupt header?)");
+    total *= s;  // below the memory, so within int64
   }
   return total;
 }
@@ -252,6 +264,18 @@ std::vector<std::int64_t> H5File::Shape(const std::string& dataset) const {
   if (rank < 0 || rank > 32) throw InputError(path_, dataset, "cannot read shape");
   std::vector<hsize_t> dims(static_cast<size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
+  // HDF5 lets a header declare any shape and stores only the chunks written: a few bytes of file may
+  // declare gigabytes of fill values, which readers would allocate. Deflate (o4a's and h5py's
+  // compression) shrinks data at most 1032-fold, so a dataset declaring more than that over what
+  // the file stores was never written whole.
+  Handle type(H5Dget_type(d.get()));
+  double declared = static_cast<double>(H5Tget_size(type.get()));
+  for (auto n : dims) declared *= static_cast<double>(n);
+  const double stored = static_cast<double>(H5Dget_storage_size(d.get()));
+  if (declared > kMaxCompression * stored + (1 << 20))
+    throw InputError(path_, dataset,
+                     "its shape declares " + ApproximateBytes(declared) + " but the file stores " +
+                         ApproximateBytes(stored) + " (corrupt or never completely written)");
   return std::vector<std::int64_t>(dims.begin(), dims.end());
 }
 
@@ -408,6 +432,8 @@ void WriteScalarAttribute(hid_t file, const std::string& path, const std::string
   Check(H5Awrite(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name, "write attribute");
 }
 
+// An attribute holding one value: HDF5 reads every element of an array attribute, which would
+// overrun the single value o4a reads into.
 Handle OpenAttribute(hid_t file, const std::string& path, const std::string& object,
                      const std::string& name) {
   Handle obj = OpenObject(file, path, object);
@@ -415,6 +441,9 @@ Handle OpenAttribute(hid_t file, const std::string& path, const std::string& obj
     throw InputError(path, object + "@" + name, "missing attribute");
   Handle attr(H5Aopen(obj.get(), name.c_str(), H5P_DEFAULT));
   if (!attr.ok()) throw InputError(path, object + "@" + name, "cannot open attribute");
+  Handle space(H5Aget_space(attr.get()));
+  if (H5Sget_simple_extent_npoints(space.get()) != 1)
+    throw InputError(path, object + "@" + name, "expected a single value, not an array");
   return attr;
 }
 

@@ -66,6 +66,9 @@ TEST(PointTable, BadInputNamesTheFileAndTheProblem) {
   EXPECT_NE(message(dir + "/header.csv").find("not a number"), std::string::npos);
   EXPECT_NE(message(dir + "/empty.csv").find("no points"), std::string::npos);
   EXPECT_NE(message(dir + "/bad.npy").find("bad magic"), std::string::npos);
+  // A NUL byte ended the field for strtod: "1\0junk" had read as 1 (found reviewing the CSV reader).
+  WriteText(dir + "/nul.csv", std::string("1,2\n3,1\0junk\n", 14));
+  EXPECT_NE(message(dir + "/nul.csv").find("not a number"), std::string::npos);
   EXPECT_NE(message(dir + "/missing.csv").find("missing.csv"), std::string::npos);
   EXPECT_NE(message(dir + "/points.xyz").find("unknown point format"), std::string::npos);
 }
@@ -147,6 +150,35 @@ TEST(GraphML, RejectsMalformedFilesClearly) {
                                          "<node id=\"a\"/><edge source=\"a\" target=\"a\"><data "
                                          "key=\"w\"> 2.5 </data></edge></graph></graphml>");
   EXPECT_FLOAT_EQ(ReadGraphML(dir + "/padded.graphml").Edges()[0].weight, 2.5f);
+}
+
+// .npy headers whose lengths promise more than the file holds are refused before any allocation
+// (tests/fuzz/point_table_fuzz: a 4 GB header length, a shape of 10^30 rows).
+TEST(PointTable, NpyLengthsBeyondTheFileAreRefusedBeforeAllocating) {
+  const std::string dir = test::TempDir();
+  auto write_npy = [&](const std::string& name, const std::string& header_len, const std::string& header,
+                       const std::string& data) {
+    std::ofstream(dir + "/" + name, std::ios::binary)
+        << std::string("\x93NUMPY\x02\x00", 8) << header_len << header << data;
+  };
+  auto message = [](const std::string& path) {
+    try {
+      ReadPointTable(path);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const std::string header = "{'descr': '<f8', 'fortran_order': False, 'shape': (1000000, 2), }";
+  const std::string len = {static_cast<char>(header.size()), 0, 0, 0};
+  write_npy("long_header.npy", std::string(4, '\xff'), header, "");
+  write_npy("short_data.npy", len, header, std::string(16, '\0'));
+  const std::string huge =
+      "{'descr': '<f8', 'fortran_order': False, 'shape': (1000000000000000000000000000000, 2), }";
+  write_npy("huge_shape.npy", {static_cast<char>(huge.size()), 0, 0, 0}, huge, "");
+  EXPECT_NE(message(dir + "/long_header.npy").find("truncated .npy header"), std::string::npos);
+  EXPECT_NE(message(dir + "/huge_shape.npy").find("too large"), std::string::npos);
+  EXPECT_NE(message(dir + "/short_data.npy").find("needs more data"), std::string::npos);
 }
 
 }  // namespace

@@ -1,0 +1,93 @@
+// H5File on files o4a did not write: attributes and shapes the header declares are checked before
+// o4a reads into memory sized by them (both found by the tests/fuzz HDF5 targets).
+#include "o4a/core/hdf5_file.h"
+
+#include <gtest/gtest.h>
+#include <hdf5.h>
+
+#include "o4a/core/errors.h"
+#include "test_util.h"
+
+namespace o4a {
+namespace {
+
+// An int32 attribute holding three values where o4a expects one number: HDF5 wrote all three
+// into the single int64 o4a read into (a stack overflow).
+TEST(H5File, AnArrayAttributeIsNotReadAsOneValue) {
+  const std::string path = test::TempDir() + "/array_attr.h5";
+  {
+    H5File f = H5File::Create(path);
+    f.WriteAttribute("/", "num", std::int64_t{7});
+    f.Close();
+  }
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t n = 3;
+  const hid_t space = H5Screate_simple(1, &n, nullptr);
+  const std::int32_t values[3] = {1, 2, 3};
+  for (const char* name : {"ints", "texts"}) {
+    const hid_t type = name[0] == 'i' ? H5Tcopy(H5T_NATIVE_INT32) : H5Tcopy(H5T_C_S1);
+    if (name[0] == 't') H5Tset_size(type, 4);
+    const hid_t attr = H5Acreate2(file, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+    H5Awrite(attr, type, name[0] == 'i' ? static_cast<const void*>(values) : "abcdefghijkl");
+    H5Aclose(attr);
+    H5Tclose(type);
+  }
+  H5Sclose(space);
+  H5Fclose(file);
+  const H5File f = H5File::OpenRead(path);
+  EXPECT_EQ(f.ReadIntAttribute("/", "num"), 7);
+  EXPECT_THROW(f.ReadIntAttribute("/", "ints"), InputError);
+  EXPECT_THROW(f.ReadDoubleAttribute("/", "ints"), InputError);
+  EXPECT_THROW(f.ReadStringAttribute("/", "texts"), InputError);
+}
+
+// A chunked dataset declared 10^9 x 4 doubles with no chunk written: a 2 kB file whose reading
+// would have allocated 32 GB.
+TEST(H5File, AShapeFarBeyondTheStoredBytesIsAnInputError) {
+  const std::string path = test::TempDir() + "/declared.h5";
+  {
+    H5File f = H5File::Create(path);
+    f.Write<double>("/small", {2, 2}, std::vector<double>{1, 2, 3, 4});
+    f.Close();
+  }
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t dims[2] = {1000000000, 4}, chunk[2] = {16, 4};
+  const hid_t space = H5Screate_simple(2, dims, nullptr);
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_chunk(dcpl, 2, chunk);
+  H5Dclose(H5Dcreate2(file, "/huge", H5T_NATIVE_DOUBLE, space, H5P_DEFAULT, dcpl, H5P_DEFAULT));
+  H5Pclose(dcpl);
+  H5Sclose(space);
+  H5Fclose(file);
+  const H5File f = H5File::OpenRead(path);
+  EXPECT_EQ(f.Shape("/small"), (std::vector<std::int64_t>{2, 2}));
+  try {
+    f.Read<double>("/huge", nullptr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "/huge");
+    EXPECT_NE(std::string(e.what()).find("never completely written"), std::string::npos) << e.what();
+  }
+}
+
+// [3.5e9, 3.5e9, 0] holds nothing, but the element count had overflowed int64 on the way (UBSan
+// in graph_h5_fuzz): it reads as empty.
+TEST(H5File, AnEmptyShapeWithHugeDimensionsReadsAsEmpty) {
+  const std::string path = test::TempDir() + "/empty.h5";
+  {
+    H5File f = H5File::Create(path);
+    f.Close();
+  }
+  const hid_t file = H5Fopen(path.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  const hsize_t dims[3] = {3500000000, 3500000000, 0};
+  const hid_t space = H5Screate_simple(3, dims, nullptr);
+  H5Dclose(H5Dcreate2(file, "/empty", H5T_NATIVE_FLOAT, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT));
+  H5Sclose(space);
+  H5Fclose(file);
+  std::vector<std::int64_t> shape;
+  EXPECT_TRUE(H5File::OpenRead(path).Read<float>("/empty", &shape).empty());
+  EXPECT_EQ(shape, (std::vector<std::int64_t>{3500000000, 3500000000, 0}));
+}
+
+}  // namespace
+}  // namespace o4a
