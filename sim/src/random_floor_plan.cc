@@ -31,7 +31,7 @@ struct Door {
 
 class Canvas {
  public:
-  Canvas(double w, double h, double res) : res_(res) {
+  Canvas(double w, double h, double res) {
     geometry_.resolution = res;
     geometry_.width = static_cast<int>(std::ceil(w / res)) + 8;
     geometry_.height = static_cast<int>(std::ceil(h / res)) + 8;
@@ -49,7 +49,6 @@ class Canvas {
   OccupancyMap Finish(const std::string& name) { return OccupancyMap(name, geometry_, cells_); }
 
  private:
-  double res_;
   GridGeometry geometry_;
   std::vector<Cell> cells_;
 };
