@@ -18,6 +18,12 @@ sim:
                            # across, +0.5 ± 3.6 deg; turns +1.3 ± 6.3 deg); 0 exact (the paper's simulator)
   allow_sliding: false      # a FORWARD into a wall at an angle moves along it, still a collision (Habitat's
                             # allow_sliding, on in the authors' config); false: it does not move
+  light_intensity: 1.0      # every surface's brightness x this; with light_direction_deg (where the walls are lit
+  light_direction_deg: 0    # from, map frame) another time of day: set them otherwise for navigation than collection
+  camera_exposure_sigma: 0  # per frame and camera: an exposure gain e^(sigma N) (0: exact)
+  camera_white_balance_sigma: 0  # and a gain per colour channel, e^(sigma N) each
+  camera_noise_sigma: 0     # sensor noise, sigma in grey levels
+  camera_blur: 0            # motion blur: the share of each pixel mixed with its row neighbours
   scan_range_noise_m: 0     # the laser's range noise, sigma in m (0: exact)
   scan_dropout_prob: 0      # beams that return nothing (read as range_max), per beam and frame
 collect:

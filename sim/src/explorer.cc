@@ -122,7 +122,7 @@ TrajectoryRecord ExploreTrajectory(const World& world, const NavigableSpace& pla
   const NavigableSpace& start_space = planning.NavigableArea() > 0 ? planning : world.space();
   GeodesicOracle planner(start_space);
   Simulator sim(world);
-  if (world.options().actuation_noise_scale > 0)  // its own draws: the exact world's bytes stay as they were
+  if (world.options().HasNoise())  // its own draws: the exact world's bytes stay as they were
     sim.SeedActuationNoise(rng.Derive(Simulator::kActuationStream).NextU64());
   // The collection's frames so far plus this trajectory's own.
   CoverageGrid coverage = covered ? *covered : CoverageGrid(world.space().geometry, options.coverage_cell_m);

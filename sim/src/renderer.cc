@@ -155,6 +155,8 @@ bool Renderer::Options::IsValid(std::string* why) const {
   };
   if (width < 4 || height < 4 || width > 2048 || height > 2048) return fail("image size must be 4..2048 px");
   if (!(hfov_deg > 10 && hfov_deg < 170)) return fail("hfov_deg must lie in (10, 170)");
+  if (!(light_intensity > 0 && light_intensity <= 4)) return fail("light_intensity must lie in (0, 4]");
+  if (!std::isfinite(light_direction_deg)) return fail("light_direction_deg must be finite");
   if (!(camera_height_m > 0 && camera_height_m < wall_height_m))
     return fail("camera_height_m must be positive and below wall_height_m");
   if (!(max_depth_m > 0)) return fail("max_depth_m must be positive");
@@ -295,7 +297,14 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
         static_cast<std::uint64_t>(RoomAt(hit.before_x, hit.before_y) + 1));
     const Detail detail = DetailFor(key);
     const bool detail_column = detail.kind != 0 && local >= detail.u0 && local < detail.u1;
-    const float wall_shade = static_cast<float>((hit.x_side ? 1.0 : 0.82) / (1.0 + 0.09 * z));
+    // Walls facing the light are brightest: by default the light comes along x (x-facing 1.0,
+    // y-facing 0.82); another direction shades them by how squarely they face it.
+    double facing = hit.x_side ? 1.0 : 0.82;
+    if (options_.light_direction_deg != 0.0) {
+      const double phi = DegToRad(options_.light_direction_deg);
+      facing = 0.82 + 0.18 * std::abs(hit.x_side ? std::cos(phi) : std::sin(phi));
+    }
+    const float wall_shade = static_cast<float>(options_.light_intensity * facing / (1.0 + 0.09 * z));
     const double dir_x = std::cos(angle), dir_y = std::sin(angle);
 
     for (int v = 0; v < H; ++v) {
@@ -358,7 +367,8 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
             alt = (static_cast<long>(std::floor(wx / 2.0)) + static_cast<long>(std::floor(wy / 2.0))) & 1;
             break;
         }
-        Put(px, alt ? st.floor_b : st.floor_a, static_cast<float>(1.0 / (1.0 + 0.12 * depth)));
+        Put(px, alt ? st.floor_b : st.floor_a,
+            static_cast<float>(options_.light_intensity / (1.0 + 0.12 * depth)));
       } else {
         // Ceiling, with light panels on a 1.5 m grid.
         const double depth = f * (wall_h - cam_h) / (-row);
@@ -368,7 +378,8 @@ void Renderer::Render(const Pose2& pose, Image* out) const {
         g.ToCell({wx, wy}, &fx, &fy);
         const Style& st = style_at(fx, fy);
         const bool lamp = Fract(wx / 1.5) < 0.25 && Fract(wy / 1.5) < 0.25;
-        Put(px, st.ceiling, static_cast<float>((lamp ? 1.15 : 0.9) / (1.0 + 0.1 * depth)));
+        Put(px, st.ceiling,
+            static_cast<float>(options_.light_intensity * (lamp ? 1.15 : 0.9) / (1.0 + 0.1 * depth)));
       }
     }
   }

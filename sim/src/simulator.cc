@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
@@ -46,6 +47,12 @@ SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
   o.allow_sliding = c.GetBool("sim.allow_sliding", o.allow_sliding);
   o.scan_range_noise_m = c.GetDouble("sim.scan_range_noise_m", o.scan_range_noise_m);
   o.scan_dropout_prob = c.GetDouble("sim.scan_dropout_prob", o.scan_dropout_prob);
+  o.camera.light_intensity = c.GetDouble("sim.light_intensity", o.camera.light_intensity);
+  o.camera.light_direction_deg = c.GetDouble("sim.light_direction_deg", o.camera.light_direction_deg);
+  o.camera_exposure_sigma = c.GetDouble("sim.camera_exposure_sigma", o.camera_exposure_sigma);
+  o.camera_white_balance_sigma = c.GetDouble("sim.camera_white_balance_sigma", o.camera_white_balance_sigma);
+  o.camera_noise_sigma = c.GetDouble("sim.camera_noise_sigma", o.camera_noise_sigma);
+  o.camera_blur = c.GetDouble("sim.camera_blur", o.camera_blur);
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "sim", why);
   return o;
@@ -65,9 +72,43 @@ Observation Simulator::Observe() const {
   return obs;
 }
 
+namespace {
+
+// One camera's frame as a real camera would give it (SimulatorOptions' camera_* keys).
+void ApplyCameraEffects(const SimulatorOptions& o, Rng& rng, Image* image) {
+  const float exposure = static_cast<float>(std::exp(o.camera_exposure_sigma * rng.Normal()));
+  float gain[3];
+  for (float& g : gain)
+    g = exposure * static_cast<float>(std::exp(o.camera_white_balance_sigma * rng.Normal()));
+  const int w = image->width, h = image->height;
+  std::vector<float> row(static_cast<size_t>(3 * w));
+  for (int v = 0; v < h; ++v) {
+    std::uint8_t* px = image->pixel(0, v);
+    for (int i = 0; i < 3 * w; ++i) row[i] = px[i];
+    for (int u = 0; u < w; ++u)
+      for (int k = 0; k < 3; ++k) {
+        float x = row[3 * u + k];
+        if (o.camera_blur > 0) {  // smeared along the row, as a turn smears it
+          const float left = row[3 * std::max(0, u - 1) + k], right = row[3 * std::min(w - 1, u + 1) + k];
+          x = (1 - static_cast<float>(o.camera_blur)) * x +
+              static_cast<float>(o.camera_blur) * 0.5f * (left + right);
+        }
+        x *= gain[k];
+        if (o.camera_noise_sigma > 0) x += static_cast<float>(o.camera_noise_sigma * rng.Normal());
+        px[3 * u + k] = static_cast<std::uint8_t>(std::clamp(std::lround(x), 0L, 255L));
+      }
+  }
+}
+
+}  // namespace
+
 void Simulator::Observe(Observation* out) const {
   world_.renderer().Render(pose_, &out->front);
   world_.renderer().Render({pose_.x, pose_.y, WrapAngle(pose_.theta + kPi)}, &out->back);
+  if (!world_.options().CameraIsExact()) {
+    ApplyCameraEffects(world_.options(), sensor_noise_, &out->front);
+    ApplyCameraEffects(world_.options(), sensor_noise_, &out->back);
+  }
   out->scan = world_.scanner().Scan(pose_);
   const SimulatorOptions& o = world_.options();
   if (o.scan_range_noise_m > 0 || o.scan_dropout_prob > 0)

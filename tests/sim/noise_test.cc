@@ -1,6 +1,7 @@
 // The simulator's noise. Actuation: the executed motion follows the LoCoBot model it cites, walls stop a
 // FORWARD, and the draws are reproducible; the dataset keeps the commanded action. Laser: range noise
-// of its σ and dropped beams at their rate.
+// of its σ and dropped beams at their rate. Cameras: another light, and per-frame exposure, white
+// balance and noise.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -111,6 +112,52 @@ TEST(Sliding, AForwardIntoAWallAtAnAngleMovesAlongItAndStillCollides) {
   EXPECT_TRUE(a.Step(Action::kForward).collided);
   EXPECT_NEAR(a.TruePose().y, 2.0, 0.02);
   EXPECT_LT(a.TruePose().x, 5.85);
+}
+
+double MeanGrey(const Image& im) {
+  double sum = 0;
+  for (std::uint8_t c : im.rgb) sum += c;
+  return sum / im.rgb.size();
+}
+
+TEST(Lighting, AnotherTimeOfDayChangesThePixelsAndNotTheGeometry) {
+  SimulatorOptions day, dusk, turned;
+  dusk.camera.light_intensity = 0.6;
+  turned.camera.light_direction_deg = 70;
+  const World a(test::Room(6.0, 4.0), day, "room"), b(test::Room(6.0, 4.0), dusk, "room"),
+      c(test::Room(6.0, 4.0), turned, "room");
+  Simulator sa(a), sb(b), sc(c);
+  for (Simulator* s : {&sa, &sb, &sc}) s->Teleport({2.0, 1.5, DegToRad(30)});
+  const Observation oa = sa.Observe(), ob = sb.Observe(), oc = sc.Observe();
+  EXPECT_NEAR(MeanGrey(ob.front) / MeanGrey(oa.front), 0.6, 0.03);  // dimmer by the intensity
+  EXPECT_NE(oa.front.rgb, oc.front.rgb);                            // walls shaded otherwise
+  EXPECT_EQ(oa.scan.ranges, ob.scan.ranges);                        // the same room
+}
+
+TEST(CameraEffects, ExposureWhiteBalanceAndNoiseVaryPerFrameAndReproducePerEpisode) {
+  SimulatorOptions exact_options, noisy_options;
+  noisy_options.camera_exposure_sigma = 0.1;
+  noisy_options.camera_white_balance_sigma = 0.03;
+  noisy_options.camera_noise_sigma = 3.0;
+  const World exact_world(test::Room(6.0, 4.0), exact_options, "room"),
+      noisy_world(test::Room(6.0, 4.0), noisy_options, "room");
+  Simulator exact(exact_world), noisy(noisy_world);
+  exact.Teleport({2.0, 1.5, 0.4});
+  noisy.Teleport({2.0, 1.5, 0.4});
+  noisy.BeginEpisode(9);
+  const double truth = MeanGrey(exact.Observe().front);
+  std::vector<double> log_gain;
+  for (int i = 0; i < 400; ++i) log_gain.push_back(std::log(MeanGrey(noisy.Observe().front) / truth));
+  const Moments m = Of(log_gain);
+  EXPECT_NEAR(m.mean, 0.0, 0.02);
+  // Exposure and the channels' mean gain, less what clipping at 255 takes: about 0.1.
+  EXPECT_GT(m.sd, 0.08);
+  EXPECT_LT(m.sd, 0.12);
+  noisy.BeginEpisode(9);
+  const Image first = noisy.Observe().front;
+  noisy.BeginEpisode(9);
+  EXPECT_EQ(first.rgb, noisy.Observe().front.rgb);
+  EXPECT_NE(first.rgb, exact.Observe().front.rgb);
 }
 
 TEST(LaserNoise, RangesScatterByTheirSigmaAndDroppedBeamsReturnNothing) {

@@ -34,6 +34,11 @@ class Renderer {
     double wall_height_m = 2.5;
     double max_depth_m = 40.0;
     std::uint64_t texture_seed = 0;  // varies the building's palette
+    // The light: a multiplier on every surface's brightness, and the direction (degrees in the
+    // map frame) the walls are lit from; 1 and 0 are the default look. Another time of day for
+    // navigation than for collection: set them differently in the two.
+    double light_intensity = 1.0;
+    double light_direction_deg = 0.0;
     bool IsValid(std::string* why) const;
   };
 

@@ -33,6 +33,20 @@ struct SimulatorOptions {
   bool allow_sliding = false;
   double scan_range_noise_m = 0.0;
   double scan_dropout_prob = 0.0;
+  // The cameras, per frame and camera: exposure (a gain e^(σ N)), white balance (a gain per
+  // channel, e^(σ N) each), sensor noise (σ in grey levels), and motion blur (a share of each
+  // pixel mixed with its row neighbours). 0: the exact render.
+  double camera_exposure_sigma = 0.0;
+  double camera_white_balance_sigma = 0.0;
+  double camera_noise_sigma = 0.0;
+  double camera_blur = 0.0;
+  bool HasNoise() const {
+    return actuation_noise_scale > 0 || scan_range_noise_m > 0 || scan_dropout_prob > 0 || !CameraIsExact();
+  }
+  bool CameraIsExact() const {
+    return camera_exposure_sigma == 0 && camera_white_balance_sigma == 0 && camera_noise_sigma == 0 &&
+           camera_blur == 0;
+  }
   bool IsValid(std::string* why) const;
   // Reads the sim.* keys of a config (defaults are the paper's values).
   static SimulatorOptions FromConfig(const Config& config);
