@@ -23,6 +23,8 @@
 #include "o4a/navigator/goal_coverage.h"
 #include "o4a/navigator/methods.h"
 #include "o4a/sim/episode_sampler.h"
+#include "o4a/sim/map_loader.h"
+#include "o4a/sim/moved_furniture.h"
 #include "o4a/sim/simulator.h"
 #include "o4a/viz/image_io.h"
 #include "o4a/viz/navigation_report.h"
@@ -77,7 +79,16 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
                const std::vector<nav::Method>& methods) {
   MapSetup m;
   const auto sim_options = sim::SimulatorOptions::FromConfig(config);
-  m.world = MakeWorld(map, sim_options);
+  if (args.changes > 0) {
+    sim::FurnitureChanges changes;
+    m.world =
+        std::make_unique<sim::World>(sim::MoveFurniture(sim::ResolveMap(map, MapsDir()), args.changes,
+                                                        sim_options.agent_radius_m, args.seed, &changes),
+                                     sim_options, map);
+    std::cout << map << ": " << changes.BriefReport() << "\n";
+  } else {
+    m.world = MakeWorld(map, sim_options);
+  }
   nav::EvaluationEnvironment& v = m.view;
   v.map = map;
   v.env = !args.env.empty() ? args.env : m.world->map().name();  // the dataset's name for it
@@ -290,6 +301,10 @@ void AddNavigateCommands(CLI::App& app) {
       ->capture_default_str();
   eval->add_option("--tuned", args->tuned, "tuned.yaml from `o4a navigate calibrate`");
   eval->add_flag("--no-trace", args->no_trace, "Leave poses/actions/potentials out of episodes.jsonl");
+  eval->add_option("--changes", args->changes,
+                   "Moved furniture: remove up to K small obstacles and add K boxes after the collection "
+                   "(reproducible from --seed; the paper's semi-static objects)")
+      ->check(CLI::NonNegativeNumber);
   eval->add_option("--out", args->out, "Output folder: navigation_report.md/.json, episodes.jsonl")
       ->required();
   eval->callback([args] { RunNavigateEval(*args); });

@@ -46,6 +46,7 @@ struct NavigateRequest {
   std::string method = "o4a";  // calibrate
   std::vector<std::string> maps, set;
   int episodes_per_bin = 20, max_steps = 500, threads = 0, budget = 20;
+  int changes = 0;  // moved furniture: obstacles removed and added after the collection
   std::uint64_t seed = 1000;
   bool no_trace = false;
 };

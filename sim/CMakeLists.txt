@@ -6,6 +6,7 @@ add_library(o4a_sim
   src/geodesic.cc
   src/laser_scanner.cc
   src/map_loader.cc
+  src/moved_furniture.cc
   src/occupancy_map.cc
   src/pose_cover.cc
   src/random_floor_plan.cc

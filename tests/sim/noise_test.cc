@@ -10,6 +10,7 @@
 #include "o4a/sim/actuation_noise.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
+#include "o4a/sim/moved_furniture.h"
 #include "o4a/sim/simulator.h"
 #include "sim/sim_test_util.h"
 #include "test_util.h"
@@ -158,6 +159,27 @@ TEST(CameraEffects, ExposureWhiteBalanceAndNoiseVaryPerFrameAndReproducePerEpiso
   noisy.BeginEpisode(9);
   EXPECT_EQ(first.rgb, noisy.Observe().front.rgb);
   EXPECT_NE(first.rgb, exact.Observe().front.rgb);
+}
+
+TEST(MovedFurniture, RemovesSmallIslandsAddsBoxesAndKeepsThePlanOneRegion) {
+  const OccupancyMap before = LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/gallery.yaml");
+  NavigableReport r0;
+  ComputeNavigableSpace(before, 0.18, "gallery", &r0);
+  for (const int k : {3, 6}) {
+    FurnitureChanges changes;
+    const OccupancyMap after = MoveFurniture(before, k, 0.18, 1000, &changes);
+    EXPECT_EQ(changes.added, k);
+    EXPECT_GE(changes.removed, 1) << "the gallery has small islands to take away";
+    EXPECT_LE(changes.removed, k);
+    EXPECT_NE(after.cells(), before.cells());
+    EXPECT_EQ(after.name(), before.name());
+    NavigableReport r;
+    ComputeNavigableSpace(after, 0.18, "gallery", &r);
+    EXPECT_LT(r.dropped_area_m2, r0.dropped_area_m2 + 0.5) << "a box closed off part of the plan";
+    // Reproducible from the seed, different for another.
+    EXPECT_EQ(MoveFurniture(before, k, 0.18, 1000, nullptr).cells(), after.cells());
+    EXPECT_NE(MoveFurniture(before, k, 0.18, 1001, nullptr).cells(), after.cells());
+  }
 }
 
 TEST(LaserNoise, RangesScatterByTheirSigmaAndDroppedBeamsReturnNothing) {
