@@ -12,6 +12,7 @@
 
 #include "o4a/core/dataset.h"
 #include "o4a/core/errors.h"
+#include "o4a/core/text_file.h"
 
 namespace o4a {
 
@@ -137,11 +138,13 @@ ImportSummary ImportOne4AllDirectory(const std::string& dir, const std::string& 
           std::copy(row + 3 * w, row + 6 * w, back.pixel(0, v));
         }
         const fs::path meta_path = traj / "meta" / (images[t].stem().string() + ".json");
-        std::ifstream in(meta_path);
-        if (!in) throw InputError(meta_path.string(), "", "missing meta file for " + images[t].string());
+        if (!fs::exists(meta_path))
+          throw InputError(meta_path.string(), "", "missing meta file for " + images[t].string());
+        // A folder named like the file is an InputError, not a std::ios_failure from the stream.
+        const std::string meta_text = ReadTextFile(meta_path.string(), "meta file");
         nlohmann::json meta;
         try {
-          in >> meta;
+          meta = nlohmann::json::parse(meta_text);
         } catch (const nlohmann::json::exception& e) {
           throw InputError(meta_path.string(), "", std::string("malformed JSON: ") + e.what());
         }

@@ -94,6 +94,22 @@ TEST(One4AllImport, BadInputsNameTheFile) {
   EXPECT_FALSE(fs::exists(root / "o.h5"));
 }
 
+// A folder named like a meta file had let a std::ios_failure escape from the stream
+// (tests/fuzz/one4all_import_fuzz).
+TEST(One4AllImport, AFolderWhereAMetaFileBelongsIsAnInputError) {
+  const fs::path root = test::TempDir();
+  WriteTrajectory(root / "env", 0, 2, 16);
+  fs::remove(root / "env" / "traj_0" / "meta" / "1.json");
+  fs::create_directory(root / "env" / "traj_0" / "meta" / "1.json");
+  try {
+    ImportOne4AllDirectory((root / "env").string(), (root / "o.h5").string(), nullptr);
+    FAIL();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("1.json"), std::string::npos) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(root / "o.h5"));
+}
+
 // traj_<k>/ folders without images had been imported into a dataset with no environments, which
 // DatasetReader then refused (tests/fuzz/one4all_import_fuzz).
 TEST(One4AllImport, TrajectoriesWithoutImagesAreAnInputErrorNotAnEmptyDataset) {
