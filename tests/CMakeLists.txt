@@ -37,8 +37,9 @@ o4a_add_test(o4a_torch_smoke_test
 # The tree is laid out as .clang-format says.
 add_test(NAME clang_format COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/format/check_format.sh ${O4A_SOURCE_DIR})
 
-# Fuzzing: each reader's libFuzzer target, built by clang 14 in BUILD-fuzz/ and run for 20 s
-# (O4A_FUZZ_SECONDS); tests/fuzz/run_fuzz.sh. The long run is `./run bench fuzz`.
+# Fuzzing: each reader's libFuzzer target, built by clang 14 in BUILD-fuzz/ and run on 2,000
+# inputs from a fixed seed (O4A_FUZZ_SHORT_RUNS); tests/fuzz/run_fuzz.sh. The long run is
+# `./run bench fuzz`.
 option(O4A_TEST_FUZZ "Build the fuzz targets with clang and run each briefly as a test" ON)
 if(O4A_TEST_FUZZ AND NOT O4A_SANITIZE)
   set(_fuzz_script ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzz.sh)

@@ -3,7 +3,8 @@
 #   run_fuzz.sh build SOURCE_DIR FUZZ_BUILD_DIR           configure + build, write the seed corpora
 #   run_fuzz.sh run FUZZ_BUILD_DIR TARGET                  fuzz one target
 #   run_fuzz.sh all SOURCE_DIR FUZZ_BUILD_DIR              build, then fuzz every target, one line each
-# How long: 20 s per target from the seeds alone with a fixed seed (./run test), or O4A_FUZZ_SECONDS per
+# How long: 2,000 inputs per target from the seeds alone with a fixed seed (./run test; O4A_FUZZ_SHORT_RUNS;
+# about 2-20 s each), or O4A_FUZZ_SECONDS per
 # target, or O4A_FUZZ_RUNS executions (the long run of `./run bench fuzz`: 1000000); these two grow each
 # target's corpus in FUZZ_BUILD_DIR/corpus/TARGET across runs. An input that crashes, leaks, overruns
 # the memory limit or hangs (25 s) is saved under FUZZ_BUILD_DIR/findings/ and the run fails.
@@ -38,9 +39,11 @@ run() {
     # The short run of ./run test: from the seeds alone, with a fixed seed, and HDF5 files made by
     # edits only, so that it tests o4a's readers rather than HDF5's parser, whose own crashes on
     # corrupt files (BENCHMARKS.md, "Fuzzing") byte-level mutation reaches within seconds.
+    # A fixed count of inputs rather than a time, so that the run is the same on every machine:
+    # what passes here passes in CI (a time limit had reached a new input on a faster run).
     corpus=$build/corpus-short/$target
     rm -rf "$corpus"
-    limit+=(-seed=1)
+    limit=(-runs="${O4A_FUZZ_SHORT_RUNS:-2000}" -seed=1)
     export O4A_FUZZ_HDF5_RAW=0
   fi
   # The targets' scratch files, in a folder of this run (in memory where /dev/shm is): a crash skips
