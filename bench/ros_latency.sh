@@ -25,12 +25,9 @@ cleanup() {
   [ -n "$MASTER_PID" ] && kill "$MASTER_PID" 2>/dev/null || true
 }
 trap cleanup EXIT
-PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://localhost:$PORT ROS_HOME=$OUT/ros_home ROS_LOG_DIR=$OUT/ros_log ROS_IP=127.0.0.1
+source "$ROOT/ros/private_master.sh"
+start_private_master "$OUT" || { echo "rosmaster did not come up" >&2; exit 1; }
 export ROS_PACKAGE_PATH=$BUILD/ros
-rosmaster --core -p "$PORT" > "$OUT/master.log" 2>&1 &
-MASTER_PID=$!
-until rosparam list > /dev/null 2>&1; do sleep 0.2; done
 
 # One goal gives all the decisions: the dataset's last frame, with STOP turned off (the
 # navigator's ~set over the bundle's config) so that it drives until --max-steps.

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <deque>
 #include <future>
+#include <optional>
 #include <sstream>
 
 #include "o4a/core/config.h"
@@ -254,7 +255,8 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
           : options.trajectories;
   const int round = seeking || automatic.enabled ? kCoverageRound : trajectories;
   CoverageGrid covered(world.space().geometry, options.explorer.coverage_cell_m);  // by the rounds done
-  PoseCover poses(world.space());
+  std::optional<PoseCover> poses;  // only auto counts the goal poses' cover
+  if (automatic.enabled) poses.emplace(world.space());
   const std::int64_t total = static_cast<std::int64_t>(trajectories) * options.explorer.steps;
   for (int first = 0; first < trajectories; first += round) {
     const int end = std::min(trajectories, first + round);
@@ -277,7 +279,7 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
       if (seeking)
         for (const Pose2& p : t.poses) covered.Add(p.position());
       if (automatic.enabled)
-        for (const Pose2& p : t.poses) poses.Add(p);
+        for (const Pose2& p : t.poses) poses->Add(p);
       summary.frames += static_cast<std::int64_t>(t.front.size());
       ++summary.trajectories;
       if (progress && !progress(summary.frames, total, "")) {
@@ -286,7 +288,7 @@ CollectSummary CollectEnvironment(const World& world, const CollectOptions& opti
       }
     }
     if (automatic.enabled) {
-      summary.thin_share = poses.ShareBelow(automatic.min_cover);
+      summary.thin_share = poses->ShareBelow(automatic.min_cover);
       if (summary.thin_share < automatic.thin_share) {
         std::ostringstream why;
         why << "coverage: fewer than " << automatic.thin_share << " of the goal poses have under "

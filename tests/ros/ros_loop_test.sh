@@ -42,13 +42,9 @@ REF_ACTIONS=$(grep '^actions' "$OUT/reference.txt" | cut -d' ' -f2-)
 echo "reference: frame $GOAL_FRAME, actions $REF_ACTIONS; far goal: frame $FAR_FRAME at d_h $FAR_DH"
 
 # 2. rosmaster on a free port, everything's logs under $OUT.
-PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://localhost:$PORT ROS_HOME=$OUT/ros_home ROS_LOG_DIR=$OUT/ros_log ROS_IP=127.0.0.1
+source "$SRC/ros/private_master.sh"
+start_private_master "$OUT" || fail "rosmaster did not come up"
 export ROS_PACKAGE_PATH=$ROS_BIN
-rosmaster --core -p "$PORT" > "$OUT/master.log" 2>&1 &
-MASTER_PID=$!
-for _ in $(seq 50); do rosparam list > /dev/null 2>&1 && break; sleep 0.2; done
-rosparam list > /dev/null 2>&1 || fail "rosmaster did not come up on port $PORT"
 
 roslaunch "$SRC/ros/launch/loop.launch" bundle:="$OUT/bundle" dataset:="$OUT/data.h5" \
   start_x:="$SX" start_y:="$SY" start_theta:="$STH" linear_speed:=1.0 angular_speed:=2.0 settle_time:=0.3 \

@@ -24,13 +24,9 @@ cleanup() {
 }
 trap cleanup EXIT
 
-PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("localhost", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://localhost:$PORT ROS_HOME=$OUT/ros_home ROS_LOG_DIR=$OUT/ros_log ROS_IP=127.0.0.1
+source "$SRC/ros/private_master.sh"
+start_private_master "$OUT" || fail "rosmaster did not come up"
 export ROS_PACKAGE_PATH=$ROS_BIN
-rosmaster --core -p "$PORT" > "$OUT/master.log" 2>&1 &
-MASTER_PID=$!
-for _ in $(seq 50); do rosparam list > /dev/null 2>&1 && break; sleep 0.2; done
-rosparam list > /dev/null 2>&1 || fail "rosmaster did not come up on port $PORT"
 
 # 1. Record 40 actions (the launch ends when the driver is done; the sim node closes the bag).
 timeout 120 roslaunch "$SRC/ros/launch/record.launch" record:="$OUT/walk.bag" actions:=40 seed:=3 \
