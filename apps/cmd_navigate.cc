@@ -78,7 +78,8 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
                const std::shared_ptr<const learn::Models>& models, const Config& config,
                const std::vector<nav::Method>& methods) {
   MapSetup m;
-  const auto sim_options = sim::SimulatorOptions::FromConfig(config);
+  const auto sim_options =
+      sim::SimulatorOptions::FromConfig(config, sim::SimulatorOptions::Phase::kNavigation);
   if (args.changes > 0) {
     sim::FurnitureChanges changes;
     m.world =

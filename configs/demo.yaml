@@ -19,7 +19,9 @@ sim:
   allow_sliding: false      # a FORWARD into a wall at an angle moves along it, still a collision (Habitat's
                             # allow_sliding, on in the authors' config); false: it does not move
   light_intensity: 1.0      # every surface's brightness x this; with light_direction_deg (where the walls are lit
-  light_direction_deg: 0    # from, map frame) another time of day: set them otherwise for navigation than collection
+  light_direction_deg: 0    # from, map frame): the collection's light
+  navigation_light_gain: 1.0    # navigation under another time of day: the light's intensity x this and its
+  navigation_light_turn_deg: 0  # direction turned by this (navigate eval, the demo); 1 and 0: the collection's light
   camera_exposure_sigma: 0  # per frame and camera: an exposure gain e^(sigma N) (0: exact)
   camera_white_balance_sigma: 0  # and a gain per colour channel, e^(sigma N) each
   camera_noise_sigma: 0     # sensor noise, sigma in grey levels

@@ -1,5 +1,5 @@
 <!-- The built-in simulator as a robot: cmd_vel in; front/image_raw, back/image_raw, scan,
-     odom and tf out. Cameras as the bundle was trained when `bundle` is given; `record`: a bag
+     odom and tf out. Cameras as the bundle was trained, under its navigation light, when `bundle` is given; `record`: a bag
      path to record the sensors and cmd_vel into (for `o4a import rosbag`). -->
 <launch>
   <arg name="map" default="apartment"/>

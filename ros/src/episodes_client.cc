@@ -144,8 +144,10 @@ int main(int argc, char** argv) {
     o4a::Config config = o4a::Config::FromString(info.config_yaml, args.bundle + "/bundle.yaml");
     for (const std::string& s : args.set) config.Set(s);
     const std::shared_ptr<const o4a::learn::Models> models = o4a::learn::Models::Load(args.bundle);
-    const o4a::sim::World world(o4a::sim::ResolveMap(args.map, std::string(O4A_SOURCE_DIR) + "/maps"),
-                                o4a::sim::SimulatorOptions::FromConfig(config), args.map);
+    const o4a::sim::World world(
+        o4a::sim::ResolveMap(args.map, std::string(O4A_SOURCE_DIR) + "/maps"),
+        o4a::sim::SimulatorOptions::FromConfig(config, o4a::sim::SimulatorOptions::Phase::kNavigation),
+        args.map);
     const std::string env = info.geodesic_envs.at(0);
     const auto nav_options = o4a::nav::NavigatorOptions::FromConfig(config);
     o4a::sim::EpisodeSamplerOptions sampling;

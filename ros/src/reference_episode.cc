@@ -30,8 +30,9 @@ int main(int argc, char** argv) {
     const o4a::learn::BundleInfo info = o4a::learn::ReadBundleInfo(bundle);
     const o4a::Config config = o4a::Config::FromString(info.config_yaml, bundle + "/bundle.yaml");
     std::shared_ptr<const o4a::learn::Models> models = o4a::learn::Models::Load(bundle);
-    const o4a::sim::World world(o4a::sim::ResolveMap(map, std::string(O4A_SOURCE_DIR) + "/maps"),
-                                o4a::sim::SimulatorOptions::FromConfig(config), map);
+    const o4a::sim::World world(
+        o4a::sim::ResolveMap(map, std::string(O4A_SOURCE_DIR) + "/maps"),
+        o4a::sim::SimulatorOptions::FromConfig(config, o4a::sim::SimulatorOptions::Phase::kNavigation), map);
     const std::string env = info.geodesic_envs.at(0);
     const o4a::DatasetReader data = o4a::DatasetReader::Open(dataset);
     const int e = data.FindEnvironment(env);

@@ -58,7 +58,10 @@ class SimNode {
         !bundle.empty()  ? o4a::Config::FromString(o4a::learn::ReadBundleInfo(bundle).config_yaml, bundle)
         : config.empty() ? o4a::Config::FromString("{}", "defaults")
                          : o4a::Config::Load(config);
-    const auto options = o4a::sim::SimulatorOptions::FromConfig(c);
+    // With a bundle the node serves its navigator, under the navigation's light.
+    const auto options = o4a::sim::SimulatorOptions::FromConfig(
+        c, bundle.empty() ? o4a::sim::SimulatorOptions::Phase::kCollection
+                          : o4a::sim::SimulatorOptions::Phase::kNavigation);
     world_ = std::make_unique<o4a::sim::World>(o4a::sim::ResolveMap(map, maps_dir), options, map);
     sim_ = std::make_unique<o4a::sim::Simulator>(*world_);
     o4a::ros1::MotionOptions motion;

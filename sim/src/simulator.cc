@@ -29,7 +29,7 @@ bool SimulatorOptions::IsValid(std::string* why) const {
   return true;
 }
 
-SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
+SimulatorOptions SimulatorOptions::FromConfig(const Config& c, Phase phase) {
   SimulatorOptions o;
   o.camera.width = static_cast<int>(c.GetInt("sim.image_width", o.camera.width));
   o.camera.height = static_cast<int>(c.GetInt("sim.image_height", o.camera.height));
@@ -53,6 +53,15 @@ SimulatorOptions SimulatorOptions::FromConfig(const Config& c) {
   o.camera_white_balance_sigma = c.GetDouble("sim.camera_white_balance_sigma", o.camera_white_balance_sigma);
   o.camera_noise_sigma = c.GetDouble("sim.camera_noise_sigma", o.camera_noise_sigma);
   o.camera_blur = c.GetDouble("sim.camera_blur", o.camera_blur);
+  const double gain = c.GetDouble("sim.navigation_light_gain", 1.0);
+  const double turn_deg = c.GetDouble("sim.navigation_light_turn_deg", 0.0);
+  if (!(gain > 0) || !std::isfinite(turn_deg))
+    throw InputError(c.source(), "sim",
+                     "navigation_light_gain must be > 0, navigation_light_turn_deg finite");
+  if (phase == Phase::kNavigation) {
+    o.camera.light_intensity *= gain;
+    o.camera.light_direction_deg += turn_deg;
+  }
   std::string why;
   if (!o.IsValid(&why)) throw InputError(c.source(), "sim", why);
   return o;

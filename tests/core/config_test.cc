@@ -142,7 +142,7 @@ TEST(Config, AConfigFileWithoutBaseMayHoldOnlyTheReferencesKeys) {
   EXPECT_TRUE(Config::Load(dir + "/typo.yaml").Has("sim.image_widht"));
   // Every shipped config holds only keys of demo.yaml.
   const Config demo = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/demo.yaml");
-  for (const char* name : {"paper", "long", "tiny"})
+  for (const char* name : {"paper", "long", "tiny", "realistic"})
     EXPECT_NO_THROW(Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/" + name + ".yaml", demo)) << name;
 }
 
@@ -163,6 +163,12 @@ TEST(Config, ShippedConfigsLoad) {
       long_recipe.GetBool("graph.keep_unregistered", true));  // demo.yaml's: the check drops their closures
   EXPECT_EQ(long_recipe.GetInt("nav.buffer_size", 0), 500);   // nav keys it lacks: demo.yaml's
   EXPECT_EQ(long_recipe.GetInt("train_ik.steps", 0), 1000);   // from demo.yaml
+  // realistic.yaml: the recipe with every noise source on.
+  const Config realistic = Config::Load(std::string(O4A_SOURCE_DIR) + "/configs/realistic.yaml");
+  EXPECT_EQ(realistic.GetInt("train_local.steps", 0), 32000);
+  EXPECT_DOUBLE_EQ(realistic.GetDouble("sim.actuation_noise_scale", 0), 1.0);
+  EXPECT_LT(realistic.GetDouble("sim.navigation_light_gain", 1), 1.0);
+  EXPECT_GT(realistic.GetDouble("sim.scan_dropout_prob", 0), 0.0);
 }
 
 // yaml-cpp's LoadFile on a folder let a std::ios_failure escape (found by tests/fuzz/config_fuzz).

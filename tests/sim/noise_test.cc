@@ -7,6 +7,8 @@
 #include <cmath>
 #include <vector>
 
+#include "o4a/core/config.h"
+#include "o4a/core/errors.h"
 #include "o4a/sim/actuation_noise.h"
 #include "o4a/sim/explorer.h"
 #include "o4a/sim/map_loader.h"
@@ -133,6 +135,25 @@ TEST(Lighting, AnotherTimeOfDayChangesThePixelsAndNotTheGeometry) {
   EXPECT_NEAR(MeanGrey(ob.front) / MeanGrey(oa.front), 0.6, 0.03);  // dimmer by the intensity
   EXPECT_NE(oa.front.rgb, oc.front.rgb);                            // walls shaded otherwise
   EXPECT_EQ(oa.scan.ranges, ob.scan.ranges);                        // the same room
+}
+
+TEST(Lighting, NavigationSeesItsOwnTimeOfDayAndCollectionTheConfiguredOne) {
+  const Config c = Config::FromString(
+      "sim:\n  light_intensity: 0.8\n  light_direction_deg: 10\n  navigation_light_gain: 0.5\n"
+      "  navigation_light_turn_deg: 60\n",
+      "t");
+  const auto collection = SimulatorOptions::FromConfig(c);
+  const auto navigation = SimulatorOptions::FromConfig(c, SimulatorOptions::Phase::kNavigation);
+  EXPECT_DOUBLE_EQ(collection.camera.light_intensity, 0.8);
+  EXPECT_DOUBLE_EQ(collection.camera.light_direction_deg, 10);
+  EXPECT_DOUBLE_EQ(navigation.camera.light_intensity, 0.4);
+  EXPECT_DOUBLE_EQ(navigation.camera.light_direction_deg, 70);
+  const auto same =
+      SimulatorOptions::FromConfig(Config::FromString("{}", "t"), SimulatorOptions::Phase::kNavigation);
+  EXPECT_DOUBLE_EQ(same.camera.light_intensity, 1.0);
+  EXPECT_DOUBLE_EQ(same.camera.light_direction_deg, 0.0);
+  EXPECT_THROW(SimulatorOptions::FromConfig(Config::FromString("sim:\n  navigation_light_gain: 0\n", "t")),
+               InputError);
 }
 
 TEST(CameraEffects, ExposureWhiteBalanceAndNoiseVaryPerFrameAndReproducePerEpisode) {

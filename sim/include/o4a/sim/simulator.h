@@ -48,8 +48,11 @@ struct SimulatorOptions {
            camera_blur == 0;
   }
   bool IsValid(std::string* why) const;
+  // Which light the cameras see: the collection's (sim.light_*), or the navigation's, another time
+  // of day (sim.light_* with sim.navigation_light_gain and sim.navigation_light_turn_deg applied).
+  enum class Phase { kCollection, kNavigation };
   // Reads the sim.* keys of a config (defaults are the paper's values).
-  static SimulatorOptions FromConfig(const Config& config);
+  static SimulatorOptions FromConfig(const Config& config, Phase phase = Phase::kCollection);
 };
 
 // Everything derived from one map that simulators on it share (read-only, thread-safe).

@@ -1,0 +1,18 @@
+# A world that is not perfect: the navigation recipe (long.yaml) on a robot whose wheels slip, whose cameras
+# flicker and whose laser drops beams, navigating at another time of day than it collected. Only the keys that
+# differ from long.yaml are here; each level says where it comes from.
+#   o4a collect --map apartment --config configs/realistic.yaml --seed 1 --out data.h5
+#   o4a train all --data data.h5 --config configs/realistic.yaml --out bundle/
+#   o4a navigate eval --bundle bundle --maps apartment --data data.h5
+base: long.yaml
+sim:
+  actuation_noise_scale: 1      # the LoCoBot ILQR model habitat-sim ships (PyRobot noisy actuation), as measured
+  allow_sliding: true           # the authors' Habitat config turns sliding on
+  camera_exposure_sigma: 0.1    # auto-exposure flicker: a gain within ±10 % on two frames in three
+  camera_white_balance_sigma: 0.03  # auto white balance: ±3 % per channel
+  camera_noise_sigma: 2.0       # an 8-bit webcam's read and shot noise in indoor light, grey levels
+  camera_blur: 0.15             # a turn's smear at a 1/30 s exposure
+  scan_range_noise_m: 0.03      # a Hokuyo UTM-30LX's stated accuracy, ±30 mm within 10 m
+  scan_dropout_prob: 0.01       # dark or glancing surfaces that return nothing
+  navigation_light_gain: 0.7    # navigation later in the day: 30 % dimmer,
+  navigation_light_turn_deg: 60 # and the light from elsewhere
