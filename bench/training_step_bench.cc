@@ -75,7 +75,7 @@ struct Setup {
                                steps,
                                {local.label_tolerance_m, DegToRad(local.label_tolerance_deg)}};
     pool = PoolOf(MineRevisits(
-        backbone, ik, *store, search, local.revisit_far_m, nullptr, [](std::int32_t) { return true; },
+        backbone, ik, *store, *store, search, local.revisit_far_m, nullptr, [](std::int32_t) { return true; },
         false));
     backbone->train();
     ik->train();
@@ -225,8 +225,8 @@ void BM_LocalMining(benchmark::State& state) {
                              {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)}};
   for (auto _ : state)
     benchmark::DoNotOptimize(MineRevisits(
-        S().backbone, S().ik, *S().store, search, o.revisit_far_m, nullptr, [](std::int32_t) { return true; },
-        BFloat16Arg(state)));
+        S().backbone, S().ik, *S().store, *S().store, search, o.revisit_far_m, nullptr,
+        [](std::int32_t) { return true; }, BFloat16Arg(state)));
   S().backbone->train();
   state.counters["frames"] = static_cast<double>(S().store->size());
 }

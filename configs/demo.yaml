@@ -58,6 +58,9 @@ model:
   geo_code_dim: 64
 train:
   seed: 0
+  dead_reckoning_span: 0   # labels integrate at most this many actions (0: any span of one trajectory). Where actions
+                           # do not execute exactly (sim.actuation_noise_scale > 0, a real robot) dead reckoning holds a
+                           # few steps only: revisits, registrations and the odometry check then use pieces this long
 train_local:
   steps: 11000            # with the rest of train all: within 15 min here (803.5 s, BENCHMARKS.md, Learning)
   batch_size: 64           # 1.7x the steps of 128 in the same time: f† held-out 0.878 -> 0.919, p+ Spearman 0.896 ->

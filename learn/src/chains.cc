@@ -6,10 +6,33 @@
 namespace o4a::learn {
 
 bool Chains::HeldOut(std::int32_t traj, double validation_fraction) const {
-  const int n_traj = static_cast<int>(traj_begin.size());
+  const int n_traj = recorded.empty() ? static_cast<int>(traj_begin.size()) : recorded.back() + 1;
   if (validation_fraction <= 0 || n_traj < 2) return false;
   const int every = std::max(2, static_cast<int>(std::lround(1.0 / validation_fraction)));
-  return traj % every == every - 1;
+  const std::int32_t t = recorded.empty() ? traj : recorded[static_cast<size_t>(traj)];
+  return t % every == every - 1;
+}
+
+Chains CutForDeadReckoning(const Chains& c, int span) {
+  if (span <= 0) return c;
+  Chains out;
+  out.actions = c.actions;
+  out.env = c.env;
+  out.env_offsets = c.env_offsets;
+  out.trajectory.resize(c.trajectory.size());
+  for (size_t t = 0; t < c.traj_begin.size(); ++t) {
+    const std::int32_t recorded = c.recorded.empty() ? static_cast<std::int32_t>(t) : c.recorded[t];
+    for (std::int32_t begin = c.traj_begin[t]; begin < c.traj_end[t]; begin += span + 1) {
+      const std::int32_t end = std::min(c.traj_end[t], begin + span + 1);
+      const auto id = static_cast<std::int32_t>(out.traj_begin.size());
+      out.traj_begin.push_back(begin);
+      out.traj_end.push_back(end);
+      out.recorded.push_back(recorded);
+      for (std::int32_t f = begin; f < end; ++f) out.trajectory[f] = id;
+      out.actions[end - 1] = kNoAction;  // the step to the next piece is not integrated
+    }
+  }
+  return out;
 }
 
 Chains LoadChains(const DatasetReader& data) {

@@ -226,7 +226,8 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
     const OdometryCheck check{o.odometry_check_m, DegToRad(o.odometry_check_deg), o.registration_support,
                               o.keep_unregistered, o.cycle_check};
-    const auto checked = KeepOdometryConsistentClosures(closures, LoadChains(data), sizes, check);
+    const auto checked = KeepOdometryConsistentClosures(
+        closures, CutForDeadReckoning(LoadChains(data), o.dead_reckoning_span), sizes, check);
     s.odometry_checked = true;
     s.inconsistent_closures = checked.inconsistent;
     (o.keep_unregistered ? s.unregistered_kept : s.unregistered_left_out) = checked.unregistered;

@@ -9,7 +9,7 @@
 
 namespace o4a::learn {
 
-torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store,
+torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store, const Chains& pieces,
                            const RevisitSearch& search, double far_m, const RegisteredSearch* registered,
                            const std::function<bool(std::int32_t)>& keep, bool bfloat16) {
   torch::NoGradGuard no_grad;
@@ -35,11 +35,11 @@ torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& s
     std::copy_n(x.data_ptr<float>(), x.numel(), e.values.data() + begin * e.dim);
   }
   backbone->train();
-  const LabelledPairs pairs = FindRevisits(store, e, search, keep);
+  const LabelledPairs pairs = FindRevisits(pieces, e, search, keep);
   LabelledPairs across;
   if (registered)
     across = FindRegisteredPairs(
-                 store, e, search.steps, *registered,
+                 pieces, e, search.steps, *registered,
                  [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); },
                  [&](std::int32_t t) { return !keep(t); })
                  .train;

@@ -27,9 +27,9 @@ struct MinedRevisitsImpl : torch::nn::Module {
 TORCH_MODULE(MinedRevisits);
 
 // Every frame through h (no augmentation, eval mode; in bfloat16 when `bfloat16`), then the
-// revisits of the trajectories where keep(t) holds and, when `registered` is given, the far
-// registered pairs between them.
-torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store,
+// revisits of the trajectories of `pieces` (the store's, or cut by CutForDeadReckoning) where
+// keep(t) holds and, when `registered` is given, the far registered pairs between them.
+torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store, const Chains& pieces,
                            const RevisitSearch& search, double far_m, const RegisteredSearch* registered,
                            const std::function<bool(std::int32_t)>& keep, bool bfloat16);
 

@@ -113,6 +113,7 @@ ModelOptions ModelOptions::FromConfig(const Config& c) {
 }
 
 bool LocalTrainOptions::IsValid(std::string* why) const {
+  if (dead_reckoning_span < 0) return Fail(why, "train.dead_reckoning_span >= 0");
   if (steps < 1 || batch_size < 4) return Fail(why, "train_local: steps >= 1, batch_size >= 4");
   if (!(learning_rate > 0)) return Fail(why, "train_local.learning_rate must be positive");
   if (!(margin_pos > 0 && margin_neg > margin_pos))
@@ -180,6 +181,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.registration_cycle_check = c.GetBool("train_ik.registration_cycle_check", o.registration_cycle_check);
   o.augment = c.GetBool("train_local.augment", o.augment);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
+  o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
   o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_local.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -187,6 +189,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
 }
 
 bool IkRefineOptions::IsValid(std::string* why) const {
+  if (dead_reckoning_span < 0) return Fail(why, "train.dead_reckoning_span >= 0");
   if (steps < 0 || batch_size < 1 || !(learning_rate > 0) || checkpoint_every < 1 || log_every < 1)
     return Fail(why,
                 "train_ik: steps >= 0, batch_size, checkpoint_every, log_every >= 1 and learning_rate > 0");
@@ -227,6 +230,7 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
+  o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
   o.checkpoint_every = static_cast<int>(c.GetInt("train_ik.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_ik.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -288,6 +292,7 @@ bool GraphBuildOptions::IsValid(std::string* why) const {
   if (weights == EdgeWeights::kMetric && odometry_check_m <= 0)
     return Fail(why, "graph.weights: metric needs graph.odometry_check_m > 0");
   if (registration_support < 1) return Fail(why, "graph.registration_support >= 1");
+  if (dead_reckoning_span < 0) return Fail(why, "train.dead_reckoning_span >= 0");
   return true;
 }
 
@@ -303,6 +308,7 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.weights = Choice(c, "graph.weights", kWeights, o.weights);
   o.keep_unregistered = c.GetBool("graph.keep_unregistered", o.keep_unregistered);
   o.cycle_check = c.GetBool("graph.cycle_check", o.cycle_check);
+  o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
   return Checked(o, c, "graph");
 }
 

@@ -186,13 +186,15 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
         (chains.HeldOut(t, o.validation_fraction) ? val_anchors : train_anchors).push_back(f);
   if (train_anchors.empty())
     throw InputError(data.path(), "action", "no consecutive frame pair to refine f† on");
-  const auto held_out = [&](std::int32_t t) { return chains.HeldOut(t, o.validation_fraction); };
+  // Revisits and registrations relate frames by dead reckoning: over the pieces it holds on.
+  const Chains pieces = CutForDeadReckoning(chains, o.dead_reckoning_span);
+  const auto held_out = [&](std::int32_t piece) { return pieces.HeldOut(piece, o.validation_fraction); };
   LabelledPairs revisits;
   if (o.revisit_fraction > 0)
-    revisits = FindRevisits(chains, e, SearchOf(o, steps), [&](std::int32_t t) { return !held_out(t); });
+    revisits = FindRevisits(pieces, e, SearchOf(o, steps), [&](std::int32_t t) { return !held_out(t); });
   LabelledPairs val_revisits;
   {
-    const LabelledPairs all = FindRevisits(chains, e, SearchOf(o, steps), held_out);
+    const LabelledPairs all = FindRevisits(pieces, e, SearchOf(o, steps), held_out);
     for (size_t k = 0; k < all.from.size() && val_revisits.from.size() < 4000; ++k)
       if (all.label[k] == kNotConnected) val_revisits.Add(all.from[k], all.to[k], kNotConnected);
   }
@@ -204,7 +206,7 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   RegisteredPairs registered;
   if (o.registered_fraction > 0)
     registered = FindRegisteredPairs(
-        chains, e, steps, RegisteredSearchOf(o),
+        pieces, e, steps, RegisteredSearchOf(o),
         [&](const auto& from, const auto& to) { return IkClasses(ik, e, from, to); }, held_out);
   const auto registered_count = static_cast<std::int64_t>(registered.train.size());  // before the move below
   const PairSampler sampler(chains, train_anchors, o, steps, std::move(revisits),

@@ -110,7 +110,8 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                              o.revisit_radius,
                              steps,
                              {o.label_tolerance_m, DegToRad(o.label_tolerance_deg)}};
-  const auto trains_on = [&](std::int32_t t) { return !store.HeldOut(t, o.validation_fraction); };
+  const Chains pieces = CutForDeadReckoning(store, o.dead_reckoning_span);
+  const auto trains_on = [&](std::int32_t t) { return !pieces.HeldOut(t, o.validation_fraction); };
   if (mined->rows.numel() > 0 && mined->rows.slice(1, 0, 2).max().item<std::int64_t>() >= store.size())
     throw InputError(CheckpointPath(bundle_dir, "local"), "mined",
                      "revisits of another dataset (resume with the dataset it was trained on)");
@@ -126,7 +127,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
         ScheduleLearningRate(optimizer, o.lr_schedule, o.learning_rate, step, o.steps);
         if (mines && step > 1 && (step - 1) % o.mine_every == 0) {
           // set_, not assignment: the checkpoint saves the registered buffer, this very tensor.
-          mined->rows.set_(MineRevisits(backbone, ik, store, search, o.revisit_far_m,
+          mined->rows.set_(MineRevisits(backbone, ik, store, pieces, search, o.revisit_far_m,
                                         o.mine_registered ? &registered : nullptr, trains_on, bfloat16));
           pool = PoolOf(mined->rows);
           mined_counts = CountMined(mined->rows);

@@ -592,6 +592,33 @@ Chains TwoTrajectoriesOnALine() {
   return c;
 }
 
+TEST(Chains, CutForDeadReckoningKeepsEachPieceWithinItsSpanAndItsHeldOutStatus) {
+  const Chains c = TwoTrajectoriesOnALine();                      // 21 and 17 frames
+  EXPECT_EQ(CutForDeadReckoning(c, 0).traj_begin, c.traj_begin);  // 0: as recorded
+  const Chains p = CutForDeadReckoning(c, 8);                     // pieces of 9 frames
+  EXPECT_EQ(p.traj_begin, (std::vector<std::int32_t>{0, 9, 18, 21, 30}));
+  EXPECT_EQ(p.traj_end, (std::vector<std::int32_t>{9, 18, 21, 30, 38}));
+  EXPECT_EQ(p.recorded, (std::vector<std::int32_t>{0, 0, 0, 1, 1}));
+  for (size_t t = 0; t < p.traj_begin.size(); ++t) {
+    EXPECT_EQ(p.actions[p.traj_end[t] - 1], kNoAction);  // nothing integrated across a cut
+    for (std::int32_t f = p.traj_begin[t]; f + 1 < p.traj_end[t]; ++f) EXPECT_EQ(p.actions[f], c.actions[f]);
+    for (std::int32_t f = p.traj_begin[t]; f < p.traj_end[t]; ++f) EXPECT_EQ(p.trajectory[f], t);
+    // Every second recorded trajectory held out: the pieces of trajectory 1, not the third piece of 0.
+    EXPECT_EQ(p.HeldOut(static_cast<std::int32_t>(t), 0.5), c.HeldOut(p.recorded[t], 0.5)) << t;
+  }
+  EXPECT_TRUE(p.HeldOut(3, 0.5));
+  EXPECT_FALSE(p.HeldOut(1, 0.5));
+  // Revisits are more than 8 actions apart: pieces of 8 hold none.
+  Embeddings e;
+  e.num = c.size();
+  e.dim = 1;
+  e.values.assign(static_cast<size_t>(e.num), 0.0f);
+  RevisitSearch search;
+  search.min_offset = 8;
+  EXPECT_GT(FindRevisits(c, e, search, [](std::int32_t) { return true; }).size(), 0u);
+  EXPECT_EQ(FindRevisits(p, e, search, [](std::int32_t) { return true; }).size(), 0u);
+}
+
 TEST(Registration, AgreeingClosuresRegisterTwoTrajectoriesAndTellFarPairs) {
   const Chains c = TwoTrajectoriesOnALine();
   const std::int32_t b0 = kSecondStart;

@@ -98,6 +98,9 @@ struct LocalTrainOptions {
   bool registration_cycle_check = false;  // FromConfig: train_ik's
   bool augment = true;                    // brightness/contrast, noise, small shifts
   double validation_fraction = 0.05;      // every k-th trajectory is held out
+  // Dead reckoning relates frames at most this many actions apart (0: any two of one trajectory):
+  // mined revisits and registrations use pieces of trajectories this long (CutForDeadReckoning).
+  int dead_reckoning_span = 0;
   int checkpoint_every = 200;
   int log_every = 10;
   std::uint64_t seed = 0;
@@ -137,6 +140,8 @@ struct IkRefineOptions {
   double label_tolerance_m = 0.001;
   double label_tolerance_deg = 0.1;
   double validation_fraction = 0.05;  // the trajectories train_local held out
+  int dead_reckoning_span = 0;        // as LocalTrainOptions'
+
   int checkpoint_every = 250;
   int log_every = 20;
   std::uint64_t seed = 0;
@@ -214,6 +219,7 @@ struct GraphBuildOptions {
   // Registrations that the trajectories registered to both sides contradict are dropped
   // (cycle consistency, registration.h), so their closures count as unregistered.
   bool cycle_check = false;
+  int dead_reckoning_span = 0;  // the odometry check's pieces, as LocalTrainOptions'
   // Edge weights: latent d_h (the paper), or metric (needs the odometry check): metres
   // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
   EdgeWeights weights = EdgeWeights::kLatent;
