@@ -19,6 +19,7 @@ add_library(o4a_learn
   src/chains.cc
   src/closure_verification.cc
   src/dead_reckoning.cc
+  src/dead_reckoning_agreement.cc
   src/forward_kinematics.cc
   src/frame_store.cc
   src/geodesic_regressor.cc

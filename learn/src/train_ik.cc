@@ -4,6 +4,7 @@
 
 #include "chains.h"
 #include "dead_reckoning.h"
+#include "dead_reckoning_agreement.h"
 #include "embedding_rows.h"
 #include "ik_predictions.h"
 #include "inverse_kinematics.h"
@@ -37,6 +38,7 @@ std::string IkRefineSummary::BriefReport() const {
               ? ", " + std::to_string(cycle_inconsistent_pairs) + " more dropped by the cycle check"
               : "")
       << ")";
+  if (!dead_reckoning.empty()) s << "; " << dead_reckoning;
   s << ", " << seconds << " s";
   return s.str();
 }
@@ -203,6 +205,16 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   torch::manual_seed(static_cast<std::int64_t>(o.seed));
   IkNet ik(info.model);
   LoadModule(ik, InverseKinematicsPath(bundle_dir));
+  IkRefineSummary summary;
+  {
+    RevisitSearch all_spans = SearchOf(o, steps);
+    all_spans.min_offset = 8;
+    const LabelledPairs candidates = FindRevisits(chains, e, all_spans, [](std::int32_t) { return true; });
+    const DeadReckoningAgreement agreement = MeasureDeadReckoningAgreement(
+        chains, steps, candidates.from, candidates.to, IkClasses(ik, e, candidates.from, candidates.to));
+    summary.dead_reckoning = agreement.BriefReport();
+    summary.dead_reckoning_holding_span = agreement.holding_span;
+  }
   RegisteredPairs registered;
   if (o.registered_fraction > 0)
     registered = FindRegisteredPairs(
@@ -215,7 +227,6 @@ IkRefineSummary RefineInverseKinematics(const std::string& bundle_dir, const Emb
   LabelledPairs val_consecutive, val_near;
   validation.Validation(2000, &val_consecutive, &val_near);
 
-  IkRefineSummary summary;
   summary.val_pairs = static_cast<std::int64_t>(val_consecutive.from.size() + val_near.from.size() +
                                                 val_revisits.from.size() + registered.validation.size());
   summary.registered_trajectory_pairs = registered.trajectory_pairs;

@@ -12,9 +12,10 @@
 
 #include "../../learn/src/closure_verification.h"  // internal: f†'s closures checked against the actions
 #include "../../learn/src/dead_reckoning.h"        // internal: the labels f† is refined on
-#include "../../learn/src/heading_labels.h"        // internal: p+'s heading-aware labels
-#include "../../learn/src/registration.h"          // internal: trajectories registered through closures
-#include "../../learn/src/revisits.h"              // internal: the revisits h and f† learn from
+#include "../../learn/src/dead_reckoning_agreement.h"  // internal: how far the actions hold
+#include "../../learn/src/heading_labels.h"            // internal: p+'s heading-aware labels
+#include "../../learn/src/registration.h"              // internal: trajectories registered through closures
+#include "../../learn/src/revisits.h"                  // internal: the revisits h and f† learn from
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
 #include "o4a/learn/bundle.h"
@@ -590,6 +591,46 @@ Chains TwoTrajectoriesOnALine() {
   c.env.assign(n, 0);
   c.env_offsets = {0, n};
   return c;
+}
+
+TEST(DeadReckoningAgreement, LevelInAnExactWorldFallingWhereTheActionsDrift) {
+  // One trajectory around a 1 m square, 60 times: every 40 actions the same pose again.
+  Chains c;
+  for (int lap = 0; lap < 60; ++lap)
+    for (int side = 0; side < 4; ++side) {
+      for (int k = 0; k < 4; ++k) c.actions.push_back(1);
+      for (int k = 0; k < 6; ++k) c.actions.push_back(2);
+    }
+  c.actions.push_back(kNoAction);
+  const auto n = static_cast<std::int32_t>(c.actions.size());
+  c.trajectory.assign(n, 0);
+  c.traj_begin = {0};
+  c.traj_end = {n};
+  // f† says STOP for frames whole laps apart: where the robot truly was again when the actions
+  // executed exactly.
+  std::vector<std::int64_t> from, to;
+  std::vector<int> cls;
+  for (std::int64_t i = 0; i + 40 < n; i += 3)
+    for (std::int64_t j = i + 40; j < n && j - i <= 400; j += 40) {
+      from.push_back(i);
+      to.push_back(j);
+      cls.push_back(1);
+    }
+  const StepSizes steps;
+  const DeadReckoningAgreement exact = MeasureDeadReckoningAgreement(c, steps, from, to, cls);
+  ASSERT_EQ(exact.bins.size(), 6u);  // 8-16 … 256-512 actions
+  EXPECT_EQ(exact.bins[1].min_actions, 16);
+  EXPECT_EQ(exact.bins[0].closures + exact.bins[1].closures, 0);  // no lap is 8-32 actions long
+  EXPECT_GT(exact.bins[2].closures, 500);                         // one lap: 40 actions
+  EXPECT_DOUBLE_EQ(exact.bins[5].share(), 1.0);
+  EXPECT_EQ(exact.holding_span, 0) << exact.BriefReport();
+  // Where the actions drift, the true revisits of long spans are a few actions off the laps: dead
+  // reckoning no longer agrees with f† beyond 64 actions.
+  for (size_t k = 0; k < to.size(); ++k)
+    if (to[k] - from[k] > 64 && k % 4 != 0 && to[k] + 2 < n) to[k] += 2;
+  const DeadReckoningAgreement drifting = MeasureDeadReckoningAgreement(c, steps, from, to, cls);
+  EXPECT_EQ(drifting.holding_span, 64) << drifting.BriefReport();
+  EXPECT_NEAR(drifting.bins[3].share(), 0.25, 0.02);
 }
 
 TEST(Chains, CutForDeadReckoningKeepsEachPieceWithinItsSpanAndItsHeldOutStatus) {

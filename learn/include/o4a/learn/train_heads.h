@@ -34,6 +34,10 @@ struct IkRefineSummary : TrainingRun {
   std::int64_t registered_trajectory_pairs = 0, registered_pairs = 0, cycle_inconsistent_pairs = 0;
   double registered_rejection_before = 0.0, registered_rejection_after = 0.0;
   std::int64_t val_pairs = 0;
+  // Dead reckoning against f†'s closures within trajectories, by span (dead_reckoning_agreement.h),
+  // before refining: how far the actions can be trusted; 0 when over every span.
+  std::string dead_reckoning;
+  int dead_reckoning_holding_span = 0;
   std::string BriefReport() const;
 };
 
