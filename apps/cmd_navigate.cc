@@ -82,10 +82,10 @@ MapSetup Setup(const std::string& map, const NavigateRequest& args,
       sim::SimulatorOptions::FromConfig(config, sim::SimulatorOptions::Phase::kNavigation);
   if (args.changes > 0) {
     sim::FurnitureChanges changes;
-    m.world =
-        std::make_unique<sim::World>(sim::MoveFurniture(sim::ResolveMap(map, MapsDir()), args.changes,
-                                                        sim_options.agent_radius_m, args.seed, &changes),
-                                     sim_options, map);
+    auto collected = std::make_shared<const sim::OccupancyMap>(sim::ResolveMap(map, MapsDir()));
+    m.world = std::make_unique<sim::World>(
+        sim::MoveFurniture(*collected, args.changes, sim_options.agent_radius_m, args.seed, &changes),
+        sim_options, map, collected);
     std::cout << map << ": " << changes.BriefReport() << "\n";
   } else {
     m.world = MakeWorld(map, sim_options);

@@ -163,12 +163,16 @@ bool Renderer::Options::IsValid(std::string* why) const {
   return true;
 }
 
-Renderer::Renderer(std::shared_ptr<const OccupancyMap> map, Options options)
+Renderer::Renderer(std::shared_ptr<const OccupancyMap> map, Options options,
+                   std::shared_ptr<const OccupancyMap> rooms_of)
     : map_(std::move(map)), options_(options) {
   std::string why;
   O4A_CHECK(options_.IsValid(&why), why);
+  O4A_CHECK(!rooms_of || (rooms_of->geometry().width == map_->geometry().width &&
+                          rooms_of->geometry().height == map_->geometry().height),
+            "the rooms' map has another grid");
   focal_ = (options_.width / 2.0) / std::tan(DegToRad(options_.hfov_deg) / 2.0);
-  ComputeRooms();
+  ComputeRooms(rooms_of ? *rooms_of : *map_);
 }
 
 Renderer::~Renderer() = default;
@@ -176,16 +180,16 @@ Renderer::~Renderer() = default;
 const std::vector<std::int32_t>& Renderer::room_labels() const { return room_of_cell_; }
 int Renderer::num_rooms() const { return static_cast<int>(styles_.size()); }
 
-void Renderer::ComputeRooms() {
+void Renderer::ComputeRooms(const OccupancyMap& rooms_of) {
   // Rooms: free space eroded past doorway half-widths splits at the doors; each part
-  // seeds a room that then grows back over all free cells (breadth first).
+  // seeds a room that then grows back over all free cells (breadth first), of either map.
   const GridGeometry& g = map_->geometry();
   const size_t n = static_cast<size_t>(g.width) * g.height;
   NavigableReport ignored;
   std::vector<std::uint8_t> core(n, 0);
   {
     // Clearance ≥ 0.55 m closes doorways up to 1.1 m wide.
-    NavigableSpace wide = ComputeNavigableSpace(*map_, 0.05, "rooms", &ignored);
+    NavigableSpace wide = ComputeNavigableSpace(rooms_of, 0.05, "rooms", &ignored);
     for (size_t i = 0; i < n; ++i) core[i] = wide.clearance[i] >= 0.55f;
   }
   const ComponentLabels seeds = LabelComponents(core, g.width, g.height, 8);
@@ -203,19 +207,29 @@ void Renderer::ComputeRooms() {
     }
   }
   if (rooms == 0) rooms = 1;
-  while (!frontier.empty()) {
-    const int c = frontier.front();
-    frontier.pop_front();
-    const int cx = c % g.width, cy = c / g.width;
-    static const int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
-    for (int k = 0; k < 4; ++k) {
-      const int nx = cx + kDx[k], ny = cy + kDy[k];
-      if (!g.Contains(nx, ny) || map_->IsWall(nx, ny)) continue;
-      const int id = g.Index(nx, ny);
-      if (room_of_cell_[id] >= 0) continue;
-      room_of_cell_[id] = room_of_cell_[c];
-      frontier.push_back(id);
+  // Over the free cells of the rooms' map, then on into those only `map` has free (furniture taken
+  // away since): the rooms' map's labels stay as they are.
+  const auto grow = [&](const OccupancyMap& through) {
+    while (!frontier.empty()) {
+      const int c = frontier.front();
+      frontier.pop_front();
+      const int cx = c % g.width, cy = c / g.width;
+      static const int kDx[4] = {1, -1, 0, 0}, kDy[4] = {0, 0, 1, -1};
+      for (int k = 0; k < 4; ++k) {
+        const int nx = cx + kDx[k], ny = cy + kDy[k];
+        if (!g.Contains(nx, ny) || through.IsWall(nx, ny)) continue;
+        const int id = g.Index(nx, ny);
+        if (room_of_cell_[id] >= 0) continue;
+        room_of_cell_[id] = room_of_cell_[c];
+        frontier.push_back(id);
+      }
     }
+  };
+  grow(rooms_of);
+  if (&rooms_of != map_.get()) {
+    for (size_t i = 0; i < n; ++i)
+      if (room_of_cell_[i] >= 0) frontier.push_back(static_cast<std::int32_t>(i));
+    grow(*map_);
   }
   styles_.resize(static_cast<size_t>(rooms));
   for (int r = 0; r < rooms; ++r) {

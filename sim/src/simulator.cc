@@ -67,11 +67,12 @@ SimulatorOptions SimulatorOptions::FromConfig(const Config& c, Phase phase) {
   return o;
 }
 
-World::World(OccupancyMap map, const SimulatorOptions& options, const std::string& source)
+World::World(OccupancyMap map, const SimulatorOptions& options, const std::string& source,
+             std::shared_ptr<const OccupancyMap> rooms_of)
     : map_(std::make_shared<const OccupancyMap>(std::move(map))),
       options_(options),
       space_(ComputeNavigableSpace(*map_, options.agent_radius_m, source, &report_)),
-      renderer_(map_, options.camera),
+      renderer_(map_, options.camera, std::move(rooms_of)),
       scanner_(*map_, options.scan),
       oracle_(space_) {}
 

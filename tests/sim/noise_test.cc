@@ -203,6 +203,26 @@ TEST(MovedFurniture, RemovesSmallIslandsAddsBoxesAndKeepsThePlanOneRegion) {
   }
 }
 
+// A box must not repaint the building: the rooms (walls' and floors' looks) stay those of the map as
+// collected, where the eroded free space a box splits would otherwise number its rooms anew.
+TEST(MovedFurniture, TheRoomsKeepTheirLooksAroundTheMovedObstacles) {
+  auto before = std::make_shared<const OccupancyMap>(
+      LoadMapServerYaml(std::string(O4A_SOURCE_DIR) + "/maps/apartment.yaml"));
+  const SimulatorOptions o;
+  const World collected(*before, o, "apartment");
+  const World moved(MoveFurniture(*before, 6, 0.18, 1000, nullptr), o, "apartment", before);
+  const auto &was = collected.renderer().room_labels(), &is = moved.renderer().room_labels();
+  std::int64_t both_free = 0, relabelled = 0;
+  for (size_t i = 0; i < was.size(); ++i)
+    if (before->cells()[i] == Cell::kFree && moved.map().cells()[i] == Cell::kFree) {
+      ++both_free;
+      relabelled += was[i] != is[i];
+    }
+  EXPECT_GT(both_free, 1000);
+  EXPECT_EQ(relabelled, 0);
+  EXPECT_EQ(moved.renderer().num_rooms(), collected.renderer().num_rooms());
+}
+
 TEST(LaserNoise, RangesScatterByTheirSigmaAndDroppedBeamsReturnNothing) {
   SimulatorOptions exact_options, noisy_options;
   noisy_options.scan_range_noise_m = 0.02;

@@ -42,14 +42,18 @@ class Renderer {
     bool IsValid(std::string* why) const;
   };
 
-  Renderer(std::shared_ptr<const OccupancyMap> map, Options options);
+  // `rooms_of`: the building whose rooms give the walls, floors and details their looks — the map as
+  // collected, when `map` is that building with furniture moved since (moved_furniture.h), so that a
+  // box does not repaint the rooms around it; null: `map` itself.
+  Renderer(std::shared_ptr<const OccupancyMap> map, Options options,
+           std::shared_ptr<const OccupancyMap> rooms_of = nullptr);
   ~Renderer();
 
   // The camera at `pose` looking along pose.theta (back camera: theta + pi).
   Image Render(const Pose2& pose) const;
   void Render(const Pose2& pose, Image* out) const;
   const Options& options() const { return options_; }
-  // Room label of each grid cell (-1 for walls and unassigned cells).
+  // Room label of each grid cell (-1 for the rooms' map's walls and unassigned cells).
   const std::vector<std::int32_t>& room_labels() const;
   int num_rooms() const;
 
@@ -67,7 +71,7 @@ class Renderer {
 
  private:
   struct Style;
-  void ComputeRooms();
+  void ComputeRooms(const OccupancyMap& rooms_of);
   std::shared_ptr<const OccupancyMap> map_;
   Options options_;
   double focal_;

@@ -58,7 +58,9 @@ struct SimulatorOptions {
 // Everything derived from one map that simulators on it share (read-only, thread-safe).
 class World {
  public:
-  World(OccupancyMap map, const SimulatorOptions& options, const std::string& source);
+  // rooms_of: the building as collected when `map` has furniture moved since (Renderer).
+  World(OccupancyMap map, const SimulatorOptions& options, const std::string& source,
+        std::shared_ptr<const OccupancyMap> rooms_of = nullptr);
   const OccupancyMap& map() const { return *map_; }
   std::shared_ptr<const OccupancyMap> map_ptr() const { return map_; }
   const NavigableSpace& space() const { return space_; }
