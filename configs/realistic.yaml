@@ -16,3 +16,7 @@ sim:
   scan_dropout_prob: 0.01       # dark or glancing surfaces that return nothing
   navigation_light_gain: 0.7    # navigation later in the day: 30 % dimmer,
   navigation_light_turn_deg: 60 # and the light from elsewhere
+train:
+  dead_reckoning_span: 16       # what the data shows: on this collection dead reckoning agrees with f†'s closures
+                                # within trajectories on 0.32 of them 8-16 actions apart, 0.16 at 16-32, 0.05 at
+                                # 32-64 (exact world: 0.92, 0.84, 0.82), so `train ik` reports "holds over 16 actions"

@@ -169,6 +169,7 @@ TEST(Config, ShippedConfigsLoad) {
   EXPECT_DOUBLE_EQ(realistic.GetDouble("sim.actuation_noise_scale", 0), 1.0);
   EXPECT_LT(realistic.GetDouble("sim.navigation_light_gain", 1), 1.0);
   EXPECT_GT(realistic.GetDouble("sim.scan_dropout_prob", 0), 0.0);
+  EXPECT_EQ(realistic.GetInt("train.dead_reckoning_span", 0), 16);
 }
 
 // yaml-cpp's LoadFile on a folder let a std::ios_failure escape (found by tests/fuzz/config_fuzz).
