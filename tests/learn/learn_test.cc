@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <numeric>
 
 #include "../../learn/src/closure_verification.h"  // internal: f†'s closures checked against the actions
@@ -925,6 +926,91 @@ TEST(TrainLocal, MinedRevisitsTrainAndResumeExactly) {
   const auto ma = Models::Load(a), mb = Models::Load(b);
   const Image f = data.ReadImage(0, 5, false), k = data.ReadImage(0, 5, true);
   EXPECT_EQ(ma->Embed(f, k), mb->Embed(f, k));
+}
+
+// No learning stage reads a pose: on a copy of the dataset whose ground-truth poses are all NaN (which
+// GroundTruthPoses refuses), h and f† with mined revisits, the embeddings, f†'s refinement with revisits
+// and registered pairs, the graph with the odometry and cycle checks, f and p+ all train, and to the
+// same models and graph as on the original.
+TEST(Pipeline, NoLearningStageReadsAPose) {
+  const auto data = DatasetReader::Open(DataPath());
+  const std::string blind_path = Root() + "/no_poses.h5";
+  {
+    DatasetWriter w(blind_path, "");
+    for (int env = 0; env < static_cast<int>(data.environments().size()); ++env) {
+      w.BeginEnvironment(data.environments()[env]);
+      const auto actions = data.Actions(env);
+      for (const auto& span : data.Trajectories(env)) {
+        TrajectoryRecord t;
+        for (std::int64_t f = span.begin; f < span.begin + span.length; ++f) {
+          t.front.push_back(data.ReadImage(env, f, false));
+          t.back.push_back(data.ReadImage(env, f, true));
+          t.actions.push_back(actions[f]);
+          const double nan = std::numeric_limits<double>::quiet_NaN();
+          t.poses.push_back({nan, nan, nan});
+        }
+        w.Append(t);
+      }
+      w.EndEnvironment();
+    }
+    w.Finish();
+  }
+  const auto blind = DatasetReader::Open(blind_path);
+  ASSERT_THROW(blind.GroundTruthPoses(0), InputError);
+
+  LocalTrainOptions lo = TinyLocal(300);  // enough for f† to name some closures
+  lo.revisit_fraction = 0.25;
+  lo.mine_every = 100;
+  lo.revisit_radius = 20.0;
+  lo.mine_registered = true;
+  lo.registration_support = 2;
+  IkRefineOptions io;
+  io.steps = 40;
+  io.batch_size = 128;
+  io.validation_fraction = 0.2;
+  io.revisit_fraction = 0.1;
+  io.registered_fraction = 0.1;
+  io.registration_support = 2;
+  io.revisit_radius = 10.0;
+  io.threads = 2;
+  GraphBuildOptions go;
+  go.radius = 20.0;  // an h of 300 steps is far from converged: a wide radius
+  go.odometry_check_m = 0.5;
+  go.registration_support = 2;
+  go.cycle_check = true;
+  FkTrainOptions fo;
+  fo.steps = 20;
+  fo.threads = 2;
+  GeodesicTrainOptions po;
+  po.steps = 20;
+  po.threads = 2;
+  struct Run {
+    Embeddings e;
+    std::vector<GraphEdge> edges;
+    std::vector<float> geodesic;
+  };
+  const auto run = [&](const DatasetReader& d, const std::string& dir) {
+    TrainLocal(d, TinyModel(), lo, dir, "", false, nullptr);
+    Run r;
+    r.e = EmbedDataset(*Models::Load(dir), d, nullptr);
+    RefineInverseKinematics(dir, r.e, d, io, false, nullptr);
+    const ConnectivityGraph g = BuildGraph(*Models::Load(dir), r.e, d, go, 1.0, 10.0, nullptr, nullptr);
+    r.edges = g.Edges();
+    TrainForwardKinematics(dir, r.e, g, fo, false, nullptr);
+    TrainGeodesic(dir, r.e, g, po, false, nullptr);
+    r.geodesic.resize(1);
+    Models::Load(dir)->Geodesic(0, r.e.row(0), r.e.row(7), 1, r.geodesic.data());
+    return r;
+  };
+  const Run seen = run(data, Root() + "/poses_seen"), blind_run = run(blind, Root() + "/poses_unseen");
+  EXPECT_EQ(seen.e.values, blind_run.e.values);
+  ASSERT_EQ(seen.edges.size(), blind_run.edges.size());
+  EXPECT_GT(seen.edges.size(), static_cast<size_t>(data.TotalFrames()));  // loop closures, not only the chain
+  for (size_t k = 0; k < seen.edges.size(); ++k) {
+    EXPECT_EQ(seen.edges[k].source, blind_run.edges[k].source);
+    EXPECT_EQ(seen.edges[k].target, blind_run.edges[k].target);
+  }
+  EXPECT_EQ(seen.geodesic, blind_run.geodesic);
 }
 
 TEST(RefineInverseKinematics, RejectsMoreNearPairsAndResumesExactly) {
