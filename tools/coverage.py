@@ -8,6 +8,8 @@ Subcommands (each has --help):
                                           poses covered by no frame and by fewer than 10, the median cover
   goals DATA MAP LOG...                   the goals of episode logs by cover and by clearance from the walls,
                                           with the share of goals and one method's SR in each band
+  drift DATA                              dead reckoning of the recorded actions against the ground truth: its
+                                          median and 90th-percentile error over 1, 2, 4 ... 128 actions
 
 MAP is a map_server YAML or a built-in map's name. Reads ground-truth poses: analysis side only.
 """
@@ -108,6 +110,38 @@ def goals(args):
         row(f"{lo}-{hi}", (clearance >= lo) & (clearance < hi))
 
 
+def drift(args):
+    with one_environment(args.data) as env:
+        actions, truth = env["action"][:], env["gt/pose"][:]
+        starts, lengths = env["traj_start"][:], env["traj_length"][:]
+    turn = np.radians(args.turn_deg)
+
+    def relative(p, q):  # q in p's frame
+        dx, dy = q[:, 0] - p[:, 0], q[:, 1] - p[:, 1]
+        c, s = np.cos(p[:, 2]), np.sin(p[:, 2])
+        return np.stack([c * dx + s * dy, -s * dx + c * dy, np.angle(np.exp(1j * (q[:, 2] - p[:, 2])))], 1)
+
+    errors = {n: [] for n in (1, 2, 4, 8, 16, 32, 64, 128)}
+    for start, length in zip(starts, lengths):
+        a = actions[start:start + length - 1]
+        theta = np.concatenate([[0.0], np.cumsum(np.where(a == 2, turn, np.where(a == 3, -turn, 0.0)))])
+        step = np.where(a == 1, args.step_m, 0.0)
+        x = np.concatenate([[0.0], np.cumsum(step * np.cos(theta[:-1]))])
+        y = np.concatenate([[0.0], np.cumsum(step * np.sin(theta[:-1]))])
+        reckoned, real = np.stack([x, y, theta], 1), truth[start:start + length]
+        for n in errors:
+            if length > n:
+                d = relative(reckoned[:-n], reckoned[n:]) - relative(real[:-n], real[n:])
+                errors[n].append(np.stack([np.hypot(d[:, 0], d[:, 1]),
+                                           np.degrees(np.abs(np.angle(np.exp(1j * d[:, 2]))))], 1))
+    print("actions  position median / p90 (m)  heading median / p90 (deg)")
+    for n, e in errors.items():
+        if e:
+            e = np.concatenate(e)
+            print(f"{n:7d}  {np.median(e[:, 0]):.3f} / {np.percentile(e[:, 0], 90):.3f}"
+                  f"              {np.median(e[:, 1]):.1f} / {np.percentile(e[:, 1], 90):.1f}")
+
+
 def main():
     parser, sub = subcommand_parser(__doc__)
 
@@ -133,6 +167,15 @@ def main():
     p.add_argument("--method", default="o4a")
     p.add_argument("--bin", choices=("easy", "medium", "hard", "very_hard"), help="one bin only (default: all)")
     p.set_defaults(run=goals)
+
+    p = sub.add_parser("drift", help="how far dead reckoning of the actions drifts from the ground truth",
+                       description="Integrates each trajectory's recorded actions (FORWARD, LEFT, RIGHT of the given "
+                       "step sizes) and compares the motion over every span of n actions with the ground-truth poses': "
+                       "zero in an exact world, growing with n under actuation noise (docs/LEARNING.md).")
+    p.add_argument("data", help="DATA.h5 of one map")
+    p.add_argument("--step-m", type=float, default=0.25)
+    p.add_argument("--turn-deg", type=float, default=15.0)
+    p.set_defaults(run=drift)
 
     args = parser.parse_args()
     args.run(args)
