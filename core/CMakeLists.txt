@@ -11,6 +11,7 @@ add_library(o4a_core
   src/graphml_reader.cc
   src/grid_topology.cc
   src/hdf5_file.cc
+  src/hdf5_global_heap.cc
   src/one4all_import.cc
   src/point_table.cc
   src/pose.cc

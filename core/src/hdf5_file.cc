@@ -9,6 +9,7 @@
 #include <fstream>
 #include <mutex>
 
+#include "hdf5_global_heap.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/temp_files.h"
 
@@ -480,7 +481,8 @@ std::string H5File::ReadStringAttribute(const std::string& object, const std::st
   if (H5Tget_class(type.get()) != H5T_STRING)
     throw InputError(path_, object + "@" + name, "attribute is not a string");
   if (H5Tis_variable_str(type.get()) > 0) {
-    // Variable-length strings, as h5py writes them.
+    // Variable-length strings, as h5py writes them, live in the global heap, which HDF5 trusts.
+    detail::CheckVariableStringHeap(id_, attr.get(), path_, object + "@" + name);
     Handle mem(H5Tcopy(H5T_C_S1));
     H5Tset_size(mem.get(), H5T_VARIABLE);
     H5Tset_cset(mem.get(), H5Tget_cset(type.get()));  // HDF5 will not convert ASCII <-> UTF-8

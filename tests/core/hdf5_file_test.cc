@@ -5,7 +5,10 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <fstream>
+
 #include "o4a/core/errors.h"
+#include "o4a/core/text_file.h"
 #include "test_util.h"
 
 namespace o4a {
@@ -87,6 +90,47 @@ TEST(H5File, AnEmptyShapeWithHugeDimensionsReadsAsEmpty) {
   std::vector<std::int64_t> shape;
   EXPECT_TRUE(H5File::OpenRead(path).Read<float>("/empty", &shape).empty());
   EXPECT_EQ(shape, (std::vector<std::int64_t>{3500000000, 3500000000, 0}));
+}
+
+// HDF5 1.10.8 walks a global heap collection as stored: a flipped size made H5Aread of a
+// variable-length string loop for good or read past its buffer (embeddings_fuzz). Every flip of
+// the collection's header and first object, and of the text itself, now reads the text or is an
+// InputError naming the attribute.
+TEST(H5File, ACorruptGlobalHeapIsAnInputErrorNotACrash) {
+  const std::string path = test::TempDir() + "/heap.h5";
+  const std::string text = "format: o4a.embeddings, with a long enough text";
+  {
+    H5File f = H5File::Create(path);
+    f.WriteAttribute("/", "config", text);
+    f.WriteAttribute("/", "empty", std::string());
+    f.Close();
+  }
+  EXPECT_EQ(H5File::OpenRead(path).ReadStringAttribute("/", "config"), text);
+  EXPECT_EQ(H5File::OpenRead(path).ReadStringAttribute("/", "empty"), "");
+  const std::string original = ReadTextFile(path, "test file");
+  const std::size_t heap = original.find("GCOL");
+  ASSERT_NE(heap, std::string::npos);
+  const std::size_t text_at = original.find(text);
+  ASSERT_NE(text_at, std::string::npos);
+  std::vector<std::size_t> offsets;
+  for (std::size_t i = heap; i < heap + 48; ++i) offsets.push_back(i);
+  for (std::size_t i = text_at; i < text_at + 8; ++i) offsets.push_back(i);
+  int refused = 0;
+  for (const std::size_t at : offsets) {
+    for (const unsigned char mask : {0x01, 0x80, 0xff}) {
+      std::string bytes = original;
+      bytes[at] = static_cast<char>(bytes[at] ^ mask);
+      std::ofstream(path, std::ios::binary | std::ios::trunc) << bytes;
+      try {
+        const std::string read = H5File::OpenRead(path).ReadStringAttribute("/", "config");
+        if (at >= text_at) EXPECT_NE(read, text);  // a flipped character reads as flipped
+      } catch (const InputError& e) {
+        EXPECT_EQ(e.field(), "/@config") << "byte " << at - heap;
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(refused, 20);  // the signature, version, sizes and indices
 }
 
 }  // namespace
