@@ -17,6 +17,11 @@ namespace o4a::fuzz {
 
 namespace {
 
+// HDF5's free lists keep no block over 64 kB, so every file a target opened allocated its metadata
+// cache afresh, which under ASan is new memory to fault in: 70 % of the time of an HDF5 target.
+// Unlimited lists reuse the blocks (in every target that links this file).
+[[maybe_unused]] const bool kFreeListsKept = H5set_free_list_limits(-1, -1, -1, -1, -1, -1) >= 0;
+
 // At most this many elements in a replaced dataset: shapes beyond it are declared, not written.
 constexpr hsize_t kMaxWrittenElements = 1 << 14;
 
