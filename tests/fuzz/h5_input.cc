@@ -7,8 +7,9 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <map>
 #include <string>
 
 #include "fuzz_support.h"
@@ -176,7 +177,15 @@ void BuildH5Input(const std::uint8_t* data, std::size_t size, const std::string&
     WriteBytes(out, size ? data + 1 : data, size ? size - 1 : 0);
     return;
   }
-  std::filesystem::copy_file(valid, out, std::filesystem::copy_options::overwrite_existing);
+  // The well-formed file's bytes, read once. (std::filesystem::copy_file fails with EINTR when
+  // libFuzzer's timeout alarm arrives during the copy; the streams retry.)
+  static std::map<std::string, std::string> templates;
+  auto it = templates.find(valid);
+  if (it == templates.end()) {
+    std::ifstream in(valid, std::ios::binary);
+    it = templates.emplace(valid, std::string(std::istreambuf_iterator<char>(in), {})).first;
+  }
+  WriteBytes(out, reinterpret_cast<const std::uint8_t*>(it->second.data()), it->second.size());
   FuzzedDataProvider in(data + 1, size - 1);
   Edit(out, in, vocab);
 }
