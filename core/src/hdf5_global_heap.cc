@@ -1,10 +1,13 @@
 #include "hdf5_global_heap.h"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
 #include <mutex>
-#include <vector>
 
 #include "o4a/core/errors.h"
 
@@ -68,6 +71,45 @@ Layout LayoutOf(hid_t file) {
   return layout;
 }
 
+// The file as HDF5 reads it: the sec2 driver's own descriptor (so that a file renamed over the
+// path meanwhile is not the one checked), else the path opened anew.
+class FileBytes {
+ public:
+  FileBytes(hid_t file, const std::string& path) {
+    const hid_t fapl = H5Fget_access_plist(file);
+    void* handle = nullptr;
+    if (fapl >= 0 && H5Pget_driver(fapl) == H5FD_SEC2 && H5Fget_vfd_handle(file, fapl, &handle) >= 0 &&
+        handle)
+      fd_ = *static_cast<int*>(handle);
+    if (fapl >= 0) H5Pclose(fapl);
+    if (fd_ < 0) fd_ = owned_ = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    struct stat st {};
+    if (fd_ >= 0 && ::fstat(fd_, &st) == 0) size_ = static_cast<std::uint64_t>(st.st_size);
+  }
+  ~FileBytes() {
+    if (owned_ >= 0) ::close(owned_);
+  }
+  FileBytes(const FileBytes&) = delete;
+  bool ok() const { return fd_ >= 0; }
+  std::uint64_t size() const { return size_; }
+  bool Read(std::uint64_t at, void* out, std::size_t bytes) const {
+    auto* p = static_cast<char*>(out);
+    while (bytes > 0) {
+      const ssize_t n = ::pread(fd_, p, bytes, static_cast<off_t>(at));
+      if (n < 0 && errno == EINTR) continue;
+      if (n <= 0) return false;
+      p += n, at += static_cast<std::uint64_t>(n), bytes -= static_cast<std::size_t>(n);
+    }
+    return true;
+  }
+
+ private:
+  int fd_ = -1, owned_ = -1;
+  std::uint64_t size_ = 0;
+};
+
+std::size_t Align8(std::size_t bytes) { return (bytes + 7) / 8 * 8; }
+
 }  // namespace
 
 void CheckVariableStringHeap(hid_t file, hid_t attribute, const std::string& path, const std::string& field) {
@@ -81,7 +123,10 @@ void CheckVariableStringHeap(hid_t file, hid_t attribute, const std::string& pat
     throw corrupt("unsupported address or length size");
 
   // The stored reference: length (4 bytes), the collection's address, the object's index (4 bytes).
+  // HDF5 copies that many bytes out of what the attribute stores, which a corrupt datatype message
+  // may have declared shorter.
   const std::size_t stored_bytes = 4 + layout.address_bytes + 4;
+  if (H5Aget_storage_size(attribute) < stored_bytes) throw corrupt("the attribute stores too few bytes");
   const hid_t raw_type = H5Tcreate(H5T_OPAQUE, stored_bytes);
   H5Tset_tag(raw_type, kRawTag);
   std::uint8_t stored[4 + 8 + 4] = {};
@@ -96,44 +141,42 @@ void CheckVariableStringHeap(hid_t file, hid_t attribute, const std::string& pat
   // Unflushed writes of this process are not on disk yet.
   unsigned intent = 0;
   if (H5Fget_intent(file, &intent) >= 0 && (intent & H5F_ACC_RDWR)) H5Fflush(file, H5F_SCOPE_LOCAL);
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw IoError(path, field, "cannot reopen the file to check its string storage");
-  const std::uint64_t file_size = static_cast<std::uint64_t>(in.tellg());
-  const std::size_t header_bytes = 4 + 1 + 3 + layout.length_bytes;
-  const std::size_t object_header_bytes = 2 + 2 + 4 + layout.length_bytes;
+  const FileBytes bytes(file, path);
+  if (!bytes.ok()) throw IoError(path, field, "cannot reopen the file to check its string storage");
+  // Both headers are padded to 8 bytes (H5HGpkg.h).
+  const std::size_t header_bytes = Align8(4 + 1 + 3 + layout.length_bytes);
+  const std::size_t object_header_bytes = Align8(2 + 2 + 4 + layout.length_bytes);
   const std::uint64_t start = layout.base + address;
-  if (start < address || start > file_size || file_size - start < header_bytes)
+  if (start < address || start > bytes.size() || bytes.size() - start < header_bytes)
     throw corrupt("collection address beyond the end of the file");
 
-  std::uint8_t header[4 + 1 + 3 + 8] = {};
-  in.seekg(static_cast<std::streamoff>(start));
-  in.read(reinterpret_cast<char*>(header), static_cast<std::streamsize>(header_bytes));
-  if (!in || std::memcmp(header, "GCOL", 4) != 0) throw corrupt("no collection at the string's address");
+  std::uint8_t header[16] = {};
+  if (!bytes.Read(start, header, header_bytes) || std::memcmp(header, "GCOL", 4) != 0)
+    throw corrupt("no collection at the string's address");
   if (header[4] != 1) throw corrupt("unknown collection version " + std::to_string(header[4]));
   const std::uint64_t size = LittleEndian(header + 8, layout.length_bytes);
   constexpr std::uint64_t kMinimumCollection = 4096;  // HDF5 never writes a smaller one
-  if (size < kMinimumCollection || size > file_size - start) throw corrupt("collection size out of range");
-
-  std::vector<std::uint8_t> c(static_cast<std::size_t>(size));
-  in.seekg(static_cast<std::streamoff>(start));
-  in.read(reinterpret_cast<char*>(c.data()), static_cast<std::streamsize>(size));
-  if (!in) throw corrupt("collection cut short");
+  if (size < kMinimumCollection || size > bytes.size() - start) throw corrupt("collection size out of range");
 
   // The walk of HDF5's H5HG__cache_heap_deserialize, refusing what would send it past the end or
-  // leave it in place; index 0 is the free space, whose size includes its header.
+  // leave it in place; index 0 is the free space, whose size includes its header. Only the object
+  // headers are read.
   bool found = false;
   std::uint64_t object_size = 0;
   for (std::uint64_t p = header_bytes; p < size;) {
     if (p + object_header_bytes > size) break;  // too short for an object: free space
-    const std::uint64_t id = LittleEndian(&c[p], 2);
-    const std::uint64_t stored_size = LittleEndian(&c[p + 8], layout.length_bytes);
+    std::uint8_t object[16] = {};
+    if (!bytes.Read(start + p, object, object_header_bytes)) throw corrupt("collection cut short");
+    const std::uint64_t id = LittleEndian(object, 2);
+    const std::uint64_t stored_size = LittleEndian(object + 8, layout.length_bytes);
     if (stored_size > size) throw corrupt("an object larger than its collection");
-    const std::uint64_t need = id > 0 ? object_header_bytes + ((stored_size + 7) / 8) * 8 : stored_size;
+    const std::uint64_t need = id > 0 ? object_header_bytes + Align8(stored_size) : stored_size;
     if (need == 0 || need > size - p) throw corrupt("an object runs past the collection's end");
     if (id == index && id > 0) found = true, object_size = stored_size;
     p += need;
   }
   if (!found) throw corrupt("the string's object " + std::to_string(index) + " is not in its collection");
+  // HDF5 copies the object into a buffer of the string's length.
   if (object_size != length)
     throw corrupt("the string's object holds " + std::to_string(object_size) + " bytes, not " +
                   std::to_string(length));

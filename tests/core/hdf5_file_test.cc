@@ -133,5 +133,29 @@ TEST(H5File, ACorruptGlobalHeapIsAnInputErrorNotACrash) {
   EXPECT_GT(refused, 20);  // the signature, version, sizes and indices
 }
 
+// The heap check walks collections as HDF5 does for every address and length size a file may
+// declare: HDF5 pads both headers to 8 bytes, so 2- and 4-byte lengths shift where objects start.
+TEST(H5File, StringsReadBackWhateverTheFileAddressAndLengthSizes) {
+  const std::string text = "a text in the global heap";
+  for (const auto& [address, length] : {std::pair<size_t, size_t>{8, 8}, {8, 4}, {4, 2}, {4, 4}}) {
+    const std::string path = test::TempDir() + "/sizes.h5";
+    const hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+    ASSERT_GE(H5Pset_sizes(fcpl, address, length), 0);
+    const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+    const hid_t type = H5Tcopy(H5T_C_S1);
+    H5Tset_size(type, H5T_VARIABLE);
+    const hid_t space = H5Screate(H5S_SCALAR);
+    const hid_t attr = H5Acreate2(file, "text", type, space, H5P_DEFAULT, H5P_DEFAULT);
+    const char* value = text.c_str();
+    H5Awrite(attr, type, &value);
+    H5Aclose(attr);
+    H5Sclose(space);
+    H5Tclose(type);
+    H5Fclose(file);
+    H5Pclose(fcpl);
+    EXPECT_EQ(H5File::OpenRead(path).ReadStringAttribute("/", "text"), text) << address << "/" << length;
+  }
+}
+
 }  // namespace
 }  // namespace o4a
