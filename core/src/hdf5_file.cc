@@ -145,7 +145,14 @@ Handle OpenObject(hid_t file, const std::string& path, const std::string& object
 
 H5File H5File::Create(const std::string& path) {
   SilenceHdf5();
-  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  // The 1.10 file format checksums every piece of metadata (superblock, object headers, link and
+  // attribute heaps, chunk indices), so HDF5 refuses a flipped byte there instead of parsing it;
+  // the default, 1.0's, checksums none. h5py reads it with any HDF5 from 1.10 on.
+  Handle fapl(H5Pcreate(H5P_FILE_ACCESS));
+  H5Pset_libver_bounds(fapl.get(), H5F_LIBVER_V110, H5F_LIBVER_V110);
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
+  H5Pset_obj_track_times(fcpl.get(), 0);  // the root group too: the same seed gives the same bytes
+  const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
   if (id < 0) throw InputError(path, "", "cannot create HDF5 file (directory missing or not writable?)");
   return H5File(path, id);
 }

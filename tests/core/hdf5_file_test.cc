@@ -5,8 +5,10 @@
 #include <gtest/gtest.h>
 #include <hdf5.h>
 
+#include <cstdio>
 #include <fstream>
 
+#include "o4a/core/embeddings_file.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/text_file.h"
 #include "test_util.h"
@@ -155,6 +157,55 @@ TEST(H5File, StringsReadBackWhateverTheFileAddressAndLengthSizes) {
     H5Pclose(fcpl);
     EXPECT_EQ(H5File::OpenRead(path).ReadStringAttribute("/", "text"), text) << address << "/" << length;
   }
+}
+
+// o4a writes the 1.10 file format, whose metadata all carry checksums: flipping any one byte of an
+// embeddings file gives an InputError naming the file, or the same embeddings, or (the global heap,
+// which carries no checksum) other text in a string attribute — never a crash or other numbers.
+TEST(H5File, EveryFlippedByteOfAnO4aFileIsRefusedOrLeavesTheNumbers) {
+  const std::string path = test::TempDir() + "/flip.h5";
+  Embeddings e;
+  e.num = 6;
+  e.dim = 3;
+  for (int i = 0; i < 18; ++i) e.values.push_back(0.25f * static_cast<float>(i) - 1.0f);
+  e.env_names = {"apartment", "house"};
+  e.env_offsets = {0, 4, 6};
+  WriteEmbeddings(e, path, "seed: 3\n");
+  const std::string original = ReadTextFile(path, "test file");
+  const std::size_t heap = original.find("GCOL");
+  ASSERT_NE(heap, std::string::npos);
+  int refused = 0, same = 0, other_text = 0, refused_outside_heap = 0;
+  // In place, one byte at a time: rewriting the file would make ext4 flush it on every close.
+  std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+  const auto put = [&](std::size_t at, char byte) {
+    file.seekp(static_cast<std::streamoff>(at));
+    file.put(byte);
+    file.flush();
+  };
+  for (std::size_t at = 0; at < original.size(); ++at) {
+    put(at, static_cast<char>(original[at] ^ 0xff));
+    const bool in_heap = at >= heap && at < heap + 4096;
+    try {
+      const Embeddings read = ReadEmbeddings(path);
+      ASSERT_EQ(read.values, e.values) << "byte " << at;
+      ASSERT_EQ(read.env_offsets, e.env_offsets) << "byte " << at;
+      if (read.env_names == e.env_names) {
+        ++same;
+      } else {
+        EXPECT_TRUE(in_heap) << "byte " << at << " changed a name outside the heap";
+        ++other_text;
+      }
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.source(), path);
+      ++refused;
+      refused_outside_heap += in_heap ? 0 : 1;
+    }
+    put(at, original[at]);
+  }
+  std::printf("%zu bytes: %d refused, %d read the same, %d read other text\n", original.size(), refused, same,
+              other_text);
+  // Outside the heap, the bytes that read the same are padding, reserved fields and unused space.
+  EXPECT_GT(refused_outside_heap, static_cast<int>(original.size() - 4096) / 2);
 }
 
 }  // namespace
