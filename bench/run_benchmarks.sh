@@ -2,11 +2,13 @@
 # Runs the benchmarks behind BENCHMARKS.md. Usage: bench/run_benchmarks.sh BUILD_DIR [fuzz]
 # With `fuzz`: only the long fuzzing run instead, every target of tests/fuzz to O4A_FUZZ_RUNS
 # executions (default 1,000,000) in BUILD_DIR-fuzz, one line each (target, executions, exec/s, crashes).
+# HDF5 inputs are edits of well-formed files (O4A_FUZZ_HDF5_RAW=0, the run BENCHMARKS.md reports);
+# O4A_FUZZ_HDF5_RAW=1 adds files given byte for byte, which reach HDF5's own parser (BENCHMARKS.md).
 set -euo pipefail
 BUILD=${1:-build}
 ROOT=$(cd "$(dirname "$0")/.." && pwd)
 if [ "${2:-}" = fuzz ]; then
-  O4A_FUZZ_RUNS=${O4A_FUZZ_RUNS:-1000000} exec "$ROOT/tests/fuzz/run_fuzz.sh" all "$ROOT" "$BUILD-fuzz"
+  O4A_FUZZ_HDF5_RAW=${O4A_FUZZ_HDF5_RAW:-0} O4A_FUZZ_RUNS=${O4A_FUZZ_RUNS:-1000000} exec "$ROOT/tests/fuzz/run_fuzz.sh" all "$ROOT" "$BUILD-fuzz"
 fi
 OUT=${O4A_BENCH_OUT:-$BUILD/bench_out}
 mkdir -p "$OUT"
