@@ -7,12 +7,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <string>
 
 #include "fuzz_support.h"
+#include "o4a/core/text_file.h"
 
 namespace o4a::fuzz {
 
@@ -181,10 +180,7 @@ void BuildH5Input(const std::uint8_t* data, std::size_t size, const std::string&
   // libFuzzer's timeout alarm arrives during the copy; the streams retry.)
   static std::map<std::string, std::string> templates;
   auto it = templates.find(valid);
-  if (it == templates.end()) {
-    std::ifstream in(valid, std::ios::binary);
-    it = templates.emplace(valid, std::string(std::istreambuf_iterator<char>(in), {})).first;
-  }
+  if (it == templates.end()) it = templates.emplace(valid, ReadTextFile(valid, "fuzz template")).first;
   WriteBytes(out, reinterpret_cast<const std::uint8_t*>(it->second.data()), it->second.size());
   FuzzedDataProvider in(data + 1, size - 1);
   Edit(out, in, vocab);
