@@ -16,11 +16,16 @@ struct Config::Impl {
 
 namespace {
 
+// The names of a dotted key; none when a name is empty ("", ".a", "a..b", "a."): not a key.
 std::vector<std::string> SplitKey(const std::string& key) {
   std::vector<std::string> parts;
+  if (key.empty() || key.front() == '.' || key.back() == '.') return parts;
   std::stringstream ss(key);
   std::string part;
-  while (std::getline(ss, part, '.')) parts.push_back(part);
+  while (std::getline(ss, part, '.')) {
+    if (part.empty()) return {};
+    parts.push_back(part);
+  }
   return parts;
 }
 
@@ -32,6 +37,7 @@ std::vector<std::string> SplitKey(const std::string& key) {
 YAML::Node Find(const YAML::Node& root, const std::string& key) {
   YAML::Node node = root;
   const auto parts = SplitKey(key);
+  if (parts.empty()) return YAML::Node(YAML::NodeType::Undefined);
   for (size_t i = 0; i < parts.size(); ++i) {
     if (!node.IsMap()) return YAML::Node(YAML::NodeType::Undefined);
     const YAML::Node& const_node = node;
@@ -138,6 +144,8 @@ Config Config::Load(const std::string& path, int depth, const Config* reference)
         if (!reference->Has(key))
           throw InputError(path, key,
                            "no such key in config " + reference->source() + " (check the spelling)");
+        if (Find(reference->impl_->root, key).IsMap())
+          throw InputError(path, key, "is a section of " + reference->source() + ", not a value");
       };
       for (const auto& kv : root) {
         const std::string key = kv.first.as<std::string>();
@@ -161,6 +169,8 @@ Config Config::Load(const std::string& path, int depth, const Config* reference)
   const auto write = [&](const std::string& key, const std::string& value) {
     if (!c.Has(key))
       throw InputError(path, key, "no such key in its base " + base_path.string() + " (check the spelling)");
+    if (Find(c.impl_->root, key).IsMap())
+      throw InputError(path, key, "is a section of its base " + base_path.string() + ", not a value");
     c.Override(key, value);
   };
   for (const auto& kv : root) {
@@ -189,6 +199,7 @@ void Config::Set(const std::string& assignment) {
   if (eq == std::string::npos || eq == 0) throw InputError("--set", assignment, "expected key=value");
   const std::string key = assignment.substr(0, eq);
   if (!Has(key)) throw InputError("--set", key, "no such key in config " + source_ + " (check the spelling)");
+  if (Find(impl_->root, key).IsMap()) throw InputError("--set", key, "is a section, not a value");
   Override(key, assignment.substr(eq + 1));
 }
 
@@ -201,6 +212,8 @@ void Config::Set(const std::string& assignment, const Config& schema) {
                      "no such key in config " + source_ +
                          (schema.source() == source_ ? "" : " or " + schema.source()) +
                          " (check the spelling)");
+  if (Find(impl_->root, key).IsMap() || Find(schema.impl_->root, key).IsMap())
+    throw InputError("--set", key, "is a section, not a value");
   Override(key, assignment.substr(eq + 1));
 }
 
@@ -212,6 +225,8 @@ void Config::Override(const std::string& key, const std::string& value) {
     throw InputError("--set", key, std::string("cannot parse value: ") + e.what());
   }
   const auto parts = SplitKey(key);
+  if (parts.empty())
+    throw InputError(source_.empty() ? "--set" : source_, key, "not a key (a name is empty)");
   YAML::Node node = impl_->root;
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     if (!node[parts[i]].IsMap()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);

@@ -195,6 +195,33 @@ TEST(Config, AKeyThatIsNotANameIsAnInputError) {
   EXPECT_THROW(Config::Load(dir + "/top.yaml"), InputError);
   EXPECT_THROW(Config::Load(dir + "/nested.yaml"), InputError);
   EXPECT_THROW(Config::FromString("sim: {[1]: 2}\n", "bundle.yaml"), InputError);
+  // An empty name (config_fuzz: `"": 1` over a base reached an empty key's last part).
+  std::ofstream(dir + "/base.yaml") << "sim:\n  image_width: 64\n";
+  for (const char* text : {"base: base.yaml\n\"\": 1\n", "base: base.yaml\nsim:\n  \"\": 1\n",
+                           "base: base.yaml\n\"sim.\": 1\n", "base: base.yaml\n\"sim..image_width\": 1\n"}) {
+    std::ofstream(dir + "/empty.yaml") << text;
+    EXPECT_THROW(Config::Load(dir + "/empty.yaml"), InputError) << text;
+  }
+  Config c = Config::Load(dir + "/base.yaml");
+  EXPECT_THROW(c.Set("=1"), InputError);
+  EXPECT_THROW(c.Set(".=1"), InputError);
+  EXPECT_THROW(c.Override("sim..image_width", "1"), InputError);
+  EXPECT_FALSE(c.Has(""));
+}
+
+TEST(Config, ASectionGivenAValueIsAnInputErrorNotTheDefaults) {
+  // `sim: 3` would replace the whole section, and every sim.* key would read its default.
+  const std::string dir = test::TempDir();
+  std::ofstream(dir + "/base.yaml") << "sim:\n  image_width: 64\n";
+  std::ofstream(dir + "/over.yaml") << "base: base.yaml\nsim: 3\n";
+  std::ofstream(dir + "/plain.yaml") << "sim: 3\n";
+  EXPECT_THROW(Config::Load(dir + "/over.yaml"), InputError);
+  EXPECT_THROW(Config::Load(dir + "/plain.yaml", Config::Load(dir + "/base.yaml")), InputError);
+  Config c = Config::Load(dir + "/base.yaml");
+  EXPECT_THROW(c.Set("sim=3"), InputError);
+  EXPECT_THROW(c.Set("sim=3", c), InputError);
+  c.Set("sim.image_width=32");
+  EXPECT_EQ(c.GetInt("sim.image_width", 0), 32);
 }
 
 }  // namespace
