@@ -116,6 +116,11 @@ void Check(herr_t status, const std::string& file, const std::string& object, co
   if (status < 0) throw InputError(file, object, "HDF5 failed to " + what);
 }
 
+// Writing fails for the file system's reasons (full, read-only, gone), not the input's: IoError.
+void CheckWrite(herr_t status, const std::string& file, const std::string& object, const std::string& what) {
+  if (status < 0) throw IoError(file, object, "HDF5 failed to " + what);
+}
+
 std::vector<hsize_t> ToH(const std::vector<std::int64_t>& v) {
   return std::vector<hsize_t>(v.begin(), v.end());
 }
@@ -153,7 +158,7 @@ H5File H5File::Create(const std::string& path) {
   Handle fcpl(H5Pcreate(H5P_FILE_CREATE));
   H5Pset_obj_track_times(fcpl.get(), 0);  // the root group too: the same seed gives the same bytes
   const hid_t id = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), fapl.get());
-  if (id < 0) throw InputError(path, "", "cannot create HDF5 file (directory missing or not writable?)");
+  if (id < 0) throw IoError(path, "", "cannot create HDF5 file (directory missing or not writable?)");
   return H5File(path, id);
 }
 
@@ -185,7 +190,7 @@ void H5File::Close() {
   if (id_ < 0) return;
   const herr_t status = H5Fclose(id_);
   id_ = -1;
-  Check(status, path_, "", "close the file (disk full?)");
+  CheckWrite(status, path_, "", "close the file (disk full?)");
 }
 
 bool H5File::Exists(const std::string& object) const {
@@ -208,7 +213,7 @@ void H5File::CreateGroup(const std::string& group) {
   Handle gcpl(H5Pcreate(H5P_GROUP_CREATE));
   H5Pset_obj_track_times(gcpl.get(), 0);
   Handle g(H5Gcreate2(id_, group.c_str(), lcpl.get(), gcpl.get(), H5P_DEFAULT));
-  if (!g.ok()) throw InputError(path_, group, "cannot create group");
+  if (!g.ok()) throw IoError(path_, group, "cannot create group");
 }
 
 std::vector<std::string> H5File::ListGroup(const std::string& group) const {
@@ -314,10 +319,10 @@ void H5File::Write(const std::string& dataset, const std::vector<std::int64_t>& 
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   Handle d(H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(), lcpl.get(), dcpl.get(),
                       H5P_DEFAULT));
-  if (!d.ok()) throw InputError(path_, dataset, "cannot create dataset (exists already?)");
+  if (!d.ok()) throw IoError(path_, dataset, "cannot create dataset (exists already?)");
   if (total > 0)
-    Check(H5Dwrite(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_, dataset,
-          "write (disk full?)");
+    CheckWrite(H5Dwrite(d.get(), NativeType(CodeOf<T>()), H5S_ALL, H5S_ALL, H5P_DEFAULT, data), path_,
+               dataset, "write (disk full?)");
 }
 
 template <typename T>
@@ -371,7 +376,7 @@ H5File::Appender H5File::CreateAppender(const std::string& dataset, const std::v
   H5Pset_create_intermediate_group(lcpl.get(), 1);
   const hid_t d = H5Dcreate2(id_, dataset.c_str(), NativeType(CodeOf<T>()), space.get(), lcpl.get(),
                              dcpl.get(), H5P_DEFAULT);
-  if (d < 0) throw InputError(path_, dataset, "cannot create dataset");
+  if (d < 0) throw IoError(path_, dataset, "cannot create dataset");
   return Appender(path_, dataset, d, row_dims, CodeOf<T>());
 }
 
@@ -401,15 +406,15 @@ void H5File::Appender::Append(const T* rows, std::int64_t count) {
   if (count <= 0) return;
   std::vector<hsize_t> dims{static_cast<hsize_t>(rows_ + count)};
   for (auto r : row_dims_) dims.push_back(static_cast<hsize_t>(r));
-  Check(H5Dset_extent(id_, dims.data()), file_, name_, "extend dataset");
+  CheckWrite(H5Dset_extent(id_, dims.data()), file_, name_, "extend dataset");
   Handle space(H5Dget_space(id_));
   std::vector<hsize_t> start(dims.size(), 0), extent = dims;
   start[0] = static_cast<hsize_t>(rows_);
   extent[0] = static_cast<hsize_t>(count);
   H5Sselect_hyperslab(space.get(), H5S_SELECT_SET, start.data(), nullptr, extent.data(), nullptr);
   Handle mem(H5Screate_simple(static_cast<int>(extent.size()), extent.data(), nullptr));
-  Check(H5Dwrite(id_, NativeType(type_code_), mem.get(), space.get(), H5P_DEFAULT, rows), file_, name_,
-        "append (disk full?)");
+  CheckWrite(H5Dwrite(id_, NativeType(type_code_), mem.get(), space.get(), H5P_DEFAULT, rows), file_, name_,
+             "append (disk full?)");
   rows_ += count;
 }
 
@@ -422,9 +427,9 @@ void H5File::WriteAttribute(const std::string& object, const std::string& name, 
   Handle space(H5Screate(H5S_SCALAR));
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
   Handle attr(H5Acreate2(obj.get(), name.c_str(), type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT));
-  if (!attr.ok()) throw InputError(path_, object + "@" + name, "cannot create attribute");
+  if (!attr.ok()) throw IoError(path_, object + "@" + name, "cannot create attribute");
   const char* text = value.c_str();
-  Check(H5Awrite(attr.get(), type.get(), &text), path_, object + "@" + name, "write attribute");
+  CheckWrite(H5Awrite(attr.get(), type.get(), &text), path_, object + "@" + name, "write attribute");
 }
 
 namespace {
@@ -436,8 +441,9 @@ void WriteScalarAttribute(hid_t file, const std::string& path, const std::string
   if (H5Aexists(obj.get(), name.c_str()) > 0) H5Adelete(obj.get(), name.c_str());
   Handle attr(
       H5Acreate2(obj.get(), name.c_str(), NativeType(CodeOf<T>()), space.get(), H5P_DEFAULT, H5P_DEFAULT));
-  if (!attr.ok()) throw InputError(path, object + "@" + name, "cannot create attribute");
-  Check(H5Awrite(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name, "write attribute");
+  if (!attr.ok()) throw IoError(path, object + "@" + name, "cannot create attribute");
+  CheckWrite(H5Awrite(attr.get(), NativeType(CodeOf<T>()), &value), path, object + "@" + name,
+             "write attribute");
 }
 
 // An attribute holding one value: HDF5 reads every element of an array attribute, which would

@@ -23,7 +23,7 @@ CsvLog::CsvLog(const std::string& path, const std::string& header, int resume_st
     }
   }
   out_.open(path, std::ios::trunc);
-  if (!out_) throw InputError(path, "", "cannot write the training log");
+  if (!out_) throw IoError(path, "", "cannot write the training log");
   out_ << header << "\n";
   for (const auto& l : kept) out_ << l << "\n";
   out_.flush();

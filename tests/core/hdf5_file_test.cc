@@ -48,6 +48,17 @@ TEST(H5File, AnArrayAttributeIsNotReadAsOneValue) {
 
 // A chunked dataset declared 10^9 x 4 doubles with no chunk written: a 2 kB file whose reading
 // would have allocated 32 GB.
+// An output HDF5 cannot be written for the file system's reasons: IoError (exit 4), not bad input.
+TEST(H5File, AFileThatCannotBeCreatedIsAnIoErrorNamingIt) {
+  const std::string path = test::TempDir() + "/no_such_dir/out.h5";
+  try {
+    H5File::Create(path);
+    FAIL() << "created a file in a missing folder";
+  } catch (const IoError& e) {
+    EXPECT_EQ(e.path(), path);
+  }
+}
+
 TEST(H5File, AShapeFarBeyondTheStoredBytesIsAnInputError) {
   const std::string path = test::TempDir() + "/declared.h5";
   {
