@@ -187,12 +187,15 @@ void AddAuditCommands(CLI::App& app) {
   graph
       ->add_option("--closure-distance", args->options.closure_distance_m,
                    "A true closure: poses this close (m)")
+      ->check(PositiveAmount())
       ->capture_default_str();
   graph->add_option("--closure-angle", args->options.closure_angle_deg, "... and this close in heading (deg)")
+      ->check(PositiveAmount())
       ->capture_default_str();
   graph
       ->add_option("--wormhole", args->options.wormhole_geodesic_m,
                    "Spurious edges longer than this along the free space (m)")
+      ->check(PositiveAmount())
       ->capture_default_str();
   graph->add_option("--image-pairs", args->image_pairs, "Worst edges shown as image pairs")
       ->check(NonNegativeCount())

@@ -49,7 +49,9 @@ Config NavigationConfig(const NavigateRequest& args) {
 }
 
 // tuned.yaml (method → key → value), or an empty config without --tuned.
-Config LoadTuned(const std::string& path) { return path.empty() ? Config() : Config::Load(path); }
+Config LoadTuned(const std::string& path) {
+  return path.empty() ? Config() : Config::Load(path, nav::TunedSchema());
+}
 
 // The true poses of one environment's frames in the dataset of --data.
 std::vector<Pose2> DatasetPoses(const std::string& data_path, const std::string& env) {

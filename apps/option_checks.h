@@ -33,4 +33,15 @@ inline CLI::Validator NonNegativeAmount() {
       "NUMBER>=0");
 }
 
+inline CLI::Validator PositiveAmount() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || !(value > 0))
+          return "expected a finite number > 0, got '" + text + "'";
+        return {};
+      },
+      "NUMBER>0");
+}
+
 }  // namespace o4a::app

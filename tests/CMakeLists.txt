@@ -93,7 +93,7 @@ o4a_add_test(o4a_viz_tests
 
 # The navigator links without o4a_sim (the deployment API needs no simulator).
 o4a_add_test(o4a_navigator_tests
-  SOURCES navigator/navigator_test.cc navigator/evaluation_setup_test.cc
+  SOURCES navigator/navigator_test.cc navigator/evaluation_setup_test.cc test_util.cc
   LIBS o4a_navigator o4a_core)
 # The oracle baseline in the simulator, on the built-in maps.
 o4a_add_test(o4a_navigator_sim_tests

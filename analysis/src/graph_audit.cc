@@ -57,11 +57,16 @@ bool GraphAuditOptions::IsValid(std::string* why) const {
     if (why) *why = m;
     return false;
   };
-  if (closure_distance_m <= 0 || closure_angle_deg <= 0 || tolerance_m < 0 || tolerance_deg < 0)
-    return fail("closure distance/angle must be positive and tolerances ≥ 0");
-  if (near_miss_distance_m < closure_distance_m || near_miss_angle_deg < closure_angle_deg)
+  // Written so that NaN fails every test.
+  const auto finite = [](double x) { return std::isfinite(x); };
+  if (!(closure_distance_m > 0 && closure_angle_deg > 0 && tolerance_m >= 0 && tolerance_deg >= 0) ||
+      !finite(closure_distance_m) || !finite(closure_angle_deg) || !finite(tolerance_m) ||
+      !finite(tolerance_deg))
+    return fail("closure distance/angle must be positive and tolerances ≥ 0 (finite)");
+  if (!(near_miss_distance_m >= closure_distance_m && near_miss_angle_deg >= closure_angle_deg))
     return fail("near-miss bounds must be at least the closure bounds");
-  if (wormhole_geodesic_m <= 0) return fail("wormhole_geodesic_m must be positive");
+  if (!(wormhole_geodesic_m > 0) || !finite(wormhole_geodesic_m))
+    return fail("wormhole_geodesic_m must be positive and finite");
   if (distortion_sources < 0 || distortion_pairs_per_source < 0 || worst_listed < 0)
     return fail("counts must be ≥ 0");
   return true;

@@ -70,6 +70,13 @@ const std::vector<std::string>& TunedKeys() {
   return kKeys;
 }
 
+Config TunedSchema() {
+  Config schema;
+  for (const MethodSpec& spec : Methods())
+    for (const std::string& key : TunedKeys()) schema.Override(std::string(spec.name) + "." + key, "0");
+  return Config::FromString(schema.ToYaml(), "of tuned values (o4a navigate calibrate)");
+}
+
 Config WithTuned(const Config& base, const Config& tuned, Method method) {
   Config c = base;
   for (const std::string& key : TunedKeys()) {

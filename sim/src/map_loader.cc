@@ -47,6 +47,16 @@ OccupancyMap LoadMapServerYaml(const std::string& yaml_path) {
     throw InputError(yaml_path, "", std::string("malformed YAML: ") + e.what());
   }
   if (!root.IsMap()) throw InputError(yaml_path, "", "a map YAML must be a mapping");
+  // map_server's keys only: a misspelled optional one (`negat: 1`) would otherwise read as its default.
+  for (const auto& kv : root) {
+    const std::string key = kv.first.IsScalar() ? kv.first.as<std::string>() : YAML::Dump(kv.first);
+    static const char* const kKeys[] = {"image",           "resolution",  "origin", "negate",
+                                        "occupied_thresh", "free_thresh", "mode"};
+    if (std::find(std::begin(kKeys), std::end(kKeys), key) == std::end(kKeys))
+      throw InputError(
+          yaml_path, key,
+          "not a map_server key (image, resolution, origin, negate, occupied_thresh, free_thresh, mode)");
+  }
   const auto image_name = Required<std::string>(root, "image", yaml_path);
   const auto resolution = Required<double>(root, "resolution", yaml_path);
   const auto origin = Required<std::vector<double>>(root, "origin", yaml_path);

@@ -38,6 +38,10 @@ done
 expect 2 "--image-size" -- "$O4A" render --map apartment --pose 1,1,0 --image-size 0 --out "$OUT/v.png"
 expect 2 "--k" -- "$O4A" isomap --points "$OUT/p.csv" --k 0 --out "$OUT/y.csv"
 expect 2 "--episodes-per-bin" -- "$O4A" navigate eval --bundle "$OUT/b" --map apartment --episodes-per-bin 0 --out "$OUT/n"
+for opt in "--wormhole nan" "--closure-distance -1" "--closure-angle inf"; do
+  # shellcheck disable=SC2086
+  expect 2 "${opt%% *}" -- "$O4A" audit graph --graph "$OUT/g.h5" --data "$OUT/d.h5" --out "$OUT/audit" $opt
+done
 
 # An output image whose extension OpenCV cannot write: named, not an abort.
 expect 2 "$OUT/view.xyz" -- "$O4A" render --map apartment --pose 2,2,30 --out "$OUT/view.xyz"

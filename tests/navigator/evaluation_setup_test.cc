@@ -5,9 +5,11 @@
 #include <gtest/gtest.h>
 
 #include "fake_world.h"
+#include "o4a/core/atomic_write.h"
 #include "o4a/core/config.h"
 #include "o4a/core/errors.h"
 #include "o4a/navigator/methods.h"
+#include "test_util.h"
 
 namespace o4a::nav {
 namespace {
@@ -45,6 +47,14 @@ TEST(Methods, TunedEntriesOverrideOnlyTheirMethod) {
   const Config tuned = Config::FromString("o4a:\n  nav.stop_threshold: 2.0\n", "tuned.yaml");
   EXPECT_DOUBLE_EQ(WithTuned(Config(), tuned, Method::kO4a).GetDouble("nav.stop_threshold", 0), 2.0);
   EXPECT_FALSE(WithTuned(Config(), tuned, Method::kVing).Has("nav.stop_threshold"));
+}
+
+TEST(Methods, AMisspelledKeyInATunedFileIsAnInputError) {
+  const std::string path = o4a::test::TempDir() + "/tuned.yaml";
+  WriteFileAtomically(path, "o4a:\n  nav.stop_threshold: 2.0\nving:\n  nav.graph_waypoint_hops: 3\n");
+  EXPECT_DOUBLE_EQ(Config::Load(path, TunedSchema()).GetDouble("o4a.nav.stop_threshold", 0), 2.0);
+  WriteFileAtomically(path, "o4a:\n  nav.stop_treshold: 2.0\n");
+  EXPECT_THROW(Config::Load(path, TunedSchema()), InputError);
 }
 
 EvaluationEnvironment FakeEnvironment() {

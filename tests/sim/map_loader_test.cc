@@ -81,6 +81,8 @@ TEST(MapLoader, ErrorsNameFileAndField) {
   expect_field("negate: 0\nfree_thresh: 0.1\n", "occupied_thresh");
   expect_field(std::string(kThresholds) + "mode: fancy\n", "mode");
   expect_field("negate: 2\noccupied_thresh: 0.65\nfree_thresh: 0.196\n", "negate");
+  expect_field("negat: 1\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+               "negat");  // a typo is not the default
   // Missing image file.
   std::ofstream(dir + "/m.yaml") << "image: nowhere.pgm\nresolution: 0.05\norigin: [0,0,0]\n" << kThresholds;
   expect_field("", "image", false);

@@ -56,6 +56,9 @@ bool Includes(const std::vector<Method>& methods, Method method);
 
 // The config keys calibration tunes (for some method), which tuned.yaml may hold.
 const std::vector<std::string>& TunedKeys();
+// Every key tuned.yaml may hold ("o4a.nav.stop_threshold", …), as the reference that
+// Config::Load checks a tuned file's keys against: a misspelled one is an InputError.
+Config TunedSchema();
 // `base` with the entries `tuned` (tuned.yaml: method → key → value) holds for `method`.
 Config WithTuned(const Config& base, const Config& tuned, Method method);
 
