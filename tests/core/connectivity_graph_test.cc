@@ -93,6 +93,42 @@ TEST(ConnectivityGraph, H5RoundTripAndGraphML) {
   EXPECT_NE(text.find("<data key=\"weight\">2.5</data>"), std::string::npos);
 }
 
+// Each byte of a graph.h5 flipped in turn, in place: HDF5 refuses it (metadata checksums, Fletcher-32
+// on the arrays) or the graph reads back the same; never another graph. A flip in the config text
+// (HDF5's global heap carries no checksum) can read as other text, which is not the graph.
+TEST(ConnectivityGraph, EveryFlippedByteOfAGraphFileIsRefusedOrLeavesTheGraph) {
+  const std::string path = test::TempDir() + "/flip.h5";
+  const auto g = Sample();
+  WriteGraphH5(g, path, "x: 1\n");
+  std::ifstream in(path, std::ios::binary);
+  const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  int refused = 0, same = 0;
+  std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
+  const auto put = [&](std::size_t at, char byte) {
+    file.seekp(static_cast<std::streamoff>(at));
+    file.put(byte);
+    file.flush();
+  };
+  for (std::size_t at = 0; at < original.size(); ++at) {
+    put(at, static_cast<char>(original[at] ^ 0x10));
+    try {
+      const auto back = ReadGraphH5(path);
+      ASSERT_EQ(back.offsets(), g.offsets()) << "byte " << at;
+      ASSERT_EQ(back.targets(), g.targets()) << "byte " << at;
+      ASSERT_EQ(back.weights(), g.weights()) << "byte " << at;
+      ASSERT_EQ(back.actions(), g.actions()) << "byte " << at;
+      ASSERT_EQ(back.chain(), g.chain()) << "byte " << at;
+      ++same;
+    } catch (const InputError& error) {
+      EXPECT_EQ(error.source(), path);
+      ++refused;
+    }
+    put(at, original[at]);
+  }
+  std::printf("%zu bytes: %d refused, %d read the same graph\n", original.size(), refused, same);
+  EXPECT_GT(refused, static_cast<int>(original.size()) / 10);
+}
+
 TEST(ConnectivityGraph, BadGraphFilesAreRejected) {
   const std::string dir = test::TempDir();
   H5File f = H5File::Create(dir + "/bad.h5");

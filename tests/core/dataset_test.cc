@@ -2,11 +2,13 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <map>
 
 #include "o4a/core/errors.h"
 #include "test_util.h"
@@ -188,32 +190,59 @@ TEST(Dataset, OverflowingLengthsAndOutOfRangeAttributesAreRejected) {
 
 // Fletcher-32 on every chunked dataset: one flipped byte in image, action or pose data is an
 // InputError naming the dataset; a file written before the checksums (no filter) still reads.
-TEST(Dataset, AFlippedByteInTheDataIsReportedByDataset) {
+// Bytes HDF5 stored for the images, actions and poses — each chunk's data and its Fletcher-32 checksum,
+// every byte of a chunk up to 512 bytes, 512 spread over a larger one (the poses' chunk is 96 kB, most
+// of it room for rows to come) and its last 4 — flipped in turn, in place: every flip is reported,
+// naming the array.
+TEST(Dataset, FlippedBytesOfTheImagesActionsAndPosesAreReported) {
   const std::string dir = test::TempDir();
   const std::string path = WriteSample(dir);
-  for (const std::string name : {"front", "back", "action", "gt/pose"}) {
-    const std::string copy = dir + "/flipped.h5";
-    std::filesystem::copy_file(path, copy, std::filesystem::copy_options::overwrite_existing);
-    const std::string cmd = "/usr/bin/python3 -c \"import h5py; f = h5py.File('" + copy +
-                            "', 'r'); d = f['envs/alpha/" + name +
-                            "']; assert d.fletcher32; c = d.id.get_chunk_info(0); f.close(); "
-                            "g = open('" +
-                            copy +
-                            "', 'r+b'); g.seek(c.byte_offset + c.size // 2); b = g.read(1); "
-                            "g.seek(c.byte_offset + c.size // 2); g.write(bytes([b[0] ^ 0x10]))\"";
-    ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
-    const DatasetReader r = DatasetReader::Open(copy);
-    try {
-      std::vector<std::uint8_t> front(8 * 6 * 3 * 8), back(front.size());
-      if (name == "front") r.ReadFrames(0, 0, 8, front.data(), nullptr);
-      if (name == "back") r.ReadFrames(0, 0, 8, nullptr, back.data());
-      if (name == "action") r.Actions(0);
-      if (name == "gt/pose") r.GroundTruthPoses(0);
-      FAIL() << "a flipped byte in " << name << " passed unnoticed";
-    } catch (const InputError& e) {
-      EXPECT_NE(e.field().find("/envs/alpha/" + name), std::string::npos) << e.what();
+  const std::string listing = dir + "/chunks.txt";
+  // Where HDF5 put each chunk (h5py reads the chunk index, which is metadata).
+  const std::string cmd =
+      "/usr/bin/python3 -c \"import h5py\nf = h5py.File('" + path + "', 'r')\n" +
+      "for n in ['front', 'back', 'action', 'gt/pose']:\n" +
+      "  d = f['envs/alpha/' + n]\n  assert d.fletcher32\n" + "  for i in range(d.id.get_num_chunks()):\n" +
+      "    c = d.id.get_chunk_info(i)\n    print(n, c.byte_offset, c.size)\n\" > " + listing;
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  std::ifstream chunks(listing);
+  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  std::string name;
+  std::int64_t offset = 0, size = 0, flips = 0;
+  std::map<std::string, std::int64_t> flipped;
+  while (chunks >> name >> offset >> size) {
+    std::vector<std::int64_t> positions;
+    for (std::int64_t k = 0; k < std::min<std::int64_t>(size, 512); ++k)
+      positions.push_back(offset + (size <= 512 ? k : k * size / 512));
+    for (std::int64_t k = std::max<std::int64_t>(size - 4, 0); k < size; ++k) positions.push_back(offset + k);
+    for (const std::int64_t at : positions) {
+      const auto flip = [&] {
+        char byte = 0;
+        file.seekg(at);
+        file.read(&byte, 1);
+        file.seekp(at);
+        file.put(static_cast<char>(byte ^ 0x10));
+        file.flush();
+      };
+      flip();
+      try {
+        const DatasetReader r = DatasetReader::Open(path);
+        std::vector<std::uint8_t> front(8 * 6 * 3 * 8), back(front.size());
+        if (name == "front") r.ReadFrames(0, 0, 8, front.data(), nullptr);
+        if (name == "back") r.ReadFrames(0, 0, 8, nullptr, back.data());
+        if (name == "action") r.Actions(0);
+        if (name == "gt/pose") r.GroundTruthPoses(0);
+        ADD_FAILURE() << "byte " << at << " of " << name << " flipped passed unnoticed";
+      } catch (const InputError& e) {
+        EXPECT_NE(e.field().find("/envs/alpha/" + name), std::string::npos) << e.what();
+      }
+      flip();  // back
+      ++flips;
+      ++flipped[name];
     }
   }
+  EXPECT_EQ(flipped.size(), 4u);
+  EXPECT_GT(flips, 1500);
   const std::string old = dir + "/unfiltered.h5";
   std::filesystem::copy_file(path, old);
   const std::string rewrite = "/usr/bin/python3 -c \"import h5py; f = h5py.File('" + old +
