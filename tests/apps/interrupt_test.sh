@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
 # An interrupted run leaves no half-written file: `o4a collect`, `o4a train local`, `o4a graph
-# build` and `o4a navigate eval` killed with SIGTERM or SIGINT mid-run exit 143 / 130, leave no
-# `.partial` behind, and a rerun (or `--resume`) gives the same bytes as an uninterrupted run.
+# build` and `o4a navigate eval` killed with SIGTERM or SIGINT at a random point mid-run exit 143 /
+# 130, leave no `.partial` behind, and a rerun (or `--resume`) gives the same bytes as an
+# uninterrupted run. The kill times are drawn from O4A_INTERRUPT_SEED (printed; set it to replay).
 set -euo pipefail
 O4A=$1
 OUT=$2
 SRC=$(cd "$(dirname "$0")/../.." && pwd)
 rm -rf "$OUT" && mkdir -p "$OUT"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+SEED=${O4A_INTERRUPT_SEED:-$RANDOM}
+echo "kill times drawn with O4A_INTERRUPT_SEED=$SEED"
+fail() { echo "FAIL (O4A_INTERRUPT_SEED=$SEED): $*" >&2; exit 1; }
+KILLS=0
+# kill_delay MAX K: seconds in [0.05, MAX], the seed's K-th draw.
+kill_delay() {
+  awk -v s="$SEED" -v k="$2" -v max="$1" 'BEGIN { srand(s * 1000 + k); printf "%.2f", 0.05 + (max - 0.05) * rand() }'
+}
 
 # wait_for FILE: until it exists (60 s at most).
 wait_for() {
@@ -37,10 +45,13 @@ handles_signals() {
   return 1
 }
 
-# interrupt SIG NAME FILE DELAY ARGS…: runs o4a ARGS, sends SIG once it handles signals, FILE exists
-# (- : no file to wait for) and DELAY has passed, and checks the exit code the signal must give (143 for TERM, 130 for INT).
+# interrupt SIG NAME FILE MAX ARGS…: runs o4a ARGS, sends SIG once it handles signals, FILE exists
+# (- : no file to wait for) and a random delay up to MAX seconds has passed (short enough for the run
+# not to finish first), and checks the exit code the signal must give (143 for TERM, 130 for INT).
 interrupt() {
-  local sig=$1 name=$2 file=$3 delay=$4 pid rc=0 expected
+  local sig=$1 name=$2 file=$3 delay pid rc=0 expected
+  KILLS=$((KILLS + 1))
+  delay=$(kill_delay "$4" $KILLS)
   shift 4
   "$O4A" "$@" > /dev/null 2>&1 &
   pid=$!
@@ -50,7 +61,7 @@ interrupt() {
   kill -"$sig" $pid
   wait $pid || rc=$?
   expected=$([ "$sig" = TERM ] && echo 143 || echo 130)
-  [ $rc -eq "$expected" ] || fail "$name killed by SIG$sig: exit $rc, expected $expected (finished too early?)"
+  [ $rc -eq "$expected" ] || fail "$name killed by SIG$sig after ${delay} s: exit $rc, expected $expected (finished too early?)"
 }
 
 COLLECT=(collect --map apartment --trajectories 30 --steps 100 --image-size 32 --seed 7 --threads 1)
@@ -77,6 +88,9 @@ for sig in TERM INT; do
   "$O4A" "${TRAIN[@]}" --out "$B" --resume > "$OUT/resume_$sig.txt" 2>/dev/null
   grep -q "resumed at" "$OUT/resume_$sig.txt" || fail "resume after SIG$sig did not start from the checkpoint"
   cmp -s "$OUT/full/logs/local.csv" "$B/logs/local.csv" || fail "resumed run after SIG$sig: the loss log differs"
+  for f in backbone.pt ik.pt bundle.yaml; do
+    cmp -s "$OUT/full/$f" "$B/$f" || fail "resumed run after SIG$sig: $f differs from an uninterrupted run's"
+  done
   no_partials "$B" "train local resumed after SIG$sig"
 done
 # graph build (about 3 s here) and navigate eval (about 4 s) on a bundle of the 3,000-frame dataset.
