@@ -57,8 +57,13 @@ run() {
   # detection stays on, but for HDF5's own leaks on corrupt files (lsan_suppressions.txt).
   # allocator_may_return_null: HDF5 asks malloc for sizes read from a corrupt header (953 GB seen) and
   # handles the NULL it gets outside ASan; o4a's own allocations above 2 GB still count as findings.
+  # malloc_context_size, quarantine_size_mb: allocation-heavy targets (yaml-cpp's nodes in config_fuzz)
+  # spent half their time recording 30-frame allocation stacks and faulting in a 256 MB quarantine, and
+  # slowed from 585 to 94 inputs a second; 5 frames and 32 MB keep them at 550-700. Every overflow is
+  # still caught; replay a finding without these for the full allocation stack.
   UBSAN_OPTIONS=print_stacktrace=1 LSAN_OPTIONS=suppressions=$HERE/lsan_suppressions.txt \
-    ASAN_OPTIONS=allocator_may_return_null=1 TMPDIR=$scratch \
+    ASAN_OPTIONS=${O4A_FUZZ_ASAN_OPTIONS:-allocator_may_return_null=1:malloc_context_size=5:quarantine_size_mb=32} \
+    TMPDIR=$scratch \
     "$build/tests/fuzz/$target" "${limit[@]}" -timeout=25 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$findings/$target-" "$corpus" "$build/seeds/$target" >"$log" 2>&1 ||
     status=$?
