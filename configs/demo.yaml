@@ -61,6 +61,8 @@ train:
   dead_reckoning_span: 0   # labels integrate at most this many actions (0: any span of one trajectory). Where actions
                            # do not execute exactly (sim.actuation_noise_scale > 0, a real robot) dead reckoning holds a
                            # few steps only: revisits, registrations and the odometry check then use pieces this long
+  join_pieces: false       # true: the cycle checks also place each piece after the one before it, by dead reckoning
+                           # across the cut, so that one recorded trajectory's pieces stay in line
 train_local:
   steps: 11000            # with the rest of train all: within 15 min here (803.5 s, BENCHMARKS.md, Learning)
   batch_size: 64           # 1.7x the steps of 128 in the same time: f† held-out 0.878 -> 0.919, p+ Spearman 0.896 ->

@@ -28,6 +28,8 @@ Chains CutForDeadReckoning(const Chains& c, int span) {
       out.traj_begin.push_back(begin);
       out.traj_end.push_back(end);
       out.recorded.push_back(recorded);
+      const bool cut_before = end == c.traj_end[t] && !c.cut_action.empty();  // c was cut already
+      out.cut_action.push_back(cut_before ? c.cut_action[t] : c.actions[end - 1]);
       for (std::int32_t f = begin; f < end; ++f) out.trajectory[f] = id;
       out.actions[end - 1] = kNoAction;  // the step to the next piece is not integrated
     }

@@ -16,6 +16,9 @@ struct Chains {
   std::vector<std::int64_t> env_offsets;           // first frame per environment, plus N
   // Per trajectory id, the recorded trajectory it is a piece of (CutForDeadReckoning); empty: itself.
   std::vector<std::int32_t> recorded;
+  // Per trajectory id, the action from its last frame to the next piece's first frame, which the cut
+  // took out of `actions` (kNoAction: the recorded trajectory ends there); empty: not cut.
+  std::vector<std::int8_t> cut_action;
   std::int64_t size() const { return static_cast<std::int64_t>(actions.size()); }
   // Every k-th recorded trajectory is held out for validation (k = 1 / fraction), the same ones
   // for every trainer; a piece is held out with its trajectory.

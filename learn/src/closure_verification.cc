@@ -17,6 +17,7 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
   RegistrationOptions options;
   options.min_support = check.registration_support;
   options.cycle_check = check.cycle_check;
+  options.join_pieces = check.join_pieces;
   const TrajectoryRegistration registration(chains, steps, as_classes, options);
   out.registered_pairs = registration.registered_pairs();
   out.cycle_inconsistent_pairs = registration.cycle_inconsistent_pairs();

@@ -20,6 +20,7 @@ struct OdometryCheck {
   int registration_support = 20;        // closures that must agree to register two trajectories
   bool keep_unregistered = true;        // closures between trajectories that did not register
   bool cycle_check = false;             // RegistrationOptions::cycle_check
+  bool join_pieces = false;             // RegistrationOptions::join_pieces
 };
 
 struct OdometryCheckResult {

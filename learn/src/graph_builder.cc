@@ -224,8 +224,9 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
   if (o.odometry_check_m > 0) {
     const StepSizes sizes = StepSizesOf(data);
     const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
-    const OdometryCheck check{o.odometry_check_m, DegToRad(o.odometry_check_deg), o.registration_support,
-                              o.keep_unregistered, o.cycle_check};
+    const OdometryCheck check{o.odometry_check_m,     DegToRad(o.odometry_check_deg),
+                              o.registration_support, o.keep_unregistered,
+                              o.cycle_check,          o.join_pieces};
     const auto checked = KeepOdometryConsistentClosures(
         closures, CutForDeadReckoning(LoadChains(data), o.dead_reckoning_span), sizes, check);
     s.odometry_checked = true;

@@ -18,6 +18,7 @@ bool Agree(const Motion& a, const Motion& b, const MotionTolerance& t) {
 struct Link {
   int other = 0;
   Motion other_here;  // the other's anchor in this trajectory's anchor frame
+  bool join = false;  // dead reckoning across a cut, not a registration: never voted on
 };
 
 class Placement {
@@ -60,7 +61,7 @@ class Placement {
   int Agreeing() const {
     int n = 0;
     for (int a : members_)
-      for (const Link& l : links_[a]) n += a < l.other && Agrees(a, l);
+      for (const Link& l : links_[a]) n += !l.join && a < l.other && Agrees(a, l);
     return n;
   }
 
@@ -101,15 +102,19 @@ std::optional<Motion> ModeOfMotions(const std::vector<Motion>& motions, const Mo
 
 std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
     const std::map<std::pair<int, int>, Motion>& registrations, const std::vector<Motion>& anchors,
-    const MotionTolerance& tolerance) {
+    const MotionTolerance& tolerance, const std::map<std::pair<int, int>, Motion>& joins) {
   const int n = static_cast<int>(anchors.size());
   std::vector<std::vector<Link>> links(static_cast<size_t>(n));
-  for (const auto& [pair, start] : registrations) {
-    const auto [a, b] = pair;
-    const Motion b_in_a = anchors[a].Inverse().Then(start).Then(anchors[b]);
-    links[a].push_back({b, b_in_a});
-    links[b].push_back({a, b_in_a.Inverse()});
-  }
+  const auto add = [&](const std::map<std::pair<int, int>, Motion>& starts, bool join) {
+    for (const auto& [pair, start] : starts) {
+      const auto [a, b] = pair;
+      const Motion b_in_a = anchors[a].Inverse().Then(start).Then(anchors[b]);
+      links[a].push_back({b, b_in_a, join});
+      links[b].push_back({a, b_in_a.Inverse(), join});
+    }
+  };
+  add(registrations, false);
+  add(joins, true);
   std::vector<std::pair<int, int>> against;
   std::vector<bool> seen(static_cast<size_t>(n), false);
   for (int first = 0; first < n; ++first) {
@@ -136,7 +141,7 @@ std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
     placement.From(best_root);
     for (int a : members)
       for (const Link& l : links[a])
-        if (a < l.other && !placement.Agrees(a, l)) against.emplace_back(a, l.other);
+        if (!l.join && a < l.other && !placement.Agrees(a, l)) against.emplace_back(a, l.other);
   }
   return against;
 }

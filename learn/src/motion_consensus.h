@@ -30,8 +30,10 @@ std::optional<Motion> ModeOfMotions(const std::vector<Motion>& motions, const Mo
 // registrations that disagree with it are returned. A stretch of look-alike places can register
 // several trajectories wrongly and consistently with one another, so that each wrong pair has
 // triangles that confirm it; the placement the true registrations make still outvotes them.
+// `joins` (same form) place trajectories as registrations do but are never dropped nor counted
+// in the vote: the dead reckoning that joins consecutive pieces of one recorded trajectory.
 std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
     const std::map<std::pair<int, int>, Motion>& registrations, const std::vector<Motion>& anchors,
-    const MotionTolerance& tolerance);
+    const MotionTolerance& tolerance, const std::map<std::pair<int, int>, Motion>& joins = {});
 
 }  // namespace o4a::learn

@@ -182,6 +182,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.augment = c.GetBool("train_local.augment", o.augment);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
+  o.join_pieces = c.GetBool("train.join_pieces", o.join_pieces);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_local.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -231,6 +232,7 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
+  o.join_pieces = c.GetBool("train.join_pieces", o.join_pieces);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_ik.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_ik.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -309,6 +311,7 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.keep_unregistered = c.GetBool("graph.keep_unregistered", o.keep_unregistered);
   o.cycle_check = c.GetBool("graph.cycle_check", o.cycle_check);
   o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
+  o.join_pieces = c.GetBool("train.join_pieces", o.join_pieces);
   return Checked(o, c, "graph");
 }
 

@@ -31,10 +31,11 @@ TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepS
   for (const auto& [pair, starts] : implied)
     if (const auto mode = ModeOfMotions(starts, {o.tolerance_m, o.tolerance_rad}, o.min_support))
       start_of_[pair] = *mode;
-  if (o.cycle_check) DropCycleInconsistentPairs(o);
+  if (o.cycle_check) DropCycleInconsistentPairs(o, steps);
 }
 
-void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOptions& o) {
+void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOptions& o,
+                                                        const StepSizes& steps) {
   std::vector<Motion> centroid(chains_.traj_begin.size());
   for (size_t t = 0; t < centroid.size(); ++t) {
     const std::int64_t begin = chains_.traj_begin[t], end = chains_.traj_end[t];
@@ -43,8 +44,16 @@ void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOption
       centroid[t].y += from_start_[f].y / static_cast<double>(end - begin);
     }
   }
+  std::map<std::pair<int, int>, Motion> joins;  // (piece, next piece) -> the next one's first frame
+  if (o.join_pieces)
+    for (size_t t = 0; t + 1 < chains_.cut_action.size(); ++t)
+      if (chains_.cut_action[t] != kNoAction) {
+        const std::vector<std::int8_t> across{chains_.cut_action[t]};
+        joins[{static_cast<int>(t), static_cast<int>(t + 1)}] =
+            from_start_[chains_.traj_end[t] - 1].Then(IntegrateActions(across, 0, 1, steps));
+      }
   const auto dropped =
-      RegistrationsAgainstConsensus(start_of_, centroid, {o.cycle_tolerance_m, o.cycle_tolerance_rad});
+      RegistrationsAgainstConsensus(start_of_, centroid, {o.cycle_tolerance_m, o.cycle_tolerance_rad}, joins);
   for (const auto& pair : dropped) start_of_.erase(pair);
   cycle_inconsistent_ = static_cast<std::int64_t>(dropped.size());
 }
@@ -58,10 +67,12 @@ std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int6
   return from_start_[i].Inverse().Then(b_in_a).Then(from_start_[j]);
 }
 
-RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check) {
+RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check,
+                                      bool join_pieces) {
   RegisteredSearch search{radius, far_m, {}};
   search.registration.min_support = min_support;
   search.registration.cycle_check = cycle_check;
+  search.registration.join_pieces = join_pieces;
   return search;
 }
 

@@ -33,6 +33,9 @@ struct RegistrationOptions {
   // removes the registrations a stretch of look-alike places supports on its own (a corridor
   // shifted by a door's spacing, a ring corridor turned half round).
   bool cycle_check = false;
+  // With pieces (CutForDeadReckoning), the cycle check also places each piece after the one before
+  // it by dead reckoning across the cut: one recorded trajectory's pieces stay in line.
+  bool join_pieces = false;
   double cycle_tolerance_m = 1.0;
   double cycle_tolerance_rad = 0.2617993877991494;  // 15°
 };
@@ -55,7 +58,7 @@ class TrajectoryRegistration {
   std::vector<Motion> from_start_;                  // each frame's pose in its trajectory's first frame
   std::map<std::pair<int, int>, Motion> start_of_;  // (A < B) -> B's first frame in A's first frame
   std::int64_t cycle_inconsistent_ = 0;
-  void DropCycleInconsistentPairs(const RegistrationOptions& options);
+  void DropCycleInconsistentPairs(const RegistrationOptions& options, const StepSizes& steps);
 };
 
 // f†'s classes (0 NOT_CONNECTED … 4 RIGHT) for the pairs (from[k], to[k]).
@@ -69,7 +72,8 @@ struct RegisteredSearch {
 };
 
 // The search of train_ik's and train_local's keys: the registration's tolerances are its defaults.
-RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check);
+RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check,
+                                      bool join_pieces);
 
 struct RegisteredPairs {
   LabelledPairs train;                        // pairs of two kept trajectories

@@ -117,8 +117,9 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                      "revisits of another dataset (resume with the dataset it was trained on)");
   RevisitPool pool = PoolOf(mined->rows);
   MinedCounts mined_counts = CountMined(mined->rows);
-  const RegisteredSearch registered = MakeRegisteredSearch(
-      o.revisit_radius, o.registered_far_m, o.registration_support, o.registration_cycle_check);
+  const RegisteredSearch registered =
+      MakeRegisteredSearch(o.revisit_radius, o.registered_far_m, o.registration_support,
+                           o.registration_cycle_check, o.join_pieces);
   const bool mines = std::lround(o.revisit_fraction * o.batch_size) > 0;
   backbone->train();
   ik->train();

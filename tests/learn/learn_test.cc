@@ -643,6 +643,9 @@ TEST(Chains, CutForDeadReckoningKeepsEachPieceWithinItsSpanAndItsHeldOutStatus) 
   EXPECT_EQ(p.recorded, (std::vector<std::int32_t>{0, 0, 0, 1, 1}));
   for (size_t t = 0; t < p.traj_begin.size(); ++t) {
     EXPECT_EQ(p.actions[p.traj_end[t] - 1], kNoAction);  // nothing integrated across a cut
+    // … but the action across it is kept for joining the pieces, none after a trajectory's last.
+    const bool last = p.traj_end[t] == 21 || p.traj_end[t] == 38;
+    EXPECT_EQ(p.cut_action[t], last ? kNoAction : c.actions[p.traj_end[t] - 1]) << t;
     for (std::int32_t f = p.traj_begin[t]; f + 1 < p.traj_end[t]; ++f) EXPECT_EQ(p.actions[f], c.actions[f]);
     for (std::int32_t f = p.traj_begin[t]; f < p.traj_end[t]; ++f) EXPECT_EQ(p.trajectory[f], t);
     // Every second recorded trajectory held out: the pieces of trajectory 1, not the third piece of 0.
@@ -650,6 +653,7 @@ TEST(Chains, CutForDeadReckoningKeepsEachPieceWithinItsSpanAndItsHeldOutStatus) 
   }
   EXPECT_TRUE(p.HeldOut(3, 0.5));
   EXPECT_FALSE(p.HeldOut(1, 0.5));
+  EXPECT_EQ(CutForDeadReckoning(p, 4).cut_action[1], c.actions[8]);  // cut twice, still joined across
   // Revisits are more than 8 actions apart: pieces of 8 hold none.
   Embeddings e;
   e.num = c.size();

@@ -71,6 +71,26 @@ TEST(MotionConsensus, DropsWrongRegistrationsThatConfirmOneAnother) {
   EXPECT_EQ(against, (std::vector<Pair>{{4, 7}, {5, 7}, {6, 7}}));
 }
 
+TEST(MotionConsensus, JoinsPlacePiecesButAreNeitherDroppedNorVoted) {
+  // Trajectories 0, 1, 2 are consecutive pieces of one recorded trajectory, joined by dead
+  // reckoning; 3 is registered truly to 0 and 2 and, through a look-alike, 2 m off to 1. Alone the
+  // wrong registration is 1's only link and nothing contradicts it; the joins place 1 and drop it.
+  std::map<Pair, Motion> registrations{{{0, 3}, Registration(TrueStart(0), TrueStart(3))},
+                                       {{2, 3}, Registration(TrueStart(2), TrueStart(3))},
+                                       {{1, 3}, Registration(TrueStart(1), TrueStart(3)).Then({2.0, 0, 0})}};
+  const std::map<Pair, Motion> joins{{{0, 1}, Registration(TrueStart(0), TrueStart(1))},
+                                     {{1, 2}, Registration(TrueStart(1), TrueStart(2))}};
+  const std::vector<Motion> anchors(4);
+  EXPECT_TRUE(RegistrationsAgainstConsensus(registrations, anchors, kCycleTolerance).empty());
+  EXPECT_EQ(RegistrationsAgainstConsensus(registrations, anchors, kCycleTolerance, joins),
+            (std::vector<Pair>{{1, 3}}));
+  // A join that disagrees with the registrations is outvoted in the placement, never returned.
+  const std::map<Pair, Motion> bent{{{0, 1}, Registration(TrueStart(0), TrueStart(1)).Then({0, 3.0, 1.0})},
+                                    {{1, 2}, Registration(TrueStart(1), TrueStart(2))}};
+  registrations[{1, 3}] = Registration(TrueStart(1), TrueStart(3));
+  EXPECT_TRUE(RegistrationsAgainstConsensus(registrations, anchors, kCycleTolerance, bent).empty());
+}
+
 TEST(MotionConsensus, ComparesRegistrationsAtTheAnchors) {
   // Three trajectories whose frames lie 20 m from their first frames. Registration 1–2 is 5° off
   // the other two composed, turned about the point where the trajectories are: there it is

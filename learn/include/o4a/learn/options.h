@@ -101,6 +101,7 @@ struct LocalTrainOptions {
   // Dead reckoning relates frames at most this many actions apart (0: any two of one trajectory):
   // mined revisits and registrations use pieces of trajectories this long (CutForDeadReckoning).
   int dead_reckoning_span = 0;
+  bool join_pieces = false;  // the cycle check places consecutive pieces by dead reckoning (registration.h)
   int checkpoint_every = 200;
   int log_every = 10;
   std::uint64_t seed = 0;
@@ -141,6 +142,7 @@ struct IkRefineOptions {
   double label_tolerance_deg = 0.1;
   double validation_fraction = 0.05;  // the trajectories train_local held out
   int dead_reckoning_span = 0;        // as LocalTrainOptions'
+  bool join_pieces = false;           // as LocalTrainOptions'
 
   int checkpoint_every = 250;
   int log_every = 20;
@@ -220,6 +222,7 @@ struct GraphBuildOptions {
   // (cycle consistency, registration.h), so their closures count as unregistered.
   bool cycle_check = false;
   int dead_reckoning_span = 0;  // the odometry check's pieces, as LocalTrainOptions'
+  bool join_pieces = false;     // as LocalTrainOptions'
   // Edge weights: latent d_h (the paper), or metric (needs the odometry check): metres
   // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
   EdgeWeights weights = EdgeWeights::kLatent;
