@@ -20,6 +20,8 @@ cmake --build "$BUILD" -j "${O4A_SANITIZE_JOBS:-2}" --target "${BINARIES[@]}"
 
 export ASAN_OPTIONS=${ASAN_OPTIONS:-detect_leaks=1:strict_string_checks=1:detect_stack_use_after_return=1}
 export UBSAN_OPTIONS=${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}
+# HDF5's own leaks on the corrupt files the flip tests make (the fuzz targets' suppressions, which say why).
+export LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$SOURCE/tests/fuzz/lsan_suppressions.txt}
 export O4A_TEST_TMP=$BUILD/test_tmp
 failed=()
 for b in "${BINARIES[@]}"; do
