@@ -17,4 +17,20 @@ std::string TempDir() {
   return dir.string();
 }
 
+BytePatcher::BytePatcher(const std::string& path)
+    : file_(path, std::ios::binary | std::ios::in | std::ios::out) {}
+
+char BytePatcher::Get(std::int64_t at) {
+  char byte = 0;
+  file_.seekg(at);
+  file_.read(&byte, 1);
+  return byte;
+}
+
+void BytePatcher::Put(std::int64_t at, char byte) {
+  file_.seekp(at);
+  file_.put(byte);
+  file_.flush();
+}
+
 }  // namespace o4a::test

@@ -103,14 +103,9 @@ TEST(ConnectivityGraph, EveryFlippedByteOfAGraphFileIsRefusedOrLeavesTheGraph) {
   std::ifstream in(path, std::ios::binary);
   const std::string original((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   int refused = 0, same = 0;
-  std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
-  const auto put = [&](std::size_t at, char byte) {
-    file.seekp(static_cast<std::streamoff>(at));
-    file.put(byte);
-    file.flush();
-  };
+  test::BytePatcher file(path);
   for (std::size_t at = 0; at < original.size(); ++at) {
-    put(at, static_cast<char>(original[at] ^ 0x10));
+    file.Put(static_cast<std::int64_t>(at), static_cast<char>(original[at] ^ 0x10));
     try {
       const auto back = ReadGraphH5(path);
       ASSERT_EQ(back.offsets(), g.offsets()) << "byte " << at;
@@ -123,7 +118,7 @@ TEST(ConnectivityGraph, EveryFlippedByteOfAGraphFileIsRefusedOrLeavesTheGraph) {
       EXPECT_EQ(error.source(), path);
       ++refused;
     }
-    put(at, original[at]);
+    file.Put(static_cast<std::int64_t>(at), original[at]);
   }
   std::printf("%zu bytes: %d refused, %d read the same graph\n", original.size(), refused, same);
   EXPECT_GT(refused, static_cast<int>(original.size()) / 10);

@@ -206,7 +206,7 @@ TEST(Dataset, FlippedBytesOfTheImagesActionsAndPosesAreReported) {
       "    c = d.id.get_chunk_info(i)\n    print(n, c.byte_offset, c.size)\n\" > " + listing;
   ASSERT_EQ(std::system(cmd.c_str()), 0) << cmd;
   std::ifstream chunks(listing);
-  std::fstream file(path, std::ios::in | std::ios::out | std::ios::binary);
+  test::BytePatcher file(path);
   std::string name;
   std::int64_t offset = 0, size = 0, flips = 0;
   std::map<std::string, std::int64_t> flipped;
@@ -216,14 +216,7 @@ TEST(Dataset, FlippedBytesOfTheImagesActionsAndPosesAreReported) {
       positions.push_back(offset + (size <= 512 ? k : k * size / 512));
     for (std::int64_t k = std::max<std::int64_t>(size - 4, 0); k < size; ++k) positions.push_back(offset + k);
     for (const std::int64_t at : positions) {
-      const auto flip = [&] {
-        char byte = 0;
-        file.seekg(at);
-        file.read(&byte, 1);
-        file.seekp(at);
-        file.put(static_cast<char>(byte ^ 0x10));
-        file.flush();
-      };
+      const auto flip = [&] { file.Put(at, static_cast<char>(file.Get(at) ^ 0x10)); };
       flip();
       try {
         const DatasetReader r = DatasetReader::Open(path);

@@ -186,15 +186,9 @@ TEST(H5File, EveryFlippedByteOfAnO4aFileIsRefusedOrLeavesTheNumbers) {
   const std::size_t heap = original.find("GCOL");
   ASSERT_NE(heap, std::string::npos);
   int refused = 0, same = 0, other_text = 0, refused_outside_heap = 0;
-  // In place, one byte at a time: rewriting the file would make ext4 flush it on every close.
-  std::fstream file(path, std::ios::binary | std::ios::in | std::ios::out);
-  const auto put = [&](std::size_t at, char byte) {
-    file.seekp(static_cast<std::streamoff>(at));
-    file.put(byte);
-    file.flush();
-  };
+  test::BytePatcher file(path);
   for (std::size_t at = 0; at < original.size(); ++at) {
-    put(at, static_cast<char>(original[at] ^ 0xff));
+    file.Put(static_cast<std::int64_t>(at), static_cast<char>(original[at] ^ 0xff));
     const bool in_heap = at >= heap && at < heap + 4096;
     try {
       const Embeddings read = ReadEmbeddings(path);
@@ -211,7 +205,7 @@ TEST(H5File, EveryFlippedByteOfAnO4aFileIsRefusedOrLeavesTheNumbers) {
       ++refused;
       refused_outside_heap += in_heap ? 0 : 1;
     }
-    put(at, original[at]);
+    file.Put(static_cast<std::int64_t>(at), original[at]);
   }
   std::printf("%zu bytes: %d refused, %d read the same, %d read other text\n", original.size(), refused, same,
               other_text);
