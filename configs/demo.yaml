@@ -92,6 +92,8 @@ train_local:
   mine_every: 900            # steps between minings (all frames re-embedded, ~10 s)
   mine_registered: false     # each mining also adds cross-trajectory look-alikes: pairs the registration of the
                              # trajectories through f†'s closures puts > train_ik.registered_far_m apart
+  mine_registered_near: false  # with mine_registered, also its pairs within registered_far_m, labelled through the
+                               # registration as revisits are through dead reckoning (cross-trajectory revisits)
   augment: true
   validation_fraction: 0.05
   checkpoint_every: 100

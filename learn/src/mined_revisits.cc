@@ -8,6 +8,10 @@
 #include "o4a/learn/torch_runtime.h"
 
 namespace o4a::learn {
+namespace {
+// The kinds of a mined row (its fourth column).
+constexpr std::int64_t kRevisit = 0, kRevisitFar = 1, kRegisteredFar = 2, kRegisteredNear = 3;
+}  // namespace
 
 torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& store, const Chains& pieces,
                            const RevisitSearch& search, double far_m, const RegisteredSearch* registered,
@@ -50,14 +54,14 @@ torch::Tensor MineRevisits(BackboneNet& backbone, IkNet& ik, const FrameStore& s
     r[k][0] = pairs.from[k];
     r[k][1] = pairs.to[k];
     r[k][2] = pairs.label[k];
-    r[k][3] = pairs.label[k] == kNotConnected && pairs.distance_m[k] > far_m ? 1 : 0;
+    r[k][3] = pairs.label[k] == kNotConnected && pairs.distance_m[k] > far_m ? kRevisitFar : kRevisit;
   }
   for (size_t k = 0; k < across.size(); ++k) {
     const auto row = static_cast<std::int64_t>(pairs.size() + k);
     r[row][0] = across.from[k];
     r[row][1] = across.to[k];
-    r[row][2] = kNotConnected;
-    r[row][3] = 2;
+    r[row][2] = across.label[k];
+    r[row][3] = across.distance_m[k] > registered->far_m ? kRegisteredFar : kRegisteredNear;
   }
   return rows;
 }
@@ -69,7 +73,7 @@ RevisitPool PoolOf(const torch::Tensor& rows) {
     pool.from.push_back(r[k][0]);
     pool.to.push_back(r[k][1]);
     pool.label.push_back(r[k][2]);
-    pool.far.push_back(r[k][3] != 0);
+    pool.far.push_back(r[k][3] == kRevisitFar || r[k][3] == kRegisteredFar);
     (r[k][2] != ToInt(IkClass::kNotConnected) ? pool.connected : pool.not_connected).push_back(k);
   }
   return pool;
@@ -80,8 +84,9 @@ MinedCounts CountMined(const torch::Tensor& rows) {
   const auto r = rows.accessor<std::int64_t, 2>();
   for (std::int64_t k = 0; k < rows.size(0); ++k) {
     ++(r[k][2] != ToInt(IkClass::kNotConnected) ? c.connected : c.not_connected);
-    c.far += r[k][3] != 0;
-    c.registered += r[k][3] == 2;
+    c.far += r[k][3] == kRevisitFar || r[k][3] == kRegisteredFar;
+    c.registered += r[k][3] == kRegisteredFar || r[k][3] == kRegisteredNear;
+    c.registered_near += r[k][3] == kRegisteredNear;
   }
   return c;
 }

@@ -144,6 +144,8 @@ bool LocalTrainOptions::IsValid(std::string* why) const {
   if (mine_registered && (!(registered_far_m > 0) || registration_support < 2))
     return Fail(
         why, "train_local.mine_registered needs train_ik.registered_far_m > 0 and registration_support >= 2");
+  if (mine_registered_near && !mine_registered)
+    return Fail(why, "train_local.mine_registered_near needs train_local.mine_registered");
   return true;
 }
 
@@ -175,6 +177,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.label_tolerance_m = c.GetDouble("train_ik.label_tolerance_m", o.label_tolerance_m);
   o.label_tolerance_deg = c.GetDouble("train_ik.label_tolerance_deg", o.label_tolerance_deg);
   o.mine_registered = c.GetBool("train_local.mine_registered", o.mine_registered);
+  o.mine_registered_near = c.GetBool("train_local.mine_registered_near", o.mine_registered_near);
   o.registered_far_m = c.GetDouble("train_ik.registered_far_m", o.registered_far_m);
   o.registration_support =
       static_cast<int>(c.GetInt("train_ik.registration_support", o.registration_support));

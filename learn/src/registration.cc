@@ -69,7 +69,9 @@ std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int6
 
 RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check,
                                       bool join_pieces) {
-  RegisteredSearch search{radius, far_m, {}};
+  RegisteredSearch search;
+  search.radius = radius;
+  search.far_m = far_m;
   search.registration.min_support = min_support;
   search.registration.cycle_check = cycle_check;
   search.registration.join_pieces = join_pieces;
@@ -101,13 +103,16 @@ RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, c
     const auto m = registration.Relative(from[k], to[k]);
     if (!m) continue;
     const float d = static_cast<float>(std::hypot(m->x, m->y));
-    if (d <= search.far_m) continue;
+    const bool near = d <= search.far_m;
+    if (near && !search.label_near) continue;
+    const int forth = near ? IkClassOf(*m, steps, search.near_tolerance) : 0;
+    const int back = near ? IkClassOf(m->Inverse(), steps, search.near_tolerance) : 0;
     if (!held_out(chains.trajectory[from[k]]) && !held_out(chains.trajectory[to[k]])) {
-      out.train.Add(from[k], to[k], 0, d);
-      out.train.Add(to[k], from[k], 0, d);
+      out.train.Add(from[k], to[k], forth, d);
+      out.train.Add(to[k], from[k], back, d);
     } else if (out.validation.size() < 4000) {
-      out.validation.Add(from[k], to[k], 0, d);
-      out.validation.Add(to[k], from[k], 0, d);
+      out.validation.Add(from[k], to[k], forth, d);
+      out.validation.Add(to[k], from[k], back, d);
     }
   }
   return out;

@@ -69,6 +69,10 @@ struct RegisteredSearch {
   double radius = 3.25;              // candidate pairs within this d_h
   double far_m = 0.75;               // registered further apart than this: NOT_CONNECTED
   RegistrationOptions registration;  // how the trajectories are registered
+  // Also the pairs registered within far_m, labelled with the class of their registered motion
+  // as a trajectory's revisits are with their dead-reckoned one (NOT_CONNECTED when none fits).
+  bool label_near = false;
+  LabelTolerance near_tolerance;
 };
 
 // The search of train_ik's and train_local's keys: the registration's tolerances are its defaults.
@@ -84,7 +88,7 @@ struct RegisteredPairs {
 
 // Every pair of two trajectories within the radius is classified; the closures among them
 // register the trajectories; the pairs the registration puts more than far_m apart are
-// returned as NOT_CONNECTED, with their distance.
+// returned as NOT_CONNECTED, with their distance (and the nearer ones, with label_near).
 RegisteredPairs FindRegisteredPairs(const Chains& chains, const Embeddings& e, const StepSizes& steps,
                                     const RegisteredSearch& search, const PairClassifier& classify,
                                     const std::function<bool(std::int32_t)>& held_out);

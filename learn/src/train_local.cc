@@ -40,10 +40,10 @@ std::string LocalTrainSummary::BriefReport() const {
   if (mined_connected + mined_not_connected > 0)
     s << "; mined revisits: " << mined_connected << " connected, " << mined_not_connected << " not ("
       << mined_far << " far"
-      << (mined_registered
-              ? ", " + std::to_string(mined_registered) + " of them registered pairs of two trajectories"
-              : "")
       << ")";
+  if (mined_registered > 0)
+    s << ", " << mined_registered << " of them pairs of two registered trajectories ("
+      << mined_registered_near << " near)";
   s << ", " << seconds << " s";
   return s.str();
 }
@@ -117,9 +117,11 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
                      "revisits of another dataset (resume with the dataset it was trained on)");
   RevisitPool pool = PoolOf(mined->rows);
   MinedCounts mined_counts = CountMined(mined->rows);
-  const RegisteredSearch registered =
+  RegisteredSearch registered =
       MakeRegisteredSearch(o.revisit_radius, o.registered_far_m, o.registration_support,
                            o.registration_cycle_check, o.join_pieces);
+  registered.label_near = o.mine_registered_near;
+  registered.near_tolerance = search.tolerance;
   const bool mines = std::lround(o.revisit_fraction * o.batch_size) > 0;
   backbone->train();
   ik->train();
@@ -161,6 +163,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   summary.mined_not_connected = mined_counts.not_connected;
   summary.mined_far = mined_counts.far;
   summary.mined_registered = mined_counts.registered;
+  summary.mined_registered_near = mined_counts.registered_near;
 
   const LocalValidation v = ValidateLocal(backbone, ik, store, val_anchors, steps);
   summary.val_action_accuracy = v.action_accuracy;

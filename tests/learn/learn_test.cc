@@ -903,6 +903,24 @@ TEST(Registration, FarPairsAcrossTrajectoriesComeFromTheClassifiersClosures) {
       FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t t) { return t == 1; });
   EXPECT_TRUE(held.train.from.empty());
   EXPECT_EQ(held.validation.size(), expected);
+
+  // label_near: the nearer pairs too, each labelled with the class of its true motion (the
+  // registration is exact here), so A's and B's frames at one pose are STOP both ways.
+  search.label_near = true;
+  search.near_tolerance = {0.01, DegToRad(1)};
+  const auto all =
+      FindRegisteredPairs(c, e, StepSizes{}, search, classify, [](std::int32_t) { return false; });
+  size_t cross = 0, stops = 0;
+  for (std::int32_t i = 0; i < n; ++i)
+    for (std::int32_t j = 0; j < n; ++j) cross += c.trajectory[i] != c.trajectory[j];
+  ASSERT_EQ(all.train.size(), cross);
+  for (size_t k = 0; k < all.train.size(); ++k) {
+    const std::int64_t i = all.train.from[k], j = all.train.to[k];
+    const Motion truth = Motion{x[i], 0, theta[i]}.Inverse().Then(Motion{x[j], 0, theta[j]});
+    EXPECT_EQ(all.train.label[k], IkClassOf(truth, StepSizes{}, search.near_tolerance)) << i << " " << j;
+    stops += all.train.label[k] == 1;
+  }
+  EXPECT_GT(stops, 0u);
 }
 
 TEST(TrainLocal, MinedRevisitsTrainAndResumeExactly) {

@@ -93,6 +93,10 @@ struct LocalTrainOptions {
   // registered pairs) and adds the cross-trajectory pairs within revisit_radius that the
   // registration puts more than registered_far_m apart, pushed beyond m- as far look-alikes.
   bool mine_registered = false;
+  // With mine_registered, also the registered pairs within registered_far_m, labelled through the
+  // registration as revisits are through dead reckoning: the cross-trajectory revisits that pieces
+  // (dead_reckoning_span) leave h without.
+  bool mine_registered_near = false;
   double registered_far_m = 0.75;         // FromConfig: train_ik's
   int registration_support = 20;          // FromConfig: train_ik's
   bool registration_cycle_check = false;  // FromConfig: train_ik's

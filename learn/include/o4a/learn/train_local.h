@@ -26,7 +26,8 @@ struct LocalTrainSummary : TrainingRun {
   // The last mining of revisits (train_local.revisit_fraction > 0): pairs f† connects by dead
   // reckoning, the others, and the far look-alikes among those.
   std::int64_t mined_connected = 0, mined_not_connected = 0, mined_far = 0;
-  std::int64_t mined_registered = 0;  // of the far ones, pairs of two registered trajectories
+  std::int64_t mined_registered = 0;       // pairs of two registered trajectories, far ones
+  std::int64_t mined_registered_near = 0;  // and of those, the ones within train_ik.registered_far_m
   std::string BriefReport() const;
 };
 
