@@ -7,6 +7,8 @@ Subcommands (each has --help):
   boxes LOG... --box ...   failures by the box the goal lies in (and the way it faces, --facing)
   stop-rule LOG            what d_h and p+ tell near the goal, replayed extra STOP rules, the near misses (traced log)
   attractor LOG MAP BOX    inside a box, how often p+ ranks FORWARD first when it truly nears the goal (traced log)
+  paired BASE LOG...       SR (and SPL) change against BASE over the same episodes (one seed, one episode count),
+                           with its 95 % interval: far narrower than two independent intervals
 
 Failure kinds: "STOP < 2 m" a STOP short of the goal, "STOP >= 2 m" a STOP at a look-alike, "passed" the goal
 passed within 1 m without a STOP and out of steps, "lost" never within 1 m. Some subcommands read the
@@ -244,6 +246,34 @@ def attractor(args):
               f"{np.median(field_error):.3f} m, max {np.max(field_error):.3f} m")
 
 
+def paired(args):
+    def by_episode(path):
+        # An evaluation's episodes come in one order per method and bin: the k-th of a bin is one episode.
+        out, count = {}, collections.Counter()
+        for e in read_episodes(path, args.method):
+            out[(e["bin"], count[e["bin"]])] = e
+            count[e["bin"]] += 1
+        return out
+
+    base = by_episode(args.base)
+    for path in args.logs:
+        other = by_episode(path)
+        if base.keys() != other.keys():
+            fail(f"{path}: other episodes than {args.base} (another episode count per bin?)")
+        for key in base:
+            if base[key]["start"] != other[key]["start"] or base[key]["goal"] != other[key]["goal"]:
+                fail(f"{path}: episode {key[1]} of bin {key[0]} starts or ends elsewhere than in {args.base} "
+                     "(another seed or map?)")
+        for metric in ("success", "spl"):
+            d = [other[k][metric] - base[k][metric] for k in base]
+            n = len(d)
+            mean = sum(d) / n
+            half = 1.96 * statistics.stdev(d) / math.sqrt(n) if n > 1 else float("nan")
+            print(f"{path}: {metric} {sum(base[k][metric] for k in base) / n:.3f} -> "
+                  f"{sum(other[k][metric] for k in base) / n:.3f}, paired change {mean:+.3f} +- {half:.3f} "
+                  f"({n} episodes)")
+
+
 def main():
     parser, sub = subcommand_parser(__doc__)
 
@@ -287,6 +317,15 @@ def main():
                    help="lost: out of steps, never within 1 m (default); success: the successful ones")
     p.add_argument("--method", default="o4a")
     p.set_defaults(run=attractor)
+
+    p = sub.add_parser("paired", help="SR and SPL changes against a base evaluation over the same episodes",
+                       description="Two evaluations of one bundle's episodes (the same map, seed and episodes per bin; "
+                       "other settings): the mean change of success and SPL per episode and its 95 % interval "
+                       "(1.96 standard errors of the paired differences). Exits if the episodes differ.")
+    p.add_argument("base", help="episodes.jsonl of the base setting")
+    p.add_argument("logs", nargs="+", metavar="LOG", help="episodes.jsonl of the other settings")
+    p.add_argument("--method", default="o4a")
+    p.set_defaults(run=paired)
 
     args = parser.parse_args()
     args.run(args)

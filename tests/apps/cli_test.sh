@@ -260,6 +260,18 @@ assert never and all(e["status"] != "reached" for e in never), [e["status"] for 
 masked = json.load(open(sys.argv[3]))["o4a"]["overall"]["forward_masked_share"]
 assert masked is not None and 0 <= masked <= 1, masked
 PY
+# The paired comparison of those two evaluations (the same episodes) is the difference of their SRs.
+PAIRED=$(/usr/bin/python3 "$(dirname "$0")/../../tools/episodes.py" paired "$OUT/nav_stop_1000000/episodes.jsonl" \
+  "$OUT/nav_stop_0/episodes.jsonl") || fail "tools/episodes.py paired failed on two logs of the same episodes"
+/usr/bin/python3 - "$OUT/nav_stop_1000000/navigation_report.json" "$OUT/nav_stop_0/navigation_report.json" \
+  "$PAIRED" <<'PY' || fail "tools/episodes.py paired disagrees with the reports"
+import json, re, sys
+a, b = (json.load(open(p))["o4a"]["overall"]["sr"] for p in sys.argv[1:3])
+change = float(re.search(r"success [0-9.]+ -> [0-9.]+, paired change ([-+][0-9.]+)", sys.argv[3]).group(1))
+assert abs(change - (b - a)) < 1e-3, (a, b, sys.argv[3])
+PY
+! /usr/bin/python3 "$(dirname "$0")/../../tools/episodes.py" paired "$OUT/nav_stop_0/episodes.jsonl" \
+  "$OUT/nav/episodes.jsonl" 2>/dev/null || fail "tools/episodes.py paired compared other episodes"
 if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods o4a,teleport --out "$OUT/x" 2> "$OUT/m.txt"; then
   fail "an unknown method was accepted"
 fi
