@@ -93,7 +93,8 @@ train_local:
   mine_registered: false     # each mining also adds cross-trajectory look-alikes: pairs the registration of the
                              # trajectories through f†'s closures puts > train_ik.registered_far_m apart
   mine_registered_near: false  # with mine_registered, also its pairs within registered_far_m, labelled through the
-                               # registration as revisits are through dead reckoning (cross-trajectory revisits)
+                               # registration as revisits are through dead reckoning (cross-trajectory revisits;
+                               # realistic apartment: O4A SR 0.700 -> 0.565 on the validation seed, BENCHMARKS.md)
   augment: true
   validation_fraction: 0.05
   checkpoint_every: 100
