@@ -10,6 +10,9 @@ Subcommands (each has --help):
                                (--unchecked G0: which registrations a check dropped, wrong or true)
   closures GRAPH DATA          loop-closure precision by f†'s action, and how far off the wrong ones are
   compare EXHAUSTIVE RADIUS    the share of one graph's edges another holds (the radius mode's recall)
+  without-false-edges GRAPH DATA OUT
+                               GRAPH without its false edges, by ground truth: what p+ trained on it would gain
+                               (`o4a train geodesic --graph OUT`), a diagnostic, never a recipe
 
 DATA is the graph's dataset (one map). Reads ground-truth poses: analysis side only, never part of learning.
 """
@@ -125,6 +128,23 @@ def compare(args):
     print(f"exhaustive edges {len(full)}, radius edges {len(fast)}, recall {len(full & fast) / max(1, len(full)):.4f}")
 
 
+def without_false_edges(args):
+    import h5py
+    with one_environment(args.data) as env:
+        poses = env["gt/pose"][:]
+    edges, chain, action, weight, attrs = read_graph(args.graph, "edges", "chain", "action", "weight")
+    check_nodes(args.graph, edges, args.data, len(poses))
+    length = np.linalg.norm(poses[edges[:, 0], :2] - poses[edges[:, 1], :2], axis=1)
+    keep = (chain != 0) | (length <= NEAR_MISS_M)
+    with h5py.File(args.out, "w") as out:
+        for k, v in attrs.items():
+            out.attrs[k] = v
+        for name, values in (("edges", edges), ("chain", chain), ("action", action), ("weight", weight)):
+            out.create_dataset(name, data=values[keep])
+    print(f"{args.out}: {keep.sum()} of {len(keep)} edges kept, {(~keep).sum()} non-chain edges over "
+          f"{NEAR_MISS_M} m left out")
+
+
 def main():
     parser, sub = subcommand_parser(__doc__)
 
@@ -164,6 +184,15 @@ def main():
     p.add_argument("exhaustive", help="graph.h5 of --candidates exhaustive")
     p.add_argument("radius", help="graph.h5 of --candidates radius")
     p.set_defaults(run=compare)
+
+    p = sub.add_parser("without-false-edges", help="the graph without its false edges (> 0.75 m), by ground truth",
+                       description="Writes OUT: GRAPH's chain edges and the non-chain edges whose frames are at most "
+                       "0.75 m apart by the poses, with GRAPH's attributes. p+ trained on it (`o4a train geodesic "
+                       "--graph OUT`) shows what the false edges cost navigation. Uses ground truth: a diagnostic only.")
+    p.add_argument("graph", help="graph.h5")
+    p.add_argument("data", help="its dataset, DATA.h5")
+    p.add_argument("out", help="the graph.h5 to write")
+    p.set_defaults(run=without_false_edges)
 
     args = parser.parse_args()
     args.run(args)
