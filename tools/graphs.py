@@ -27,14 +27,19 @@ def trajectory_ids(env):
     return np.repeat(np.arange(len(env["traj_start"])), env["traj_length"][:])
 
 
+def edge_lengths(graph_path, edges, poses, data_path):
+    """The distance between each edge's two frames by the dataset's poses (metres)."""
+    check_nodes(graph_path, edges, data_path, len(poses))
+    return np.linalg.norm(poses[edges[:, 0], :2] - poses[edges[:, 1], :2], axis=1)
+
+
 def false_edges(args):
     with one_environment(args.data) as env:
         poses, trajectory = env["gt/pose"][:], trajectory_ids(env)
     edges, chain, _ = read_graph(args.graph, "edges", "chain")
     chain = chain.astype(bool)
-    check_nodes(args.graph, edges, args.data, len(poses))
     i, j = edges[:, 0], edges[:, 1]
-    length = np.linalg.norm(poses[i, :2] - poses[j, :2], axis=1)
+    length = edge_lengths(args.graph, edges, poses, args.data)
     false = ~chain & (length > NEAR_MISS_M)
     print(f"{(~chain).sum()} non-chain edges, {false.sum()} false (> {NEAR_MISS_M} m apart)")
     if not false.any():
@@ -133,9 +138,7 @@ def without_false_edges(args):
     with one_environment(args.data) as env:
         poses = env["gt/pose"][:]
     edges, chain, action, weight, attrs = read_graph(args.graph, "edges", "chain", "action", "weight")
-    check_nodes(args.graph, edges, args.data, len(poses))
-    length = np.linalg.norm(poses[edges[:, 0], :2] - poses[edges[:, 1], :2], axis=1)
-    keep = (chain != 0) | (length <= NEAR_MISS_M)
+    keep = (chain != 0) | (edge_lengths(args.graph, edges, poses, args.data) <= NEAR_MISS_M)
     with h5py.File(args.out, "w") as out:
         for k, v in attrs.items():
             out.attrs[k] = v
