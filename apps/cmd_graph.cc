@@ -15,7 +15,7 @@ namespace o4a::app {
 
 namespace {
 struct GraphArgs {
-  std::string bundle, data, embeddings, out, graphml, candidates, config;
+  std::string bundle, data, embeddings, out, graphml, candidates, config, closures_from;
   std::vector<std::string> set;
   int threads = 0;
 };
@@ -50,6 +50,13 @@ void AddGraphCommands(CLI::App& app) {
       ->required();
   build->add_option("--candidates", args->candidates, "radius (k-d tree, default) or exhaustive (all pairs)")
       ->check(CLI::IsMember({"radius", "exhaustive"}));
+  build
+      ->add_option(
+          "--closures-from", args->closures_from,
+          "Take f†'s closures from this graph.h5, built from the same bundle, embeddings and data with "
+          "--set graph.odometry_check_m=0, instead of scoring the candidate pairs: the odometry check's "
+          "settings (--set) tried in seconds")
+      ->check(CLI::ExistingFile);
   build->add_option("--out", args->out, "Output graph.h5")->required();
   build->add_option("--graphml", args->graphml, "Also write a directed GraphML file");
   build->add_option("--config", args->config, "Config YAML (default: the bundle's own)");
@@ -65,12 +72,18 @@ void AddGraphCommands(CLI::App& app) {
     const auto local = learn::LocalTrainOptions::FromConfig(config);
     const auto data = DatasetReader::Open(args->data);
     const Embeddings e = ReadEmbeddings(args->embeddings);
-    ProgressBar bar(std::string("graph ") + learn::Name(options.candidates), std::cerr,
-                    IsTerminal(std::cerr));
     learn::GraphBuildSummary summary;
-    const auto g = learn::BuildGraph(*models, e, data, options, local.margin_pos, local.margin_neg,
-                                     bar.AsCallback(), &summary);
-    bar.Finish();
+    ConnectivityGraph g;
+    if (args->closures_from.empty()) {
+      ProgressBar bar(std::string("graph ") + learn::Name(options.candidates), std::cerr,
+                      IsTerminal(std::cerr));
+      g = learn::BuildGraph(*models, e, data, options, local.margin_pos, local.margin_neg, bar.AsCallback(),
+                            &summary);
+      bar.Finish();
+    } else {
+      g = learn::RecheckGraph(ReadGraphH5(args->closures_from), args->closures_from, e, data, options,
+                              &summary);
+    }
     EnsureParentDir(args->out);
     WriteGraphH5(g, args->out, config.ToYaml());
     if (!args->graphml.empty()) WriteGraphML(g, args->graphml);

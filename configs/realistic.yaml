@@ -20,6 +20,9 @@ train:
   dead_reckoning_span: 16       # what the data shows: on this collection dead reckoning agrees with f†'s closures
                                 # within trajectories on 0.32 of them 8-16 actions apart, 0.16 at 16-32, 0.05 at
                                 # 32-64 (exact world: 0.92, 0.84, 0.82), so `train ik` reports "holds over 16 actions"
+  join_pieces: true             # the pieces placed in line by dead reckoning across the cuts, and that placement
+  refine_placement: true        # refined by robust least squares: every closure checked against it. Chosen on
+                                # validation seed 2000: O4A SR +0.107 ± 0.061, o4a_graph +0.155 (BENCHMARKS.md)
 nav:
   stop_threshold: 2.5      # chosen on validation seed 2000 among 3.5 / 3.0 / 2.5 / 2.0 on three realistic apartment
                            # bundles: O4A SR +0.048 ± 0.039 against long.yaml's 3.5 (BENCHMARKS.md, "Robustness")

@@ -34,6 +34,7 @@ add_library(o4a_learn
   src/mlp.cc
   src/models.cc
   src/motion_consensus.cc
+  src/placement_refinement.cc
   src/latent_neighbours.cc
   src/registration.cc
   src/revisits.cc
@@ -45,5 +46,5 @@ add_library(o4a_learn
   src/training_loop.cc
 )
 target_include_directories(o4a_learn PUBLIC include)
-target_link_libraries(o4a_learn PUBLIC o4a_core o4a_learn_options PRIVATE o4a_torch yaml-cpp nanoflann::nanoflann Eigen3::Eigen)
+target_link_libraries(o4a_learn PUBLIC o4a_core o4a_learn_options PRIVATE o4a_torch yaml-cpp nanoflann::nanoflann Eigen3::Eigen Ceres::ceres)
 o4a_set_warnings(o4a_learn)

@@ -18,9 +18,11 @@ OdometryCheckResult KeepOdometryConsistentClosures(const std::vector<GraphEdge>&
   options.min_support = check.registration_support;
   options.cycle_check = check.cycle_check;
   options.join_pieces = check.join_pieces;
+  options.refine_placement = check.refine_placement;
   const TrajectoryRegistration registration(chains, steps, as_classes, options);
   out.registered_pairs = registration.registered_pairs();
   out.cycle_inconsistent_pairs = registration.cycle_inconsistent_pairs();
+  out.placed_trajectories = registration.placed_trajectories();
   for (const auto& c : closures) {
     const auto m = registration.Relative(c.source, c.target);
     if (!m) ++out.unregistered;

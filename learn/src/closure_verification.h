@@ -21,6 +21,7 @@ struct OdometryCheck {
   bool keep_unregistered = true;        // closures between trajectories that did not register
   bool cycle_check = false;             // RegistrationOptions::cycle_check
   bool join_pieces = false;             // RegistrationOptions::join_pieces
+  bool refine_placement = false;        // RegistrationOptions::refine_placement
 };
 
 struct OdometryCheckResult {
@@ -30,6 +31,7 @@ struct OdometryCheckResult {
   std::int64_t unregistered = 0;              // between trajectories that did not register (kept or dropped)
   std::int64_t registered_pairs = 0;
   std::int64_t cycle_inconsistent_pairs = 0;  // registrations dropped by the cycle check
+  std::int64_t placed_trajectories = 0;       // placed by the refined placement (refine_placement)
 };
 
 // Closures within one trajectory are checked by dead reckoning, across two through the

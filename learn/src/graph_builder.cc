@@ -19,9 +19,13 @@ namespace o4a::learn {
 
 std::string GraphBuildSummary::BriefReport() const {
   std::ostringstream s;
-  s << candidates << " candidates";
-  if (candidates == "radius") s << " (radius " << radius << ")";
-  s << ": " << pairs_scored << " pairs scored";
+  if (candidates == "reused") {
+    s << "f†'s closures reused";
+  } else {
+    s << candidates << " candidates";
+    if (candidates == "radius") s << " (radius " << radius << ")";
+    s << ": " << pairs_scored << " pairs scored";
+  }
   if (bfloat16) s << " (bfloat16; " << pairs_rescored << " near ties again in float32)";
   s << ", " << chain_edges << " chain + " << closure_edges << " loop-closure edges";
   if (odometry_checked)
@@ -29,8 +33,11 @@ std::string GraphBuildSummary::BriefReport() const {
       << (cycle_inconsistent_pairs
               ? ", " + std::to_string(cycle_inconsistent_pairs) + " more dropped by the cycle check"
               : "")
+      << (placed_trajectories ? ", " + std::to_string(placed_trajectories) + " trajectories placed by them"
+                              : "")
       << "; left out: " << inconsistent_closures << " against the odometry, " << unregistered_left_out
-      << " between unregistered trajectories; kept unchecked: " << unregistered_kept << ")";
+      << (placed_trajectories ? " between unplaced trajectories" : " between unregistered trajectories")
+      << "; kept unchecked: " << unregistered_kept << ")";
   s << ", " << components << " weak component(s), " << seconds << " s";
   return s.str();
 }
@@ -139,6 +146,54 @@ double MedianStepDistance(const Embeddings& e, const DatasetReader& data) {
   return d[d.size() / 2];
 }
 
+namespace {
+
+// edges: the chain edges (s.chain_edges of them) then f†'s closures. The graph of the chain and
+// the closures the odometry check keeps, with the weights o asks for.
+ConnectivityGraph CheckedGraph(std::vector<GraphEdge> edges, const Embeddings& e, const DatasetReader& data,
+                               const GraphBuildOptions& o, std::chrono::steady_clock::time_point started,
+                               GraphBuildSummary s, GraphBuildSummary* summary) {
+  if (o.odometry_check_m > 0) {
+    const StepSizes sizes = StepSizesOf(data);
+    const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
+    const OdometryCheck check{o.odometry_check_m,     DegToRad(o.odometry_check_deg),
+                              o.registration_support, o.keep_unregistered,
+                              o.cycle_check,          o.join_pieces,
+                              o.refine_placement};
+    const auto checked = KeepOdometryConsistentClosures(
+        closures, CutForDeadReckoning(LoadChains(data), o.dead_reckoning_span), sizes, check);
+    s.odometry_checked = true;
+    s.inconsistent_closures = checked.inconsistent;
+    (o.keep_unregistered ? s.unregistered_kept : s.unregistered_left_out) = checked.unregistered;
+    s.registered_trajectory_pairs = checked.registered_pairs;
+    s.cycle_inconsistent_pairs = checked.cycle_inconsistent_pairs;
+    s.placed_trajectories = checked.placed_trajectories;
+    edges.resize(static_cast<size_t>(s.chain_edges));
+    edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
+    if (o.weights == EdgeWeights::kMetric) {
+      // Metres travelled, one step forward counting as the median d_h of one action (so p+ and
+      // the navigator's thresholds keep the paper's scale): the chain's steps (turns on the spot
+      // are free), a closure's registered displacement (unregistered ones kept keep d_h).
+      const double step = MedianStepDistance(e, data);
+      const auto forward = static_cast<std::int8_t>(Action::kForward);
+      for (std::int64_t k = 0; k < s.chain_edges; ++k)
+        edges[k].weight = edges[k].action == forward ? static_cast<float>(step) : 0.0f;
+      for (size_t k = 0; k < checked.kept.size(); ++k)
+        if (const auto& m = checked.motion[k])
+          edges[s.chain_edges + k].weight =
+              static_cast<float>(step * std::hypot(m->x, m->y) / sizes.forward_m);
+    }
+  }
+  ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));
+  s.closure_edges = graph.num_edges() - graph.num_chain_edges();
+  graph.WeakComponents(&s.components);
+  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+  if (summary) *summary = s;
+  return graph;
+}
+
+}  // namespace
+
 ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const DatasetReader& data,
                              const GraphBuildOptions& o, double margin_pos, double margin_neg,
                              const ProgressCallback& progress, GraphBuildSummary* summary) {
@@ -221,41 +276,34 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     }
   }
   flush();
-  if (o.odometry_check_m > 0) {
-    const StepSizes sizes = StepSizesOf(data);
-    const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
-    const OdometryCheck check{o.odometry_check_m,     DegToRad(o.odometry_check_deg),
-                              o.registration_support, o.keep_unregistered,
-                              o.cycle_check,          o.join_pieces};
-    const auto checked = KeepOdometryConsistentClosures(
-        closures, CutForDeadReckoning(LoadChains(data), o.dead_reckoning_span), sizes, check);
-    s.odometry_checked = true;
-    s.inconsistent_closures = checked.inconsistent;
-    (o.keep_unregistered ? s.unregistered_kept : s.unregistered_left_out) = checked.unregistered;
-    s.registered_trajectory_pairs = checked.registered_pairs;
-    s.cycle_inconsistent_pairs = checked.cycle_inconsistent_pairs;
-    edges.resize(static_cast<size_t>(s.chain_edges));
-    edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
-    if (o.weights == EdgeWeights::kMetric) {
-      // Metres travelled, one step forward counting as the median d_h of one action (so p+ and
-      // the navigator's thresholds keep the paper's scale): the chain's steps (turns on the spot
-      // are free), a closure's registered displacement (unregistered ones kept keep d_h).
-      const double step = MedianStepDistance(e, data);
-      const auto forward = static_cast<std::int8_t>(Action::kForward);
-      for (std::int64_t k = 0; k < s.chain_edges; ++k)
-        edges[k].weight = edges[k].action == forward ? static_cast<float>(step) : 0.0f;
-      for (size_t k = 0; k < checked.kept.size(); ++k)
-        if (const auto& m = checked.motion[k])
-          edges[s.chain_edges + k].weight =
-              static_cast<float>(step * std::hypot(m->x, m->y) / sizes.forward_m);
-    }
-  }
-  ConnectivityGraph graph(static_cast<std::int32_t>(e.num), std::move(edges));
-  s.closure_edges = graph.num_edges() - graph.num_chain_edges();
-  graph.WeakComponents(&s.components);
-  s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-  if (summary) *summary = s;
-  return graph;
+  return CheckedGraph(std::move(edges), e, data, o, started, s, summary);
+}
+
+ConnectivityGraph RecheckGraph(const ConnectivityGraph& scored, const std::string& scored_name,
+                               const Embeddings& e, const DatasetReader& data, const GraphBuildOptions& o,
+                               GraphBuildSummary* summary) {
+  std::string why;
+  O4A_CHECK(o.IsValid(&why), why);
+  if (scored.num_nodes() != data.TotalFrames() || e.num != data.TotalFrames())
+    throw InputError(scored_name, "num_nodes",
+                     std::to_string(scored.num_nodes()) + " nodes, " + std::to_string(e.num) +
+                         " embeddings: not a graph of " + data.path() + "'s " +
+                         std::to_string(data.TotalFrames()) + " frames");
+  const auto started = std::chrono::steady_clock::now();
+  GraphBuildSummary s;
+  s.candidates = "reused";
+  std::vector<GraphEdge> edges, closures;
+  for (const GraphEdge& edge : scored.Edges()) (edge.chain ? edges : closures).push_back(edge);
+  s.chain_edges = static_cast<std::int64_t>(edges.size());
+  std::int64_t recorded = 0;
+  for (int env = 0; env < static_cast<int>(data.environments().size()); ++env)
+    for (const auto& span : data.Trajectories(env)) recorded += std::max<std::int64_t>(0, span.length - 1);
+  if (s.chain_edges != recorded)
+    throw InputError(scored_name, "chain",
+                     std::to_string(s.chain_edges) + " chain edges where " + data.path() + " records " +
+                         std::to_string(recorded) + " steps: not that dataset's graph");
+  edges.insert(edges.end(), closures.begin(), closures.end());
+  return CheckedGraph(std::move(edges), e, data, o, started, s, summary);
 }
 
 }  // namespace o4a::learn

@@ -54,6 +54,13 @@ class Placement {
     }
   }
 
+  // Every member placed (the others at the origin).
+  std::vector<Motion> Poses() const {
+    std::vector<Motion> out(pose_.size());
+    for (int t : members_) out[t] = *pose_[t];
+    return out;
+  }
+
   bool Agrees(int a, const Link& l) const {
     return Agree(pose_[a]->Inverse().Then(*pose_[l.other]), l.other_here, tolerance_);
   }
@@ -100,11 +107,13 @@ std::optional<Motion> ModeOfMotions(const std::vector<Motion>& motions, const Mo
   return Motion{x / best_support, y / best_support, std::atan2(sn, cs)};
 }
 
-std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
-    const std::map<std::pair<int, int>, Motion>& registrations, const std::vector<Motion>& anchors,
-    const MotionTolerance& tolerance, const std::map<std::pair<int, int>, Motion>& joins) {
-  const int n = static_cast<int>(anchors.size());
-  std::vector<std::vector<Link>> links(static_cast<size_t>(n));
+namespace {
+
+// Links both ways between the trajectories' anchors: registrations, then joins.
+std::vector<std::vector<Link>> LinksOf(const std::map<std::pair<int, int>, Motion>& registrations,
+                                       const std::vector<Motion>& anchors,
+                                       const std::map<std::pair<int, int>, Motion>& joins) {
+  std::vector<std::vector<Link>> links(anchors.size());
   const auto add = [&](const std::map<std::pair<int, int>, Motion>& starts, bool join) {
     for (const auto& [pair, start] : starts) {
       const auto [a, b] = pair;
@@ -115,7 +124,14 @@ std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
   };
   add(registrations, false);
   add(joins, true);
-  std::vector<std::pair<int, int>> against;
+  return links;
+}
+
+// Calls placed(members, placement, root) with each connected set's best placement.
+template <typename Placed>
+void ForEachConsensusPlacement(const std::vector<std::vector<Link>>& links, const MotionTolerance& tolerance,
+                               Placed&& placed) {
+  const int n = static_cast<int>(links.size());
   std::vector<bool> seen(static_cast<size_t>(n), false);
   for (int first = 0; first < n; ++first) {
     if (seen[first] || links[first].empty()) continue;
@@ -139,11 +155,45 @@ std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
       }
     }
     placement.From(best_root);
-    for (int a : members)
-      for (const Link& l : links[a])
-        if (!l.join && a < l.other && !placement.Agrees(a, l)) against.emplace_back(a, l.other);
+    placed(members, placement, best_root);
   }
+}
+
+}  // namespace
+
+std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
+    const std::map<std::pair<int, int>, Motion>& registrations, const std::vector<Motion>& anchors,
+    const MotionTolerance& tolerance, const std::map<std::pair<int, int>, Motion>& joins) {
+  const auto links = LinksOf(registrations, anchors, joins);
+  std::vector<std::pair<int, int>> against;
+  ForEachConsensusPlacement(links, tolerance,
+                            [&](const std::vector<int>& members, const Placement& placement, int) {
+                              for (int a : members)
+                                for (const Link& l : links[a])
+                                  if (!l.join && a < l.other && !placement.Agrees(a, l))
+                                    against.emplace_back(a, l.other);
+                            });
   return against;
+}
+
+std::vector<PlacedAnchor> RefinedPlacement(const std::map<std::pair<int, int>, Motion>& registrations,
+                                           const std::vector<Motion>& anchors,
+                                           const MotionTolerance& tolerance,
+                                           const std::map<std::pair<int, int>, Motion>& joins,
+                                           const PlacementRefinementOptions& least_squares) {
+  const auto links = LinksOf(registrations, anchors, joins);
+  std::vector<PlacedAnchor> out(anchors.size());
+  ForEachConsensusPlacement(links, tolerance,
+                            [&](const std::vector<int>& members, const Placement& placement, int root) {
+                              std::vector<RelativeMotion> motions;
+                              for (int a : members)
+                                for (const Link& l : links[a])
+                                  if (a < l.other) motions.push_back({a, l.other, l.other_here, !l.join});
+                              std::vector<Motion> poses = placement.Poses();
+                              RefinePlacement(motions, root, least_squares, &poses);
+                              for (int t : members) out[t] = {members[0], poses[t]};
+                            });
+  return out;
 }
 
 }  // namespace o4a::learn

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "dead_reckoning.h"
+#include "placement_refinement.h"
 
 namespace o4a::learn {
 
@@ -35,5 +36,19 @@ std::optional<Motion> ModeOfMotions(const std::vector<Motion>& motions, const Mo
 std::vector<std::pair<int, int>> RegistrationsAgainstConsensus(
     const std::map<std::pair<int, int>, Motion>& registrations, const std::vector<Motion>& anchors,
     const MotionTolerance& tolerance, const std::map<std::pair<int, int>, Motion>& joins = {});
+
+struct PlacedAnchor {
+  int set = -1;  // the connected set's first trajectory; -1: not placed (no registration nor join)
+  Motion pose;   // the trajectory's anchor in that set's frame
+};
+
+// The same placement, then refined by robust least squares over every registration and join of
+// the set (placement_refinement.h): where the true registrations pull together, so that two
+// trajectories of one set can be related through it, registered or not.
+std::vector<PlacedAnchor> RefinedPlacement(const std::map<std::pair<int, int>, Motion>& registrations,
+                                           const std::vector<Motion>& anchors,
+                                           const MotionTolerance& tolerance,
+                                           const std::map<std::pair<int, int>, Motion>& joins,
+                                           const PlacementRefinementOptions& least_squares);
 
 }  // namespace o4a::learn

@@ -186,6 +186,7 @@ LocalTrainOptions LocalTrainOptions::FromConfig(const Config& c) {
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
   o.join_pieces = c.GetBool("train.join_pieces", o.join_pieces);
+  o.refine_placement = c.GetBool("train.refine_placement", o.refine_placement);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_local.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_local.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -236,6 +237,7 @@ IkRefineOptions IkRefineOptions::FromConfig(const Config& c) {
   o.validation_fraction = c.GetDouble("train_local.validation_fraction", o.validation_fraction);
   o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
   o.join_pieces = c.GetBool("train.join_pieces", o.join_pieces);
+  o.refine_placement = c.GetBool("train.refine_placement", o.refine_placement);
   o.checkpoint_every = static_cast<int>(c.GetInt("train_ik.checkpoint_every", o.checkpoint_every));
   o.log_every = static_cast<int>(c.GetInt("train_ik.log_every", o.log_every));
   o.seed = static_cast<std::uint64_t>(c.GetInt("train.seed", 0));
@@ -315,6 +317,7 @@ GraphBuildOptions GraphBuildOptions::FromConfig(const Config& c) {
   o.cycle_check = c.GetBool("graph.cycle_check", o.cycle_check);
   o.dead_reckoning_span = static_cast<int>(c.GetInt("train.dead_reckoning_span", o.dead_reckoning_span));
   o.join_pieces = c.GetBool("train.join_pieces", o.join_pieces);
+  o.refine_placement = c.GetBool("train.refine_placement", o.refine_placement);
   return Checked(o, c, "graph");
 }
 

@@ -31,11 +31,14 @@ TrajectoryRegistration::TrajectoryRegistration(const Chains& chains, const StepS
   for (const auto& [pair, starts] : implied)
     if (const auto mode = ModeOfMotions(starts, {o.tolerance_m, o.tolerance_rad}, o.min_support))
       start_of_[pair] = *mode;
-  if (o.cycle_check) DropCycleInconsistentPairs(o, steps);
+  if (!o.cycle_check) return;
+  if (o.refine_placement)
+    PlaceByRefinement(o, steps);
+  else
+    DropCycleInconsistentPairs(o, steps);
 }
 
-void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOptions& o,
-                                                        const StepSizes& steps) {
+std::vector<Motion> TrajectoryRegistration::Centroids() const {
   std::vector<Motion> centroid(chains_.traj_begin.size());
   for (size_t t = 0; t < centroid.size(); ++t) {
     const std::int64_t begin = chains_.traj_begin[t], end = chains_.traj_end[t];
@@ -44,6 +47,11 @@ void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOption
       centroid[t].y += from_start_[f].y / static_cast<double>(end - begin);
     }
   }
+  return centroid;
+}
+
+std::map<std::pair<int, int>, Motion> TrajectoryRegistration::Joins(const RegistrationOptions& o,
+                                                                    const StepSizes& steps) const {
   std::map<std::pair<int, int>, Motion> joins;  // (piece, next piece) -> the next one's first frame
   if (o.join_pieces)
     for (size_t t = 0; t + 1 < chains_.cut_action.size(); ++t)
@@ -52,15 +60,42 @@ void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOption
         joins[{static_cast<int>(t), static_cast<int>(t + 1)}] =
             from_start_[chains_.traj_end[t] - 1].Then(IntegrateActions(across, 0, 1, steps));
       }
-  const auto dropped =
-      RegistrationsAgainstConsensus(start_of_, centroid, {o.cycle_tolerance_m, o.cycle_tolerance_rad}, joins);
+  return joins;
+}
+
+void TrajectoryRegistration::DropCycleInconsistentPairs(const RegistrationOptions& o,
+                                                        const StepSizes& steps) {
+  const auto dropped = RegistrationsAgainstConsensus(
+      start_of_, Centroids(), {o.cycle_tolerance_m, o.cycle_tolerance_rad}, Joins(o, steps));
   for (const auto& pair : dropped) start_of_.erase(pair);
   cycle_inconsistent_ = static_cast<std::int64_t>(dropped.size());
+}
+
+void TrajectoryRegistration::PlaceByRefinement(const RegistrationOptions& o, const StepSizes& steps) {
+  const std::vector<Motion> centroid = Centroids();
+  const auto placed = RefinedPlacement(start_of_, centroid, {o.cycle_tolerance_m, o.cycle_tolerance_rad},
+                                       Joins(o, steps), PlacementRefinementOptions{});
+  placed_start_.assign(placed.size(), std::nullopt);
+  placed_set_.assign(placed.size(), -1);
+  for (size_t t = 0; t < placed.size(); ++t)
+    if (placed[t].set >= 0) {
+      placed_start_[t] = placed[t].pose.Then(centroid[t].Inverse());
+      placed_set_[t] = placed[t].set;
+      ++placed_trajectories_;
+    }
 }
 
 std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int64_t j) const {
   const int a = chains_.trajectory[i], b = chains_.trajectory[j];
   if (a == b) return from_start_[i].Inverse().Then(from_start_[j]);
+  if (!placed_set_.empty()) {
+    if (placed_set_[a] < 0 || placed_set_[a] != placed_set_[b]) return std::nullopt;
+    return from_start_[i]
+        .Inverse()
+        .Then(placed_start_[a]->Inverse())
+        .Then(*placed_start_[b])
+        .Then(from_start_[j]);
+  }
   const auto found = start_of_.find({std::min(a, b), std::max(a, b)});
   if (found == start_of_.end()) return std::nullopt;
   const Motion b_in_a = a < b ? found->second : found->second.Inverse();
@@ -68,13 +103,14 @@ std::optional<Motion> TrajectoryRegistration::Relative(std::int64_t i, std::int6
 }
 
 RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check,
-                                      bool join_pieces) {
+                                      bool join_pieces, bool refine_placement) {
   RegisteredSearch search;
   search.radius = radius;
   search.far_m = far_m;
   search.registration.min_support = min_support;
   search.registration.cycle_check = cycle_check;
   search.registration.join_pieces = join_pieces;
+  search.registration.refine_placement = refine_placement;
   return search;
 }
 

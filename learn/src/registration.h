@@ -36,6 +36,10 @@ struct RegistrationOptions {
   // With pieces (CutForDeadReckoning), the cycle check also places each piece after the one before
   // it by dead reckoning across the cut: one recorded trajectory's pieces stay in line.
   bool join_pieces = false;
+  // With cycle_check: the cycle check's placement refined by robust least squares instead
+  // (motion_consensus.h), nothing dropped, and any two trajectories of one placed set related
+  // through it, registered or not: the placement is the map the registrations agree on.
+  bool refine_placement = false;
   double cycle_tolerance_m = 1.0;
   double cycle_tolerance_rad = 0.2617993877991494;  // 15°
 };
@@ -47,18 +51,28 @@ class TrajectoryRegistration {
                          const RegistrationOptions& options);
 
   // The pose of frame j in frame i's coordinates: by dead reckoning on one trajectory, through
-  // the registration across two; nullopt when their trajectories are not registered.
+  // the registration across two (through the refined placement, with refine_placement); nullopt
+  // when their trajectories are not registered (not placed in one set).
   std::optional<Motion> Relative(std::int64_t i, std::int64_t j) const;
 
   std::int64_t registered_pairs() const { return static_cast<std::int64_t>(start_of_.size()); }
   std::int64_t cycle_inconsistent_pairs() const { return cycle_inconsistent_; }
+  std::int64_t placed_trajectories() const { return placed_trajectories_; }
 
  private:
   const Chains& chains_;
   std::vector<Motion> from_start_;                  // each frame's pose in its trajectory's first frame
   std::map<std::pair<int, int>, Motion> start_of_;  // (A < B) -> B's first frame in A's first frame
   std::int64_t cycle_inconsistent_ = 0;
+  // With refine_placement: each trajectory's first frame in the frame of its placed set, and that set.
+  std::vector<std::optional<Motion>> placed_start_;
+  std::vector<int> placed_set_;
+  std::int64_t placed_trajectories_ = 0;
+  std::vector<Motion> Centroids() const;  // each trajectory's frames' centroid, in its first frame
+  std::map<std::pair<int, int>, Motion> Joins(const RegistrationOptions& options,
+                                              const StepSizes& steps) const;
   void DropCycleInconsistentPairs(const RegistrationOptions& options, const StepSizes& steps);
+  void PlaceByRefinement(const RegistrationOptions& options, const StepSizes& steps);
 };
 
 // f†'s classes (0 NOT_CONNECTED … 4 RIGHT) for the pairs (from[k], to[k]).
@@ -77,7 +91,7 @@ struct RegisteredSearch {
 
 // The search of train_ik's and train_local's keys: the registration's tolerances are its defaults.
 RegisteredSearch MakeRegisteredSearch(double radius, double far_m, int min_support, bool cycle_check,
-                                      bool join_pieces);
+                                      bool join_pieces, bool refine_placement);
 
 struct RegisteredPairs {
   LabelledPairs train;                        // pairs of two kept trajectories

@@ -140,7 +140,7 @@ class PairSampler {
 
 RegisteredSearch RegisteredSearchOf(const IkRefineOptions& o) {
   return MakeRegisteredSearch(o.revisit_radius, o.registered_far_m, o.registration_support,
-                              o.registration_cycle_check, o.join_pieces);
+                              o.registration_cycle_check, o.join_pieces, o.refine_placement);
 }
 
 RevisitSearch SearchOf(const IkRefineOptions& o, StepSizes steps) {

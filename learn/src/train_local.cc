@@ -119,7 +119,7 @@ LocalTrainSummary TrainLocal(const DatasetReader& data, const ModelOptions& mode
   MinedCounts mined_counts = CountMined(mined->rows);
   RegisteredSearch registered =
       MakeRegisteredSearch(o.revisit_radius, o.registered_far_m, o.registration_support,
-                           o.registration_cycle_check, o.join_pieces);
+                           o.registration_cycle_check, o.join_pieces, o.refine_placement);
   registered.label_near = o.mine_registered_near;
   registered.near_tolerance = search.tolerance;
   const bool mines = std::lround(o.revisit_fraction * o.batch_size) > 0;

@@ -92,6 +92,25 @@ cmp -s "$OUT/full/logs/local.csv" "$OUT/killed/logs/local.csv" || fail "resumed 
 "$O4A" graph build --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --data "$OUT/tiny.h5" --out "$OUT/graph.h5" \
   --graphml "$OUT/graph.graphml" > "$OUT/graph.txt" 2>/dev/null
 grep -q "chain" "$OUT/graph.txt" || fail "graph build printed no summary"
+# The odometry check tried again on the closures of a graph built without it, without scoring:
+# the same graph as a build with the check; another dataset's graph is refused, naming the file.
+"$O4A" graph build --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --data "$OUT/tiny.h5" --out "$OUT/unchecked.h5" \
+  --set graph.odometry_check_m=0 >/dev/null 2>&1
+"$O4A" graph build --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --data "$OUT/tiny.h5" --out "$OUT/checked.h5" \
+  --set graph.odometry_check_m=0.5 >/dev/null 2>&1
+"$O4A" graph build --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --data "$OUT/tiny.h5" --out "$OUT/rechecked.h5" \
+  --set graph.odometry_check_m=0.5 --closures-from "$OUT/unchecked.h5" > "$OUT/recheck.txt" 2>&1
+grep -q "closures reused" "$OUT/recheck.txt" || fail "graph build --closures-from printed no summary"
+/usr/bin/python3 - "$OUT/checked.h5" "$OUT/rechecked.h5" <<'PY'
+import sys, h5py, numpy as np
+a, b = (h5py.File(p, "r") for p in sys.argv[1:])
+assert all(np.array_equal(a[k][:], b[k][:]) for k in ("edges", "action", "chain", "weight")), "rechecked graph differs"
+PY
+set +e
+"$O4A" graph build --bundle "$OUT/full" --embeddings "$OUT/emb.h5" --data "$OUT/tiny.h5" --out "$OUT/bad.h5" \
+  --closures-from "$OUT/tiny.h5" 2> "$OUT/err3.txt"; rc=$?
+set -e
+[ $rc -eq 2 ] && grep -q "tiny.h5" "$OUT/err3.txt" || fail "graph build --closures-from a dataset: expected exit 2 naming it"
 /usr/bin/python3 - "$OUT/graph.graphml" <<'PY'
 import sys, xml.etree.ElementTree as ET
 ns = {"g": "http://graphml.graphdrawing.org/xmlns"}

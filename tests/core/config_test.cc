@@ -170,6 +170,9 @@ TEST(Config, ShippedConfigsLoad) {
   EXPECT_LT(realistic.GetDouble("sim.navigation_light_gain", 1), 1.0);
   EXPECT_GT(realistic.GetDouble("sim.scan_dropout_prob", 0), 0.0);
   EXPECT_EQ(realistic.GetInt("train.dead_reckoning_span", 0), 16);
+  EXPECT_TRUE(realistic.GetBool("train.refine_placement", false));  // with long.yaml's cycle check
+  EXPECT_TRUE(realistic.GetBool("graph.cycle_check", false));
+  EXPECT_TRUE(realistic.GetBool("train.join_pieces", false));
   EXPECT_DOUBLE_EQ(realistic.GetDouble("nav.stop_threshold", 0), 2.5);
   EXPECT_EQ(realistic.GetInt("nav.stop_descent_steps", 0), 4);  // long.yaml's, kept beside it
 }

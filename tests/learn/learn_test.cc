@@ -332,6 +332,23 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   }
   EXPECT_EQ(far_within_one, 0);
   EXPECT_LT(far_after, far_before);
+  // The same check on the unchecked graph's closures, without scoring again: the same graph.
+  GraphBuildSummary recheck_summary;
+  const auto rechecked = RecheckGraph(g, "g.h5", e, data, checked_options, &recheck_summary);
+  EXPECT_EQ(rechecked.Edges().size(), checked.Edges().size());
+  EXPECT_EQ(rechecked.targets(), checked.targets());
+  EXPECT_EQ(rechecked.actions(), checked.actions());
+  EXPECT_EQ(recheck_summary.inconsistent_closures, checked_summary.inconsistent_closures);
+  EXPECT_EQ(recheck_summary.pairs_scored, 0);
+  std::vector<GraphEdge> shorter_chain;
+  for (const auto& ed : g.Edges())
+    if (ed.chain && ed.source > 0) shorter_chain.push_back(ed);
+  EXPECT_THROW(RecheckGraph(ConnectivityGraph(g.num_nodes(), shorter_chain), "other.h5", e, data,
+                            checked_options, nullptr),
+               InputError);
+  EXPECT_THROW(
+      RecheckGraph(ConnectivityGraph(g.num_nodes() - 1, {}), "other.h5", e, data, checked_options, nullptr),
+      InputError);
   checked_options.keep_unregistered = false;
   GraphBuildSummary strict_summary;
   BuildGraph(*models, e, data, checked_options, 1.0, 10.0, nullptr, &strict_summary);

@@ -1,8 +1,10 @@
-// The consensus that graph.cycle_check drops registrations by (learn/src/motion_consensus.h).
+// The consensus that graph.cycle_check drops registrations by (learn/src/motion_consensus.h), and
+// its refinement by robust least squares (learn/src/placement_refinement.h).
 #include "../../learn/src/motion_consensus.h"  // internal: the placement of registered trajectories
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <utility>
@@ -102,6 +104,63 @@ TEST(MotionConsensus, ComparesRegistrationsAtTheAnchors) {
                 .size(),
             0u);
   EXPECT_EQ(RegistrationsAgainstConsensus(registrations, std::vector<Motion>(3), kCycleTolerance).size(), 1u);
+}
+
+// Errors of a few centimetres and about a degree, as registrations through noisy dead reckoning show.
+Motion Noisy(const Motion& m, int k) {
+  return m.Then({0.06 * std::sin(1.3 * k), 0.06 * std::cos(2.1 * k), DegToRad(1.0) * std::sin(0.7 * k)});
+}
+
+// Trajectory b's anchor in a's, by a placement.
+Motion Between(const std::vector<PlacedAnchor>& placed, int a, int b) {
+  return placed[a].pose.Inverse().Then(placed[b].pose);
+}
+
+TEST(MotionConsensus, TheRefinedPlacementRelatesTrajectoriesAsTheTrueRegistrationsAgree) {
+  // Twelve trajectories, each registered to the three after it with small errors, and 2–5
+  // registered 0.7 m off: within the consensus's tolerance of 1 m, so the cycle check keeps it.
+  // The refined placement relates 2 and 5 nearly as the true registrations around them do (the
+  // Cauchy loss still gives the outlier a sixth of a true one's weight), and 0 and 11,
+  // never registered to each other, as the chain of registrations between them does.
+  std::map<Pair, Motion> registrations;
+  int k = 0;
+  for (int a = 0; a < 12; ++a)
+    for (int b = a + 1; b < std::min(12, a + 4); ++b)
+      registrations[{a, b}] = Noisy(Registration(TrueStart(a), TrueStart(b)), k++);
+  registrations[{2, 5}] = Registration(TrueStart(2), TrueStart(5)).Then({0.7, 0, 0});
+  const std::vector<Motion> anchors(12);
+  EXPECT_TRUE(RegistrationsAgainstConsensus(registrations, anchors, kCycleTolerance).empty());
+  const auto placed = RefinedPlacement(registrations, anchors, kCycleTolerance, {}, {});
+  for (int t = 0; t < 12; ++t) EXPECT_EQ(placed[t].set, 0) << t;
+  for (const auto& [a, b] : std::vector<Pair>{{2, 5}, {0, 11}}) {
+    const Motion truth = Registration(TrueStart(a), TrueStart(b)), got = Between(placed, a, b);
+    EXPECT_LT(std::hypot(got.x - truth.x, got.y - truth.y), a == 2 ? 0.3 : 0.5)
+        << a << "-" << b;  // 0–11: 22 m
+    EXPECT_LT(std::abs(WrapAngle(got.theta - truth.theta)), DegToRad(3)) << a << "-" << b;
+  }
+  // A trajectory with neither registration nor join is not placed.
+  EXPECT_EQ(RefinedPlacement(registrations, std::vector<Motion>(13), kCycleTolerance, {}, {})[12].set, -1);
+}
+
+TEST(PlacementRefinement, RecoversThePlacementTheMotionsMakeDespiteAnOutlier) {
+  // Exact motions among five trajectories, one 3 m off (robust), from a placement 0.4 m and
+  // 10° off the truth; trajectory 0 fixes the frame.
+  std::vector<RelativeMotion> motions;
+  for (int a = 0; a < 5; ++a)
+    for (int b = a + 1; b < 5; ++b) motions.push_back({a, b, Registration(TrueStart(a), TrueStart(b)), true});
+  motions.push_back({1, 3, Registration(TrueStart(1), TrueStart(3)).Then({3.0, 0, 0}), true});
+  std::vector<Motion> poses;
+  for (int t = 0; t < 5; ++t)
+    poses.push_back(t == 0 ? TrueStart(0) : TrueStart(t).Then({0.4, -0.4, DegToRad(10)}));
+  RefinePlacement(motions, 0, {}, &poses);
+  for (int t = 0; t < 5; ++t) {
+    EXPECT_NEAR(poses[t].x, TrueStart(t).x, 0.02) << t;
+    EXPECT_NEAR(poses[t].y, TrueStart(t).y, 0.02) << t;
+    EXPECT_NEAR(WrapAngle(poses[t].theta - TrueStart(t).theta), 0.0, 0.01) << t;
+  }
+  const Motion outlier = poses[1].Inverse().Then(poses[3]);
+  EXPECT_NEAR(std::hypot(outlier.x - motions.back().b_in_a.x, outlier.y - motions.back().b_in_a.y), 3.0,
+              0.05);
 }
 
 }  // namespace

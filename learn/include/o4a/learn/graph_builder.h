@@ -37,6 +37,7 @@ struct GraphBuildSummary {
   std::int64_t unregistered_kept = 0;      // … the same, kept unchecked (graph.keep_unregistered)
   std::int64_t registered_trajectory_pairs = 0;
   std::int64_t cycle_inconsistent_pairs = 0;  // registrations graph.cycle_check dropped
+  std::int64_t placed_trajectories = 0;       // … or placed, with train.refine_placement (its pieces)
   int components = 0;                         // weakly connected
   double seconds = 0.0;
   std::string BriefReport() const;
@@ -47,5 +48,12 @@ struct GraphBuildSummary {
 ConnectivityGraph BuildGraph(const Models& models, const Embeddings& embeddings, const DatasetReader& data,
                              const GraphBuildOptions& options, double margin_pos, double margin_neg,
                              const ProgressCallback& progress, GraphBuildSummary* summary);
+
+// BuildGraph's odometry check and weights applied to the closures of `scored`, a graph BuildGraph
+// made from the same embeddings and data with the check off (graph.odometry_check_m: 0): checks
+// tried in seconds, without scoring the candidate pairs again. scored_name names it in errors.
+ConnectivityGraph RecheckGraph(const ConnectivityGraph& scored, const std::string& scored_name,
+                               const Embeddings& embeddings, const DatasetReader& data,
+                               const GraphBuildOptions& options, GraphBuildSummary* summary);
 
 }  // namespace o4a::learn

@@ -106,6 +106,8 @@ struct LocalTrainOptions {
   // mined revisits and registrations use pieces of trajectories this long (CutForDeadReckoning).
   int dead_reckoning_span = 0;
   bool join_pieces = false;  // the cycle check places consecutive pieces by dead reckoning (registration.h)
+  // The cycle check refines its placement by robust least squares (registration.h).
+  bool refine_placement = false;
   int checkpoint_every = 200;
   int log_every = 10;
   std::uint64_t seed = 0;
@@ -147,6 +149,7 @@ struct IkRefineOptions {
   double validation_fraction = 0.05;  // the trajectories train_local held out
   int dead_reckoning_span = 0;        // as LocalTrainOptions'
   bool join_pieces = false;           // as LocalTrainOptions'
+  bool refine_placement = false;      // as LocalTrainOptions'
 
   int checkpoint_every = 250;
   int log_every = 20;
@@ -225,8 +228,9 @@ struct GraphBuildOptions {
   // Registrations that the trajectories registered to both sides contradict are dropped
   // (cycle consistency, registration.h), so their closures count as unregistered.
   bool cycle_check = false;
-  int dead_reckoning_span = 0;  // the odometry check's pieces, as LocalTrainOptions'
-  bool join_pieces = false;     // as LocalTrainOptions'
+  int dead_reckoning_span = 0;    // the odometry check's pieces, as LocalTrainOptions'
+  bool join_pieces = false;       // as LocalTrainOptions'
+  bool refine_placement = false;  // as LocalTrainOptions'
   // Edge weights: latent d_h (the paper), or metric (needs the odometry check): metres
   // travelled — chain steps, closures' registered displacements; turns free — × the d_h of a step.
   EdgeWeights weights = EdgeWeights::kLatent;
