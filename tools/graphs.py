@@ -27,6 +27,16 @@ def trajectory_ids(env):
     return np.repeat(np.arange(len(env["traj_start"])), env["traj_length"][:])
 
 
+def piece_ids(env, span):
+    """Each frame's piece when the trajectories are cut into pieces of `span` actions (span + 1 frames), as
+    `train.dead_reckoning_span` cuts them."""
+    ids, first = [], 0
+    for length in env["traj_length"][:]:
+        ids.append(first + np.arange(length) // (span + 1))
+        first = ids[-1][-1] + 1 if length else first
+    return np.concatenate(ids)
+
+
 def edge_lengths(graph_path, edges, poses, data_path):
     """The distance between each edge's two frames by the dataset's poses (metres)."""
     check_nodes(graph_path, edges, data_path, len(poses))
@@ -36,6 +46,7 @@ def edge_lengths(graph_path, edges, poses, data_path):
 def false_edges(args):
     with one_environment(args.data) as env:
         poses, trajectory = env["gt/pose"][:], trajectory_ids(env)
+        piece = piece_ids(env, args.span) if args.span else None
     edges, chain, _ = read_graph(args.graph, "edges", "chain")
     chain = chain.astype(bool)
     i, j = edges[:, 0], edges[:, 1]
@@ -60,6 +71,25 @@ def false_edges(args):
     for (a, b), n in collections.Counter(map(tuple, pair[false])).most_common(args.top):
         same = (pair[:, 0] == a) & (pair[:, 1] == b)
         print(f"  trajectories {a} and {b}: {n} false, {int((same & true).sum())} true closure(s) between them")
+    if piece is not None:
+        false_by_pieces(piece, i[~chain], j[~chain], false[~chain], args.span)
+
+
+def false_by_pieces(piece, i, j, false, span):
+    """How the false closures spread over the pairs of pieces they join: a few pairs of pieces registered wrongly
+    hold most of them when nearly all of those pairs' closures are false."""
+    a, b = np.minimum(piece[i], piece[j]), np.maximum(piece[i], piece[j])
+    pairs, of = np.unique(np.stack([a, b], axis=1), axis=0, return_inverse=True)
+    of = of.ravel()
+    share = np.bincount(of, weights=false) / np.bincount(of)
+    bad = share >= 0.5
+    print(f"pairs of pieces of {span} actions holding closures: {len(pairs)}; {bad.sum()} of them mostly false "
+          f"(half or more) hold {int(false[bad[of]].sum())} of the {int(false.sum())} false closures")
+    good = share < 0.5
+    mostly_true = np.bincount(pairs[good].ravel(), minlength=piece.max() + 1)
+    if bad.any():
+        print(f"the pieces of those pairs have a median of {np.median(mostly_true[pairs[bad].ravel()]):.0f} mostly "
+              "true pairs besides")
 
 
 def registrations(args):
@@ -160,6 +190,8 @@ def main():
     p.add_argument("graph", help="graph.h5")
     p.add_argument("data", help="its dataset, DATA.h5")
     p.add_argument("--top", type=int, default=10, help="how many pairs to list (default 10)")
+    p.add_argument("--span", type=int, default=0,
+                   help="also by pairs of pieces of this many actions (the bundle's train.dead_reckoning_span)")
     p.set_defaults(run=false_edges)
 
     p = sub.add_parser("registrations", help="which trajectory registrations are wrong",

@@ -148,14 +148,22 @@ double MedianStepDistance(const Embeddings& e, const DatasetReader& data) {
 
 namespace {
 
-// edges: the chain edges (s.chain_edges of them) then f†'s closures. The graph of the chain and
-// the closures the odometry check keeps, with the weights o asks for.
-ConnectivityGraph CheckedGraph(std::vector<GraphEdge> edges, const Embeddings& e, const DatasetReader& data,
-                               const GraphBuildOptions& o, std::chrono::steady_clock::time_point started,
-                               GraphBuildSummary s, GraphBuildSummary* summary) {
-  if (o.odometry_check_m > 0) {
+// The graph of the chain edges and the closures the odometry check keeps among `scored`, with the
+// weights o asks for. The check sees the closures in the graph's order (by source, then target;
+// one per pair, none where a chain edge is), whichever order they were scored in: the modes of
+// the registration sample their candidates by position, so a graph checked again (RecheckGraph)
+// comes out edge for edge as built.
+ConnectivityGraph CheckedGraph(const ConnectivityGraph& scored, const Embeddings& e,
+                               const DatasetReader& data, const GraphBuildOptions& o,
+                               std::chrono::steady_clock::time_point started, GraphBuildSummary s,
+                               GraphBuildSummary* summary) {
+  std::vector<GraphEdge> edges, closures;
+  for (const GraphEdge& edge : scored.Edges()) (edge.chain ? edges : closures).push_back(edge);
+  s.chain_edges = static_cast<std::int64_t>(edges.size());
+  if (o.odometry_check_m <= 0) {
+    edges.insert(edges.end(), closures.begin(), closures.end());
+  } else {
     const StepSizes sizes = StepSizesOf(data);
-    const std::vector<GraphEdge> closures(edges.begin() + s.chain_edges, edges.end());
     const OdometryCheck check{o.odometry_check_m,     DegToRad(o.odometry_check_deg),
                               o.registration_support, o.keep_unregistered,
                               o.cycle_check,          o.join_pieces,
@@ -168,7 +176,6 @@ ConnectivityGraph CheckedGraph(std::vector<GraphEdge> edges, const Embeddings& e
     s.registered_trajectory_pairs = checked.registered_pairs;
     s.cycle_inconsistent_pairs = checked.cycle_inconsistent_pairs;
     s.placed_trajectories = checked.placed_trajectories;
-    edges.resize(static_cast<size_t>(s.chain_edges));
     edges.insert(edges.end(), checked.kept.begin(), checked.kept.end());
     if (o.weights == EdgeWeights::kMetric) {
       // Metres travelled, one step forward counting as the median d_h of one action (so p+ and
@@ -229,7 +236,6 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
         edges.push_back({static_cast<std::int32_t>(off + t), static_cast<std::int32_t>(off + t + 1),
                          dist(off + t, off + t + 1), actions[t], true});
   }
-  s.chain_edges = static_cast<std::int64_t>(edges.size());
 
   // Candidate pairs (i, j), scored in batches with f†.
   // f†'s first layer splits as W·[xi, xj] + b = (Wa xi + b) + Wb xj: computed once per node.
@@ -276,7 +282,8 @@ ConnectivityGraph BuildGraph(const Models& models, const Embeddings& e, const Da
     }
   }
   flush();
-  return CheckedGraph(std::move(edges), e, data, o, started, s, summary);
+  return CheckedGraph(ConnectivityGraph(static_cast<std::int32_t>(e.num), std::move(edges)), e, data, o,
+                      started, s, summary);
 }
 
 ConnectivityGraph RecheckGraph(const ConnectivityGraph& scored, const std::string& scored_name,
@@ -292,18 +299,14 @@ ConnectivityGraph RecheckGraph(const ConnectivityGraph& scored, const std::strin
   const auto started = std::chrono::steady_clock::now();
   GraphBuildSummary s;
   s.candidates = "reused";
-  std::vector<GraphEdge> edges, closures;
-  for (const GraphEdge& edge : scored.Edges()) (edge.chain ? edges : closures).push_back(edge);
-  s.chain_edges = static_cast<std::int64_t>(edges.size());
   std::int64_t recorded = 0;
   for (int env = 0; env < static_cast<int>(data.environments().size()); ++env)
     for (const auto& span : data.Trajectories(env)) recorded += std::max<std::int64_t>(0, span.length - 1);
-  if (s.chain_edges != recorded)
+  if (scored.num_chain_edges() != recorded)
     throw InputError(scored_name, "chain",
-                     std::to_string(s.chain_edges) + " chain edges where " + data.path() + " records " +
-                         std::to_string(recorded) + " steps: not that dataset's graph");
-  edges.insert(edges.end(), closures.begin(), closures.end());
-  return CheckedGraph(std::move(edges), e, data, o, started, s, summary);
+                     std::to_string(scored.num_chain_edges()) + " chain edges where " + data.path() +
+                         " records " + std::to_string(recorded) + " steps: not that dataset's graph");
+  return CheckedGraph(scored, e, data, o, started, s, summary);
 }
 
 }  // namespace o4a::learn

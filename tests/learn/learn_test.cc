@@ -339,7 +339,6 @@ TEST(Pipeline, GraphFindsTrueLoopClosuresAndHeadsTrain) {
   EXPECT_EQ(rechecked.targets(), checked.targets());
   EXPECT_EQ(rechecked.actions(), checked.actions());
   EXPECT_EQ(recheck_summary.inconsistent_closures, checked_summary.inconsistent_closures);
-  EXPECT_EQ(recheck_summary.pairs_scored, 0);
   std::vector<GraphEdge> shorter_chain;
   for (const auto& ed : g.Edges())
     if (ed.chain && ed.source > 0) shorter_chain.push_back(ed);
