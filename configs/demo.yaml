@@ -65,7 +65,7 @@ train:
                            # across the cut, so that one recorded trajectory's pieces stay in line
   refine_placement: false  # true: the cycle checks refine their placement by robust least squares (a pose graph over
                            # registrations and joins) and relate any two pieces of one placed set through it, registered
-                           # or not (realistic apartment: false edges 18,634 -> 17,574 of 0.61 -> 0.93 M closures)
+                           # or not (realistic apartment: false edges 19,320 -> 17,574 of 0.61 -> 0.93 M closures)
 train_local:
   steps: 11000            # with the rest of train all: within 15 min here (803.5 s, BENCHMARKS.md, Learning)
   batch_size: 64           # 1.7x the steps of 128 in the same time: f† held-out 0.878 -> 0.919, p+ Spearman 0.896 ->
