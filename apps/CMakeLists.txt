@@ -12,6 +12,7 @@ add_executable(o4a
   cmd_import_rosbag.cc
   cmd_maps.cc
   cmd_navigate.cc
+  navigation_robustness.cc
   cmd_points.cc
   cmd_render.cc
   cmd_topology.cc

@@ -1,7 +1,7 @@
 // o4a demo: the whole pipeline on one map into runs/demo/: collect → train h + f† → embed →
-// graph → train f → train p+ → graph audit → topology report → navigation evaluation →
-// figures → index.md. Every stage checks whether its output is already complete and valid,
-// so a rerun (or a run after a crash) continues where it stopped.
+// graph → train f → train p+ → graph audit → topology report → navigation evaluation → the same in a changed
+// world → figures → index.md. Every stage checks whether its output is already complete and valid, so a rerun
+// (or a run after a crash) continues where it stopped.
 #include <CLI/CLI.hpp>
 #include <chrono>
 #include <filesystem>
@@ -13,6 +13,7 @@
 #include "app_context.h"
 #include "commands.h"
 #include "demo_figures.h"
+#include "navigation_robustness.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/errors.h"
 #include "o4a/core/rng.h"
@@ -84,6 +85,9 @@ const std::vector<std::string> kQuickSettings = {"collect.trajectories=4",
                                                  "train_geodesic.batch_size=256",
                                                  "train_geodesic.sources=16"};
 
+// Episodes a bin of each changed-world condition: six evaluations of O4A alone, about a minute.
+constexpr int kChangedWorldEpisodesPerBin = 10;
+
 struct StageLog {
   std::vector<std::pair<std::string, std::string>> rows;  // stage, result
   std::chrono::steady_clock::time_point t = std::chrono::steady_clock::now();
@@ -141,7 +145,7 @@ void RunDemo(const DemoArgs& a) {
   const auto sim_options = sim::SimulatorOptions::FromConfig(config);
   auto world = MakeWorld(map, sim_options);
   StageLog log;
-  log.total = 8;
+  log.total = 9;
 
   log.Begin("map and sample views");
   viz::WritePng(viz::RenderMapFigure(MapFigureFor(*world, "map: " + map)), out + "/map.png");
@@ -253,6 +257,27 @@ void RunDemo(const DemoArgs& a) {
                             Fmt(overall("ving_oracle", "sr"), 3) + ", random " +
                             Fmt(overall("random", "sr"), 3) + ", oracle " + Fmt(overall("oracle", "sr"), 3));
 
+  // The same bundle in a world that changed after it learned: slipping wheels, moved furniture.
+  log.Begin("navigation in a changed world (O4A)");
+  NavigateRequest changed;
+  changed.bundle = bundle;
+  changed.maps = {map};
+  changed.env = world->map().name();
+  changed.episodes_per_bin = a.quick ? 1 : kChangedWorldEpisodesPerBin;
+  changed.max_steps = a.quick ? 150 : 500;
+  changed.threads = a.threads;
+  changed.set = a.set;
+  changed.methods = "o4a";
+  changed.no_trace = true;
+  changed.out = out + "/robustness";
+  const auto robustness =
+      RunRobustness(changed, {"exact", "actuation0.5", "actuation1", "actuation2", "changes3", "changes6"});
+  std::string robustness_note = "O4A SR";
+  for (const auto& row : robustness)
+    robustness_note += (row.condition.name == "exact" ? " " : ", ") + row.condition.label + " " +
+                       Fmt(row.report.Mean("o4a", "overall", "sr"), 2);
+  log.End("changed world", robustness_note);
+
   log.Begin("figures");
   viz::WritePng(LearningCurvesFigure(bundle), figures + "/learning_curves.png");
   const auto episodes = ReadEpisodes(out + "/navigation/episodes.jsonl");
@@ -327,6 +352,11 @@ void RunDemo(const DemoArgs& a) {
   for (const auto& f : episode_figures) md << "![" << f << "](figures/" << f << ") ";
   md << "\n\nThe front view every few steps of the easy episode, the goal image last:\n\n"
      << "![views](figures/episode_views.png)\n\n## Training\n\n![curves](figures/learning_curves.png)\n\n"
+     << "## A world that changed after learning\n\nO4A with the same bundle, " << changed.episodes_per_bin
+     << " episode(s) a bin, when the wheels slip (the LoCoBot's actuation noise at "
+        "0.5, 1 and 2 times its size, sliding along walls) and when obstacles moved after the collection "
+        "(small ones removed, boxes added): `o4a navigate robustness`, configs/realistic.yaml's levels.\n\n"
+     << RobustnessMarkdown(robustness) << "\n![robustness](robustness/robustness.png)\n\n"
      << "## Views (front | back)\n\n";
   for (const auto& v : views) md << "![" << v << "](" << v << ")\n";
   WriteTextAtomically(out + "/index.md", md.str());

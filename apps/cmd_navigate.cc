@@ -7,6 +7,7 @@
 
 #include "app_context.h"
 #include "commands.h"
+#include "navigation_robustness.h"
 #include "o4a/core/config.h"
 #include "o4a/core/dataset.h"
 #include "o4a/core/embeddings_file.h"
@@ -311,6 +312,33 @@ void AddNavigateCommands(CLI::App& app) {
   eval->add_option("--out", args->out, "Output folder: navigation_report.md/.json, episodes.jsonl")
       ->required();
   eval->callback([args] { RunNavigateEval(*args); });
+
+  auto conditions = std::make_shared<std::vector<std::string>>(RobustnessConditionNames());
+  auto* robust = nav_cmd->add_subcommand(
+      "robustness",
+      "SR per bin in a world that changed after learning: one eval per condition (actuation noise scale, "
+      "moved furniture, time of day, cameras), with configs/realistic.yaml's levels; a table and a picture");
+  common(robust);
+  robust
+      ->add_option("--conditions", *conditions,
+                   "Comma-separated: exact, actuationS (LoCoBot noise at scale S, sliding on), changesK "
+                   "(K obstacles moved), light (another time of day), cameras (exposure, white balance, "
+                   "noise, blur)")
+      ->delimiter(',')
+      ->capture_default_str();
+  robust->add_option("--methods", args->methods,
+                     "Comma-separated methods, as eval's; the picture shows the first");
+  robust->add_option("--seed", args->seed, "Episode seed")->capture_default_str();
+  robust
+      ->add_option("--out", args->out,
+                   "Output folder: robustness.md/.json/.png, and each condition's navigate eval in OUT/NAME")
+      ->required();
+  robust->callback([args, conditions, robust] {
+    if (robust->count("--methods") == 0) args->methods = "o4a";
+    args->no_trace = true;
+    const auto rows = RunRobustness(*args, *conditions);
+    std::cout << RobustnessMarkdown(rows) << "wrote " << args->out << "/robustness.md\n";
+  });
 
   auto* cal = nav_cmd->add_subcommand(
       "calibrate",

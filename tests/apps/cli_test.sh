@@ -291,6 +291,31 @@ assert abs(change - (b - a)) < 1e-3, (a, b, sys.argv[3])
 PY
 ! /usr/bin/python3 "$(dirname "$0")/../../tools/episodes.py" paired "$OUT/nav_stop_0/episodes.jsonl" \
   "$OUT/nav/episodes.jsonl" 2>/dev/null || fail "tools/episodes.py paired compared other episodes"
+# A world that changed after learning: one eval per condition, each condition's keys applied (the
+# noisier wheels change the paths walked, never stopping), read back on a second run, an unknown
+# condition refused.
+"$O4A" navigate robustness --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 \
+  --conditions exact,actuation2,changes3 --set nav.stop_threshold=0 --out "$OUT/robust" >/dev/null 2>&1 ||
+  fail "navigate robustness failed"
+/usr/bin/python3 - "$OUT/robust" <<'PY' || fail "navigate robustness wrote a wrong report"
+import json, os, sys
+out = sys.argv[1]
+r = json.load(open(f"{out}/robustness.json"))
+assert [c["name"] for c in r["conditions"]] == ["exact", "actuation2", "changes3"], r["conditions"]
+assert r["conditions"][1]["set"] == ["sim.actuation_noise_scale=2", "sim.allow_sliding=true"], r["conditions"][1]
+assert r["conditions"][2]["changes"] == 3
+for c in r["conditions"]:
+    assert c["report"]["o4a"]["overall"]["episodes"] == 4, c
+walked = {n: [json.loads(l)["path_length"] for l in open(f"{out}/{n}/episodes.jsonl")] for n in ("exact", "actuation2")}
+assert walked["exact"] != walked["actuation2"], walked
+assert os.path.getsize(f"{out}/robustness.png") > 1000 and "| 3 moved | o4a |" in open(f"{out}/robustness.md").read()
+PY
+"$O4A" navigate robustness --bundle "$OUT/all" --map apartment --episodes-per-bin 1 --max-steps 40 \
+  --conditions exact,actuation2 --set nav.stop_threshold=0 --out "$OUT/robust" 2>/dev/null | grep -q "actuation2: kept" || fail "robustness did not resume"
+if "$O4A" navigate robustness --bundle "$OUT/all" --map apartment --conditions exact,hail --out "$OUT/x" 2> "$OUT/h.txt"; then
+  fail "an unknown robustness condition was accepted"
+fi
+grep -q "hail" "$OUT/h.txt" || fail "unclear unknown-condition error"
 if "$O4A" navigate eval --bundle "$OUT/all" --map apartment --methods o4a,teleport --out "$OUT/x" 2> "$OUT/m.txt"; then
   fail "an unknown method was accepted"
 fi

@@ -35,6 +35,11 @@ assert f"O4A succeeds in {100 * sr:.3g} %" in reading, (sr, reading)
 assert nav["oracle"]["overall"]["spl"] > 0.9, nav["oracle"]["overall"]  # the harness, not the models
 for m in ("o4a", "o4a_graph", "ving", "ving_oracle", "random", "oracle"):
     assert nav[m]["overall"]["episodes"] == 8, (m, nav[m]["overall"]["episodes"])  # 2 a bin
+robust = json.load(open(os.path.join(out, "robustness/robustness.json")))
+names = [c["name"] for c in robust["conditions"]]
+assert names == ["exact", "actuation0.5", "actuation1", "actuation2", "changes3", "changes6"], names
+assert all(c["report"]["o4a"]["overall"]["episodes"] == 4 for c in robust["conditions"])  # 1 a bin
+assert "| 6 moved | o4a |" in md and "robustness/robustness.png" in md
 PY
 
 # Resumable: a second run keeps the dataset and the reports it finds valid.
