@@ -176,19 +176,22 @@ Image RobustnessFigure(const std::vector<RobustnessRow>& rows, const std::string
   in.width_px = std::max(520, 90 * static_cast<int>(rows.size()));
   in.height_px = 320;
   for (const auto& row : rows) in.x_categories.push_back(row.condition.label);
-  for (int b = 0; b < 4; ++b) {
+  // Each bin, then all the episodes together (thicker: its CI is half a bin's).
+  for (int b = 0; b <= 4; ++b) {
+    const char* bin = b < 4 ? kBins[b] : "overall";
+    const viz::Rgb colour = b < 4 ? kBinColours[b] : viz::Rgb{30, 30, 30};
     viz::PlotSeries s;
-    s.colour = kBinColours[b];
-    s.thickness = 2;
+    s.colour = colour;
+    s.thickness = b < 4 ? 2 : 4;
     for (std::size_t k = 0; k < rows.size(); ++k) {
-      const double sr = rows[k].report.Mean(method, kBins[b], "sr");
+      const double sr = rows[k].report.Mean(method, bin, "sr");
       if (!std::isfinite(sr)) continue;
       s.x.push_back(static_cast<double>(k));
       s.y.push_back(sr);
-      in.points.push_back({static_cast<double>(k), sr, kBinColours[b], 3});
+      in.points.push_back({static_cast<double>(k), sr, colour, b < 4 ? 3 : 5});
     }
     in.series.push_back(std::move(s));
-    in.legend.push_back({kBins[b], kBinColours[b]});
+    in.legend.push_back({bin, colour});
   }
   // Fixed 0–1 axis: an invisible point at each end, so that conditions compare across figures.
   in.points.push_back({0, 0, {255, 255, 255}, 0});
