@@ -56,21 +56,6 @@ bool DatasetIsValid(const std::string& path) {
   }
 }
 
-bool JsonIsValid(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return false;
-  try {
-    return !nlohmann::json::parse(in).is_discarded();
-  } catch (const nlohmann::json::exception&) {
-    return false;
-  }
-}
-
-nlohmann::json ReadJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
 // --quick: the same stages on a small dataset with short trainings (about 30 s here).
 const std::vector<std::string> kQuickSettings = {"collect.trajectories=4",
                                                  "collect.steps=100",

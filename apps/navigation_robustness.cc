@@ -23,22 +23,17 @@ namespace {
 const char* const kBins[] = {"easy", "medium", "hard", "very_hard"};
 const viz::Rgb kBinColours[] = {{46, 160, 67}, {60, 120, 210}, {214, 96, 40}, {140, 90, 200}};
 
-// configs/realistic.yaml's level of one sim key, as the text --set takes.
-std::string RealisticLevel(const Config& realistic, const std::string& key) {
-  if (!realistic.Has(key))
-    throw InputError(ConfigsDir() + "/realistic.yaml", key,
-                     "missing: it sets the robustness conditions' levels");
-  return realistic.GetString(key, "");
-}
-
-bool ReportIsValid(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return false;
-  try {
-    return nlohmann::json::parse(in).is_object();
-  } catch (const nlohmann::json::exception&) {
-    return false;
+// "key=level" for each sim key, at configs/realistic.yaml's levels (read once, only where needed).
+std::vector<std::string> RealisticLevels(const std::vector<std::string>& keys) {
+  const std::string path = ConfigsDir() + "/realistic.yaml";
+  const Config realistic = Config::Load(path);
+  std::vector<std::string> set;
+  for (const auto& key : keys) {
+    if (!realistic.Has(key))
+      throw InputError(path, key, "missing: it sets the robustness conditions' levels");
+    set.push_back(key + "=" + realistic.GetString(key, ""));
   }
+  return set;
 }
 
 // "mean ± ci95" of a method's overall metric, "–" when absent.
@@ -59,7 +54,6 @@ const std::vector<std::string>& RobustnessConditionNames() {
 }
 
 RobustnessCondition RobustnessConditionNamed(const std::string& name) {
-  const Config realistic = Config::Load(ConfigsDir() + "/realistic.yaml");
   RobustnessCondition c;
   c.name = name;
   const auto after = [&](const std::string& prefix) { return name.substr(prefix.size()); };
@@ -86,13 +80,11 @@ RobustnessCondition RobustnessConditionNamed(const std::string& name) {
     c.label = std::to_string(c.changes) + " moved";
   } else if (name == "light") {
     c.label = "time of day";
-    for (const char* key : {"sim.navigation_light_gain", "sim.navigation_light_turn_deg"})
-      c.set.push_back(std::string(key) + "=" + RealisticLevel(realistic, key));
+    c.set = RealisticLevels({"sim.navigation_light_gain", "sim.navigation_light_turn_deg"});
   } else if (name == "cameras") {
     c.label = "cameras";
-    for (const char* key : {"sim.camera_exposure_sigma", "sim.camera_white_balance_sigma",
-                            "sim.camera_noise_sigma", "sim.camera_blur"})
-      c.set.push_back(std::string(key) + "=" + RealisticLevel(realistic, key));
+    c.set = RealisticLevels({"sim.camera_exposure_sigma", "sim.camera_white_balance_sigma",
+                             "sim.camera_noise_sigma", "sim.camera_blur"});
   } else {
     std::string known;
     for (const auto& n : RobustnessConditionNames()) known += (known.empty() ? "" : ", ") + n;
@@ -117,9 +109,8 @@ std::vector<RobustnessRow> RunRobustness(const NavigateRequest& base,
     const std::string json = r.out + "/navigation_report.json";
     RobustnessRow row;
     row.condition = c;
-    if (ReportIsValid(json)) {  // resumable: a condition evaluated before is read back
-      std::ifstream in(json);
-      row.report = viz::ReadNavigationReport(nlohmann::json::parse(in), nlohmann::json());
+    if (JsonIsValid(json)) {  // resumable: a condition evaluated before is read back
+      row.report = viz::ReadNavigationReport(ReadJson(json), nlohmann::json());
       std::cout << c.name << ": kept " << json << "\n";
     } else {
       std::cout << "condition " << c.name << " (" << c.label << ")\n";

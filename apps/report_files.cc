@@ -17,4 +17,19 @@ void WriteJson(const std::string& path, const nlohmann::json& json) {
   WriteTextAtomically(path, json.dump(2) + "\n");
 }
 
+bool JsonIsValid(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    return !nlohmann::json::parse(in).is_discarded();
+  } catch (const nlohmann::json::exception&) {
+    return false;
+  }
+}
+
+nlohmann::json ReadJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
 }  // namespace o4a::app
